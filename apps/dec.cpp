@@ -1,0 +1,32 @@
+// The `dec` command-line program: subcommands over the public API.
+
+#include "commands.hpp"
+
+#include <dec/error.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"dec: discrete exterior calculus on simplicial meshes"};
+  app.require_subcommand(1);
+  dec::cli::Run run;
+  const auto info = dec::cli::add_info(app);
+  const auto generate = dec::cli::add_generate(app);
+  const auto demo = dec::cli::add_demo(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const auto* sub : app.get_subcommands()) {
+      if (sub->get_name() == "info") return info();
+      if (sub->get_name() == "generate") return generate();
+      if (sub->get_name() == "demo") return demo();
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "dec: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

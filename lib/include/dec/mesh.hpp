@@ -1,0 +1,56 @@
+#pragma once
+/// @file mesh.hpp
+/// Mesh: what a file holds or a generator makes, before it becomes a
+/// SimplicialComplex: positions, top simplices, and the labels that come
+/// with them (Medit references, boundary/subdomain elements).
+
+#include <dec/complex.hpp>
+#include <dec/types.hpp>
+
+#include <string>
+#include <vector>
+
+namespace dec {
+
+/// Lower-dimensional elements listed next to the top simplices (e.g. the
+/// Triangles and Edges a Medit file has beside its Tetrahedra): boundary or
+/// interface labels, kept as data, never mixed into the complex.
+struct LabelBlock {
+  std::string name;        ///< e.g. "Triangles"
+  int dimension = 0;       ///< simplex dimension k of every row
+  IndexMatrix simplices;   ///< #B × (k+1), 0-based rows of Mesh::vertices
+  Eigen::VectorXi labels;  ///< #B labels (Medit references), or empty
+};
+
+struct Mesh {
+  /// #V × N vertex positions (N = 2 or 3 for files; any N for generators).
+  PositionMatrix vertices;
+  /// #V vertex labels (Medit references), or empty.
+  Eigen::VectorXi vertex_labels;
+  /// #T × (n+1) top simplices, 0-based rows of `vertices`.
+  IndexMatrix simplices;
+  /// #T labels of the top simplices (Medit references, subdomains), or empty.
+  Eigen::VectorXi simplex_labels;
+  /// Lower-dimensional labelled elements.
+  std::vector<LabelBlock> label_blocks;
+  /// Where it came from (file name or generator), used in messages.
+  std::string source;
+  /// Name of the top element block, e.g. "Tetrahedra", used in messages.
+  std::string element_name = "simplex";
+  /// Index base of element and vertex numbers in messages (1 for Medit).
+  int index_base = 0;
+
+  int dimension() const { return static_cast<int>(simplices.cols()) - 1; }
+
+  /// Builds the complex of the top simplices and checks every label block
+  /// against it. @throws InputError (message names source and element) on
+  /// bad input, or when a labelled element is not a simplex of the complex.
+  SimplicialComplex complex() const;
+};
+
+/// The ids, in `complex`, of the elements of a label block.
+/// @throws InputError naming the element when one is not a simplex of it.
+Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block,
+                       const std::string& source = {}, int index_base = 0);
+
+}  // namespace dec

@@ -1,0 +1,619 @@
+#include <dec/complex.hpp>
+#include <dec/error.hpp>
+
+#include "face_sort.hpp"
+#include "local_faces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+namespace dec {
+
+using BoolArray = Eigen::Array<bool, Eigen::Dynamic, 1>;
+
+// Face table of degree k. For k = 0 the top-face table is top_ itself and
+// `top_faces` stays empty; for k = n the simplices are top_ and
+// `simplices` stays empty (no copy of the input in either case).
+struct SimplicialComplex::FaceTable {
+  std::vector<int> simplices;
+  std::vector<int> top_faces;
+  int count = 0;
+};
+
+// Lazily built quantities, each in its own slot. The data are immutable
+// once built and shared between copies; the mutex guards the slots.
+struct SimplicialComplex::Cache {
+  std::recursive_mutex mutex;
+  std::shared_ptr<const detail::LocalFaces> local;
+  std::vector<std::shared_ptr<const FaceTable>> faces;
+  std::vector<std::shared_ptr<const SparseMatrix>> boundary;
+  std::vector<std::shared_ptr<const Eigen::VectorXi>> coface_count;
+  std::vector<std::shared_ptr<const BoolArray>> on_boundary;
+  std::shared_ptr<const OrientationReport> orientation;
+  std::shared_ptr<const std::vector<int>> top_order;
+
+  explicit Cache(int n) : faces(n + 1), boundary(n + 1), coface_count(n + 1), on_boundary(n + 1) {}
+  void copy_from(Cache& other) {
+    std::lock_guard<std::recursive_mutex> lock(other.mutex);
+    local = other.local;
+    faces = other.faces;
+    boundary = other.boundary;
+    coface_count = other.coface_count;
+    on_boundary = other.on_boundary;
+    orientation = other.orientation;
+    top_order = other.top_order;
+  }
+};
+
+namespace {
+
+template <class T, class Compute>
+const T& lazy(std::recursive_mutex& mutex, std::shared_ptr<const T>& slot, Compute compute) {
+  std::lock_guard<std::recursive_mutex> lock(mutex);
+  if (!slot) slot = std::make_shared<const T>(compute());
+  return *slot;
+}
+
+std::string prefix(const BuildOptions& o) { return o.source.empty() ? std::string() : o.source + ": "; }
+
+const char* simplex_noun(int k) {
+  static const char* names[] = {"vertex", "edge", "triangle", "tetrahedron"};
+  return k < 4 ? names[k] : nullptr;
+}
+
+// Union-find with path halving.
+struct DisjointSets {
+  std::vector<int> parent;
+  explicit DisjointSets(int size) : parent(size) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  Components components() {
+    Components c;
+    c.label.resize(static_cast<Index>(parent.size()));
+    std::vector<int> id(parent.size(), -1);
+    for (std::size_t i = 0; i < parent.size(); ++i) {
+      const int r = find(static_cast<int>(i));
+      if (id[r] < 0) id[r] = c.count++;
+      c.label[static_cast<Index>(i)] = id[r];
+    }
+    return c;
+  }
+};
+
+}  // namespace
+
+// --- construction ------------------------------------------------------------
+
+SimplicialComplex::SimplicialComplex(const Eigen::Ref<const Eigen::MatrixXi>& simplices,
+                                     const Eigen::Ref<const PositionMatrix>& positions,
+                                     const BuildOptions& options) {
+  if (positions.cols() == 0) {
+    build(simplices, positions.rows() > 0 ? static_cast<Index>(positions.rows()) : -1, options);
+    return;
+  }
+  for (Index r = 0; r < positions.rows(); ++r)
+    for (Index c = 0; c < positions.cols(); ++c)
+      if (!std::isfinite(positions(r, c))) {
+        std::ostringstream msg;
+        msg << prefix(options) << "vertex " << r + options.vertex_base << ": coordinate " << c << " is "
+            << (std::isnan(positions(r, c)) ? "NaN" : "infinite");
+        throw InputError(msg.str());
+      }
+  build(simplices, static_cast<Index>(positions.rows()), options);
+  positions_.resize(num_vertices(), positions.cols());
+  for (Index v = 0; v < num_vertices(); ++v) positions_.row(v) = positions.row(input_vertex_[v]);
+}
+
+SimplicialComplex::SimplicialComplex(const Eigen::Ref<const Eigen::MatrixXi>& simplices,
+                                     Index num_input_vertices, const BuildOptions& options) {
+  build(simplices, num_input_vertices, options);
+}
+
+SimplicialComplex SimplicialComplex::from_simplex_list(const std::vector<std::vector<int>>& list,
+                                                       const PositionMatrix& positions,
+                                                       const BuildOptions& options) {
+  const Index size = list.empty() ? 0 : static_cast<Index>(list[0].size());
+  Eigen::MatrixXi rows(static_cast<Index>(list.size()), size);
+  for (std::size_t t = 0; t < list.size(); ++t) {
+    if (static_cast<Index>(list[t].size()) != size) {
+      std::ostringstream msg;
+      msg << prefix(options) << options.element_name << " " << t + options.element_base << ": has "
+          << list[t].size() << " vertices where " << options.element_name << " " << options.element_base
+          << " has " << size << " (mixed dimensions: a complex is built from simplices of one dimension)";
+      throw InputError(msg.str());
+    }
+    for (Index i = 0; i < size; ++i) rows(static_cast<Index>(t), i) = list[t][static_cast<std::size_t>(i)];
+  }
+  if (positions.cols() == 0) return SimplicialComplex(rows, positions.rows() > 0 ? positions.rows() : -1, options);
+  return SimplicialComplex(rows, positions, options);
+}
+
+void SimplicialComplex::build(const Eigen::Ref<const Eigen::MatrixXi>& simplices, Index num_input_vertices,
+                              const BuildOptions& options) {
+  options_ = options;
+  const std::string where = prefix(options);
+  auto element = [&](Index t) {
+    std::ostringstream s;
+    s << where << options.element_name << " " << t + options.element_base;
+    return s.str();
+  };
+  const Index T = static_cast<Index>(simplices.rows());
+  const int m = static_cast<int>(simplices.cols());
+  if (T == 0 || m == 0) throw InputError(where + "empty mesh: no simplices");
+  if (m > 31) throw InputError(where + "simplices of dimension " + std::to_string(m - 1) + " (at most 30 supported)");
+  if (num_input_vertices < 0) {
+    const int largest = simplices.maxCoeff();
+    num_input_vertices = std::max(largest, -1) + 1;
+  }
+  const Index nv = num_input_vertices;
+  n_ = m - 1;
+  num_top_ = T;
+  top_.resize(static_cast<std::size_t>(T) * m);
+  input_orientation_.resize(T);
+
+  // Sort each simplex, recording the parity of the sort (its input
+  // orientation against the reference order).
+  for (Index t = 0; t < T; ++t) {
+    int* row = &top_[static_cast<std::size_t>(t) * m];
+    for (int i = 0; i < m; ++i) {
+      const int v = simplices(t, i);
+      if (v < 0 || v >= nv) {
+        std::ostringstream msg;
+        msg << element(t) << ": vertex index " << static_cast<long long>(v) + options.vertex_base
+            << " out of range " << options.vertex_base << ".." << nv - 1 + options.vertex_base;
+        throw InputError(msg.str());
+      }
+      row[i] = v;
+    }
+    int parity = 0;
+    for (int i = 1; i < m; ++i) {
+      const int v = row[i];
+      int j = i;
+      for (; j > 0 && row[j - 1] > v; --j) row[j] = row[j - 1];
+      row[j] = v;
+      parity += i - j;
+    }
+    for (int i = 1; i < m; ++i)
+      if (row[i] == row[i - 1]) {
+        std::ostringstream msg;
+        msg << element(t) << ": vertex " << row[i] + options.vertex_base
+            << " appears twice (a simplex needs distinct vertices)";
+        throw InputError(msg.str());
+      }
+    input_orientation_[t] = parity % 2 ? -1 : 1;
+  }
+
+  // Compact the vertex numbering to the used rows, keeping their order.
+  vertex_of_input_ = Eigen::VectorXi::Constant(nv, -1);
+  for (int v : top_) vertex_of_input_[v] = 0;
+  int used = 0;
+  for (Index r = 0; r < nv; ++r)
+    if (vertex_of_input_[r] == 0) vertex_of_input_[r] = used++;
+  input_vertex_.resize(used);
+  for (Index r = 0; r < nv; ++r)
+    if (vertex_of_input_[r] >= 0) input_vertex_[vertex_of_input_[r]] = static_cast<int>(r);
+  for (int& v : top_) v = vertex_of_input_[v];
+
+  // Duplicate top simplices: equal neighbours in lexicographic order.
+  const std::vector<int> order = detail::lexicographic_order(top_, m, used);
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const int a = order[i - 1], b = order[i];
+    if (std::equal(&top_[static_cast<std::size_t>(a) * m], &top_[static_cast<std::size_t>(a + 1) * m],
+                   &top_[static_cast<std::size_t>(b) * m])) {
+      std::ostringstream msg;
+      msg << element(b) << ": duplicate of " << options.element_name << " " << a + options.element_base
+          << " (same vertices)";
+      throw InputError(msg.str());
+    }
+  }
+
+  cache_ = std::make_unique<Cache>(n_);
+  cache_->local = std::make_shared<const detail::LocalFaces>(n_);
+  cache_->top_order = std::make_shared<const std::vector<int>>(order);
+}
+
+SimplicialComplex::SimplicialComplex(const SimplicialComplex& other)
+    : n_(other.n_),
+      num_top_(other.num_top_),
+      top_(other.top_),
+      input_orientation_(other.input_orientation_),
+      positions_(other.positions_),
+      input_vertex_(other.input_vertex_),
+      vertex_of_input_(other.vertex_of_input_),
+      options_(other.options_),
+      cache_(std::make_unique<Cache>(other.n_)) {
+  cache_->copy_from(*other.cache_);
+}
+
+SimplicialComplex& SimplicialComplex::operator=(const SimplicialComplex& other) {
+  if (this != &other) *this = SimplicialComplex(other);
+  return *this;
+}
+
+SimplicialComplex::SimplicialComplex(SimplicialComplex&&) noexcept = default;
+SimplicialComplex& SimplicialComplex::operator=(SimplicialComplex&&) noexcept = default;
+SimplicialComplex::~SimplicialComplex() = default;
+
+// --- faces -------------------------------------------------------------------
+
+void SimplicialComplex::check_degree(int k, int lo, int hi, const char* what) const {
+  if (k < lo || k > hi) {
+    std::ostringstream msg;
+    msg << what << "(" << k << "): degree must be in " << lo << ".." << hi << " on a " << n_
+        << "-dimensional complex";
+    throw InputError(msg.str());
+  }
+}
+
+const SimplicialComplex::FaceTable& SimplicialComplex::faces(int k) const {
+  return lazy(cache_->mutex, cache_->faces[k], [&] {
+    FaceTable table;
+    if (k == 0) {
+      table.count = num_vertices();
+      table.simplices.resize(table.count);
+      std::iota(table.simplices.begin(), table.simplices.end(), 0);
+    } else if (k == n_) {
+      table.count = num_top_;
+      table.top_faces.resize(num_top_);
+      std::iota(table.top_faces.begin(), table.top_faces.end(), 0);
+    } else {
+      auto e = detail::enumerate_faces(top_, n_, num_vertices(), *cache_->local, k);
+      table.simplices = std::move(e.simplices);
+      table.top_faces = std::move(e.top_faces);
+      table.count = e.count;
+    }
+    return table;
+  });
+}
+
+Index SimplicialComplex::num_simplices(int k) const {
+  check_degree(k, 0, n_, "num_simplices");
+  if (k == 0) return num_vertices();
+  if (k == n_) return num_top_;
+  return faces(k).count;
+}
+
+std::vector<Index> SimplicialComplex::simplex_counts() const {
+  std::vector<Index> counts;
+  for (int k = 0; k <= n_; ++k) counts.push_back(num_simplices(k));
+  return counts;
+}
+
+long long SimplicialComplex::euler_characteristic() const {
+  long long chi = 0;
+  for (int k = 0; k <= n_; ++k) chi += (k % 2 ? -1LL : 1LL) * num_simplices(k);
+  return chi;
+}
+
+IndexMatrixView SimplicialComplex::simplices(int k) const {
+  check_degree(k, 0, n_, "simplices");
+  if (k == n_) return IndexMatrixView(top_.data(), num_top_, n_ + 1);
+  const FaceTable& f = faces(k);
+  return IndexMatrixView(f.simplices.data(), f.count, k + 1);
+}
+
+IndexMatrixView SimplicialComplex::top_simplex_faces(int k) const {
+  check_degree(k, 0, n_, "top_simplex_faces");
+  if (k == 0) return IndexMatrixView(top_.data(), num_top_, n_ + 1);
+  return IndexMatrixView(faces(k).top_faces.data(), num_top_, cache_->local->count(k));
+}
+
+Index SimplicialComplex::find_simplex(std::vector<int> vertices) const {
+  std::sort(vertices.begin(), vertices.end());
+  const int k = static_cast<int>(vertices.size()) - 1;
+  if (k < 0 || k > n_ || std::adjacent_find(vertices.begin(), vertices.end()) != vertices.end()) return -1;
+  if (vertices.front() < 0 || vertices.back() >= num_vertices()) return -1;
+  if (k == 0) return vertices[0];
+  const IndexMatrixView rows = simplices(k);
+  auto row_less = [&](Index r, const std::vector<int>& key) {
+    return std::lexicographical_compare(rows.row(r).data(), rows.row(r).data() + k + 1, key.begin(), key.end());
+  };
+  if (k < n_) {  // lexicographic numbering: binary search the rows
+    Index lo = 0, hi = rows.rows();
+    while (lo < hi) {
+      const Index mid = lo + (hi - lo) / 2;
+      if (row_less(mid, vertices)) lo = mid + 1; else hi = mid;
+    }
+    if (lo < rows.rows() && std::equal(vertices.begin(), vertices.end(), rows.row(lo).data())) return lo;
+    return -1;
+  }
+  const std::vector<int>& order = *cache_->top_order;  // tops in lexicographic order
+  auto it = std::lower_bound(order.begin(), order.end(), vertices,
+                             [&](int t, const std::vector<int>& key) { return row_less(t, key); });
+  if (it != order.end() && std::equal(vertices.begin(), vertices.end(), rows.row(*it).data())) return *it;
+  return -1;
+}
+
+// --- incidence -----------------------------------------------------------------
+
+const SparseMatrix& SimplicialComplex::boundary(int k) const {
+  check_degree(k, 1, n_, "boundary");
+  return lazy(cache_->mutex, cache_->boundary[k], [&] {
+    const detail::LocalFaces& local = *cache_->local;
+    const int L = local.count(k), L_lo = local.count(k - 1);
+    const Index cols = num_simplices(k), rows = num_simplices(k - 1);
+    const int* faces_hi = top_simplex_faces(k).data();
+    const int* faces_lo = top_simplex_faces(k - 1).data();
+    const long long nnz = static_cast<long long>(cols) * (k + 1);
+    if (nnz > std::numeric_limits<int>::max())
+      throw std::length_error("boundary: more than 2^31 non-zeros");
+
+    // Every column has exactly k+1 entries, so column σ occupies
+    // [σ(k+1), (σ+1)(k+1)) and columns can be filled in any order: take
+    // each σ from its first occurrence in a top simplex, whose local
+    // tables give its facets without any search. Dropping vertex i gives
+    // a lexicographically smaller facet the larger i is, so writing i = k
+    // first yields sorted rows.
+    SparseMatrix B(rows, cols);
+    B.resizeNonZeros(static_cast<Index>(nnz));
+    int* outer = B.outerIndexPtr();
+    int* inner = B.innerIndexPtr();
+    double* value = B.valuePtr();
+    for (Index c = 0; c <= cols; ++c) outer[c] = static_cast<int>(c * (k + 1));
+    std::vector<bool> done(static_cast<std::size_t>(cols), false);
+    for (Index t = 0; t < num_top_; ++t)
+      for (int j = 0; j < L; ++j) {
+        const int sigma = faces_hi[static_cast<std::size_t>(t) * L + j];
+        if (done[sigma]) continue;
+        done[sigma] = true;
+        const std::size_t base = static_cast<std::size_t>(sigma) * (k + 1);
+        for (int i = 0; i <= k; ++i) {
+          inner[base + k - i] = faces_lo[static_cast<std::size_t>(t) * L_lo + local.drop(k, j, i)];
+          value[base + k - i] = i % 2 ? -1.0 : 1.0;
+        }
+      }
+    return B;
+  });
+}
+
+SparseMatrixTransposeView SimplicialComplex::coboundary(int k) const {
+  check_degree(k, 0, n_ - 1, "coboundary");
+  const SparseMatrix& B = boundary(k + 1);
+  return SparseMatrixTransposeView(B.cols(), B.rows(), B.nonZeros(), B.outerIndexPtr(), B.innerIndexPtr(),
+                                   B.valuePtr());
+}
+
+const Eigen::VectorXi& SimplicialComplex::coface_count(int k) const {
+  check_degree(k, 0, n_ - 1, "coface_count");
+  return lazy(cache_->mutex, cache_->coface_count[k], [&] {
+    Eigen::VectorXi count = Eigen::VectorXi::Zero(num_simplices(k));
+    if (k == n_ - 1) {  // from the top-face table: no ∂ needed
+      const IndexMatrixView faces = top_simplex_faces(k);
+      for (Index i = 0; i < faces.size(); ++i) ++count[faces.data()[i]];
+    } else {
+      const SparseMatrix& B = boundary(k + 1);
+      for (Index i = 0; i < B.nonZeros(); ++i) ++count[B.innerIndexPtr()[i]];
+    }
+    return count;
+  });
+}
+
+// --- boundary subcomplex ----------------------------------------------------------
+
+const Eigen::Array<bool, Eigen::Dynamic, 1>& SimplicialComplex::on_boundary(int k) const {
+  check_degree(k, 0, n_, "on_boundary");
+  return lazy(cache_->mutex, cache_->on_boundary[k], [&] {
+    BoolArray mask = BoolArray::Constant(num_simplices(k), false);
+    if (k == n_ || n_ == 0) return mask;
+    if (k == n_ - 1) {
+      mask = coface_count(k).array() == 1;
+      return mask;
+    }
+    // A k-simplex is on the boundary iff it lies in a boundary (n−1)-face.
+    // Local (n−1)-face j of a top simplex omits one vertex position; its
+    // local k-faces are those not containing that position.
+    const detail::LocalFaces& local = *cache_->local;
+    const BoolArray& facet_on = on_boundary(n_ - 1);
+    const IndexMatrixView facets = top_simplex_faces(n_ - 1);
+    const IndexMatrixView kfaces = top_simplex_faces(k);
+    const std::uint32_t all = (n_ + 1 == 32) ? ~0u : ((1u << (n_ + 1)) - 1);
+    std::vector<std::vector<int>> inside(n_ + 1);
+    for (int j = 0; j <= n_; ++j) {
+      const std::uint32_t omitted = all & ~local.mask(n_ - 1, j);
+      for (int s = 0; s < local.count(k); ++s)
+        if (!(local.mask(k, s) & omitted)) inside[j].push_back(s);
+    }
+    for (Index t = 0; t < num_top_; ++t)
+      for (int j = 0; j <= n_; ++j)
+        if (facet_on[facets(t, j)])
+          for (int s : inside[j]) mask[kfaces(t, s)] = true;
+    return mask;
+  });
+}
+
+Eigen::VectorXi SimplicialComplex::boundary_simplices(int k) const {
+  const BoolArray& mask = on_boundary(k);
+  Eigen::VectorXi ids(mask.count());
+  Index next = 0;
+  for (Index i = 0; i < mask.size(); ++i)
+    if (mask[i]) ids[next++] = static_cast<int>(i);
+  return ids;
+}
+
+std::optional<SimplicialComplex> SimplicialComplex::boundary_complex() const {
+  if (n_ == 0) return std::nullopt;
+  const Eigen::VectorXi ids = boundary_simplices(n_ - 1);
+  if (ids.size() == 0) return std::nullopt;
+  const IndexMatrixView facets = simplices(n_ - 1);
+  Eigen::MatrixXi rows(ids.size(), n_);
+  for (Index r = 0; r < ids.size(); ++r) rows.row(r) = facets.row(ids[r]);
+
+  // Where the complex is orientable, write each boundary face in the
+  // orientation its top simplex induces (Stokes: ∂ of the oriented
+  // complex), so the boundary complex's input_orientation() carries it.
+  const OrientationReport& o = orientation();
+  if (o.orientable && n_ >= 2) {
+    const IndexMatrixView top_facets = top_simplex_faces(n_ - 1);
+    std::vector<int> position(static_cast<std::size_t>(num_simplices(n_ - 1)), -1);
+    for (Index r = 0; r < ids.size(); ++r) position[ids[r]] = static_cast<int>(r);
+    for (Index t = 0; t < num_top_; ++t)
+      for (int j = 0; j <= n_; ++j) {
+        const int r = position[top_facets(t, j)];
+        if (r < 0) continue;
+        // Local facet j omits vertex position n − j: incidence (−1)^(n−j).
+        const int incidence = (n_ - j) % 2 ? -1 : 1;
+        if (incidence * o.sign[t] < 0) std::swap(rows(r, 0), rows(r, 1));
+      }
+  }
+  BuildOptions sub;
+  sub.source = options_.source;
+  if (has_positions()) return SimplicialComplex(rows, positions_, sub);
+  return SimplicialComplex(rows, num_vertices(), sub);
+}
+
+SimplicialComplex SimplicialComplex::skeleton(int k) const {
+  check_degree(k, 0, n_, "skeleton");
+  const IndexMatrixView s = simplices(k);
+  const Eigen::MatrixXi rows = s;
+  BuildOptions sub;
+  sub.source = options_.source;
+  if (has_positions()) return SimplicialComplex(rows, positions_, sub);
+  return SimplicialComplex(rows, num_vertices(), sub);
+}
+
+// --- connectivity -----------------------------------------------------------------
+
+Components SimplicialComplex::vertex_components() const {
+  DisjointSets sets(num_vertices());
+  for (Index t = 0; t < num_top_; ++t)
+    for (int i = 1; i <= n_; ++i) sets.unite(top_[t * (n_ + 1)], top_[t * (n_ + 1) + i]);
+  return sets.components();
+}
+
+Components SimplicialComplex::top_components() const {
+  DisjointSets sets(num_top_);
+  if (n_ > 0) {
+    const IndexMatrixView facets = top_simplex_faces(n_ - 1);
+    std::vector<int> first(static_cast<std::size_t>(num_simplices(n_ - 1)), -1);
+    for (Index t = 0; t < num_top_; ++t)
+      for (int j = 0; j <= n_; ++j) {
+        int& f = first[facets(t, j)];
+        if (f < 0) f = static_cast<int>(t); else sets.unite(f, static_cast<int>(t));
+      }
+  }
+  return sets.components();
+}
+
+// --- orientation --------------------------------------------------------------------
+
+const OrientationReport& SimplicialComplex::orientation() const {
+  return lazy(cache_->mutex, cache_->orientation, [&] {
+    OrientationReport r;
+    r.sign = input_orientation_;
+    if (n_ == 0) {
+      r.message = "0-dimensional: every point is oriented";
+      return r;
+    }
+    const IndexMatrixView facets = top_simplex_faces(n_ - 1);
+    const Eigen::VectorXi& count = coface_count(n_ - 1);
+    for (Index f = 0; f < count.size(); ++f)
+      if (count[f] > 2) {
+        if (r.non_manifold_faces++ == 0) r.first_non_manifold_face = static_cast<Index>(f);
+      }
+    if (r.non_manifold_faces > 0) {
+      r.pseudomanifold = r.orientable = false;
+      std::ostringstream msg;
+      msg << "not a pseudomanifold: " << r.non_manifold_faces << " " << (n_ - 1) << "-simplices lie in more than two "
+          << n_ << "-simplices, e.g. " << describe(n_ - 1, r.first_non_manifold_face) << " in "
+          << count[r.first_non_manifold_face];
+      r.message = msg.str();
+      return r;
+    }
+    // The (up to) two occurrences of each facet, then a breadth-first
+    // propagation across interior facets: neighbours t, u sharing facet f
+    // must induce opposite orientations on it, s_t·[t:f] + s_u·[u:f] = 0,
+    // where local facet j omits vertex position n − j, so [t:f] = (−1)^(n−j).
+    const int L = n_ + 1;
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> first(static_cast<std::size_t>(count.size()), none), second(first);
+    for (std::uint32_t o = 0; o < static_cast<std::uint32_t>(num_top_) * L; ++o) {
+      const int f = facets.data()[o];
+      (first[f] == none ? first[f] : second[f]) = o;
+    }
+    auto incidence = [&](int j) { return (n_ - j) % 2 ? -1 : 1; };
+    Eigen::VectorXi sign = Eigen::VectorXi::Zero(num_top_);
+    std::vector<int> queue;
+    for (Index seed = 0; seed < num_top_; ++seed) {
+      if (sign[seed] != 0) continue;
+      sign[seed] = input_orientation_[seed];
+      queue.assign(1, static_cast<int>(seed));
+      while (!queue.empty()) {
+        const int t = queue.back();
+        queue.pop_back();
+        for (int j = 0; j < L; ++j) {
+          const std::uint32_t o = static_cast<std::uint32_t>(t) * L + j;
+          const int f = facets.data()[o];
+          const std::uint32_t other = first[f] == o ? second[f] : first[f];
+          if (other == none) continue;
+          const int u = static_cast<int>(other / L), ju = static_cast<int>(other % L);
+          const int want = -sign[t] * incidence(j) * incidence(ju);
+          if (sign[u] == 0) {
+            sign[u] = want;
+            queue.push_back(u);
+          } else if (sign[u] != want && r.conflict_face < 0) {
+            r.conflict_face = f;
+          }
+        }
+      }
+    }
+    if (r.conflict_face >= 0) {
+      r.orientable = false;
+      r.message = "not orientable: the orientation carried from neighbour to neighbour contradicts itself across " +
+                  describe(n_ - 1, r.conflict_face);
+      return r;
+    }
+    r.sign = sign;
+    r.flipped = static_cast<Index>((sign.array() != input_orientation_.array()).count());
+    std::ostringstream msg;
+    msg << "orientable pseudomanifold; " << r.flipped << " of " << num_top_
+        << " top simplices are oriented against their input order";
+    r.message = msg.str();
+    return r;
+  });
+}
+
+// --- reporting ------------------------------------------------------------------------
+
+std::vector<std::string> SimplicialComplex::computed_quantities() const {
+  std::lock_guard<std::recursive_mutex> lock(cache_->mutex);
+  std::vector<std::string> names;
+  auto add = [&](const char* what, int k) { names.push_back(std::string(what) + "(" + std::to_string(k) + ")"); };
+  for (int k = 0; k <= n_; ++k)
+    if (cache_->faces[k]) add("simplices", k);
+  for (int k = 0; k <= n_; ++k)
+    if (cache_->boundary[k]) add("boundary", k);
+  for (int k = 0; k <= n_; ++k)
+    if (cache_->coface_count[k]) add("coface_count", k);
+  for (int k = 0; k <= n_; ++k)
+    if (cache_->on_boundary[k]) add("on_boundary", k);
+  if (cache_->orientation) names.push_back("orientation");
+  return names;
+}
+
+std::string SimplicialComplex::describe(int k, Index id) const {
+  std::ostringstream s;
+  if (k == n_ && options_.element_name != "simplex") {
+    s << options_.element_name << " " << id + options_.element_base;
+  } else {
+    const char* noun = simplex_noun(k);
+    if (noun) s << noun; else s << k << "-simplex";
+    s << " " << id;
+  }
+  const IndexMatrixView rows = simplices(k);
+  s << " [";
+  for (int i = 0; i <= k; ++i) s << (i ? " " : "") << input_vertex_[rows(id, i)] + options_.vertex_base;
+  s << "]";
+  return s.str();
+}
+
+}  // namespace dec

@@ -1,0 +1,193 @@
+#include <dec/error.hpp>
+#include <dec/generators.hpp>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+namespace dec {
+namespace {
+
+using Corner = std::array<int, 3>;  // (x, y, z) offsets in {0, 1}
+using Tet = std::array<Corner, 4>;
+
+// Corrected Example 42 (shared/papers/README.md): the printed first
+// tetrahedron [v000, v001, v010, v101] does not tile the cube.
+const std::array<Tet, 6> example42_tets = {{
+    {{{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}}},
+    {{{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {1, 0, 1}}},
+    {{{0, 0, 1}, {0, 1, 0}, {0, 1, 1}, {1, 0, 1}}},
+    {{{0, 1, 0}, {1, 0, 0}, {1, 0, 1}, {1, 1, 0}}},
+    {{{0, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 1, 0}}},
+    {{{0, 1, 1}, {1, 0, 1}, {1, 1, 0}, {1, 1, 1}}},
+}};
+
+// Kuhn simplex of a permutation π of the axes {0..d−1}: the path
+// 0 → e_π0 → e_π0 + e_π1 → … → (1, …, 1).
+std::vector<std::vector<int>> kuhn_path(const std::vector<int>& perm) {
+  const int d = static_cast<int>(perm.size());
+  std::vector<std::vector<int>> path(d + 1, std::vector<int>(d, 0));
+  for (int i = 0; i < d; ++i) {
+    path[i + 1] = path[i];
+    path[i + 1][perm[i]] = 1;
+  }
+  return path;
+}
+
+// The simplices of one cube in dimension d as corner offset lists, each
+// positively oriented.
+std::vector<std::vector<std::vector<int>>> kuhn_cube(int d) {
+  std::vector<int> perm(d);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::vector<std::vector<std::vector<int>>> out;
+  do {
+    auto path = kuhn_path(perm);
+    // The edge vectors reduce to the rows e_π(i): det = sign(π).
+    int inversions = 0;
+    for (int i = 0; i < d; ++i)
+      for (int j = i + 1; j < d; ++j) inversions += perm[i] > perm[j];
+    if (inversions % 2) std::swap(path[d - 1], path[d]);
+    out.push_back(path);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return out;
+}
+
+std::vector<std::vector<std::vector<int>>> cube_tets(CubeSplit split) {
+  if (split == CubeSplit::kuhn) return kuhn_cube(3);
+  std::vector<std::vector<std::vector<int>>> out;
+  for (const Tet& t : example42_tets) {
+    std::vector<std::vector<int>> s;
+    for (const Corner& c : t) s.push_back({c[0], c[1], c[2]});
+    Eigen::Matrix3d e;
+    for (int i = 0; i < 3; ++i)
+      for (int a = 0; a < 3; ++a) e(i, a) = s[i + 1][a] - s[0][a];
+    if (e.determinant() < 0) std::swap(s[2], s[3]);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void check_shell(int n, int wall, const char* what) {
+  if (wall < 1 || n - 2 * wall < 1) {
+    std::ostringstream msg;
+    msg << what << ": needs wall ≥ 1 and n − 2·wall ≥ 1 (got n = " << n << ", wall = " << wall << ")";
+    throw InputError(msg.str());
+  }
+}
+
+}  // namespace
+
+const char* to_string(CubeSplit split) { return split == CubeSplit::kuhn ? "kuhn" : "ex42"; }
+
+CubeSplit parse_cube_split(const std::string& name) {
+  if (name == "ex42" || name == "example42") return CubeSplit::example42;
+  if (name == "kuhn" || name == "freudenthal") return CubeSplit::kuhn;
+  throw InputError("unknown cube split '" + name + "' (expected ex42 or kuhn)");
+}
+
+Mesh cube_grid(std::array<int, 3> cells, const std::function<bool(int, int, int)>& keep, CubeSplit split,
+               std::array<double, 3> lower, std::array<double, 3> upper) {
+  for (int c : cells)
+    if (c < 1) throw InputError("cube_grid: every cell count must be at least 1");
+  const int nx = cells[0], ny = cells[1], nz = cells[2];
+  auto point = [&](int i, int j, int k) {
+    return (static_cast<std::size_t>(i) * (ny + 1) + j) * (nz + 1) + k;
+  };
+  std::vector<int> id(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1), -1);
+  std::vector<std::array<int, 3>> kept;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k)
+        if (keep(i, j, k)) {
+          kept.push_back({i, j, k});
+          for (int c = 0; c < 8; ++c) id[point(i + (c >> 2), j + ((c >> 1) & 1), k + (c & 1))] = 0;
+        }
+  if (kept.empty()) throw InputError("cube_grid: no cube is kept");
+
+  Mesh mesh;
+  int next = 0;
+  for (int& v : id)
+    if (v == 0) v = next++;
+  mesh.vertices.resize(next, 3);
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j)
+      for (int k = 0; k <= nz; ++k) {
+        const int v = id[point(i, j, k)];
+        if (v < 0) continue;
+        const int g[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a)
+          mesh.vertices(v, a) =
+              g[a] == cells[a] ? upper[a] : lower[a] + (upper[a] - lower[a]) * g[a] / cells[a];
+      }
+  const auto tets = cube_tets(split);
+  mesh.simplices.resize(static_cast<Index>(kept.size() * tets.size()), 4);
+  Index row = 0;
+  for (const auto& c : kept)
+    for (const auto& t : tets) {
+      for (int v = 0; v < 4; ++v)
+        mesh.simplices(row, v) = id[point(c[0] + t[v][0], c[1] + t[v][1], c[2] + t[v][2])];
+      ++row;
+    }
+  std::ostringstream src;
+  src << "cube_grid(" << nx << "x" << ny << "x" << nz << ", " << to_string(split) << ")";
+  mesh.source = src.str();
+  return mesh;
+}
+
+Mesh box(int n, CubeSplit split) {
+  Mesh m = cube_grid({n, n, n}, [](int, int, int) { return true; }, split);
+  m.source = "box(n=" + std::to_string(n) + ", " + to_string(split) + ")";
+  return m;
+}
+
+Mesh solid_torus(int n, int wall, CubeSplit split) {
+  check_shell(n, wall, "solid_torus");
+  auto inner = [=](int i) { return i >= wall && i < n - wall; };
+  Mesh m = cube_grid({n, n, n}, [&](int i, int j, int) { return !(inner(i) && inner(j)); }, split);
+  m.source = "solid_torus(n=" + std::to_string(n) + ", wall=" + std::to_string(wall) + ", " + to_string(split) + ")";
+  return m;
+}
+
+Mesh hollow_cube(int n, int wall, CubeSplit split) {
+  check_shell(n, wall, "hollow_cube");
+  auto inner = [=](int i) { return i >= wall && i < n - wall; };
+  Mesh m = cube_grid({n, n, n}, [&](int i, int j, int k) { return !(inner(i) && inner(j) && inner(k)); }, split);
+  m.source = "hollow_cube(n=" + std::to_string(n) + ", wall=" + std::to_string(wall) + ", " + to_string(split) + ")";
+  return m;
+}
+
+Mesh kuhn_grid(int d, int n) {
+  if (d < 1 || d > 8) throw InputError("kuhn_grid: dimension must be in 1..8");
+  if (n < 1) throw InputError("kuhn_grid: needs at least one cube per side");
+  long long points = 1, cubes = 1;
+  for (int a = 0; a < d; ++a) points *= n + 1, cubes *= n;
+  const auto simplices = kuhn_cube(d);
+  Mesh mesh;
+  mesh.vertices.resize(static_cast<Index>(points), d);
+  std::vector<int> g(d, 0);
+  for (long long p = 0; p < points; ++p) {
+    long long r = p;
+    for (int a = d - 1; a >= 0; --a) g[a] = static_cast<int>(r % (n + 1)), r /= n + 1;
+    for (int a = 0; a < d; ++a) mesh.vertices(static_cast<Index>(p), a) = g[a] == n ? 1.0 : double(g[a]) / n;
+  }
+  mesh.simplices.resize(static_cast<Index>(cubes * static_cast<long long>(simplices.size())), d + 1);
+  Index row = 0;
+  for (long long c = 0; c < cubes; ++c) {
+    long long r = c;
+    for (int a = d - 1; a >= 0; --a) g[a] = static_cast<int>(r % n), r /= n;
+    for (const auto& s : simplices) {
+      for (int v = 0; v <= d; ++v) {
+        long long p = 0;
+        for (int a = 0; a < d; ++a) p = p * (n + 1) + g[a] + s[v][a];
+        mesh.simplices(row, v) = static_cast<int>(p);
+      }
+      ++row;
+    }
+  }
+  mesh.source = "kuhn_grid(d=" + std::to_string(d) + ", n=" + std::to_string(n) + ")";
+  return mesh;
+}
+
+}  // namespace dec

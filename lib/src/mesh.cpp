@@ -1,0 +1,45 @@
+#include <dec/error.hpp>
+#include <dec/mesh.hpp>
+
+#include <sstream>
+
+namespace dec {
+
+SimplicialComplex Mesh::complex() const {
+  BuildOptions options;
+  options.source = source;
+  options.element_name = element_name;
+  options.element_base = index_base;
+  options.vertex_base = index_base;
+  SimplicialComplex K(simplices.cast<int>(), vertices, options);
+  for (const LabelBlock& block : label_blocks) locate(K, block, source, index_base);
+  return K;
+}
+
+Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block, const std::string& source,
+                       int index_base) {
+  Eigen::VectorXi ids(block.simplices.rows());
+  const Eigen::VectorXi& vertex_of = complex.vertex_of_input();
+  std::vector<int> vertices(static_cast<std::size_t>(block.simplices.cols()));
+  for (Index r = 0; r < block.simplices.rows(); ++r) {
+    bool in_complex = true;
+    for (Index i = 0; i < block.simplices.cols(); ++i) {
+      const int v = block.simplices(r, i);
+      in_complex = in_complex && v >= 0 && v < vertex_of.size() && vertex_of[v] >= 0;
+      vertices[static_cast<std::size_t>(i)] = in_complex ? vertex_of[v] : -1;
+    }
+    ids[r] = in_complex ? complex.find_simplex(vertices) : -1;
+    if (ids[r] < 0) {
+      std::ostringstream msg;
+      if (!source.empty()) msg << source << ": ";
+      msg << block.name << " " << r + index_base << " [";
+      for (Index i = 0; i < block.simplices.cols(); ++i) msg << (i ? " " : "") << block.simplices(r, i) + index_base;
+      msg << "]: not a " << block.dimension << "-simplex of the " << complex.dimension()
+          << "-dimensional complex (a labelled element must be a face of the mesh)";
+      throw InputError(msg.str());
+    }
+  }
+  return ids;
+}
+
+}  // namespace dec

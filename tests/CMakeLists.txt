@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# dec_add_test(NAME SOURCES... [LABELS l...])
+# Every suite is labelled; the default test command runs all but "slow".
+function(dec_add_test name)
+  cmake_parse_arguments(T "" "" "LABELS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE dec::dec GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE DEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+dec_add_test(test_complex test_complex.cpp)
+dec_add_test(test_cochain test_cochain.cpp)
+dec_add_test(test_generators test_generators.cpp)
+dec_add_test(test_medit test_medit.cpp)

@@ -1,0 +1,375 @@
+// SimplicialComplex: face enumeration, incidence, orientation, boundary,
+// connectivity, laziness and bad input.
+
+#include <dec/complex.hpp>
+#include <dec/error.hpp>
+#include <dec/generators.hpp>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+#include <numeric>
+
+using namespace dec;
+using dec::test::exactly_zero;
+using dec::test::expect_input_error;
+
+namespace {
+
+long long binom(int n, int k) {
+  long long r = 1;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+// Every generator and random complexes in dimensions 1..4.
+std::vector<SimplicialComplex> sample_complexes() {
+  std::vector<SimplicialComplex> out;
+  out.push_back(box(2, CubeSplit::example42).complex());
+  out.push_back(box(2, CubeSplit::kuhn).complex());
+  out.push_back(solid_torus(3, 1).complex());
+  out.push_back(hollow_cube(3, 1, CubeSplit::kuhn).complex());
+  for (int d = 1; d <= 4; ++d) out.push_back(kuhn_grid(d, 2).complex());
+  std::mt19937 rng(7);
+  for (int n = 1; n <= 4; ++n) out.emplace_back(test::random_simplices(n, 10, 40, rng));
+  return out;
+}
+
+}  // namespace
+
+TEST(SimplicialComplex, SingleSimplexHasBinomialFaceCounts) {
+  for (int n = 0; n <= 5; ++n) {
+    Eigen::MatrixXi s(1, n + 1);
+    for (int i = 0; i <= n; ++i) s(0, i) = n - i;  // reversed input order
+    SimplicialComplex K(s);
+    for (int k = 0; k <= n; ++k) EXPECT_EQ(K.num_simplices(k), binom(n + 1, k + 1)) << "n=" << n << " k=" << k;
+    EXPECT_EQ(K.euler_characteristic(), 1);
+    // Reversal of n+1 items has parity floor((n+1)/2).
+    EXPECT_EQ(K.input_orientation()[0], ((n + 1) / 2) % 2 ? -1 : 1);
+  }
+}
+
+TEST(SimplicialComplex, FacesAreSortedUniqueAndLexicographic) {
+  for (const auto& K : sample_complexes())
+    for (int k = 0; k < K.dimension(); ++k) {
+      const IndexMatrixView s = K.simplices(k);
+      for (Index r = 0; r < s.rows(); ++r) {
+        for (int i = 1; i <= k; ++i) ASSERT_LT(s(r, i - 1), s(r, i));
+        if (r > 0)
+          ASSERT_TRUE(std::lexicographical_compare(s.row(r - 1).data(), s.row(r - 1).data() + k + 1,
+                                                   s.row(r).data(), s.row(r).data() + k + 1));
+      }
+    }
+}
+
+TEST(SimplicialComplex, TopFaceTableListsTheFacesOfEachTopSimplex) {
+  for (const auto& K : sample_complexes()) {
+    const int n = K.dimension();
+    const IndexMatrixView top = K.simplices(n);
+    for (int k = 0; k <= n; ++k) {
+      const IndexMatrixView table = K.top_simplex_faces(k);
+      const IndexMatrixView faces = K.simplices(k);
+      ASSERT_EQ(table.cols(), binom(n + 1, k + 1));
+      for (Index t = 0; t < top.rows(); t += 3) {
+        std::vector<int> pos(k + 1);
+        std::iota(pos.begin(), pos.end(), 0);
+        for (Index j = 0; j < table.cols(); ++j) {
+          for (int i = 0; i <= k; ++i) ASSERT_EQ(faces(table(t, j), i), top(t, pos[i]));
+          int i = k;  // next subset in lexicographic order
+          while (i >= 0 && pos[i] == n - k + i) --i;
+          if (i < 0) break;
+          ++pos[i];
+          for (int m = i + 1; m <= k; ++m) pos[m] = pos[m - 1] + 1;
+        }
+      }
+    }
+  }
+}
+
+TEST(SimplicialComplex, BoundaryColumnsFollowTheAlternatingSum) {
+  for (const auto& K : sample_complexes())
+    for (int k = 1; k <= K.dimension(); ++k) {
+      const SparseMatrix& B = K.boundary(k);
+      const IndexMatrixView s = K.simplices(k);
+      ASSERT_EQ(B.rows(), K.num_simplices(k - 1));
+      ASSERT_EQ(B.cols(), K.num_simplices(k));
+      for (Index c = 0; c < B.cols(); c += 5) {
+        Eigen::VectorXd expected = Eigen::VectorXd::Zero(B.rows());
+        for (int i = 0; i <= k; ++i) {
+          std::vector<int> facet;
+          for (int m = 0; m <= k; ++m)
+            if (m != i) facet.push_back(s(c, m));
+          const Index f = K.find_simplex(facet);
+          ASSERT_GE(f, 0);
+          expected[f] = i % 2 ? -1.0 : 1.0;
+        }
+        ASSERT_EQ((Eigen::VectorXd(B.col(c)) - expected).cwiseAbs().maxCoeff(), 0.0);
+      }
+    }
+}
+
+TEST(SimplicialComplex, CoboundarySquaresToZero) {
+  for (const auto& K : sample_complexes())
+    for (int k = 0; k + 2 <= K.dimension(); ++k) {
+      const SparseMatrix dd = SparseMatrix(K.coboundary(k + 1)) * SparseMatrix(K.coboundary(k));
+      EXPECT_TRUE(exactly_zero(dd)) << "k=" << k << " n=" << K.dimension();
+      const SparseMatrix bb = K.boundary(k + 1) * K.boundary(k + 2);
+      EXPECT_TRUE(exactly_zero(bb));
+    }
+}
+
+TEST(SimplicialComplex, CoboundaryIsTheTransposeOfBoundary) {
+  const SimplicialComplex K = box(2).complex();
+  for (int k = 0; k < 3; ++k) {
+    const SparseMatrix d(K.coboundary(k));
+    const SparseMatrix bt(K.boundary(k + 1).transpose());
+    EXPECT_EQ((d - bt).norm(), 0.0);
+    EXPECT_EQ(K.coboundary(k).valuePtr(), K.boundary(k + 1).valuePtr()) << "d must share ∂'s storage";
+  }
+}
+
+TEST(SimplicialComplex, FindSimplexInvertsTheNumbering) {
+  for (const auto& K : sample_complexes())
+    for (int k = 0; k <= K.dimension(); ++k) {
+      const IndexMatrixView s = K.simplices(k);
+      for (Index r = 0; r < s.rows(); ++r) {
+        std::vector<int> v(s.row(r).data(), s.row(r).data() + k + 1);
+        std::reverse(v.begin(), v.end());
+        ASSERT_EQ(K.find_simplex(v), r);
+      }
+    }
+  const SimplicialComplex K = box(1).complex();
+  EXPECT_EQ(K.find_simplex({0, 7}), -1);  // the other cube diagonal is no edge of ex42
+  EXPECT_EQ(K.find_simplex({0, 0}), -1);
+  EXPECT_EQ(K.find_simplex({0, 99}), -1);
+}
+
+TEST(SimplicialComplex, ConsistentOrientationSurvivesRandomRelabelling) {
+  std::mt19937 rng(11);
+  for (CubeSplit split : {CubeSplit::example42, CubeSplit::kuhn}) {
+    Mesh m = box(3, split);
+    // Random vertex renumbering and random vertex order in every simplex.
+    std::vector<int> perm(m.vertices.rows());
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    PositionMatrix V(m.vertices.rows(), 3);
+    for (Index v = 0; v < V.rows(); ++v) V.row(perm[v]) = m.vertices.row(v);
+    Eigen::MatrixXi T(m.simplices.rows(), 4);
+    for (Index t = 0; t < T.rows(); ++t) {
+      std::array<int, 4> s;
+      for (int i = 0; i < 4; ++i) s[i] = perm[m.simplices(t, i)];
+      std::shuffle(s.begin(), s.end(), rng);
+      for (int i = 0; i < 4; ++i) T(t, i) = s[i];
+    }
+    const SimplicialComplex K(T, V);
+    const OrientationReport& o = K.orientation();
+    ASSERT_TRUE(o.pseudomanifold);
+    ASSERT_TRUE(o.orientable) << o.message;
+    // Consistent = the same geometric sign everywhere.
+    const IndexMatrixView s = K.simplices(3);
+    int positive = 0;
+    for (Index t = 0; t < s.rows(); ++t) {
+      Eigen::Matrix3d e;
+      for (int i = 0; i < 3; ++i) e.row(i) = K.positions().row(s(t, i + 1)) - K.positions().row(s(t, 0));
+      positive += o.sign[t] * e.determinant() > 0;
+    }
+    EXPECT_TRUE(positive == 0 || positive == s.rows()) << positive << " of " << s.rows();
+    // ∂ of the oriented sum is supported on the boundary only.
+    const Eigen::VectorXd boundary_chain = K.boundary(3) * o.sign.cast<double>();
+    const auto& on = K.on_boundary(2);
+    for (Index f = 0; f < boundary_chain.size(); ++f)
+      ASSERT_EQ(std::abs(boundary_chain[f]), on[f] ? 1.0 : 0.0);
+  }
+}
+
+TEST(SimplicialComplex, MobiusStripIsANonOrientablePseudomanifold) {
+  Eigen::MatrixXi T(5, 3);
+  T << 0, 1, 2, 1, 2, 3, 2, 3, 4, 3, 4, 0, 4, 0, 1;
+  const SimplicialComplex K(T);
+  const OrientationReport& o = K.orientation();
+  EXPECT_TRUE(o.pseudomanifold);
+  EXPECT_FALSE(o.orientable);
+  EXPECT_GE(o.conflict_face, 0);
+  EXPECT_NE(o.message.find("not orientable"), std::string::npos);
+  EXPECT_EQ(K.euler_characteristic(), 0);
+}
+
+TEST(SimplicialComplex, ThreeTrianglesOnAnEdgeAreNoPseudomanifold) {
+  Eigen::MatrixXi T(3, 3);
+  T << 0, 1, 2, 1, 0, 3, 0, 4, 1;
+  const SimplicialComplex K(T);
+  const OrientationReport& o = K.orientation();
+  EXPECT_FALSE(o.pseudomanifold);
+  EXPECT_FALSE(o.orientable);
+  EXPECT_EQ(o.non_manifold_faces, 1);
+  EXPECT_EQ(o.first_non_manifold_face, K.find_simplex({0, 1}));
+  EXPECT_NE(o.message.find("edge"), std::string::npos);
+  EXPECT_NE(o.message.find("[0 1]"), std::string::npos) << o.message;
+}
+
+TEST(SimplicialComplex, BoundaryOfASquareIsItsFourSides) {
+  Eigen::MatrixXi T(2, 3);
+  T << 0, 1, 2, 0, 2, 3;  // square 0-1-2-3 with diagonal 0-2
+  const SimplicialComplex K(T);
+  EXPECT_EQ(K.boundary_simplices(1).size(), 4);
+  EXPECT_FALSE(K.on_boundary(1)[K.find_simplex({0, 2})]);
+  EXPECT_EQ(K.boundary_simplices(0).size(), 4);
+  EXPECT_EQ(K.boundary_simplices(2).size(), 0);
+  const auto b = K.boundary_complex();
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->dimension(), 1);
+  EXPECT_EQ(b->euler_characteristic(), 0);
+  // Induced orientation: the boundary edges form one directed cycle.
+  const Eigen::VectorXd cycle = b->boundary(1) * b->input_orientation().cast<double>();
+  EXPECT_EQ(cycle.cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(SimplicialComplex, BoundaryOfTheBoxIsItsSurface) {
+  const SimplicialComplex K = box(3).complex();
+  for (int k = 0; k < 3; ++k) {
+    const IndexMatrixView s = K.simplices(k);
+    const auto& on = K.on_boundary(k);
+    for (Index r = 0; r < s.rows(); ++r) {
+      bool surface = false;  // all vertices on one face of the box
+      for (int a = 0; a < 3; ++a)
+        for (double side : {0.0, 1.0}) {
+          bool all = true;
+          for (int i = 0; i <= k; ++i) all = all && K.positions()(s(r, i), a) == side;
+          surface = surface || all;
+        }
+      ASSERT_EQ(on[r], surface) << K.describe(k, r);
+    }
+  }
+  const auto b = K.boundary_complex();
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->euler_characteristic(), 2);
+  EXPECT_TRUE(b->orientation().orientable);
+  EXPECT_EQ(b->orientation().flipped, 0) << "induced orientation must already be consistent";
+  EXPECT_EQ(b->num_top_simplices(), 6 * 2 * 9);
+}
+
+TEST(SimplicialComplex, ClosedSurfaceHasNoBoundary) {
+  const SimplicialComplex K = *box(2).complex().boundary_complex();
+  EXPECT_FALSE(K.boundary_complex().has_value());
+  EXPECT_EQ(K.boundary_simplices(0).size(), 0);
+}
+
+TEST(SimplicialComplex, ComponentsCountVertexAndFacetConnectivity) {
+  Eigen::MatrixXi T(3, 4);
+  T << 0, 1, 2, 3,  //
+      3, 4, 5, 6,   // shares only vertex 3 with the first
+      7, 8, 9, 10;  // disjoint
+  const SimplicialComplex K(T);
+  EXPECT_EQ(K.vertex_components().count, 2);
+  EXPECT_EQ(K.top_components().count, 3);
+  EXPECT_EQ(K.vertex_components().label[10], 1);
+  const SimplicialComplex H = hollow_cube(3, 1).complex();
+  EXPECT_EQ(H.vertex_components().count, 1);
+  EXPECT_EQ(H.top_components().count, 1);
+  EXPECT_EQ(H.boundary_complex()->vertex_components().count, 2);
+}
+
+TEST(SimplicialComplex, SkeletonKeepsTheLowerFaces) {
+  const SimplicialComplex K = box(2).complex();
+  const SimplicialComplex E = K.skeleton(1);
+  EXPECT_EQ(E.dimension(), 1);
+  EXPECT_EQ(E.num_simplices(1), K.num_simplices(1));
+  EXPECT_EQ(E.num_vertices(), K.num_vertices());
+  EXPECT_EQ(E.euler_characteristic(), K.num_simplices(0) - K.num_simplices(1));
+  EXPECT_EQ(SparseMatrix(E.boundary(1) - K.boundary(1)).norm(), 0.0);
+}
+
+TEST(SimplicialComplex, UnusedVerticesAreLeftOutAndMappedBack) {
+  PositionMatrix V(6, 2);
+  V << 9, 9, 0, 0, 1, 0, 8, 8, 0, 1, 7, 7;
+  Eigen::MatrixXi T(1, 3);
+  T << 4, 1, 2;
+  const SimplicialComplex K(T, V);
+  EXPECT_EQ(K.num_vertices(), 3);
+  EXPECT_EQ(K.num_unused_input_vertices(), 3);
+  EXPECT_EQ(K.input_vertex(), (Eigen::VectorXi(3) << 1, 2, 4).finished());
+  EXPECT_EQ(K.vertex_of_input(), (Eigen::VectorXi(6) << -1, 0, 1, -1, 2, -1).finished());
+  for (Index v = 0; v < 3; ++v) EXPECT_EQ(K.positions().row(v), V.row(K.input_vertex()[v]));
+}
+
+TEST(SimplicialComplex, FacesAreBuiltOnlyOnRequest) {
+  const SimplicialComplex K = box(2).complex();
+  EXPECT_TRUE(K.computed_quantities().empty());
+  K.boundary(1);
+  const auto names = K.computed_quantities();
+  EXPECT_EQ(names, (std::vector<std::string>{"simplices(1)", "boundary(1)"}));  // vertices need no table
+  const SimplicialComplex copy = K;  // shares what is built
+  EXPECT_EQ(copy.computed_quantities(), names);
+  EXPECT_EQ(copy.boundary(1).valuePtr(), K.boundary(1).valuePtr());
+}
+
+TEST(SimplicialComplex, CombinatorialComplexNeedsNoPositions) {
+  std::mt19937 rng(3);
+  const SimplicialComplex K(test::random_simplices(3, 12, 30, rng));
+  EXPECT_FALSE(K.has_positions());
+  EXPECT_EQ(K.ambient_dimension(), 0);
+  EXPECT_GT(K.num_simplices(1), 0);
+}
+
+// --- bad input ---------------------------------------------------------------
+
+TEST(SimplicialComplexInput, IndexOutOfRangeNamesTheSimplex) {
+  PositionMatrix V = PositionMatrix::Zero(3, 2);
+  Eigen::MatrixXi T(2, 3);
+  T << 0, 1, 2, 0, 1, 3;
+  expect_input_error([&] { SimplicialComplex K(T, V); }, {"simplex 1", "vertex index 3", "out of range 0..2"});
+  T(1, 2) = -1;
+  expect_input_error([&] { SimplicialComplex K(T, V); }, {"simplex 1", "vertex index -1"});
+}
+
+TEST(SimplicialComplexInput, RepeatedVertexNamesTheSimplex) {
+  Eigen::MatrixXi T(2, 4);
+  T << 0, 1, 2, 3, 4, 5, 4, 6;
+  BuildOptions o;
+  o.source = "m.mesh";
+  o.element_name = "Tetrahedra";
+  o.element_base = o.vertex_base = 1;
+  expect_input_error([&] { SimplicialComplex K(T, -1, o); }, {"m.mesh: Tetrahedra 2", "vertex 5 appears twice"});
+}
+
+TEST(SimplicialComplexInput, DuplicateSimplicesNameBoth) {
+  Eigen::MatrixXi T(3, 3);
+  T << 0, 1, 2, 1, 2, 3, 2, 0, 1;  // the third is the first, reordered
+  try {
+    SimplicialComplex K(T);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_TRUE(w.find("simplex 2: duplicate of simplex 0") != std::string::npos) << w;
+  }
+}
+
+TEST(SimplicialComplexInput, MixedDimensionsAreRefused) {
+  expect_input_error([] { SimplicialComplex::from_simplex_list({{0, 1, 2}, {1, 2}, {2, 3, 4}}); },
+                     {"simplex 1", "has 2 vertices", "mixed dimensions"});
+}
+
+TEST(SimplicialComplexInput, NonFiniteCoordinatesNameTheVertex) {
+  PositionMatrix V = PositionMatrix::Zero(4, 3);
+  Eigen::MatrixXi T(1, 4);
+  T << 0, 1, 2, 3;
+  V(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  expect_input_error([&] { SimplicialComplex K(T, V); }, {"vertex 2", "coordinate 1", "NaN"});
+  V(2, 1) = 0;
+  V(3, 0) = -std::numeric_limits<double>::infinity();
+  expect_input_error([&] { SimplicialComplex K(T, V); }, {"vertex 3", "infinite"});
+}
+
+TEST(SimplicialComplexInput, EmptyMeshIsRefused) {
+  expect_input_error([] { SimplicialComplex K(Eigen::MatrixXi(0, 4)); }, {"empty mesh"});
+  expect_input_error([] { SimplicialComplex::from_simplex_list({}); }, {"empty mesh"});
+}
+
+TEST(SimplicialComplexInput, DegreeOutOfRangeIsRefused) {
+  const SimplicialComplex K = kuhn_grid(2, 1).complex();
+  expect_input_error([&] { K.boundary(0); }, {"boundary(0)", "1..2"});
+  expect_input_error([&] { K.coboundary(2); }, {"coboundary(2)"});
+  expect_input_error([&] { K.simplices(3); }, {"simplices(3)"});
+}

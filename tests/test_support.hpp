@@ -1,0 +1,61 @@
+#pragma once
+// Helpers shared by the test suites.
+
+#include <dec/complex.hpp>
+#include <dec/error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace dec::test {
+
+/// Runs `f`, expects an InputError whose message contains every fragment.
+inline void expect_input_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "expected dec::InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const auto& frag : fragments)
+      EXPECT_NE(what.find(frag), std::string::npos) << "message '" << what << "' lacks '" << frag << "'";
+  }
+}
+
+/// A random pure complex: `count` distinct random n-simplices on
+/// `vertices` vertices, in random vertex order.
+inline Eigen::MatrixXi random_simplices(int n, int vertices, int count, std::mt19937& rng) {
+  long long possible = 1;
+  for (int i = 1; i <= n + 1; ++i) possible = possible * (vertices - n - 1 + i) / i;
+  if (count > possible) throw std::invalid_argument("random_simplices: more simplices than subsets");
+  std::set<std::vector<int>> seen;
+  Eigen::MatrixXi rows(count, n + 1);
+  std::vector<int> all(vertices);
+  for (int i = 0; i < vertices; ++i) all[i] = i;
+  int r = 0;
+  while (r < count) {
+    std::shuffle(all.begin(), all.end(), rng);
+    std::vector<int> s(all.begin(), all.begin() + n + 1), key = s;
+    std::sort(key.begin(), key.end());
+    if (!seen.insert(key).second) continue;
+    for (int i = 0; i <= n; ++i) rows(r, i) = s[i];
+    ++r;
+  }
+  return rows;
+}
+
+/// Every stored value of a sparse matrix is exactly zero.
+template <class M>
+bool exactly_zero(const M& m) {
+  for (int k = 0; k < m.outerSize(); ++k)
+    for (typename M::InnerIterator it(m, k); it; ++it)
+      if (it.value() != 0.0) return false;
+  return true;
+}
+
+}  // namespace dec::test
