@@ -18,3 +18,17 @@ dec_add_test(test_complex test_complex.cpp)
 dec_add_test(test_cochain test_cochain.cpp)
 dec_add_test(test_generators test_generators.cpp)
 dec_add_test(test_medit test_medit.cpp)
+# White-box test of an internal piece of the library.
+dec_add_test(test_face_sort test_face_sort.cpp)
+target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+
+# The dec program as a subprocess (tests/test_cli.cpp, docs/cli-json.md).
+if(TARGET dec_cli)
+  # apps/ found it, but imported targets are local to that directory.
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(test_cli test_cli.cpp)
+  target_link_libraries(test_cli PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli PRIVATE DEC_CLI="$<TARGET_FILE:dec_cli>" DEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_cli dec_cli)
+  gtest_discover_tests(test_cli PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+endif()

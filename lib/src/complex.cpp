@@ -49,12 +49,21 @@ struct SimplicialComplex::Cache {
   }
 };
 
+void SimplicialComplex::CacheDeleter::operator()(Cache* cache) const { delete cache; }
+
 namespace {
 
-template <class T, class Compute>
-const T& lazy(std::recursive_mutex& mutex, std::shared_ptr<const T>& slot, Compute compute) {
+// The quantity in `slot`, filled in place by `fill(T&)` on first use (in
+// place: Eigen 3.4's SparseMatrix has no move constructor, and a copy of
+// ∂ would double its cost and leave the freed copy resident).
+template <class T, class Fill>
+const T& lazy(std::recursive_mutex& mutex, std::shared_ptr<const T>& slot, Fill fill) {
   std::lock_guard<std::recursive_mutex> lock(mutex);
-  if (!slot) slot = std::make_shared<const T>(compute());
+  if (!slot) {
+    auto built = std::make_shared<T>();
+    fill(*built);
+    slot = std::move(built);
+  }
   return *slot;
 }
 
@@ -94,29 +103,25 @@ struct DisjointSets {
 
 // --- construction ------------------------------------------------------------
 
-SimplicialComplex::SimplicialComplex(const Eigen::Ref<const Eigen::MatrixXi>& simplices,
-                                     const Eigen::Ref<const PositionMatrix>& positions,
-                                     const BuildOptions& options) {
-  if (positions.cols() == 0) {
-    build(simplices, positions.rows() > 0 ? static_cast<Index>(positions.rows()) : -1, options);
+void SimplicialComplex::init(const SimplexRows& simplices, const Eigen::Ref<const PositionMatrix>* positions,
+                             Index num_input_vertices, const BuildOptions& options) {
+  if (!positions || positions->cols() == 0) {
+    if (positions && positions->rows() > 0) num_input_vertices = static_cast<Index>(positions->rows());
+    build(simplices, num_input_vertices, options);
     return;
   }
-  for (Index r = 0; r < positions.rows(); ++r)
-    for (Index c = 0; c < positions.cols(); ++c)
-      if (!std::isfinite(positions(r, c))) {
+  const auto& P = *positions;
+  for (Index r = 0; r < P.rows(); ++r)
+    for (Index c = 0; c < P.cols(); ++c)
+      if (!std::isfinite(P(r, c))) {
         std::ostringstream msg;
         msg << prefix(options) << "vertex " << r + options.vertex_base << ": coordinate " << c << " is "
-            << (std::isnan(positions(r, c)) ? "NaN" : "infinite");
+            << (std::isnan(P(r, c)) ? "NaN" : "infinite");
         throw InputError(msg.str());
       }
-  build(simplices, static_cast<Index>(positions.rows()), options);
-  positions_.resize(num_vertices(), positions.cols());
-  for (Index v = 0; v < num_vertices(); ++v) positions_.row(v) = positions.row(input_vertex_[v]);
-}
-
-SimplicialComplex::SimplicialComplex(const Eigen::Ref<const Eigen::MatrixXi>& simplices,
-                                     Index num_input_vertices, const BuildOptions& options) {
-  build(simplices, num_input_vertices, options);
+  build(simplices, static_cast<Index>(P.rows()), options);
+  positions_.resize(num_vertices(), P.cols());
+  for (Index v = 0; v < num_vertices(); ++v) positions_.row(v) = P.row(input_vertex_[v]);
 }
 
 SimplicialComplex SimplicialComplex::from_simplex_list(const std::vector<std::vector<int>>& list,
@@ -138,7 +143,7 @@ SimplicialComplex SimplicialComplex::from_simplex_list(const std::vector<std::ve
   return SimplicialComplex(rows, positions, options);
 }
 
-void SimplicialComplex::build(const Eigen::Ref<const Eigen::MatrixXi>& simplices, Index num_input_vertices,
+void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vertices,
                               const BuildOptions& options) {
   options_ = options;
   const std::string where = prefix(options);
@@ -147,13 +152,15 @@ void SimplicialComplex::build(const Eigen::Ref<const Eigen::MatrixXi>& simplices
     s << where << options.element_name << " " << t + options.element_base;
     return s.str();
   };
-  const Index T = static_cast<Index>(simplices.rows());
-  const int m = static_cast<int>(simplices.cols());
+  const Index T = simplices.rows;
+  const int m = static_cast<int>(simplices.cols);
   if (T == 0 || m == 0) throw InputError(where + "empty mesh: no simplices");
   if (m > 31) throw InputError(where + "simplices of dimension " + std::to_string(m - 1) + " (at most 30 supported)");
   if (num_input_vertices < 0) {
-    const int largest = simplices.maxCoeff();
-    num_input_vertices = std::max(largest, -1) + 1;
+    int largest = -1;
+    for (Index t = 0; t < T; ++t)
+      for (int i = 0; i < m; ++i) largest = std::max(largest, simplices(t, i));
+    num_input_vertices = static_cast<Index>(largest) + 1;
   }
   const Index nv = num_input_vertices;
   n_ = m - 1;
@@ -217,9 +224,8 @@ void SimplicialComplex::build(const Eigen::Ref<const Eigen::MatrixXi>& simplices
     }
   }
 
-  cache_ = std::make_unique<Cache>(n_);
+  cache_.reset(new Cache(n_));
   cache_->local = std::make_shared<const detail::LocalFaces>(n_);
-  cache_->top_order = std::make_shared<const std::vector<int>>(order);
 }
 
 SimplicialComplex::SimplicialComplex(const SimplicialComplex& other)
@@ -231,7 +237,7 @@ SimplicialComplex::SimplicialComplex(const SimplicialComplex& other)
       input_vertex_(other.input_vertex_),
       vertex_of_input_(other.vertex_of_input_),
       options_(other.options_),
-      cache_(std::make_unique<Cache>(other.n_)) {
+      cache_(new Cache(other.n_)) {
   cache_->copy_from(*other.cache_);
 }
 
@@ -256,8 +262,7 @@ void SimplicialComplex::check_degree(int k, int lo, int hi, const char* what) co
 }
 
 const SimplicialComplex::FaceTable& SimplicialComplex::faces(int k) const {
-  return lazy(cache_->mutex, cache_->faces[k], [&] {
-    FaceTable table;
+  return lazy(cache_->mutex, cache_->faces[k], [&](FaceTable& table) {
     if (k == 0) {
       table.count = num_vertices();
       table.simplices.resize(table.count);
@@ -272,7 +277,6 @@ const SimplicialComplex::FaceTable& SimplicialComplex::faces(int k) const {
       table.top_faces = std::move(e.top_faces);
       table.count = e.count;
     }
-    return table;
   });
 }
 
@@ -327,7 +331,9 @@ Index SimplicialComplex::find_simplex(std::vector<int> vertices) const {
     if (lo < rows.rows() && std::equal(vertices.begin(), vertices.end(), rows.row(lo).data())) return lo;
     return -1;
   }
-  const std::vector<int>& order = *cache_->top_order;  // tops in lexicographic order
+  const std::vector<int>& order = lazy(cache_->mutex, cache_->top_order, [&](std::vector<int>& o) {
+    o = detail::lexicographic_order(top_, n_ + 1, num_vertices());
+  });
   auto it = std::lower_bound(order.begin(), order.end(), vertices,
                              [&](int t, const std::vector<int>& key) { return row_less(t, key); });
   if (it != order.end() && std::equal(vertices.begin(), vertices.end(), rows.row(*it).data())) return *it;
@@ -338,11 +344,12 @@ Index SimplicialComplex::find_simplex(std::vector<int> vertices) const {
 
 const SparseMatrix& SimplicialComplex::boundary(int k) const {
   check_degree(k, 1, n_, "boundary");
-  return lazy(cache_->mutex, cache_->boundary[k], [&] {
+  return lazy(cache_->mutex, cache_->boundary[k], [&](SparseMatrix& B) {
     const detail::LocalFaces& local = *cache_->local;
     const int L = local.count(k), L_lo = local.count(k - 1);
     const Index cols = num_simplices(k), rows = num_simplices(k - 1);
-    const int* faces_hi = top_simplex_faces(k).data();
+    // Top simplices are their own only k = n face: no table needed.
+    const int* faces_hi = k == n_ ? nullptr : top_simplex_faces(k).data();
     const int* faces_lo = top_simplex_faces(k - 1).data();
     const long long nnz = static_cast<long long>(cols) * (k + 1);
     if (nnz > std::numeric_limits<int>::max())
@@ -354,7 +361,7 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     // tables give its facets without any search. Dropping vertex i gives
     // a lexicographically smaller facet the larger i is, so writing i = k
     // first yields sorted rows.
-    SparseMatrix B(rows, cols);
+    B.resize(rows, cols);
     B.resizeNonZeros(static_cast<Index>(nnz));
     int* outer = B.outerIndexPtr();
     int* inner = B.innerIndexPtr();
@@ -363,7 +370,7 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     std::vector<bool> done(static_cast<std::size_t>(cols), false);
     for (Index t = 0; t < num_top_; ++t)
       for (int j = 0; j < L; ++j) {
-        const int sigma = faces_hi[static_cast<std::size_t>(t) * L + j];
+        const int sigma = faces_hi ? faces_hi[static_cast<std::size_t>(t) * L + j] : static_cast<int>(t);
         if (done[sigma]) continue;
         done[sigma] = true;
         const std::size_t base = static_cast<std::size_t>(sigma) * (k + 1);
@@ -372,7 +379,6 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
           value[base + k - i] = i % 2 ? -1.0 : 1.0;
         }
       }
-    return B;
   });
 }
 
@@ -385,8 +391,8 @@ SparseMatrixTransposeView SimplicialComplex::coboundary(int k) const {
 
 const Eigen::VectorXi& SimplicialComplex::coface_count(int k) const {
   check_degree(k, 0, n_ - 1, "coface_count");
-  return lazy(cache_->mutex, cache_->coface_count[k], [&] {
-    Eigen::VectorXi count = Eigen::VectorXi::Zero(num_simplices(k));
+  return lazy(cache_->mutex, cache_->coface_count[k], [&](Eigen::VectorXi& count) {
+    count = Eigen::VectorXi::Zero(num_simplices(k));
     if (k == n_ - 1) {  // from the top-face table: no ∂ needed
       const IndexMatrixView faces = top_simplex_faces(k);
       for (Index i = 0; i < faces.size(); ++i) ++count[faces.data()[i]];
@@ -394,7 +400,6 @@ const Eigen::VectorXi& SimplicialComplex::coface_count(int k) const {
       const SparseMatrix& B = boundary(k + 1);
       for (Index i = 0; i < B.nonZeros(); ++i) ++count[B.innerIndexPtr()[i]];
     }
-    return count;
   });
 }
 
@@ -402,12 +407,12 @@ const Eigen::VectorXi& SimplicialComplex::coface_count(int k) const {
 
 const Eigen::Array<bool, Eigen::Dynamic, 1>& SimplicialComplex::on_boundary(int k) const {
   check_degree(k, 0, n_, "on_boundary");
-  return lazy(cache_->mutex, cache_->on_boundary[k], [&] {
-    BoolArray mask = BoolArray::Constant(num_simplices(k), false);
-    if (k == n_ || n_ == 0) return mask;
+  return lazy(cache_->mutex, cache_->on_boundary[k], [&](BoolArray& mask) {
+    mask = BoolArray::Constant(num_simplices(k), false);
+    if (k == n_ || n_ == 0) return;
     if (k == n_ - 1) {
       mask = coface_count(k).array() == 1;
-      return mask;
+      return;
     }
     // A k-simplex is on the boundary iff it lies in a boundary (n−1)-face.
     // Local (n−1)-face j of a top simplex omits one vertex position; its
@@ -427,7 +432,6 @@ const Eigen::Array<bool, Eigen::Dynamic, 1>& SimplicialComplex::on_boundary(int 
       for (int j = 0; j <= n_; ++j)
         if (facet_on[facets(t, j)])
           for (int s : inside[j]) mask[kfaces(t, s)] = true;
-    return mask;
   });
 }
 
@@ -473,8 +477,7 @@ std::optional<SimplicialComplex> SimplicialComplex::boundary_complex() const {
 
 SimplicialComplex SimplicialComplex::skeleton(int k) const {
   check_degree(k, 0, n_, "skeleton");
-  const IndexMatrixView s = simplices(k);
-  const Eigen::MatrixXi rows = s;
+  const IndexMatrixView rows = simplices(k);
   BuildOptions sub;
   sub.source = options_.source;
   if (has_positions()) return SimplicialComplex(rows, positions_, sub);
@@ -507,12 +510,11 @@ Components SimplicialComplex::top_components() const {
 // --- orientation --------------------------------------------------------------------
 
 const OrientationReport& SimplicialComplex::orientation() const {
-  return lazy(cache_->mutex, cache_->orientation, [&] {
-    OrientationReport r;
+  return lazy(cache_->mutex, cache_->orientation, [&](OrientationReport& r) {
     r.sign = input_orientation_;
     if (n_ == 0) {
       r.message = "0-dimensional: every point is oriented";
-      return r;
+      return;
     }
     const IndexMatrixView facets = top_simplex_faces(n_ - 1);
     const Eigen::VectorXi& count = coface_count(n_ - 1);
@@ -527,7 +529,7 @@ const OrientationReport& SimplicialComplex::orientation() const {
           << n_ << "-simplices, e.g. " << describe(n_ - 1, r.first_non_manifold_face) << " in "
           << count[r.first_non_manifold_face];
       r.message = msg.str();
-      return r;
+      return;
     }
     // The (up to) two occurrences of each facet, then a breadth-first
     // propagation across interior facets: neighbours t, u sharing facet f
@@ -570,7 +572,7 @@ const OrientationReport& SimplicialComplex::orientation() const {
       r.orientable = false;
       r.message = "not orientable: the orientation carried from neighbour to neighbour contradicts itself across " +
                   describe(n_ - 1, r.conflict_face);
-      return r;
+      return;
     }
     r.sign = sign;
     r.flipped = static_cast<Index>((sign.array() != input_orientation_.array()).count());
@@ -578,7 +580,6 @@ const OrientationReport& SimplicialComplex::orientation() const {
     msg << "orientable pseudomanifold; " << r.flipped << " of " << num_top_
         << " top simplices are oriented against their input order";
     r.message = msg.str();
-    return r;
   });
 }
 
@@ -597,6 +598,7 @@ std::vector<std::string> SimplicialComplex::computed_quantities() const {
   for (int k = 0; k <= n_; ++k)
     if (cache_->on_boundary[k]) add("on_boundary", k);
   if (cache_->orientation) names.push_back("orientation");
+  if (cache_->top_order) names.push_back("top_order");
   return names;
 }
 

@@ -7,25 +7,41 @@
 namespace dec::detail {
 namespace {
 
-struct Entry {
-  std::uint64_t key;  // remaining vertices, packed
-  std::uint32_t occurrence;
-  bool operator<(const Entry& o) const {
-    return key < o.key || (key == o.key && occurrence < o.occurrence);
-  }
+// A bucket entry: the packed remaining vertices (the sort key) and the
+// occurrence number. `Narrow` fits both into one word when their bits
+// allow (every mesh up to ~10^7 vertices for edges, and the triangles of
+// meshes of ~10^6 tetrahedra): half the memory, and on these machines
+// fresh pages cost more than the sort itself (build notes).
+// `b` is the number of occurrence bits, fixed per enumeration.
+struct Narrow {
+  std::uint64_t word;
+  static Narrow make(std::uint64_t key, std::uint32_t o, int b) { return {key << b | o}; }
+  std::uint64_t key(int b) const { return word >> b; }
+  std::uint32_t occurrence(int b) const { return static_cast<std::uint32_t>(word & ((1ULL << b) - 1)); }
+  bool operator<(const Narrow& o) const { return word < o.word; }
 };
 
-int bits_for(int num_vertices) {
+struct Wide {
+  std::uint64_t packed_key;
+  std::uint32_t occ;
+  static Wide make(std::uint64_t key, std::uint32_t o, int) { return {key, o}; }
+  std::uint64_t key(int) const { return packed_key; }
+  std::uint32_t occurrence(int) const { return occ; }
+  bool operator<(const Wide& o) const { return packed_key < o.packed_key || (packed_key == o.packed_key && occ < o.occ); }
+};
+
+int bits_for(std::uint64_t count) {
   int b = 1;
-  while (b < 31 && (1LL << b) < num_vertices) ++b;
+  while (b < 63 && (1ULL << b) < count) ++b;
   return b;
 }
 
-void sort_bucket(Entry* first, Entry* last) {
+template <class E>
+void sort_bucket(E* first, E* last) {
   if (last - first <= 16) {  // insertion sort: buckets are small on meshes
-    for (Entry* i = first + 1; i < last; ++i) {
-      Entry e = *i;
-      Entry* j = i;
+    for (E* i = first + 1; i < last; ++i) {
+      E e = *i;
+      E* j = i;
       for (; j > first && e < *(j - 1); --j) *j = *(j - 1);
       *j = e;
     }
@@ -37,23 +53,19 @@ void sort_bucket(Entry* first, Entry* last) {
 // The generic sort over rows o = t·L + j: buckets by first vertex, then
 // by a key of the remaining `rest` vertices. `vertex(t, j, i)` gives the
 // i-th vertex of row (t, j); the loops run over t and j so that no row
-// number is ever divided. Packs the key when rest·bits ≤ 64; otherwise
+// number is divided. Packs the key when rest·bits ≤ 64; otherwise
 // compares tuples (only for k ≥ 3 faces over more than 2^21 vertices).
-template <class VertexOf, class Emit>
-void bucket_sort(std::size_t T, int L, int width, int num_vertices, VertexOf vertex, Emit emit) {
+template <class E, class VertexOf, class Emit>
+void bucket_sort_with(std::size_t T, int L, int width, int num_vertices, bool packed, int bits, int ob,
+                      VertexOf vertex, Emit emit) {
   const std::size_t num_rows = T * L;
-  if (num_rows > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("face enumeration: more than 2^32 face occurrences");
   const int rest = width - 1;
-  const int bits = bits_for(num_vertices);
-  const bool packed = rest * bits <= 64;
-
   std::vector<std::uint32_t> start(static_cast<std::size_t>(num_vertices) + 1, 0);
   for (std::size_t t = 0; t < T; ++t)
     for (int j = 0; j < L; ++j) ++start[vertex(t, j, 0) + 1];
   for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
 
-  std::vector<Entry> entries(num_rows);
+  std::vector<E> entries(num_rows);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     std::uint32_t o = 0;
@@ -61,40 +73,55 @@ void bucket_sort(std::size_t T, int L, int width, int num_vertices, VertexOf ver
       for (int j = 0; j < L; ++j, ++o) {
         std::uint64_t key = 0;
         if (packed)
-          for (int i = 1; i <= rest; ++i)
-            key = (key << bits) | static_cast<std::uint64_t>(vertex(t, j, i));
-        entries[fill[vertex(t, j, 0)]++] = Entry{key, o};
+          for (int i = 1; i <= rest; ++i) key = (key << bits) | static_cast<std::uint64_t>(vertex(t, j, i));
+        entries[fill[vertex(t, j, 0)]++] = E::make(key, o, ob);
       }
   }
 
   auto at = [&](std::uint32_t o, int i) { return vertex(o / L, o % L, i); };
   for (int v = 0; v < num_vertices; ++v) {
-    Entry* first = entries.data() + start[v];
-    Entry* last = entries.data() + start[v + 1];
+    E* first = entries.data() + start[v];
+    E* last = entries.data() + start[v + 1];
     if (first == last) continue;
     if (packed) {
       sort_bucket(first, last);
     } else {
-      std::sort(first, last, [&](const Entry& a, const Entry& b) {
+      std::sort(first, last, [&](const E& a, const E& b) {
         for (int i = 1; i <= rest; ++i) {
-          const int x = at(a.occurrence, i), y = at(b.occurrence, i);
+          const int x = at(a.occurrence(ob), i), y = at(b.occurrence(ob), i);
           if (x != y) return x < y;
         }
-        return a.occurrence < b.occurrence;
+        return a.occurrence(ob) < b.occurrence(ob);
       });
     }
-    for (Entry* e = first; e < last; ++e) {
+    for (E* e = first; e < last; ++e) {
       bool same = false;
       if (e != first) {
         if (packed) {
-          same = e->key == (e - 1)->key;
+          same = e->key(ob) == (e - 1)->key(ob);
         } else {
           same = true;
-          for (int i = 1; i <= rest && same; ++i) same = at(e->occurrence, i) == at((e - 1)->occurrence, i);
+          for (int i = 1; i <= rest && same; ++i) same = at(e->occurrence(ob), i) == at((e - 1)->occurrence(ob), i);
         }
       }
-      emit(e->occurrence, !same);
+      emit(e->occurrence(ob), !same);
     }
+  }
+}
+
+template <class VertexOf, class Emit>
+void bucket_sort(std::size_t T, int L, int width, int num_vertices, VertexOf vertex, Emit emit) {
+  const std::size_t num_rows = T * L;
+  if (num_rows > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("face enumeration: more than 2^32 face occurrences");
+  const int bits = bits_for(static_cast<std::uint64_t>(num_vertices));
+  const int key_bits = (width - 1) * bits;
+  const bool packed = key_bits <= 64;
+  const int occurrence_bits = bits_for(num_rows + 1);
+  if (packed && key_bits + occurrence_bits <= 64) {
+    bucket_sort_with<Narrow>(T, L, width, num_vertices, packed, bits, occurrence_bits, vertex, emit);
+  } else {
+    bucket_sort_with<Wide>(T, L, width, num_vertices, packed, bits, 0, vertex, emit);
   }
 }
 

@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace dec {
@@ -75,22 +76,33 @@ struct OrientationReport {
 
 class SimplicialComplex {
  public:
-  /// Builds the complex of the rows of `simplices` (#T × (n+1), indices
-  /// into the rows of `positions`, 0-based) with `positions` (#V × N).
-  /// Rows of `positions` that no simplex uses are left out (see
-  /// `input_vertex()`); their coordinates must still be finite.
+  /// Builds the complex of the rows of `simplices` (#T × (n+1), any Eigen
+  /// integer matrix, row- or column-major; indices into the rows of
+  /// `positions`, 0-based) with `positions` (#V × N). An `int` matrix is
+  /// read in place, without a copy. Rows of `positions` that no simplex
+  /// uses are left out (see `input_vertex()`); their coordinates must still
+  /// be finite.
   /// @throws InputError on an empty mesh, an index out of range, a vertex
   ///         repeated inside a simplex, duplicate simplices, or a NaN/Inf
   ///         coordinate; the message names the element and the reason.
-  SimplicialComplex(const Eigen::Ref<const Eigen::MatrixXi>& simplices,
-                    const Eigen::Ref<const PositionMatrix>& positions,
-                    const BuildOptions& options = {});
+  template <class Derived>
+  SimplicialComplex(const Eigen::DenseBase<Derived>& simplices, const Eigen::Ref<const PositionMatrix>& positions,
+                    const BuildOptions& options = {}) {
+    SimplexRows rows;
+    rows.fill(simplices);
+    init(rows, &positions, -1, options);
+  }
 
   /// A purely combinatorial complex (no positions). Vertex indices must be
   /// in [0, num_input_vertices); by default num_input_vertices is the
   /// largest index + 1.
-  explicit SimplicialComplex(const Eigen::Ref<const Eigen::MatrixXi>& simplices,
-                             Index num_input_vertices = -1, const BuildOptions& options = {});
+  template <class Derived>
+  explicit SimplicialComplex(const Eigen::DenseBase<Derived>& simplices, Index num_input_vertices = -1,
+                             const BuildOptions& options = {}) {
+    SimplexRows rows;
+    rows.fill(simplices);
+    init(rows, nullptr, num_input_vertices, options);
+  }
 
   /// From a list of simplices of possibly different sizes, which must all
   /// have the same size (a pure complex). @throws InputError naming the
@@ -189,9 +201,34 @@ class SimplicialComplex {
  private:
   struct Cache;
   struct FaceTable;
+  // The caller's simplex matrix as a strided view: in place for int
+  // matrices with direct access, else evaluated into `storage`.
+  struct SimplexRows {
+    const int* data = nullptr;
+    Index rows = 0, cols = 0, row_stride = 0, col_stride = 0;
+    Eigen::MatrixXi storage;
+    int operator()(Index r, Index c) const { return data[r * row_stride + c * col_stride]; }
+    template <class Derived>
+    void fill(const Eigen::DenseBase<Derived>& m) {
+      rows = static_cast<Index>(m.rows());
+      cols = static_cast<Index>(m.cols());
+      if constexpr (std::is_same<typename Derived::Scalar, int>::value &&
+                    (int(Eigen::internal::traits<Derived>::Flags) & Eigen::DirectAccessBit) != 0) {
+        data = m.derived().data();
+        row_stride = static_cast<Index>(m.derived().rowStride());
+        col_stride = static_cast<Index>(m.derived().colStride());
+      } else {
+        storage = m.derived().template cast<int>();
+        data = storage.data();
+        row_stride = 1;
+        col_stride = static_cast<Index>(storage.rows());
+      }
+    }
+  };
   SimplicialComplex() = default;
-  void build(const Eigen::Ref<const Eigen::MatrixXi>& simplices, Index num_input_vertices,
-             const BuildOptions& options);
+  void init(const SimplexRows& simplices, const Eigen::Ref<const PositionMatrix>* positions,
+            Index num_input_vertices, const BuildOptions& options);
+  void build(const SimplexRows& simplices, Index num_input_vertices, const BuildOptions& options);
   const FaceTable& faces(int k) const;
   void check_degree(int k, int lo, int hi, const char* what) const;
 
@@ -203,7 +240,10 @@ class SimplicialComplex {
   Eigen::VectorXi input_vertex_;
   Eigen::VectorXi vertex_of_input_;
   BuildOptions options_;  // how messages name elements
-  std::unique_ptr<Cache> cache_;
+  struct CacheDeleter {
+    void operator()(Cache* cache) const;  // out of line: Cache is incomplete here
+  };
+  std::unique_ptr<Cache, CacheDeleter> cache_;
 };
 
 }  // namespace dec

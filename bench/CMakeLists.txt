@@ -1,0 +1,5 @@
+# Benchmarks: not tests. Run with scripts/dev bench (or build the target
+# and run it); each reports ratios against a baseline measured in the same
+# run.
+add_executable(bench_build bench_build.cpp)
+target_link_libraries(bench_build PRIVATE dec::dec)

@@ -1,0 +1,294 @@
+// The `dec` program as a user runs it: each test starts the built
+// executable (DEC_CLI) as a subprocess and checks its exit status, stdout
+// and stderr against the contract in docs/cli-json.md.
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// The value at a JSON pointer ("/complex/euler_characteristic"), or null
+// when it is missing (never the assertion of a const operator[]).
+json at(const json& doc, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  return doc.contains(p) ? doc.at(p) : json();
+}
+
+struct Result {
+  int status = -1;  // exit code, or −signal if killed by a signal
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "dec_cli_" + name; }
+
+std::string write_temp(const std::string& name, const std::string& content) {
+  const std::string path = temp_path(name);
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+// Runs DEC_CLI with `args` (no shell), stdout and stderr captured through
+// files (no pipe deadlock however much either stream holds).
+Result run(const std::vector<std::string>& args) {
+  static std::atomic<int> counter{0};
+  const std::string stem = temp_path(std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::string out_path = stem + ".out", err_path = stem + ".err";
+
+  std::vector<std::string> argv_storage{DEC_CLI};
+  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  Result r;
+  if (spawned != 0) {
+    ADD_FAILURE() << "cannot start " << DEC_CLI << ": " << std::strerror(spawned);
+    return r;
+  }
+  int wstatus = 0;
+  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : WIFSIGNALED(wstatus) ? -WTERMSIG(wstatus) : -1;
+  r.out = slurp(out_path);
+  r.err = slurp(err_path);
+  fs::remove(out_path);
+  fs::remove(err_path);
+  return r;
+}
+
+std::string show(const std::vector<std::string>& args, const Result& r) {
+  std::ostringstream s;
+  s << "dec";
+  for (const auto& a : args) s << ' ' << a;
+  s << "\n  exit status " << r.status << "\n  stdout: " << r.out << "\n  stderr: " << r.err;
+  return s.str();
+}
+
+// Runs `args`, expects exit 0, empty stderr and one JSON document on
+// stdout with the common keys; returns it.
+json run_json(const std::vector<std::string>& args, const std::string& command) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 0) << show(args, r);
+  EXPECT_EQ(r.err, "") << show(args, r);
+  json doc;
+  try {
+    doc = json::parse(r.out);
+  } catch (const json::exception& e) {
+    ADD_FAILURE() << "stdout is not JSON (" << e.what() << ")\n" << show(args, r);
+    return json::object();
+  }
+  if (!doc.is_object()) ADD_FAILURE() << "stdout is not a JSON object\n" << show(args, r);
+  EXPECT_EQ(at(doc, "/schema"), "dec-cli/1") << show(args, r);
+  EXPECT_EQ(at(doc, "/command"), command) << show(args, r);
+  return doc;
+}
+
+// The error contract: exit 1, nothing on stdout, exactly one line on
+// stderr, "dec: error: ..." containing every fragment.
+void expect_one_line_error(const std::vector<std::string>& args, const std::vector<std::string>& fragments) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 1) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+  EXPECT_EQ(r.err.rfind("dec: error: ", 0), 0u) << show(args, r);
+  ASSERT_FALSE(r.err.empty()) << show(args, r);
+  EXPECT_EQ(r.err.back(), '\n') << show(args, r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
+  for (const auto& f : fragments)
+    EXPECT_NE(r.err.find(f), std::string::npos) << "stderr lacks '" << f << "'\n" << show(args, r);
+}
+
+// generate SHAPE ... -o FILE --json, then info FILE --json; returns the
+// info document's "complex".
+json generate_and_describe(const std::string& name, std::vector<std::string> generate_args) {
+  const std::string path = temp_path(name);
+  generate_args.insert(generate_args.begin(), "generate");
+  for (const char* a : {"-o", path.c_str(), "--json"}) generate_args.push_back(a);
+  const json gen = run_json(generate_args, "generate");
+  EXPECT_EQ(at(gen, "/file"), path);
+  EXPECT_EQ(at(gen, "/format"), "medit");
+  const json info = run_json({"info", path, "--json"}, "info");
+  fs::remove(path);
+  EXPECT_EQ(at(info, "/file"), path);
+  EXPECT_EQ(at(info, "/format"), "medit");
+  EXPECT_TRUE(at(info, "/complex").is_object()) << info.dump(2);
+  return at(info, "/complex");
+}
+
+const char* const header = "MeshVersionFormatted 2\nDimension 3\nVertices\n5\n"
+                           "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 1 1 0\n";
+
+// --- demo ---------------------------------------------------------------
+
+TEST(CliDemo, JsonExitsZeroHasSchemaAllChecksPassedAndBallEulerOne) {
+  const json doc = run_json({"demo", "--json"}, "demo");
+  EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(2);
+  ASSERT_TRUE(at(doc, "/checks").is_array()) << doc.dump(2);
+  EXPECT_FALSE(at(doc, "/checks").empty());
+  for (const json& c : at(doc, "/checks")) {
+    EXPECT_TRUE(at(c, "/name").is_string()) << c.dump();
+    EXPECT_TRUE(at(c, "/detail").is_string()) << c.dump();
+    EXPECT_EQ(at(c, "/passed"), true) << c.dump();
+  }
+  EXPECT_EQ(at(doc, "/complex/euler_characteristic"), 1) << doc.dump(2);
+  EXPECT_EQ(at(doc, "/complex/dimension"), 3);
+  EXPECT_TRUE(at(doc, "/mesh").is_string());
+  EXPECT_TRUE(at(doc, "/seconds/build").is_number() && at(doc, "/seconds/verify").is_number()) << doc.dump(2);
+}
+
+TEST(CliDemo, KuhnSplitTextOutputSaysAllChecksPassed) {
+  const std::vector<std::string> args{"demo", "--split", "kuhn", "--n", "3"};
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 0) << show(args, r);
+  EXPECT_NE(r.out.find("all checks passed"), std::string::npos) << show(args, r);
+  EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << show(args, r);
+  EXPECT_EQ(r.err, "") << show(args, r);
+}
+
+// --- generate + info ------------------------------------------------------
+
+TEST(CliGenerateInfo, CubeN2HasFVector27_98_120_48EulerOneBoundaryEulerTwo) {
+  const std::string path = temp_path("cube2.mesh");
+  const json gen = run_json({"generate", "cube", "--n", "2", "-o", path, "--json"}, "generate");
+  EXPECT_EQ(at(gen, "/shape"), "cube");
+  EXPECT_EQ(at(gen, "/vertices"), 27);
+  EXPECT_EQ(at(gen, "/simplices"), 48);
+  EXPECT_EQ(at(gen, "/parameters"), json({{"n", 2}, {"split", "ex42"}}));
+
+  const json info = run_json({"info", path, "--json"}, "info");
+  fs::remove(path);
+  const json c = at(info, "/complex");
+  EXPECT_EQ(at(c, "/simplex_counts"), json({27, 98, 120, 48})) << c.dump(2);
+  EXPECT_EQ(at(c, "/simplex_counts/3"), 48);  // tetrahedra
+  EXPECT_EQ(at(c, "/euler_characteristic"), 1);
+  EXPECT_EQ(at(c, "/boundary/euler_characteristic"), 2);
+  EXPECT_EQ(at(c, "/boundary/components"), 1);
+  EXPECT_EQ(at(c, "/orientation/orientable"), true);
+  EXPECT_EQ(at(info, "/label_blocks"), json::array());
+}
+
+TEST(CliGenerateInfo, SolidTorusHasEulerZero) {
+  const json c = generate_and_describe("torus.mesh", {"solid-torus", "--n", "3"});
+  EXPECT_EQ(at(c, "/euler_characteristic"), 0) << c.dump(2);
+  EXPECT_EQ(at(c, "/boundary/euler_characteristic"), 0) << c.dump(2);  // a torus surface
+}
+
+TEST(CliGenerateInfo, HollowCubeHasEulerTwoAndTwoBoundarySpheres) {
+  const json c = generate_and_describe("hollow.mesh", {"hollow-cube", "--n", "3", "--split", "kuhn"});
+  EXPECT_EQ(at(c, "/euler_characteristic"), 2) << c.dump(2);
+  EXPECT_EQ(at(c, "/boundary/components"), 2) << c.dump(2);
+  EXPECT_EQ(at(c, "/boundary/euler_characteristic"), 4) << c.dump(2);
+}
+
+// --- errors: one line on stderr naming the file and the element ------------
+
+TEST(CliErrors, EveryBadMeshFileGivesOneLineErrorNamingTheFile) {
+  const fs::path dir = fs::path(DEC_SOURCE_DIR) / "meshes" / "bad";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".mesh") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    SCOPED_TRACE(path);
+    expect_one_line_error({"info", path}, {path});
+    expect_one_line_error({"info", path, "--json"}, {path});
+  }
+  EXPECT_GE(files, 5) << "meshes/bad/README.md lists five files";
+}
+
+TEST(CliErrors, MissingFileGivesOneLineErrorNamingTheFile) {
+  const std::string path = temp_path("does-not-exist.mesh");
+  fs::remove(path);
+  expect_one_line_error({"info", path, "--json"}, {path});
+}
+
+TEST(CliErrors, UnknownExtensionGivesOneLineErrorNamingFileAndExtension) {
+  const std::string path = write_temp("mesh.foo", std::string(header) + "Tetrahedra\n1\n1 2 3 4 0\nEnd\n");
+  expect_one_line_error({"info", path, "--json"}, {path, ".foo"});
+  fs::remove(path);
+}
+
+TEST(CliErrors, DuplicateTetrahedronGivesOneLineErrorNamingFileAndElement) {
+  const std::string path =
+      write_temp("duplicate.mesh", std::string(header) + "Tetrahedra\n3\n1 2 3 4 0\n4 3 2 1 0\n2 3 4 5 0\nEnd\n");
+  expect_one_line_error({"info", path}, {path, "Tetrahedra 2", "duplicate", "Tetrahedra 1"});
+  fs::remove(path);
+}
+
+TEST(CliErrors, RepeatedVertexInTetrahedronGivesOneLineErrorNamingFileAndElement) {
+  const std::string path =
+      write_temp("repeated.mesh", std::string(header) + "Tetrahedra\n2\n1 2 3 4 0\n2 3 3 5 0\nEnd\n");
+  expect_one_line_error({"info", path, "--json"}, {path, "Tetrahedra 2", "vertex 3"});
+  fs::remove(path);
+}
+
+TEST(CliErrors, InvalidGeneratorParametersGiveOneLineErrorAndNoFile) {
+  const std::string path = temp_path("thin-torus.mesh");
+  fs::remove(path);
+  expect_one_line_error({"generate", "solid-torus", "--n", "2", "-o", path, "--json"}, {"solid_torus", "n = 2"});
+  EXPECT_FALSE(fs::exists(path));
+}
+
+// --- bad arguments: CLI11's usage errors, non-zero -----------------------------
+
+TEST(CliUsage, GenerateWithNZeroExitsNonZeroAndWritesNothing) {
+  const std::string path = temp_path("n0.mesh");
+  fs::remove(path);
+  const std::vector<std::string> args{"generate", "cube", "--n", "0", "-o", path};
+  const Result r = run(args);
+  EXPECT_NE(r.status, 0) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+  EXPECT_NE(r.err, "") << show(args, r);
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(CliUsage, UnknownSubcommandExitsNonZero) {
+  const std::vector<std::string> args{"frobnicate"};
+  const Result r = run(args);
+  EXPECT_NE(r.status, 0) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+  EXPECT_NE(r.err, "") << show(args, r);
+}
+
+TEST(CliUsage, UnknownOptionExitsNonZero) {
+  const std::vector<std::string> args{"demo", "--frobnicate"};
+  const Result r = run(args);
+  EXPECT_NE(r.status, 0) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+}
+
+}  // namespace
