@@ -18,6 +18,7 @@ dec_add_test(test_complex test_complex.cpp)
 dec_add_test(test_cochain test_cochain.cpp)
 dec_add_test(test_generators test_generators.cpp)
 dec_add_test(test_medit test_medit.cpp)
+dec_add_test(test_mesh test_mesh.cpp)
 # White-box test of an internal piece of the library.
 dec_add_test(test_face_sort test_face_sort.cpp)
 target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)

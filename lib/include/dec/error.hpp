@@ -18,8 +18,8 @@ class InputError : public std::invalid_argument {
 };
 
 /// A file that cannot be read or written, or whose contents are malformed.
-/// Derives from InputError: a bad file is bad input. The message starts
-/// with the file name (and line where known).
+/// Derives from InputError: a bad file is bad input. The message names
+/// the file (and the line where known).
 class FileError : public InputError {
  public:
   using InputError::InputError;
