@@ -12,6 +12,7 @@
 #include <chrono>
 #include <iostream>
 #include <random>
+#include <sstream>
 
 namespace dec::cli {
 namespace {
@@ -43,8 +44,9 @@ std::vector<Check> verify(const SimplicialComplex& K) {
     const Eigen::VectorXd a = random_integers(K.num_simplices(k), rng);
     const Eigen::VectorXd dda = K.coboundary(k + 1) * (K.coboundary(k) * a);
     const double worst = dda.cwiseAbs().maxCoeff();
-    checks.push_back({"d" + std::to_string(k + 1) + " d" + std::to_string(k) + " = 0", worst == 0.0,
-                      "max |d d a| = " + std::to_string(worst) + " on random integer a"});
+    std::ostringstream detail;
+    detail << "max |d d a| = " << worst << " on random integer a";
+    checks.push_back({"d" + std::to_string(k + 1) + " d" + std::to_string(k) + " = 0", worst == 0.0, detail.str()});
   }
   for (int k = 0; k < n; ++k) {
     const Cochain alpha(K, k, random_integers(K.num_simplices(k), rng));

@@ -6,6 +6,7 @@
 #include <dec/io/mesh_io.hpp>
 
 #include <iostream>
+#include <stdexcept>
 
 namespace dec::cli {
 
@@ -23,10 +24,14 @@ Run add_generate(CLI::App& app) {
   cmd->add_option("--n", o->n, "Cubes per side of the unit box")->check(CLI::Range(1, 1000));
   cmd->add_option("--split", o->split, "How cubes are split: ex42 (Poincaré paper Example 42) or kuhn")
       ->check(CLI::IsMember({"ex42", "kuhn"}));
-  cmd->add_option("--wall", o->wall, "Wall thickness in cubes for solid-torus / hollow-cube (default n/3, at least 1)");
+  auto* wall_option = cmd->add_option("--wall", o->wall,
+                                      "Wall thickness in cubes for solid-torus / hollow-cube (default n/3, at least 1)")
+                          ->check(CLI::Range(1, 1000));
   cmd->add_option("-o,--output", o->output, "Output file")->required();
   cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
   return [=] {
+    if (o->shape == "cube" && wall_option->count() > 0)
+      throw std::invalid_argument("--wall applies to solid-torus and hollow-cube, not to cube");
     const CubeSplit split = parse_cube_split(o->split);
     const int wall = o->wall > 0 ? o->wall : std::max(1, o->n / 3);
     const Mesh mesh = o->shape == "cube"          ? box(o->n, split)

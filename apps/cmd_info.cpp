@@ -8,7 +8,11 @@
 
 namespace dec::cli {
 
-void print_json(const nlohmann::json& doc) { std::cout << doc.dump(2) << "\n"; }
+// File names need not be UTF-8: invalid bytes are replaced (U+FFFD)
+// rather than failing after the work is done.
+void print_json(const nlohmann::json& doc) {
+  std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+}
 
 nlohmann::json describe_complex(const SimplicialComplex& K) {
   nlohmann::json j;
@@ -30,13 +34,10 @@ nlohmann::json describe_complex(const SimplicialComplex& K) {
   std::vector<Index> counts;
   for (int k = 0; k < n; ++k) counts.push_back(static_cast<Index>(K.boundary_simplices(k).size()));
   b["simplex_counts"] = counts;
-  if (const auto boundary = K.boundary_complex()) {
-    b["euler_characteristic"] = boundary->euler_characteristic();
-    b["components"] = boundary->vertex_components().count;
-  } else {
-    b["euler_characteristic"] = 0;
-    b["components"] = 0;
-  }
+  const auto boundary = K.boundary_complex();
+  b["closed"] = !boundary.has_value();
+  b["euler_characteristic"] = boundary ? nlohmann::json(boundary->euler_characteristic()) : nlohmann::json();
+  b["components"] = boundary ? boundary->vertex_components().count : 0;
   j["boundary"] = b;
   return j;
 }
@@ -55,8 +56,11 @@ void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json&
   std::cout << "  boundary simplices per dimension: ";
   const auto& b = c["boundary"];
   for (std::size_t k = 0; k < b["simplex_counts"].size(); ++k) std::cout << (k ? ", " : "") << b["simplex_counts"][k];
-  std::cout << "; boundary Euler characteristic " << b["euler_characteristic"] << ", " << b["components"]
-            << " component(s)\n";
+  if (b["closed"])
+    std::cout << "; closed (no boundary)\n";
+  else
+    std::cout << "; boundary Euler characteristic " << b["euler_characteristic"] << ", " << b["components"]
+              << " component(s)\n";
   std::cout << "  orientation: " << c["orientation"]["message"].get<std::string>() << "\n";
   for (const LabelBlock& block : mesh.label_blocks)
     std::cout << "  labels: " << block.simplices.rows() << " " << block.name << "\n";

@@ -8,7 +8,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"dec: discrete exterior calculus on simplicial meshes"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
   dec::cli::Run run;
   const auto info = dec::cli::add_info(app);
   const auto generate = dec::cli::add_generate(app);
@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << app.help();
+    return 2;
   }
   try {
     for (const auto* sub : app.get_subcommands()) {

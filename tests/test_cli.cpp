@@ -292,3 +292,26 @@ TEST(CliUsage, UnknownOptionExitsNonZero) {
 }
 
 }  // namespace
+
+TEST(CliGenerateInfo, ClosedSurfaceIsReportedClosedWithNoBoundaryEuler) {
+  // The boundary of a tetrahedron: a closed triangulated sphere.
+  const std::string path = write_temp("sphere4.mesh",
+                                      "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n"
+                                      "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+                                      "Triangles\n4\n1 3 2 0\n1 2 4 0\n2 3 4 0\n1 4 3 0\nEnd\n");
+  const json info = run_json({"info", path, "--json"}, "info");
+  const json c = at(info, "/complex");
+  EXPECT_EQ(at(c, "/dimension"), 2);
+  EXPECT_EQ(at(c, "/euler_characteristic"), 2);
+  EXPECT_EQ(at(c, "/boundary/closed"), true) << c.dump(2);
+  EXPECT_TRUE(at(c, "/boundary/euler_characteristic").is_null());
+  EXPECT_EQ(at(c, "/boundary/simplex_counts"), json({0, 0}));
+  EXPECT_EQ(at(c, "/orientation/orientable"), true);
+}
+
+TEST(CliUsage, WallIsRefusedForACube) {
+  const Result r = run({"generate", "cube", "--wall", "2", "-o", temp_path("wall.mesh")});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--wall applies to"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(temp_path("wall.mesh")));
+}

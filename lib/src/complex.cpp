@@ -525,9 +525,9 @@ const OrientationReport& SimplicialComplex::orientation() const {
     if (r.non_manifold_faces > 0) {
       r.pseudomanifold = r.orientable = false;
       std::ostringstream msg;
-      msg << "not a pseudomanifold: " << r.non_manifold_faces << " " << (n_ - 1) << "-simplices lie in more than two "
-          << n_ << "-simplices, e.g. " << describe(n_ - 1, r.first_non_manifold_face) << " in "
-          << count[r.first_non_manifold_face];
+      msg << "not a pseudomanifold: " << describe(n_ - 1, r.first_non_manifold_face) << " lies in "
+          << count[r.first_non_manifold_face] << " " << n_ << "-simplices (" << r.non_manifold_faces << " such "
+          << (n_ - 1) << "-simplices in all; at most 2 allowed)";
       r.message = msg.str();
       return;
     }
