@@ -6,6 +6,7 @@ add_library(dec
   src/cochain.cpp
   src/mesh.cpp
   src/generators.cpp
+  src/de_rham.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp
 )
