@@ -7,6 +7,7 @@ add_library(dec
   src/mesh.cpp
   src/generators.cpp
   src/de_rham.cpp
+  src/homotopy.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp
 )

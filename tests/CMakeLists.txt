@@ -20,6 +20,7 @@ dec_add_test(test_generators test_generators.cpp)
 dec_add_test(test_medit test_medit.cpp)
 dec_add_test(test_mesh test_mesh.cpp)
 dec_add_test(test_de_rham test_de_rham.cpp)
+dec_add_test(test_homotopy test_homotopy.cpp)
 # White-box test of an internal piece of the library.
 dec_add_test(test_face_sort test_face_sort.cpp)
 target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)

@@ -1,0 +1,148 @@
+#pragma once
+/// @file homotopy.hpp
+/// The generalized cone operator p: C_k → C_{k+1} and cocone H = pᵀ:
+/// C^{k+1} → C^k of the discrete Poincaré lemma (Desbrun, Leok, Marsden,
+/// Appl. Numer. Math. 53 (2005), "DPL", §2.3, Definitions 35–41), built from
+/// an acyclic matching of the complex's simplices (Forman's discrete Morse
+/// theory, Adv. Math. 134 (1998)).
+///
+/// A matching pairs a "lower" k-simplex σ with an "upper" (k+1)-simplex
+/// τ ≻ σ, ε = [τ : σ] = ±1 (the coefficient of σ in ∂τ); unpaired
+/// simplices are critical. Growing the complex from a root vertex by
+/// adding each pair (σ, τ) once every other face of τ is present (an
+/// elementary expansion: the one-ring cone augmentation of DPL Def. 35 adds
+/// its new simplices exactly so) defines, in growth order,
+///   p(σ) = ε (τ − p(∂τ − ε σ)),   p(τ) = 0,   p(critical) = 0
+/// (DPL §2.3 with our sorted reference orientations), and then
+///   p∂ + ∂p = I − π_chains,   Hd + dH = I − π,
+/// where π vanishes exactly when the root is the only critical simplex
+/// (in degree 0: Hd f = f − f(root)). H is applied without forming it: one
+/// sweep in growth order, (Hα)(σ) = ε (α(τ) − Σ_{ρ ∈ ∂τ, ρ ≠ σ} [τ:ρ] (Hα)(ρ)),
+/// costs O(nnz ∂).
+///
+/// Critical simplices are the obstruction: their counts bound the Betti
+/// numbers from above, and the Betti numbers are computed exactly from the
+/// small Morse complex d_M = R d π E (E: zero-extension from the critical
+/// simplices, R: restriction to them). `primitive()` uses it to return a
+/// primitive of every exact closed cochain, also when the matching is
+/// imperfect, and the cohomology class of one that is not exact.
+///
+/// The operator refers to the complex it was built on, which must outlive it.
+
+#include <dec/cochain.hpp>
+#include <dec/complex.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace dec {
+
+struct MatchingOptions {
+  /// Root vertex (the single critical vertex of a perfect matching); −1:
+  /// a centre of the 1-skeleton (breadth-first, no geometry), which keeps
+  /// gradient paths short.
+  Index root = -1;
+  /// Explicit growth order: top simplices in the order they are added
+  /// (DPL one-ring cone augmentation); each step pairs the new faces of
+  /// that simplex. Empty: automatic (greedy coreduction from the root).
+  std::vector<int> growth_order;
+  /// Non-zero: shuffle the order in which candidate pairs are taken
+  /// (tests; it changes which pairs, and signs ε, occur).
+  std::uint32_t shuffle_seed = 0;
+  /// Automatic matching only: when it leaves more critical simplices than
+  /// the Betti numbers require, retry this many times from other roots
+  /// (shuffled), keeping the matching with the fewest critical simplices.
+  int retries = 3;
+};
+
+/// Result of `HomotopyOperator::primitive`.
+struct Primitive {
+  bool exact = false;             ///< a primitive exists (α is exact)
+  Cochain beta;                   ///< dβ = α when `exact` (else Hα + correction, a best effort)
+  Eigen::VectorXd class_coefficients;  ///< coordinates of [α] in H^{k+1}; empty or zero when exact
+  double residual = 0;            ///< ‖dβ − α‖∞ / max(‖α‖∞, tiny)
+};
+
+class HomotopyOperator {
+ public:
+  /// Finds the matching (in time linear in the size of the complex) and
+  /// the Morse complex. @throws InputError for a bad root or growth order.
+  explicit HomotopyOperator(const SimplicialComplex& complex, const MatchingOptions& options = {});
+
+  const SimplicialComplex& complex() const { return *complex_; }
+  Index root() const { return root_; }
+  /// Critical simplices per degree (ascending ids).
+  const std::vector<std::vector<int>>& critical() const { return critical_; }
+  /// Only the root is critical: Hd + dH = I exactly, every closed cochain is dH-exact.
+  bool perfect() const;
+  /// Betti numbers over Q, from the Morse complex (exact integer ranks).
+  const std::vector<int>& betti_numbers() const { return betti_; }
+  /// The complex is acyclic (b0 = 1, all others 0). For the meshes this
+  /// library meets, the practical test of contractibility.
+  bool acyclic() const;
+  /// Matchings tried (1 + retries used).
+  int attempts() const { return attempts_; }
+
+  /// The (k+1)-simplex a lower k-simplex is paired with, or −1; its ε.
+  Index upper_partner(int k, Index sigma) const { return up_[k][sigma]; }
+  int incidence(int k, Index sigma) const { return epsilon_[k][sigma]; }
+  /// Lower k-simplices in growth order (the sweep order of H on (k+1)-cochains).
+  const std::vector<int>& growth_order(int k) const { return order_[k]; }
+  /// Longest gradient path met by the sweep in degree k (the number of
+  /// dependent steps behind one value of H on (k+1)-cochains).
+  int longest_path(int k) const { return longest_[k]; }
+
+  /// H: C^{k+1} → C^k applied to the values of a (k+1)-cochain (0 ≤ k < n).
+  Eigen::VectorXd cocone(int k, const Eigen::VectorXd& alpha) const;
+  Cochain cocone(const Cochain& alpha) const;
+  /// p: C_k → C_{k+1} applied to a k-chain (0 ≤ k < n); the reverse sweep.
+  Eigen::VectorXd cone(int k, const Eigen::VectorXd& chain) const;
+  Chain cone(const Chain& c) const;
+  /// Exact integer versions (for verification: no rounding at all).
+  Eigen::Matrix<long long, Eigen::Dynamic, 1> cone_exact(int k, const Eigen::Matrix<long long, Eigen::Dynamic, 1>& c) const;
+  Eigen::Matrix<long long, Eigen::Dynamic, 1> cocone_exact(int k,
+                                                           const Eigen::Matrix<long long, Eigen::Dynamic, 1>& a) const;
+
+  /// H on (k+1)-cochains as an explicit #F_k × #F_{k+1} matrix, and p_k = its
+  /// transpose. Paths to the root make these far denser than ∂: built only
+  /// on request.
+  SparseMatrix cocone_matrix(int k) const;
+  SparseMatrix cone_matrix(int k) const { return SparseMatrix(cocone_matrix(k).transpose()); }
+
+  /// The Morse coboundary d_M^k: critical k → critical (k+1), #c_{k+1} × #c_k, integers.
+  const Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>& morse_coboundary(int k) const {
+    return morse_[k];
+  }
+
+  /// π = I − dH − Hd on a k-cochain (zero for every k when perfect()).
+  Eigen::VectorXd projection(int k, const Eigen::VectorXd& alpha) const;
+
+  /// A primitive of a closed (k+1)-cochain α: β = Hα + π(Eμ) with
+  /// d_M μ = R(α − dHα), so dβ = α whenever α is exact; otherwise
+  /// `exact = false` with the class coefficients of α.
+  /// @throws InputError if α is primal degree 0 or not closed
+  ///         (‖dα‖∞ > 1e-9·‖α‖∞).
+  Primitive primitive(const Cochain& alpha) const;
+
+ private:
+  void match(Index root, const MatchingOptions& options, std::uint32_t seed);
+  void build_morse_complex();
+  template <class S>
+  Eigen::Matrix<S, Eigen::Dynamic, 1> sweep_cocone(int k, const Eigen::Matrix<S, Eigen::Dynamic, 1>& a) const;
+  template <class S>
+  Eigen::Matrix<S, Eigen::Dynamic, 1> sweep_cone(int k, const Eigen::Matrix<S, Eigen::Dynamic, 1>& c) const;
+
+  const SimplicialComplex* complex_;
+  int n_ = 0;
+  Index root_ = -1;
+  int attempts_ = 1;
+  std::vector<std::vector<int>> up_;                 // [k][σ]: upper partner or −1
+  std::vector<std::vector<signed char>> epsilon_;    // [k][σ]: [τ : σ]
+  std::vector<std::vector<int>> order_;              // [k]: lower k-cells in growth order
+  std::vector<std::vector<int>> critical_;           // [k]
+  std::vector<int> longest_;                         // [k]
+  std::vector<Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>> morse_;  // [k]
+  std::vector<int> betti_;
+};
+
+}  // namespace dec

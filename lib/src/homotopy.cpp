@@ -1,0 +1,501 @@
+#include <dec/error.hpp>
+#include <dec/homotopy.hpp>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cstdlib>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+namespace dec {
+namespace {
+
+using LongVector = Eigen::Matrix<long long, Eigen::Dynamic, 1>;
+using LongMatrix = Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>;
+
+// Cofaces of every k-simplex, from the rows of ∂_{k+1} (indices only).
+struct Cofaces {
+  std::vector<int> offset, index;
+  Cofaces(const SparseMatrix& B, Index rows) : offset(static_cast<std::size_t>(rows) + 1, 0) {
+    const int* inner = B.innerIndexPtr();
+    for (Index i = 0; i < B.nonZeros(); ++i) ++offset[inner[i] + 1];
+    for (Index r = 0; r < rows; ++r) offset[r + 1] += offset[r];
+    index.resize(static_cast<std::size_t>(B.nonZeros()));
+    std::vector<int> fill(offset.begin(), offset.end() - 1);
+    for (Index c = 0; c < B.cols(); ++c)
+      for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i) index[fill[inner[i]]++] = static_cast<int>(c);
+  }
+  template <class F>
+  void each(int x, F f) const {
+    for (int i = offset[x]; i < offset[x + 1]; ++i) f(index[i]);
+  }
+};
+
+// Rank over Q of a small integer matrix: fraction-free (Bareiss)
+// elimination in 128-bit integers, exact.
+int exact_rank(LongMatrix m) {
+  using Wide = __int128;
+  const Index rows = m.rows(), cols = m.cols();
+  std::vector<std::vector<Wide>> a(rows, std::vector<Wide>(cols));
+  for (Index r = 0; r < rows; ++r)
+    for (Index c = 0; c < cols; ++c) a[r][c] = m(r, c);
+  int rank = 0;
+  Wide previous = 1;
+  for (Index c = 0; c < cols && rank < rows; ++c) {
+    Index pivot = rank;
+    while (pivot < rows && a[pivot][c] == 0) ++pivot;
+    if (pivot == rows) continue;
+    std::swap(a[pivot], a[rank]);
+    for (Index r = rank + 1; r < rows; ++r) {
+      for (Index j = c + 1; j < cols; ++j) {
+        const Wide v = a[r][j] * a[rank][c] - a[r][c] * a[rank][j];
+        a[r][j] = v / previous;  // exact division (Bareiss)
+      }
+      a[r][c] = 0;
+    }
+    previous = a[rank][c];
+    ++rank;
+  }
+  return rank;
+}
+
+}  // namespace
+
+HomotopyOperator::HomotopyOperator(const SimplicialComplex& K, const MatchingOptions& options)
+    : complex_(&K), n_(K.dimension()) {
+  if (options.root >= K.num_vertices()) {
+    std::ostringstream msg;
+    msg << "homotopy: root vertex " << options.root << " is not a vertex (the complex has " << K.num_vertices() << ")";
+    throw InputError(msg.str());
+  }
+  Index root = options.root;
+  if (root < 0 && options.growth_order.empty() && n_ > 0) {
+    // A centre of the 1-skeleton: midpoint of a long breadth-first path.
+    const Cofaces edges_at(K.boundary(1), K.num_vertices());
+    const IndexMatrixView E = K.simplices(1);
+    auto bfs = [&](int from, std::vector<int>& parent) {
+      parent.assign(static_cast<std::size_t>(K.num_vertices()), -2);
+      std::vector<int> queue{from};
+      parent[from] = -1;
+      for (std::size_t h = 0; h < queue.size(); ++h) {
+        const int v = queue[h];
+        edges_at.each(v, [&](int e) {
+          const int w = E(e, 0) == v ? E(e, 1) : E(e, 0);
+          if (parent[w] == -2) parent[w] = v, queue.push_back(w);
+        });
+      }
+      return queue.back();
+    };
+    std::vector<int> parent;
+    const int a = bfs(0, parent);
+    int b = bfs(a, parent);
+    std::vector<int> path;
+    for (int v = b; v >= 0; v = parent[v]) path.push_back(v);
+    root = path[path.size() / 2];
+  }
+  if (root < 0) root = 0;
+  match(root, options, options.shuffle_seed);
+  build_morse_complex();
+
+  if (options.growth_order.empty()) {
+    const int needed = std::accumulate(betti_.begin(), betti_.end(), 0);
+    auto total = [](const std::vector<std::vector<int>>& c) {
+      std::size_t s = 0;
+      for (const auto& d : c) s += d.size();
+      return static_cast<int>(s);
+    };
+    std::mt19937 rng(options.shuffle_seed + 12345u);
+    for (int attempt = 0; attempt < options.retries && total(critical_) > needed; ++attempt) {
+      HomotopyOperator other = *this;
+      const Index r = std::uniform_int_distribution<Index>(0, K.num_vertices() - 1)(rng);
+      other.match(r, options, static_cast<std::uint32_t>(rng()) | 1u);
+      ++attempts_;
+      if (total(other.critical_) < total(critical_)) {
+        const std::vector<int> betti = betti_;
+        const int attempts = attempts_;
+        *this = std::move(other);
+        build_morse_complex();
+        betti_ = betti;  // an invariant: unchanged by construction (checked in tests)
+        attempts_ = attempts;
+      }
+    }
+  }
+}
+
+void HomotopyOperator::match(Index root, const MatchingOptions& options, std::uint32_t seed) {
+  const SimplicialComplex& K = *complex_;
+  root_ = root;
+  up_.assign(n_ + 1, {});
+  epsilon_.assign(n_ + 1, {});
+  order_.assign(n_ + 1, {});
+  critical_.assign(n_ + 1, {});
+  longest_.assign(n_ + 1, 0);
+  std::vector<std::vector<char>> in(n_ + 1);
+  std::vector<std::vector<unsigned char>> missing(n_ + 1);
+  std::vector<Cofaces> cofaces;
+  for (int k = 0; k <= n_; ++k) {
+    const Index count = K.num_simplices(k);
+    up_[k].assign(static_cast<std::size_t>(count), -1);
+    epsilon_[k].assign(static_cast<std::size_t>(count), 0);
+    in[k].assign(static_cast<std::size_t>(count), 0);
+    missing[k].assign(static_cast<std::size_t>(count), static_cast<unsigned char>(k == 0 ? 0 : k + 1));
+    if (k < n_) cofaces.emplace_back(K.boundary(k + 1), count);
+  }
+  std::mt19937 rng(seed);
+  std::vector<std::pair<int, int>> queue;  // candidate upper cells (degree, id), FIFO
+  std::size_t head = 0;
+  auto push = [&](int k, int y) {
+    queue.emplace_back(k, y);
+    if (seed != 0 && queue.size() - head > 1) {  // shuffled: swap with a random pending entry
+      const std::size_t j = head + rng() % (queue.size() - head);
+      std::swap(queue[j], queue.back());
+    }
+  };
+  std::vector<std::vector<int>> free_cells(n_ + 1);  // cells all of whose faces are present
+  auto add = [&](int k, int x) {
+    in[k][x] = 1;
+    if (k == n_) return;
+    cofaces[k].each(x, [&](int y) {
+      const int m = --missing[k + 1][y];
+      if (in[k + 1][y]) return;
+      if (m == 1) {
+        push(k + 1, y);
+      } else if (m == 0) {
+        free_cells[k + 1].push_back(y);
+        if (k + 2 <= n_)
+          cofaces[k + 1].each(y, [&](int z) {
+            if (!in[k + 2][z] && missing[k + 2][z] == 1) push(k + 2, z);
+          });
+      }
+    });
+  };
+  // Pair upper cell y (degree j) with its one missing face, if that face
+  // is free; an elementary expansion.
+  auto try_pair = [&](int j, int y) {
+    if (in[j][y] || missing[j][y] != 1) return false;
+    const SparseMatrix& B = K.boundary(j);
+    for (Index i = B.outerIndexPtr()[y]; i < B.outerIndexPtr()[y + 1]; ++i) {
+      const int sigma = B.innerIndexPtr()[i];
+      if (in[j - 1][sigma]) continue;
+      if (missing[j - 1][sigma] != 0) return false;
+      up_[j - 1][sigma] = y;
+      epsilon_[j - 1][sigma] = static_cast<signed char>(B.valuePtr()[i]);
+      order_[j - 1].push_back(sigma);
+      add(j - 1, sigma);
+      add(j, y);
+      return true;
+    }
+    return false;
+  };
+  auto make_critical = [&](int k, int x) {
+    critical_[k].push_back(x);
+    add(k, x);
+  };
+
+  if (!options.growth_order.empty()) {
+    // DPL one-ring cone augmentation: add top simplices in the given order,
+    // pairing the new faces of each by local expansions.
+    const Index T = K.num_top_simplices();
+    std::vector<char> seen(static_cast<std::size_t>(T), 0);
+    if (static_cast<Index>(options.growth_order.size()) != T)
+      throw InputError("homotopy: the growth order must list every top simplex once");
+    for (int t : options.growth_order) {
+      if (t < 0 || t >= T || seen[t]) throw InputError("homotopy: the growth order must list every top simplex once");
+      seen[t] = 1;
+    }
+    std::vector<IndexMatrixView> faces;
+    for (int k = 0; k <= n_; ++k) faces.push_back(K.top_simplex_faces(k));
+    for (int t : options.growth_order) {
+      while (true) {
+        bool progress = false;
+        for (int j = 1; j <= n_ && !progress; ++j)
+          for (Index c = 0; c < faces[j].cols() && !progress; ++c) progress = try_pair(j, faces[j](t, c));
+        if (progress) continue;
+        // Nothing pairs: the lowest new face becomes critical (the root, for
+        // the first simplex; any other one means the order is no augmentation).
+        for (int k = 0; k <= n_ && !progress; ++k)
+          for (Index c = 0; c < faces[k].cols() && !progress; ++c) {
+            const int x = faces[k](t, c);
+            if (!in[k][x] && missing[k][x] == 0) make_critical(k, x), progress = true;
+          }
+        if (!progress) break;  // every face of t is present
+      }
+      queue.clear(), head = 0;
+    }
+    root_ = critical_[0].empty() ? -1 : critical_[0][0];
+  } else {
+    for (int v = static_cast<int>(K.num_vertices()) - 1; v >= 0; --v) free_cells[0].push_back(v);
+    make_critical(0, static_cast<int>(root));
+    std::vector<Index> added(n_ + 1, 0);
+    while (true) {
+      while (head < queue.size()) {
+        const auto [j, y] = queue[head++];
+        try_pair(j, y);
+      }
+      // Stuck: the lowest-degree free cell not yet added becomes critical.
+      bool found = false;
+      for (int k = 0; k <= n_ && !found; ++k)
+        while (!free_cells[k].empty() && !found) {
+          const int x = free_cells[k].back();
+          free_cells[k].pop_back();
+          if (!in[k][x]) make_critical(k, x), found = true;
+        }
+      if (!found) break;
+    }
+  }
+  for (auto& c : critical_) std::sort(c.begin(), c.end());
+
+  // Longest gradient path per degree: the depth of the sweep's recursion.
+  for (int k = 0; k < n_; ++k) {
+    std::vector<int> depth(up_[k].size(), 0);
+    const SparseMatrix& B = K.boundary(k + 1);
+    for (int sigma : order_[k]) {
+      const int tau = up_[k][sigma];
+      int d = 0;
+      for (Index i = B.outerIndexPtr()[tau]; i < B.outerIndexPtr()[tau + 1]; ++i)
+        if (B.innerIndexPtr()[i] != sigma) d = std::max(d, depth[B.innerIndexPtr()[i]]);
+      depth[sigma] = d + 1;
+      longest_[k] = std::max(longest_[k], d + 1);
+    }
+  }
+}
+
+template <class S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> HomotopyOperator::sweep_cocone(int k, const Eigen::Matrix<S, Eigen::Dynamic, 1>& a) const {
+  const SparseMatrix& B = complex_->boundary(k + 1);
+  Eigen::Matrix<S, Eigen::Dynamic, 1> h = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(complex_->num_simplices(k));
+  const int* outer = B.outerIndexPtr();
+  const int* inner = B.innerIndexPtr();
+  const double* value = B.valuePtr();
+  for (int sigma : order_[k]) {
+    const int tau = up_[k][sigma];
+    S v = a[tau];
+    for (int i = outer[tau]; i < outer[tau + 1]; ++i)
+      if (inner[i] != sigma) v -= static_cast<S>(value[i]) * h[inner[i]];
+    h[sigma] = epsilon_[k][sigma] * v;
+  }
+  return h;
+}
+
+template <class S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> HomotopyOperator::sweep_cone(int k, const Eigen::Matrix<S, Eigen::Dynamic, 1>& c) const {
+  const SparseMatrix& B = complex_->boundary(k + 1);
+  Eigen::Matrix<S, Eigen::Dynamic, 1> work = c;
+  Eigen::Matrix<S, Eigen::Dynamic, 1> out = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(complex_->num_simplices(k + 1));
+  const int* outer = B.outerIndexPtr();
+  const int* inner = B.innerIndexPtr();
+  const double* value = B.valuePtr();
+  for (auto it = order_[k].rbegin(); it != order_[k].rend(); ++it) {
+    const int sigma = *it;
+    const S x = work[sigma];
+    if (x == S(0)) continue;
+    const int tau = up_[k][sigma];
+    const S ex = epsilon_[k][sigma] * x;
+    out[tau] += ex;
+    for (int i = outer[tau]; i < outer[tau + 1]; ++i)
+      if (inner[i] != sigma) work[inner[i]] -= ex * static_cast<S>(value[i]);
+  }
+  return out;
+}
+
+namespace {
+void check_cochain_degree(const SimplicialComplex& K, int k, Index size, int offset, const char* what) {
+  if (k < 0 || k >= K.dimension() || size != K.num_simplices(k + offset)) {
+    std::ostringstream msg;
+    msg << what << "(" << k << "): needs 0 ≤ k < " << K.dimension() << " and " << (k >= 0 && k + offset <= K.dimension() ? K.num_simplices(k + offset) : 0)
+        << " values, got " << size;
+    throw InputError(msg.str());
+  }
+}
+}  // namespace
+
+Eigen::VectorXd HomotopyOperator::cocone(int k, const Eigen::VectorXd& a) const {
+  check_cochain_degree(*complex_, k, a.size(), 1, "cocone");
+  return sweep_cocone<double>(k, a);
+}
+
+Cochain HomotopyOperator::cocone(const Cochain& a) const {
+  if (a.side() != Side::primal || a.degree() < 1)
+    throw InputError("cocone: needs a primal cochain of degree ≥ 1");
+  return Cochain(*complex_, a.degree() - 1, cocone(a.degree() - 1, a.values()));
+}
+
+Eigen::VectorXd HomotopyOperator::cone(int k, const Eigen::VectorXd& c) const {
+  check_cochain_degree(*complex_, k, c.size(), 0, "cone");
+  return sweep_cone<double>(k, c);
+}
+
+Chain HomotopyOperator::cone(const Chain& c) const {
+  if (c.side() != Side::primal) throw InputError("cone: needs a primal chain");
+  return Chain(*complex_, c.degree() + 1, cone(c.degree(), c.values()));
+}
+
+LongVector HomotopyOperator::cone_exact(int k, const LongVector& c) const {
+  check_cochain_degree(*complex_, k, c.size(), 0, "cone_exact");
+  return sweep_cone<long long>(k, c);
+}
+
+LongVector HomotopyOperator::cocone_exact(int k, const LongVector& a) const {
+  check_cochain_degree(*complex_, k, a.size(), 1, "cocone_exact");
+  return sweep_cocone<long long>(k, a);
+}
+
+SparseMatrix HomotopyOperator::cocone_matrix(int k) const {
+  if (k < 0 || k >= n_) throw InputError("cocone_matrix: degree out of range");
+  // Row σ = ε (e_τ − Σ_{ρ≠σ} [τ:ρ] row ρ), in growth order, with a dense
+  // accumulator over the (k+1)-simplices.
+  const SparseMatrix& B = complex_->boundary(k + 1);
+  const Index rows = complex_->num_simplices(k), cols = complex_->num_simplices(k + 1);
+  std::vector<std::vector<std::pair<int, double>>> row(static_cast<std::size_t>(rows));
+  std::vector<double> acc(static_cast<std::size_t>(cols), 0.0);
+  std::vector<int> touched;
+  for (int sigma : order_[k]) {
+    const int tau = up_[k][sigma];
+    const double e = epsilon_[k][sigma];
+    auto bump = [&](int j, double v) {
+      if (acc[j] == 0.0) touched.push_back(j);
+      acc[j] += v;
+    };
+    bump(tau, e);
+    for (Index i = B.outerIndexPtr()[tau]; i < B.outerIndexPtr()[tau + 1]; ++i) {
+      const int rho = B.innerIndexPtr()[i];
+      if (rho == sigma) continue;
+      for (const auto& [j, v] : row[rho]) bump(j, -e * B.valuePtr()[i] * v);
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (int j : touched) {
+      if (acc[j] != 0.0) row[sigma].emplace_back(j, acc[j]);
+      acc[j] = 0.0;
+    }
+    touched.clear();
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Index r = 0; r < rows; ++r)
+    for (const auto& [j, v] : row[r]) triplets.emplace_back(static_cast<int>(r), j, v);
+  SparseMatrix H(rows, cols);
+  H.setFromTriplets(triplets.begin(), triplets.end());
+  return H;
+}
+
+bool HomotopyOperator::perfect() const {
+  if (critical_[0].size() != 1) return false;
+  for (int k = 1; k <= n_; ++k)
+    if (!critical_[k].empty()) return false;
+  return true;
+}
+
+bool HomotopyOperator::acyclic() const {
+  for (int k = 0; k <= n_; ++k)
+    if (betti_[k] != (k == 0 ? 1 : 0)) return false;
+  return true;
+}
+
+void HomotopyOperator::build_morse_complex() {
+  const SimplicialComplex& K = *complex_;
+  // d on integer cochains: (dx)(τ) = Σ_{ρ ∈ ∂τ} [τ:ρ] x(ρ).
+  auto d = [&](int k, const LongVector& x) {
+    const SparseMatrix& B = K.boundary(k + 1);
+    LongVector y = LongVector::Zero(B.cols());
+    for (Index c = 0; c < B.cols(); ++c)
+      for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i)
+        y[c] += static_cast<long long>(B.valuePtr()[i]) * x[B.innerIndexPtr()[i]];
+    return y;
+  };
+  morse_.assign(n_ + 1, LongMatrix());
+  for (int k = 0; k < n_; ++k) {
+    LongMatrix D(static_cast<Index>(critical_[k + 1].size()), static_cast<Index>(critical_[k].size()));
+    for (Index c = 0; c < D.cols(); ++c) {
+      LongVector e = LongVector::Zero(K.num_simplices(k));
+      e[critical_[k][c]] = 1;
+      // π e = e − dHe − Hde; then d π e restricted to the critical (k+1)-cells.
+      LongVector pe = e - sweep_cocone<long long>(k, d(k, e));
+      if (k > 0) pe -= d(k - 1, sweep_cocone<long long>(k - 1, e));
+      const LongVector dpe = d(k, pe);
+      for (Index r = 0; r < D.rows(); ++r) D(r, c) = dpe[critical_[k + 1][r]];
+    }
+    morse_[k] = D;
+  }
+  betti_.assign(n_ + 1, 0);
+  std::vector<int> rank(n_ + 1, 0);
+  for (int k = 0; k < n_; ++k) rank[k] = morse_[k].size() ? exact_rank(morse_[k]) : 0;
+  for (int k = 0; k <= n_; ++k)
+    betti_[k] = static_cast<int>(critical_[k].size()) - (k < n_ ? rank[k] : 0) - (k > 0 ? rank[k - 1] : 0);
+}
+
+Eigen::VectorXd HomotopyOperator::projection(int k, const Eigen::VectorXd& a) const {
+  const SimplicialComplex& K = *complex_;
+  Eigen::VectorXd p = a;
+  if (k < n_) p -= cocone(k, K.coboundary(k) * a);
+  if (k > 0) p -= K.coboundary(k - 1) * cocone(k - 1, a);
+  return p;
+}
+
+Primitive HomotopyOperator::primitive(const Cochain& alpha) const {
+  const SimplicialComplex& K = *complex_;
+  if (alpha.side() != Side::primal || alpha.degree() < 1)
+    throw InputError("primitive: needs a primal cochain of degree ≥ 1");
+  const int k = alpha.degree() - 1;  // β is a k-cochain
+  const Eigen::VectorXd& a = alpha.values();
+  if (a.size() != K.num_simplices(k + 1)) throw InputError("primitive: the cochain does not fit this complex");
+  const double scale = std::max(a.cwiseAbs().maxCoeff(), 1e-300);
+  if (k + 1 < n_) {
+    const double closed = (K.coboundary(k + 1) * a).cwiseAbs().maxCoeff();
+    if (closed > 1e-9 * scale) {
+      std::ostringstream msg;
+      msg << "primitive: the " << k + 1 << "-cochain is not closed (‖dα‖∞ = " << closed << " against ‖α‖∞ = " << scale
+          << ")";
+      throw InputError(msg.str());
+    }
+  }
+  Primitive out{false, Cochain(K, k, cocone(k, a)), Eigen::VectorXd(), 0.0};
+  const Eigen::VectorXd r = a - K.coboundary(k) * out.beta.values();
+  const auto& up_critical = critical_[k + 1];
+  Eigen::VectorXd b(static_cast<Index>(up_critical.size()));
+  for (Index i = 0; i < b.size(); ++i) b[i] = r[up_critical[i]];
+  out.exact = true;
+  if (b.size() > 0) {
+    // Solve d_M μ = R(α − dHα) on the Morse complex; β += π(Eμ).
+    const Eigen::MatrixXd D = morse_[k].cast<double>();
+    Eigen::VectorXd mu = Eigen::VectorXd::Zero(D.cols());
+    if (D.cols() > 0) mu = D.completeOrthogonalDecomposition().solve(b);
+    const double mismatch = b.size() ? (D * mu - b).cwiseAbs().maxCoeff() : 0.0;
+    out.exact = mismatch <= 1e-9 * std::max(1.0, b.cwiseAbs().maxCoeff());
+    Eigen::VectorXd lift = Eigen::VectorXd::Zero(K.num_simplices(k));
+    for (Index i = 0; i < mu.size(); ++i) lift[critical_[k][i]] = mu[i];
+    out.beta.values() += projection(k, lift);
+    if (!out.exact) {
+      // Class coefficients: b in an orthonormal basis of the Morse cocycles
+      // (ker d_M^{k+1}) orthogonal to the coboundaries (im d_M^k).
+      // (SVDs of empty matrices are avoided: Eigen does not handle them.)
+      auto null_space = [](const Eigen::MatrixXd& M) -> Eigen::MatrixXd {
+        if (M.rows() == 0) return Eigen::MatrixXd::Identity(M.cols(), M.cols());
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+        const Index rank = (svd.singularValues().array() > 1e-9).count();
+        return svd.matrixV().rightCols(M.cols() - rank);
+      };
+      auto range = [](const Eigen::MatrixXd& M) -> Eigen::MatrixXd {
+        if (M.cols() == 0 || M.rows() == 0) return Eigen::MatrixXd::Zero(M.rows(), 0);
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
+        const Index rank = (svd.singularValues().array() > 1e-9).count();
+        return svd.matrixU().leftCols(rank);
+      };
+      Eigen::MatrixXd Z = k + 1 < n_ ? null_space(morse_[k + 1].cast<double>())
+                                     : Eigen::MatrixXd::Identity(b.size(), b.size());
+      const Eigen::MatrixXd U = range(D);
+      if (U.cols() > 0) Z -= U * (U.transpose() * Z);
+      const Eigen::MatrixXd basis = range(Z);
+      out.class_coefficients = basis.transpose() * b;
+    }
+  }
+  out.residual = (K.coboundary(k) * out.beta.values() - a).cwiseAbs().maxCoeff() / scale;
+  return out;
+}
+
+template Eigen::VectorXd HomotopyOperator::sweep_cocone<double>(int, const Eigen::VectorXd&) const;
+template Eigen::VectorXd HomotopyOperator::sweep_cone<double>(int, const Eigen::VectorXd&) const;
+
+}  // namespace dec

@@ -1,0 +1,265 @@
+// The cone / cocone homotopy operator: p∂ + ∂p = I and Hd + dH = I
+// exactly on contractible complexes, I − π elsewhere, Betti numbers,
+// primitives of exact cochains with imperfect matchings.
+
+#include <dec/cochain.hpp>
+#include <dec/generators.hpp>
+#include <dec/homotopy.hpp>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+using namespace dec;
+using LongVector = Eigen::Matrix<long long, Eigen::Dynamic, 1>;
+
+namespace {
+
+LongVector random_longs(Index size, std::mt19937& rng) {
+  std::uniform_int_distribution<int> u(-9, 9);
+  LongVector v(size);
+  for (Index i = 0; i < size; ++i) v[i] = u(rng);
+  return v;
+}
+
+LongVector apply_exact(const SparseMatrix& B, const LongVector& x, bool transpose) {
+  // B (∂) or Bᵀ (d) on integers.
+  LongVector y = LongVector::Zero(transpose ? B.cols() : B.rows());
+  for (Index c = 0; c < B.cols(); ++c)
+    for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i) {
+      const long long v = static_cast<long long>(B.valuePtr()[i]);
+      const int r = B.innerIndexPtr()[i];
+      if (transpose) y[c] += v * x[r]; else y[r] += v * x[c];
+    }
+  return y;
+}
+
+// p∂ + ∂p = I − π on integer chains, with π = 0 except the critical part;
+// checked exactly: the defect is supported on what the critical cells reach.
+// For a perfect matching: exactly I in degrees ≥ 1 and I − [root]Σ in 0.
+void expect_perfect_identities(const SimplicialComplex& K, const HomotopyOperator& H, std::mt19937& rng) {
+  const int n = K.dimension();
+  for (int k = 0; k <= n; ++k) {
+    const LongVector c = random_longs(K.num_simplices(k), rng);
+    LongVector lhs = LongVector::Zero(c.size());
+    if (k < n) lhs += apply_exact(K.boundary(k + 1), H.cone_exact(k, c), false);
+    if (k > 0) lhs += H.cone_exact(k - 1, apply_exact(K.boundary(k), c, false));
+    LongVector expected = c;
+    if (k == 0) expected[H.root()] -= c.sum();
+    ASSERT_EQ((lhs - expected).cwiseAbs().maxCoeff(), 0) << "p∂+∂p, k=" << k;
+  }
+  for (int k = 0; k <= n; ++k) {
+    const LongVector a = random_longs(K.num_simplices(k), rng);
+    LongVector lhs = LongVector::Zero(a.size());
+    if (k < n) lhs += H.cocone_exact(k, apply_exact(K.boundary(k + 1), a, true));
+    if (k > 0) lhs += apply_exact(K.boundary(k), H.cocone_exact(k - 1, a), true);
+    LongVector expected = a;
+    if (k == 0) expected.array() -= a[H.root()];
+    ASSERT_EQ((lhs - expected).cwiseAbs().maxCoeff(), 0) << "Hd+dH, k=" << k;
+  }
+  for (int k = 1; k <= n; ++k) {  // exact data: α = dγ, dHα − α exactly 0
+    const LongVector gamma = random_longs(K.num_simplices(k - 1), rng);
+    const LongVector alpha = apply_exact(K.boundary(k), gamma, true);
+    const LongVector dh = apply_exact(K.boundary(k), H.cocone_exact(k - 1, alpha), true);
+    ASSERT_EQ((dh - alpha).cwiseAbs().maxCoeff(), 0) << "dHα = α, k=" << k;
+  }
+}
+
+std::vector<int> betti(const Mesh& m, MatchingOptions o = {}) {
+  const SimplicialComplex K = m.complex();
+  return HomotopyOperator(K, o).betti_numbers();
+}
+
+}  // namespace
+
+TEST(Homotopy, ContractibleGeneratorsGetPerfectMatchingsAndExactIdentities) {
+  std::mt19937 rng(1);
+  std::vector<Mesh> meshes = {box(3, CubeSplit::example42), box(3, CubeSplit::kuhn)};
+  for (int d = 1; d <= 4; ++d) meshes.push_back(kuhn_grid(d, d == 4 ? 2 : 3));
+  for (const Mesh& m : meshes) {
+    const SimplicialComplex K = m.complex();
+    const HomotopyOperator H(K);
+    EXPECT_TRUE(H.perfect()) << m.source;
+    EXPECT_TRUE(H.acyclic()) << m.source;
+    expect_perfect_identities(K, H, rng);
+  }
+}
+
+TEST(Homotopy, AnyRootAndShuffledQueuesStillGiveTheIdentities) {
+  std::mt19937 rng(2);
+  const SimplicialComplex K = box(3, CubeSplit::example42).complex();
+  int perfect = 0;
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    MatchingOptions o;
+    o.root = static_cast<Index>(seed * 7 % K.num_vertices());
+    o.shuffle_seed = seed;
+    o.retries = 0;
+    const HomotopyOperator H(K, o);
+    EXPECT_TRUE(H.acyclic());
+    if (!H.perfect()) continue;  // greedy collapse may get stuck: covered below
+    ++perfect;
+    EXPECT_EQ(H.root(), o.root);
+    expect_perfect_identities(K, H, rng);
+  }
+  EXPECT_GT(perfect, 0);
+}
+
+TEST(Homotopy, NegativeIncidencesOccurUnderRandomRelabelling) {
+  std::mt19937 rng(3);
+  Mesh m = box(2, CubeSplit::kuhn);
+  std::vector<int> perm(m.vertices.rows());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  PositionMatrix V(m.vertices.rows(), 3);
+  for (Index v = 0; v < V.rows(); ++v) V.row(perm[v]) = m.vertices.row(v);
+  for (Index t = 0; t < m.simplices.rows(); ++t)
+    for (int i = 0; i < 4; ++i) m.simplices(t, i) = perm[m.simplices(t, i)];
+  const SimplicialComplex K(m.simplices, V);
+  MatchingOptions o;
+  o.shuffle_seed = 5;
+  const HomotopyOperator H(K, o);
+  int negative = 0;
+  for (int k = 0; k < 3; ++k)
+    for (int s : H.growth_order(k)) negative += H.incidence(k, s) < 0;
+  EXPECT_GT(negative, 0);
+  if (H.perfect()) expect_perfect_identities(K, H, rng);
+}
+
+TEST(Homotopy, SideConditionsHold) {
+  // H∘H = 0, and Hα vanishes on upper and critical cells.
+  std::mt19937 rng(4);
+  const SimplicialComplex K = hollow_cube(3, 1).complex();
+  const HomotopyOperator H(K);
+  for (int k = 1; k < 3; ++k) {
+    const LongVector a = random_longs(K.num_simplices(k + 1), rng);
+    const LongVector h1 = H.cocone_exact(k, a);
+    EXPECT_EQ(H.cocone_exact(k - 1, h1).cwiseAbs().maxCoeff(), 0) << "HH, k=" << k;
+    for (Index s = 0; s < h1.size(); ++s)
+      if (H.upper_partner(k, s) < 0) ASSERT_EQ(h1[s], 0) << "k=" << k << " s=" << s;
+  }
+}
+
+TEST(Homotopy, ExplicitMatricesAgreeWithTheSweeps) {
+  std::mt19937 rng(6);
+  const SimplicialComplex K = box(2).complex();
+  const HomotopyOperator H(K);
+  for (int k = 0; k < 3; ++k) {
+    const SparseMatrix Hm = H.cocone_matrix(k);
+    EXPECT_GE(Hm.nonZeros(), K.num_simplices(k) - 1);
+    const Eigen::VectorXd a = random_longs(K.num_simplices(k + 1), rng).cast<double>();
+    EXPECT_EQ((Hm * a - H.cocone(k, a)).cwiseAbs().maxCoeff(), 0.0);
+    const Eigen::VectorXd c = random_longs(K.num_simplices(k), rng).cast<double>();
+    EXPECT_EQ((H.cone_matrix(k) * c - H.cone(k, c)).cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
+TEST(Homotopy, BettiNumbersOfNonContractibleComplexes) {
+  EXPECT_EQ(betti(solid_torus(3, 1)), (std::vector<int>{1, 1, 0, 0}));
+  EXPECT_EQ(betti(solid_torus(4, 1, CubeSplit::kuhn)), (std::vector<int>{1, 1, 0, 0}));
+  EXPECT_EQ(betti(hollow_cube(3, 1)), (std::vector<int>{1, 0, 1, 0}));
+  const SimplicialComplex torus = *solid_torus(4, 1).complex().boundary_complex();
+  EXPECT_EQ(HomotopyOperator(torus).betti_numbers(), (std::vector<int>{1, 2, 1}));
+  // A random shuffled collapse may leave extra critical cells; the Betti
+  // numbers from the Morse complex do not change.
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    MatchingOptions o;
+    o.shuffle_seed = seed;
+    o.retries = 0;
+    EXPECT_EQ(betti(hollow_cube(3, 1), o), (std::vector<int>{1, 0, 1, 0})) << seed;
+  }
+}
+
+TEST(Homotopy, ProjectionRankEqualsCriticalCountPerDegree) {
+  for (const Mesh& m : {solid_torus(3, 1), hollow_cube(3, 1, CubeSplit::kuhn)}) {
+    const SimplicialComplex K = m.complex();
+    MatchingOptions o;
+    o.shuffle_seed = 9;
+    o.retries = 0;
+    const HomotopyOperator H(K, o);
+    for (int k = 0; k <= 3; ++k) {
+      const Index size = K.num_simplices(k);
+      Eigen::MatrixXd P(size, size);
+      for (Index j = 0; j < size; ++j) P.col(j) = H.projection(k, Eigen::VectorXd::Unit(size, j));
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(P);
+      lu.setThreshold(1e-9);
+      EXPECT_EQ(lu.rank(), static_cast<Index>(H.critical()[k].size())) << m.source << " k=" << k;
+    }
+  }
+}
+
+TEST(Homotopy, PrimitiveIsCorrectEvenWithABadGrowthOrder) {
+  // A deliberately bad order (top simplices shuffled) forces extra critical
+  // cells on a contractible box; plain Hα is then wrong, the corrected
+  // primitive is not.
+  std::mt19937 rng(7);
+  const SimplicialComplex K = box(3).complex();
+  MatchingOptions o;
+  o.growth_order.resize(K.num_top_simplices());
+  std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
+  std::shuffle(o.growth_order.begin(), o.growth_order.end(), rng);
+  const HomotopyOperator H(K, o);
+  EXPECT_FALSE(H.perfect());
+  EXPECT_TRUE(H.acyclic());
+  double plain_worst = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const Eigen::VectorXd gamma = random_longs(K.num_simplices(k - 1), rng).cast<double>();
+    const Cochain alpha(K, k, K.coboundary(k - 1) * gamma);
+    const Primitive p = H.primitive(alpha);
+    EXPECT_TRUE(p.exact);
+    EXPECT_LT(p.residual, 1e-12) << "k=" << k;
+    const Eigen::VectorXd plain = K.coboundary(k - 1) * H.cocone(k - 1, alpha.values());
+    plain_worst = std::max(plain_worst, (plain - alpha.values()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(plain_worst, 0.5);
+}
+
+TEST(Homotopy, NonExactCocycleGivesItsClassNotAPrimitive) {
+  std::mt19937 rng(8);
+  const SimplicialComplex K = solid_torus(3, 1).complex();
+  const HomotopyOperator H(K);
+  ASSERT_EQ(H.critical()[1].size(), 1u);
+  // π of the critical edge's indicator: a closed 1-cochain generating H^1.
+  const Eigen::VectorXd omega = H.projection(1, Eigen::VectorXd::Unit(K.num_simplices(1), H.critical()[1][0]));
+  EXPECT_EQ((K.coboundary(1) * omega).cwiseAbs().maxCoeff(), 0.0);
+  const Primitive p = H.primitive(Cochain(K, 1, omega));
+  EXPECT_FALSE(p.exact);
+  ASSERT_EQ(p.class_coefficients.size(), 1);
+  EXPECT_GT(std::abs(p.class_coefficients[0]), 0.5);
+  // Adding an exact part changes nothing about the class.
+  const Eigen::VectorXd gamma = random_longs(K.num_simplices(0), rng).cast<double>();
+  const Primitive q = H.primitive(Cochain(K, 1, omega + K.coboundary(0) * gamma));
+  EXPECT_FALSE(q.exact);
+  EXPECT_NEAR(q.class_coefficients[0], p.class_coefficients[0], 1e-9);
+  // An exact cochain on the torus does have a primitive.
+  const Primitive e = H.primitive(Cochain(K, 1, K.coboundary(0) * gamma));
+  EXPECT_TRUE(e.exact);
+  EXPECT_LT(e.residual, 1e-12);
+}
+
+TEST(Homotopy, GeneratorOrderIsAOneRingAugmentation) {
+  // The box's own order (cube by cube) grows it by one-ring cone augmentations.
+  for (CubeSplit split : {CubeSplit::example42, CubeSplit::kuhn}) {
+    const SimplicialComplex K = box(3, split).complex();
+    MatchingOptions o;
+    o.growth_order.resize(K.num_top_simplices());
+    std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
+    const HomotopyOperator H(K, o);
+    EXPECT_TRUE(H.perfect()) << to_string(split);
+    std::mt19937 rng(10);
+    if (H.perfect()) expect_perfect_identities(K, H, rng);
+  }
+}
+
+TEST(HomotopyInput, BadRequestsAreRefused) {
+  const SimplicialComplex K = box(1).complex();
+  MatchingOptions o;
+  o.root = 99;
+  test::expect_input_error([&] { HomotopyOperator H(K, o); }, {"root vertex 99"});
+  o.root = -1;
+  o.growth_order = {0, 1};
+  test::expect_input_error([&] { HomotopyOperator H(K, o); }, {"growth order"});
+  const HomotopyOperator H(K);
+  test::expect_input_error([&] { H.primitive(Cochain(K, 1, Eigen::VectorXd::Unit(K.num_simplices(1), 0))); },
+                           {"not closed"});
+}
