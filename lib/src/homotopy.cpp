@@ -1,6 +1,8 @@
 #include <dec/error.hpp>
 #include <dec/homotopy.hpp>
 
+#include "local_faces.hpp"
+
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
@@ -8,7 +10,9 @@
 #include <cstdlib>
 #include <numeric>
 #include <random>
+#include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 namespace dec {
 namespace {
@@ -126,79 +130,101 @@ HomotopyOperator::HomotopyOperator(const SimplicialComplex& K, const MatchingOpt
 }
 
 void HomotopyOperator::match(Index root, const MatchingOptions& options, std::uint32_t seed) {
+  // Growth by top simplices (DPL Def. 35, one-ring cone augmentation): top
+  // simplices are added one at a time, each pairing its new faces by local
+  // elementary expansions. Everything a step needs is in the top simplex's
+  // own face tables, so the sweep through memory stays local. Automatic
+  // order: breadth-first through shared facets from a top simplex at the
+  // root; a simplex whose new faces do not expand (it meets the grown part
+  // in something other than a collapsible piece of its boundary) is
+  // deferred until a neighbour is added, and only when nothing else can
+  // grow is one added with critical cells.
   const SimplicialComplex& K = *complex_;
+  const Index T = K.num_top_simplices();
   root_ = root;
   up_.assign(n_ + 1, {});
   epsilon_.assign(n_ + 1, {});
   order_.assign(n_ + 1, {});
   critical_.assign(n_ + 1, {});
-  longest_.assign(n_ + 1, 0);
-  std::vector<std::vector<char>> in(n_ + 1);
-  std::vector<std::vector<unsigned char>> missing(n_ + 1);
-  std::vector<Cofaces> cofaces;
+  longest_.clear();
+  std::vector<std::vector<char>> added(n_ + 1);
   for (int k = 0; k <= n_; ++k) {
-    const Index count = K.num_simplices(k);
-    up_[k].assign(static_cast<std::size_t>(count), -1);
-    epsilon_[k].assign(static_cast<std::size_t>(count), 0);
-    in[k].assign(static_cast<std::size_t>(count), 0);
-    missing[k].assign(static_cast<std::size_t>(count), static_cast<unsigned char>(k == 0 ? 0 : k + 1));
-    if (k < n_) cofaces.emplace_back(K.boundary(k + 1), count);
+    const Index cells = K.num_simplices(k);
+    up_[k].assign(static_cast<std::size_t>(cells), -1);
+    epsilon_[k].assign(static_cast<std::size_t>(cells), 0);
+    added[k].assign(static_cast<std::size_t>(cells), 0);
   }
-  std::mt19937 rng(seed);
-  std::vector<std::pair<int, int>> queue;  // candidate upper cells (degree, id), FIFO
-  std::size_t head = 0;
-  auto push = [&](int k, int y) {
-    queue.emplace_back(k, y);
-    if (seed != 0 && queue.size() - head > 1) {  // shuffled: swap with a random pending entry
-      const std::size_t j = head + rng() % (queue.size() - head);
-      std::swap(queue[j], queue.back());
-    }
+  const detail::LocalFaces local(n_);
+  std::vector<IndexMatrixView> faces;
+  for (int k = 0; k <= n_; ++k) faces.push_back(K.top_simplex_faces(k));
+
+  // One step: the new faces of top simplex t, paired greedily (a face τ
+  // with exactly one new facet σ whose own facets are all present); with
+  // `force`, a face left over whose facets are present becomes critical.
+  // Without `force`, nothing is written unless every new face is paired.
+  struct Pair {
+    int k, sigma, tau;
+    signed char epsilon;
   };
-  std::vector<std::vector<int>> free_cells(n_ + 1);  // cells all of whose faces are present
-  auto add = [&](int k, int x) {
-    in[k][x] = 1;
-    if (k == n_) return;
-    cofaces[k].each(x, [&](int y) {
-      const int m = --missing[k + 1][y];
-      if (in[k + 1][y]) return;
-      if (m == 1) {
-        push(k + 1, y);
-      } else if (m == 0) {
-        free_cells[k + 1].push_back(y);
-        if (k + 2 <= n_)
-          cofaces[k + 1].each(y, [&](int z) {
-            if (!in[k + 2][z] && missing[k + 2][z] == 1) push(k + 2, z);
-          });
-      }
-    });
-  };
-  // Pair upper cell y (degree j) with its one missing face, if that face
-  // is free; an elementary expansion.
-  auto try_pair = [&](int j, int y) {
-    if (in[j][y] || missing[j][y] != 1) return false;
-    const SparseMatrix& B = K.boundary(j);
-    for (Index i = B.outerIndexPtr()[y]; i < B.outerIndexPtr()[y + 1]; ++i) {
-      const int sigma = B.innerIndexPtr()[i];
-      if (in[j - 1][sigma]) continue;
-      if (missing[j - 1][sigma] != 0) return false;
-      up_[j - 1][sigma] = y;
-      epsilon_[j - 1][sigma] = static_cast<signed char>(B.valuePtr()[i]);
-      order_[j - 1].push_back(sigma);
-      add(j - 1, sigma);
-      add(j, y);
+  std::vector<Pair> pairs;
+  std::vector<std::vector<char>> fresh(n_ + 1);
+  for (int k = 0; k <= n_; ++k) fresh[k].resize(static_cast<std::size_t>(local.count(k)));
+  auto grow = [&](Index t, bool force) {
+    int left = 0;
+    for (int k = 0; k <= n_; ++k)
+      for (int c = 0; c < local.count(k); ++c) left += fresh[k][c] = !added[k][faces[k](t, c)];
+    pairs.clear();
+    auto facets_present = [&](int k, int c) {
+      for (int i = 0; i <= k && k > 0; ++i)
+        if (fresh[k - 1][local.drop(k, c, i)]) return false;
       return true;
+    };
+    std::vector<std::pair<int, int>> criticals;
+    while (left > 0) {
+      bool progress = false;
+      for (int j = 1; j <= n_; ++j)  // passes until nothing pairs (one or two on meshes)
+        for (int c = 0; c < local.count(j); ++c) {
+          if (!fresh[j][c]) continue;
+          int only = -1, count = 0;
+          for (int i = 0; i <= j; ++i)
+            if (fresh[j - 1][local.drop(j, c, i)]) only = i, ++count;
+          if (count != 1) continue;
+          const int d = local.drop(j, c, only);
+          if (!facets_present(j - 1, d)) continue;
+          pairs.push_back({j - 1, faces[j - 1](t, d), faces[j](t, c), static_cast<signed char>(only % 2 ? -1 : 1)});
+          fresh[j - 1][d] = fresh[j][c] = 0;
+          left -= 2;
+          progress = true;
+        }
+      if (progress) continue;
+      if (!force) return false;
+      for (int k = 0; k <= n_ && !progress; ++k)
+        for (int c = 0; c < local.count(k) && !progress; ++c)
+          if (fresh[k][c] && facets_present(k, c)) {
+            criticals.emplace_back(k, faces[k](t, c));
+            pairs.push_back({-1, 0, 0, 0});  // keeps the order of criticals among pairs
+            fresh[k][c] = 0;
+            --left;
+            progress = true;
+          }
     }
-    return false;
-  };
-  auto make_critical = [&](int k, int x) {
-    critical_[k].push_back(x);
-    add(k, x);
+    std::size_t next_critical = 0;
+    for (const Pair& p : pairs) {
+      if (p.k < 0) {
+        const auto [k, x] = criticals[next_critical++];
+        critical_[k].push_back(x);
+        added[k][x] = 1;
+        continue;
+      }
+      up_[p.k][p.sigma] = p.tau;
+      epsilon_[p.k][p.sigma] = p.epsilon;
+      order_[p.k].push_back(p.sigma);
+      added[p.k][p.sigma] = added[p.k + 1][p.tau] = 1;
+    }
+    return true;
   };
 
   if (!options.growth_order.empty()) {
-    // DPL one-ring cone augmentation: add top simplices in the given order,
-    // pairing the new faces of each by local expansions.
-    const Index T = K.num_top_simplices();
     std::vector<char> seen(static_cast<std::size_t>(T), 0);
     if (static_cast<Index>(options.growth_order.size()) != T)
       throw InputError("homotopy: the growth order must list every top simplex once");
@@ -206,61 +232,101 @@ void HomotopyOperator::match(Index root, const MatchingOptions& options, std::ui
       if (t < 0 || t >= T || seen[t]) throw InputError("homotopy: the growth order must list every top simplex once");
       seen[t] = 1;
     }
-    std::vector<IndexMatrixView> faces;
-    for (int k = 0; k <= n_; ++k) faces.push_back(K.top_simplex_faces(k));
-    for (int t : options.growth_order) {
-      while (true) {
-        bool progress = false;
-        for (int j = 1; j <= n_ && !progress; ++j)
-          for (Index c = 0; c < faces[j].cols() && !progress; ++c) progress = try_pair(j, faces[j](t, c));
-        if (progress) continue;
-        // Nothing pairs: the lowest new face becomes critical (the root, for
-        // the first simplex; any other one means the order is no augmentation).
-        for (int k = 0; k <= n_ && !progress; ++k)
-          for (Index c = 0; c < faces[k].cols() && !progress; ++c) {
-            const int x = faces[k](t, c);
-            if (!in[k][x] && missing[k][x] == 0) make_critical(k, x), progress = true;
-          }
-        if (!progress) break;  // every face of t is present
-      }
-      queue.clear(), head = 0;
-    }
+    for (int t : options.growth_order) grow(t, true);
     root_ = critical_[0].empty() ? -1 : critical_[0][0];
   } else {
-    for (int v = static_cast<int>(K.num_vertices()) - 1; v >= 0; --v) free_cells[0].push_back(v);
-    make_critical(0, static_cast<int>(root));
-    std::vector<Index> added(n_ + 1, 0);
+    // Neighbours through facets: the top simplices of each facet (CSR).
+    const IndexMatrixView facets = faces[n_ > 0 ? n_ - 1 : 0];
+    const Index F = n_ > 0 ? K.num_simplices(n_ - 1) : 0;
+    std::vector<int> offset(static_cast<std::size_t>(F) + 1, 0), tops;
+    if (n_ > 0) {
+      for (Index i = 0; i < facets.size(); ++i) ++offset[facets.data()[i] + 1];
+      for (Index f = 0; f < F; ++f) offset[f + 1] += offset[f];
+      tops.resize(static_cast<std::size_t>(facets.size()));
+      std::vector<int> fill(offset.begin(), offset.end() - 1);
+      for (Index t = 0; t < T; ++t)
+        for (Index j = 0; j < facets.cols(); ++j) tops[fill[facets(t, j)]++] = static_cast<int>(t);
+    }
+    std::vector<char> grown(static_cast<std::size_t>(T), 0);
+    std::vector<int> queue, deferred;
+    std::size_t head = 0;
+    std::mt19937 rng(seed);
+    auto push = [&](int t) {
+      queue.push_back(t);
+      if (seed != 0 && queue.size() - head > 1) std::swap(queue[head + rng() % (queue.size() - head)], queue.back());
+    };
+    auto neighbours = [&](int t) {
+      if (n_ == 0) return;
+      for (Index j = 0; j < facets.cols(); ++j) {
+        const int f = facets(t, j);
+        for (int i = offset[f]; i < offset[f + 1]; ++i)
+          if (!grown[tops[i]]) push(tops[i]);
+      }
+    };
+    // The first top simplex: one containing the root, which becomes its
+    // critical vertex.
+    Index first = -1;
+    for (Index t = 0; t < T && first < 0; ++t)
+      for (int c = 0; c <= n_; ++c)
+        if (faces[0](t, c) == root) first = t;
+    critical_[0].push_back(static_cast<int>(root));
+    added[0][root] = 1;
+    grow(first, true);
+    grown[first] = 1;
+    neighbours(static_cast<int>(first));
+    Index scan = 0;
     while (true) {
       while (head < queue.size()) {
-        const auto [j, y] = queue[head++];
-        try_pair(j, y);
-      }
-      // Stuck: the lowest-degree free cell not yet added becomes critical.
-      bool found = false;
-      for (int k = 0; k <= n_ && !found; ++k)
-        while (!free_cells[k].empty() && !found) {
-          const int x = free_cells[k].back();
-          free_cells[k].pop_back();
-          if (!in[k][x]) make_critical(k, x), found = true;
+        const int t = queue[head++];
+        if (grown[t]) continue;
+        if (grow(t, false)) {
+          grown[t] = 1;
+          neighbours(t);
+        } else {
+          deferred.push_back(t);
         }
-      if (!found) break;
+      }
+      queue.clear(), head = 0;
+      // Nothing grows without critical cells: force a deferred simplex (one
+      // touching the grown part), else start a new component.
+      int t = -1;
+      while (!deferred.empty() && t < 0) {
+        if (!grown[deferred.back()]) t = deferred.back();
+        deferred.pop_back();
+      }
+      while (t < 0 && scan < T) {
+        if (!grown[scan]) t = static_cast<int>(scan);
+        ++scan;
+      }
+      if (t < 0) break;
+      grow(t, true);
+      grown[t] = 1;
+      neighbours(t);
     }
   }
   for (auto& c : critical_) std::sort(c.begin(), c.end());
+}
 
-  // Longest gradient path per degree: the depth of the sweep's recursion.
-  for (int k = 0; k < n_; ++k) {
-    std::vector<int> depth(up_[k].size(), 0);
-    const SparseMatrix& B = K.boundary(k + 1);
-    for (int sigma : order_[k]) {
-      const int tau = up_[k][sigma];
-      int d = 0;
-      for (Index i = B.outerIndexPtr()[tau]; i < B.outerIndexPtr()[tau + 1]; ++i)
-        if (B.innerIndexPtr()[i] != sigma) d = std::max(d, depth[B.innerIndexPtr()[i]]);
-      depth[sigma] = d + 1;
-      longest_[k] = std::max(longest_[k], d + 1);
+int HomotopyOperator::longest_path(int k) const {
+  if (k < 0 || k >= n_) throw InputError("longest_path: degree out of range");
+  std::lock_guard<std::mutex> lock(*longest_mutex_);
+  if (longest_.empty()) {
+    // The depth of the sweep's recursion: 1 + the deepest other facet.
+    longest_.assign(n_ + 1, 0);
+    for (int j = 0; j < n_; ++j) {
+      std::vector<int> depth(up_[j].size(), 0);
+      const SparseMatrix& B = complex_->boundary(j + 1);
+      for (int sigma : order_[j]) {
+        const int tau = up_[j][sigma];
+        int d = 0;
+        for (Index i = B.outerIndexPtr()[tau]; i < B.outerIndexPtr()[tau + 1]; ++i)
+          if (B.innerIndexPtr()[i] != sigma) d = std::max(d, depth[B.innerIndexPtr()[i]]);
+        depth[sigma] = d + 1;
+        longest_[j] = std::max(longest_[j], d + 1);
+      }
     }
   }
+  return longest_[k];
 }
 
 template <class S>

@@ -33,6 +33,8 @@
 #include <dec/complex.hpp>
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace dec {
@@ -90,7 +92,8 @@ class HomotopyOperator {
   const std::vector<int>& growth_order(int k) const { return order_[k]; }
   /// Longest gradient path met by the sweep in degree k (the number of
   /// dependent steps behind one value of H on (k+1)-cochains).
-  int longest_path(int k) const { return longest_[k]; }
+  /// Computed on first request.
+  int longest_path(int k) const;
 
   /// H: C^{k+1} → C^k applied to the values of a (k+1)-cochain (0 ≤ k < n).
   Eigen::VectorXd cocone(int k, const Eigen::VectorXd& alpha) const;
@@ -140,7 +143,8 @@ class HomotopyOperator {
   std::vector<std::vector<signed char>> epsilon_;    // [k][σ]: [τ : σ]
   std::vector<std::vector<int>> order_;              // [k]: lower k-cells in growth order
   std::vector<std::vector<int>> critical_;           // [k]
-  std::vector<int> longest_;                         // [k]
+  mutable std::vector<int> longest_;                 // [k], on request
+  std::shared_ptr<std::mutex> longest_mutex_ = std::make_shared<std::mutex>();
   std::vector<Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>> morse_;  // [k]
   std::vector<int> betti_;
 };
