@@ -12,6 +12,8 @@ option(DEC_BUILD_APPS "Build the dec command-line program" ON)
 option(DEC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DEC_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 
+include(GNUInstallDirs)
+
 # Optional components. Each defaults to ON when its Debian package is
 # installed; set it OFF to build without it, ON to require it.
 include(cmake/DecOptionalComponent.cmake)

@@ -1,6 +1,6 @@
 // `dec demo`: build a tetrahedralised cube (no input file) and verify the
-// exact identities of the combinatorial calculus on it. Later issues add
-// their checks here.
+// exact identities of the combinatorial calculus and of the homotopy
+// operator on it (what `dec verify` checks, plus what only holds on the box).
 
 #include "commands.hpp"
 
@@ -17,44 +17,10 @@
 namespace dec::cli {
 namespace {
 
-struct Check {
-  std::string name;
-  bool passed;
-  std::string detail;
-};
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-Eigen::VectorXd random_integers(Index size, std::mt19937& rng) {
-  std::uniform_int_distribution<int> u(-1000, 1000);
-  Eigen::VectorXd v(size);
-  for (Index i = 0; i < size; ++i) v[i] = u(rng);
-  return v;
-}
-
-std::vector<Check> verify(const SimplicialComplex& K) {
+// The checks that only hold on the built-in box.
+std::vector<Check> verify_box(const SimplicialComplex& K) {
   std::vector<Check> checks;
   const int n = K.dimension();
-  std::mt19937 rng(42);
-
-  for (int k = 0; k + 2 <= n; ++k) {
-    // d_{k+1} d_k α on random integer α: every entry must be exactly 0.
-    const Eigen::VectorXd a = random_integers(K.num_simplices(k), rng);
-    const Eigen::VectorXd dda = K.coboundary(k + 1) * (K.coboundary(k) * a);
-    const double worst = dda.cwiseAbs().maxCoeff();
-    std::ostringstream detail;
-    detail << "max |d d a| = " << worst << " on random integer a";
-    checks.push_back({"d" + std::to_string(k + 1) + " d" + std::to_string(k) + " = 0", worst == 0.0, detail.str()});
-  }
-  for (int k = 0; k < n; ++k) {
-    const Cochain alpha(K, k, random_integers(K.num_simplices(k), rng));
-    const Chain c(K, k + 1, random_integers(K.num_simplices(k + 1), rng));
-    const double lhs = pairing(exterior_derivative(K, alpha), c), rhs = pairing(alpha, boundary(K, c));
-    checks.push_back({"Stokes <d a, c> = <a, del c> in degree " + std::to_string(k), lhs == rhs,
-                      std::to_string(static_cast<long long>(lhs)) + " = " + std::to_string(static_cast<long long>(rhs))});
-  }
   const long long chi = K.euler_characteristic();
   checks.push_back({"Euler characteristic of the ball is 1", chi == 1, "chi = " + std::to_string(chi)});
 
@@ -115,20 +81,20 @@ Run add_demo(CLI::App& app) {
     for (int k = 1; k <= K.dimension(); ++k) K.boundary(k);
     const double build = seconds_since(start);
     const auto checked = std::chrono::steady_clock::now();
-    const std::vector<Check> checks = verify(K);
+    std::vector<Check> checks = verify_calculus(K, 42);
+    for (Check& c : verify_box(K)) checks.push_back(std::move(c));
+    const nlohmann::json homotopy = verify_homotopy(K, MatchingOptions{}, 42, checks);
     const double verify_time = seconds_since(checked);
     bool all = true;
     for (const Check& c : checks) all = all && c.passed;
     if (o->json) {
-      nlohmann::json list = nlohmann::json::array();
-      for (const Check& c : checks) list.push_back({{"name", c.name}, {"passed", c.passed}, {"detail", c.detail}});
       print_json({{"schema", schema}, {"command", "demo"}, {"mesh", mesh.source}, {"complex", describe_complex(K)},
-                  {"checks", list}, {"passed", all},
+                  {"homotopy", homotopy}, {"checks", to_json(checks)}, {"passed", all},
                   {"seconds", {{"build", build}, {"verify", verify_time}}}});
     } else {
       std::cout << "dec demo: " << mesh.source << ", " << K.num_vertices() << " vertices, "
                 << K.num_top_simplices() << " tetrahedra (built with all boundary operators in " << build << " s)\n";
-      for (const Check& c : checks) std::cout << (c.passed ? "  ok    " : "  FAIL  ") << c.name << "  (" << c.detail << ")\n";
+      print_checks(checks);
       std::cout << (all ? "all checks passed" : "SOME CHECKS FAILED") << " in " << verify_time << " s\n";
     }
     return all ? 0 : 1;

@@ -4,13 +4,16 @@
 // as text or, with --json, as one JSON document (docs/cli-json.md).
 
 #include <dec/complex.hpp>
+#include <dec/homotopy.hpp>
 #include <dec/mesh.hpp>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace dec::cli {
 
@@ -23,6 +26,28 @@ using Run = std::function<int()>;
 Run add_info(CLI::App& app);
 Run add_generate(CLI::App& app);
 Run add_demo(CLI::App& app);
+Run add_verify(CLI::App& app);
+
+/// One verified property: its name, whether it held, and the figures.
+struct Check {
+  std::string name;
+  bool passed;
+  std::string detail;
+};
+nlohmann::json to_json(const std::vector<Check>& checks);
+/// "  ok    name  (detail)" lines.
+void print_checks(const std::vector<Check>& checks);
+
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+/// The exact identities of the combinatorial calculus: d∘d = 0 and Stokes
+/// in every degree, on random integer data.
+std::vector<Check> verify_calculus(const SimplicialComplex& complex, unsigned seed);
+
+/// The homotopy operator's identities and residuals (docs/cli-json.md,
+/// "verify"): appends its checks, returns the "homotopy" object.
+nlohmann::json verify_homotopy(const SimplicialComplex& complex, const MatchingOptions& options, unsigned seed,
+                               std::vector<Check>& checks);
 
 /// The topology summary shared by `info` and `demo` (docs/cli-json.md,
 /// "complex" object).

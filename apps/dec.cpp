@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const auto info = dec::cli::add_info(app);
   const auto generate = dec::cli::add_generate(app);
   const auto demo = dec::cli::add_demo(app);
+  const auto verify = dec::cli::add_verify(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "info") return info();
       if (sub->get_name() == "generate") return generate();
       if (sub->get_name() == "demo") return demo();
+      if (sub->get_name() == "verify") return verify();
     }
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";

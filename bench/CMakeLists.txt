@@ -3,3 +3,5 @@
 # run.
 add_executable(bench_build bench_build.cpp)
 target_link_libraries(bench_build PRIVATE dec::dec)
+add_executable(bench_homotopy bench_homotopy.cpp)
+target_link_libraries(bench_homotopy PRIVATE dec::dec)

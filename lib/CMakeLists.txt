@@ -1,4 +1,6 @@
 # The core library: needs Eigen only.
+include(CMakePackageConfigHelpers)
+
 add_library(dec
   src/complex.cpp
   src/local_faces.cpp
@@ -6,6 +8,8 @@ add_library(dec
   src/cochain.cpp
   src/mesh.cpp
   src/generators.cpp
+  src/examples.cpp
+  src/refine.cpp
   src/de_rham.cpp
   src/homotopy.cpp
   src/io/medit.cpp
@@ -14,8 +18,58 @@ add_library(dec
 add_library(dec::dec ALIAS dec)
 target_include_directories(dec PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dec PUBLIC Eigen3::Eigen)
 target_compile_features(dec PUBLIC cxx_std_17)
 target_compile_options(dec PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(dec PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Static by default; BUILD_SHARED_LIBS=ON builds libdec.so.MAJOR.MINOR
+# (0.x: the ABI may change with every minor version), default visibility.
+set_target_properties(dec PROPERTIES
+  VERSION ${dec_VERSION}
+  SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR}
+  WINDOWS_EXPORT_ALL_SYMBOLS ON)
+
+# <dec/version.hpp>: version and built components, generated into the
+# build tree (never the source tree) and installed with the headers.
+foreach(_c CGAL ASSIMP SUITESPARSE)
+  if(DEC_WITH_${_c})
+    set(DEC_WITH_${_c}_BOOL ON)
+  else()
+    set(DEC_WITH_${_c}_BOOL OFF)
+  endif()
+endforeach()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
+  ${PROJECT_BINARY_DIR}/include/dec/version.hpp @ONLY)
+
+# Installation and the exported package: find_package(dec) + dec::dec
+# (README "Using dec from your CMake project").
+set(DEC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/dec)
+install(TARGETS dec EXPORT decTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/dec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/include/dec/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dec)
+install(EXPORT decTargets NAMESPACE dec:: FILE decTargets.cmake
+  DESTINATION ${DEC_INSTALL_CMAKEDIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/decConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/decConfig.cmake
+  INSTALL_DESTINATION ${DEC_INSTALL_CMAKEDIR})
+if(dec_VERSION_MAJOR EQUAL 0)
+  set(_dec_compat SameMinorVersion)  # 0.x: minor versions may break the API
+else()
+  set(_dec_compat SameMajorVersion)
+endif()
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/decConfigVersion.cmake
+  VERSION ${dec_VERSION} COMPATIBILITY ${_dec_compat})
+install(FILES ${PROJECT_BINARY_DIR}/decConfig.cmake ${PROJECT_BINARY_DIR}/decConfigVersion.cmake
+  DESTINATION ${DEC_INSTALL_CMAKEDIR})
+if(DEC_WITH_SUITESPARSE)
+  # decConfig.cmake finds SuiteSparse with this module (no upstream config).
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindSuiteSparse.cmake
+    DESTINATION ${DEC_INSTALL_CMAKEDIR})
+endif()

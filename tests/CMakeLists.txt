@@ -19,6 +19,8 @@ dec_add_test(test_cochain test_cochain.cpp)
 dec_add_test(test_generators test_generators.cpp)
 dec_add_test(test_medit test_medit.cpp)
 dec_add_test(test_mesh test_mesh.cpp)
+dec_add_test(test_examples test_examples.cpp)
+dec_add_test(test_refine test_refine.cpp)
 dec_add_test(test_de_rham test_de_rham.cpp)
 dec_add_test(test_homotopy test_homotopy.cpp)
 # White-box test of an internal piece of the library.
@@ -35,3 +37,40 @@ if(TARGET dec_cli)
   add_dependencies(test_cli dec_cli)
   gtest_discover_tests(test_cli PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 endif()
+
+# The examples of docs/api.md compile and run as tests.
+foreach(example tour files)
+  add_executable(doc_${example} ${PROJECT_SOURCE_DIR}/docs/examples/${example}.cpp)
+  target_link_libraries(doc_${example} PRIVATE dec::dec)
+  add_test(NAME doc_${example} COMMAND doc_${example})
+  set_tests_properties(doc_${example} PROPERTIES LABELS docs)
+endforeach()
+set_tests_properties(doc_files PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# --- The installed package (tests/consumer, README "Using dec from your
+# CMake project"): install this build tree into a scratch prefix, then
+# build and run a separate project that uses find_package(dec) and
+# dec::dec; also check that requiring a component that was not built (or
+# does not exist) or an incompatible version fails at configure time.
+# Runs after the build, as ctest does; label "package".
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/consumer_args.cmake @ONLY CONTENT [[
+set(DEC_BUILD_DIR "@PROJECT_BINARY_DIR@")
+set(DEC_CONSUMER_SRC "@CMAKE_CURRENT_SOURCE_DIR@/consumer")
+set(WORK_DIR "@CMAKE_CURRENT_BINARY_DIR@/consumer_work")
+set(DEC_VERSION "@dec_VERSION@")
+set(DEC_WITH_CGAL "@DEC_WITH_CGAL@")
+set(GENERATOR "@CMAKE_GENERATOR@")
+set(CXX_COMPILER "@CMAKE_CXX_COMPILER@")
+set(PREFIX_PATH "@CMAKE_PREFIX_PATH@")
+set(EIGEN3_DIR "@Eigen3_DIR@")
+]])
+get_property(_dec_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(_dec_multi_config)
+  set(_dec_config_arg -DCONFIG=$<CONFIG>)
+else()
+  set(_dec_config_arg)
+endif()
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DARGS=${CMAKE_CURRENT_BINARY_DIR}/consumer_args.cmake ${_dec_config_arg}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300 RUN_SERIAL TRUE)

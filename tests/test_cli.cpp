@@ -315,3 +315,53 @@ TEST(CliUsage, WallIsRefusedForACube) {
   EXPECT_NE(r.err.find("--wall applies to"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(temp_path("wall.mesh")));
 }
+
+// --- verify ------------------------------------------------------------------
+
+TEST(CliVerify, ContractibleBoxHasAPerfectMatchingAndAllIdentities) {
+  const std::string path = temp_path("verify_cube.mesh");
+  run_json({"generate", "cube", "--n", "3", "-o", path, "--json"}, "generate");
+  const Result r = run({"verify", path, "--json"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const json v = json::parse(r.out);
+  EXPECT_EQ(at(v, "/command"), "verify");
+  EXPECT_EQ(at(v, "/passed"), true);
+  EXPECT_EQ(at(v, "/homotopy/contractible"), true);
+  EXPECT_EQ(at(v, "/homotopy/perfect_matching"), true);
+  EXPECT_EQ(at(v, "/homotopy/critical"), json({1, 0, 0, 0}));
+  EXPECT_EQ(at(v, "/homotopy/betti"), json({1, 0, 0, 0}));
+  for (const auto& c : at(v, "/checks")) EXPECT_EQ(c["passed"], true) << c.dump();
+  for (const auto& res : at(v, "/homotopy/residuals/exactness")) EXPECT_LT(res.get<double>(), 1e-12);
+  fs::remove(path);
+}
+
+TEST(CliVerify, NonContractibleMeshesAreAFindingNotAFailure) {
+  for (const auto& [shape, betti] : std::vector<std::pair<std::string, json>>{{"solid-torus", json({1, 1, 0, 0})},
+                                                                              {"hollow-cube", json({1, 0, 1, 0})}}) {
+    const std::string path = temp_path("verify_" + shape + ".mesh");
+    run_json({"generate", shape, "--n", "3", "-o", path, "--json"}, "generate");
+    const Result r = run({"verify", path, "--json"});
+    EXPECT_EQ(r.status, 0) << shape << ": " << r.err;
+    const json v = json::parse(r.out);
+    EXPECT_EQ(at(v, "/homotopy/contractible"), false) << shape;
+    EXPECT_EQ(at(v, "/homotopy/betti"), betti) << shape;
+    EXPECT_EQ(at(v, "/passed"), true) << shape;
+    fs::remove(path);
+  }
+}
+
+TEST(CliVerify, DemoRunsTheHomotopyChecks) {
+  const Result r = run({"demo", "--n", "2", "--json"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const json v = json::parse(r.out);
+  EXPECT_EQ(at(v, "/homotopy/contractible"), true);
+  EXPECT_EQ(at(v, "/passed"), true);
+}
+
+TEST(CliVerify, BadFileIsOneLineError) {
+  const Result r = run({"verify", temp_path("does-not-exist.mesh")});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("does-not-exist.mesh"), std::string::npos);
+  EXPECT_TRUE(r.out.empty());
+}

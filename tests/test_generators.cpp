@@ -12,12 +12,7 @@ using namespace dec;
 
 namespace {
 
-double signed_volume(const Mesh& m, Index t) {
-  const int d = m.dimension();
-  Eigen::MatrixXd e(d, d);
-  for (int i = 0; i < d; ++i) e.row(i) = m.vertices.row(m.simplices(t, i + 1)) - m.vertices.row(m.simplices(t, 0));
-  return e.determinant();
-}
+double signed_volume(const Mesh& m, Index t) { return test::signed_volume_times_factorial(m, t); }
 
 // How many tetrahedra of `m` contain point p (barycentric coordinates ≥ 0).
 int cover_count(const Mesh& m, const Eigen::Vector3d& p) {

@@ -3,6 +3,9 @@
 
 #include <dec/complex.hpp>
 #include <dec/error.hpp>
+#include <dec/mesh.hpp>
+
+#include <Eigen/LU>
 
 #include <gtest/gtest.h>
 
@@ -56,6 +59,15 @@ bool exactly_zero(const M& m) {
     for (typename M::InnerIterator it(m, k); it; ++it)
       if (it.value() != 0.0) return false;
   return true;
+}
+
+/// d! times the signed volume of top simplex t of a d-mesh in R^d (the
+/// determinant of its edge vectors from the first vertex).
+inline double signed_volume_times_factorial(const Mesh& m, Index t) {
+  const int d = m.dimension();
+  Eigen::MatrixXd e(d, d);
+  for (int i = 0; i < d; ++i) e.row(i) = m.vertices.row(m.simplices(t, i + 1)) - m.vertices.row(m.simplices(t, 0));
+  return e.determinant();
 }
 
 }  // namespace dec::test

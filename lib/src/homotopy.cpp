@@ -41,7 +41,7 @@ struct Cofaces {
 // Rank over Q of a small integer matrix: fraction-free (Bareiss)
 // elimination in 128-bit integers, exact.
 int exact_rank(LongMatrix m) {
-  using Wide = __int128;
+  __extension__ typedef __int128 Wide;  // GCC/Clang extension: exact products of 64-bit entries
   const Index rows = m.rows(), cols = m.cols();
   std::vector<std::vector<Wide>> a(rows, std::vector<Wide>(cols));
   for (Index r = 0; r < rows; ++r)

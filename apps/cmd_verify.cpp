@@ -1,0 +1,230 @@
+// `dec verify MESH`: the exact identities (d∘d = 0, Stokes, p∂ + ∂p = I)
+// in integer arithmetic, and the floating-point residuals of the cocone
+// (Hd + dH = I, dHα = α), with the critical cells, Betti numbers and
+// timings. A non-contractible mesh is a finding, not a failure.
+
+#include "commands.hpp"
+
+#include <dec/cochain.hpp>
+#include <dec/io/mesh_io.hpp>
+
+#include <iostream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+namespace dec::cli {
+
+using LongVector = Eigen::Matrix<long long, Eigen::Dynamic, 1>;
+
+nlohmann::json to_json(const std::vector<Check>& checks) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Check& c : checks) list.push_back({{"name", c.name}, {"passed", c.passed}, {"detail", c.detail}});
+  return list;
+}
+
+void print_checks(const std::vector<Check>& checks) {
+  for (const Check& c : checks) std::cout << (c.passed ? "  ok    " : "  FAIL  ") << c.name << "  (" << c.detail << ")\n";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+namespace {
+
+template <class V>
+V random_integers(Index size, std::mt19937& rng, int bound) {
+  std::uniform_int_distribution<int> u(-bound, bound);
+  V v(size);
+  for (Index i = 0; i < size; ++i) v[i] = u(rng);
+  return v;
+}
+
+Eigen::VectorXd random_reals(Index size, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd v(size);
+  for (Index i = 0; i < size; ++i) v[i] = u(rng);
+  return v;
+}
+
+// ∂ (or d = ∂ᵀ) applied in integers.
+LongVector apply(const SparseMatrix& B, const LongVector& x, bool transpose) {
+  LongVector y = LongVector::Zero(transpose ? B.cols() : B.rows());
+  for (Index c = 0; c < B.cols(); ++c)
+    for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i) {
+      const long long v = static_cast<long long>(B.valuePtr()[i]);
+      if (transpose) y[c] += v * x[B.innerIndexPtr()[i]]; else y[B.innerIndexPtr()[i]] += v * x[c];
+    }
+  return y;
+}
+
+std::string figure(double x) {
+  std::ostringstream s;
+  s.precision(3);
+  s << x;
+  return s.str();
+}
+
+double relative(const Eigen::VectorXd& residual, const Eigen::VectorXd& scale) {
+  return residual.cwiseAbs().maxCoeff() / std::max(scale.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+}
+
+}  // namespace
+
+std::vector<Check> verify_calculus(const SimplicialComplex& K, unsigned seed) {
+  std::vector<Check> checks;
+  const int n = K.dimension();
+  std::mt19937 rng(seed);
+  for (int k = 0; k + 2 <= n; ++k) {
+    // d_{k+1} d_k a on random integer a: every entry exactly 0.
+    const LongVector a = random_integers<LongVector>(K.num_simplices(k), rng, 1000);
+    const LongVector dda = apply(K.boundary(k + 2), apply(K.boundary(k + 1), a, true), true);
+    const long long worst = dda.cwiseAbs().maxCoeff();
+    checks.push_back({"d" + std::to_string(k + 1) + " d" + std::to_string(k) + " = 0", worst == 0,
+                      "max |d d a| = " + std::to_string(worst) + " on random integer a"});
+  }
+  for (int k = 0; k < n; ++k) {
+    const Cochain alpha(K, k, random_integers<Eigen::VectorXd>(K.num_simplices(k), rng, 1000));
+    const Chain c(K, k + 1, random_integers<Eigen::VectorXd>(K.num_simplices(k + 1), rng, 1000));
+    const double lhs = pairing(exterior_derivative(K, alpha), c), rhs = pairing(alpha, boundary(K, c));
+    checks.push_back({"Stokes <d a, c> = <a, del c> in degree " + std::to_string(k), lhs == rhs,
+                      std::to_string(static_cast<long long>(lhs)) + " = " + std::to_string(static_cast<long long>(rhs))});
+  }
+  return checks;
+}
+
+nlohmann::json verify_homotopy(const SimplicialComplex& K, const MatchingOptions& options, unsigned seed,
+                               std::vector<Check>& checks) {
+  const int n = K.dimension();
+  std::mt19937 rng(seed);
+  auto start = std::chrono::steady_clock::now();
+  const HomotopyOperator H(K, options);
+  const double matching_s = seconds_since(start);
+  nlohmann::json j;
+  std::vector<std::size_t> critical;
+  for (const auto& c : H.critical()) critical.push_back(c.size());
+  std::vector<int> longest;
+  for (int k = 0; k < n; ++k) longest.push_back(H.longest_path(k));
+  j["root"] = H.root();
+  j["perfect_matching"] = H.perfect();
+  j["contractible"] = H.acyclic();
+  j["attempts"] = H.attempts();
+  j["critical"] = critical;
+  j["betti"] = H.betti_numbers();
+  j["longest_path"] = longest;
+
+  // Exact: p∂ + ∂p = I (degree 0: I minus the augmentation onto the root)
+  // on random integer chains, matrix-free. With extra critical cells the
+  // identity is I − π instead; then π = π² and dπ = πd are checked.
+  if (H.perfect()) {
+    for (int k = 0; k <= n; ++k) {
+      const LongVector c = random_integers<LongVector>(K.num_simplices(k), rng, 9);
+      LongVector lhs = LongVector::Zero(c.size());
+      if (k < n) lhs += apply(K.boundary(k + 1), H.cone_exact(k, c), false);
+      if (k > 0) lhs += H.cone_exact(k - 1, apply(K.boundary(k), c, false));
+      LongVector expected = c;
+      if (k == 0) expected[H.root()] -= c.sum();
+      const long long defect = (lhs - expected).cwiseAbs().maxCoeff();
+      checks.push_back({"p del + del p = I in degree " + std::to_string(k), defect == 0,
+                        "max defect " + std::to_string(defect) + " on random integer chains"});
+    }
+  } else {
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::VectorXd a = random_integers<Eigen::VectorXd>(K.num_simplices(k), rng, 9);
+      const Eigen::VectorXd pa = H.projection(k, a);
+      double defect = (H.projection(k, pa) - pa).cwiseAbs().maxCoeff();
+      if (k < n) defect = std::max(defect, (K.coboundary(k) * pa - H.projection(k + 1, K.coboundary(k) * a)).cwiseAbs().maxCoeff());
+      checks.push_back({"pi = I - dH - Hd is a chain projection in degree " + std::to_string(k), defect == 0.0,
+                        "max |pi pi a - pi a|, |d pi a - pi d a| = " + figure(defect) + " on random integer a"});
+    }
+  }
+
+  // Floating point: residuals against a tolerance of 100 (L + 1) ε, L the
+  // longest gradient path behind the sweep (docs/homotopy.md).
+  nlohmann::json homotopy = nlohmann::json::array(), plain = nlohmann::json::array(),
+                 exact = nlohmann::json::array(), gain = nlohmann::json::array(), cocone_s = nlohmann::json::array();
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  for (int k = 1; k <= n; ++k) {
+    const double tolerance = 100.0 * (longest[k - 1] + 1) * eps;
+    const Eigen::VectorXd a = random_reals(K.num_simplices(k - 1), rng);
+    if (H.perfect()) {
+      Eigen::VectorXd r = H.cocone(k - 1, K.coboundary(k - 1) * a) - a;
+      if (k - 1 > 0) r += K.coboundary(k - 2) * H.cocone(k - 2, a);
+      if (k - 1 == 0) r.array() += a[H.root()];
+      const double res = relative(r, a);
+      homotopy.push_back(res);
+      checks.push_back({"Hd + dH = I on random " + std::to_string(k - 1) + "-cochains", res <= tolerance,
+                        "relative residual " + figure(res) + " (tolerance " + figure(tolerance) + ")"});
+    } else {
+      homotopy.push_back(nullptr);
+    }
+    // Closed α = dγ: plain dHα − α and the corrected primitive.
+    const Cochain alpha(K, k, K.coboundary(k - 1) * a);
+    start = std::chrono::steady_clock::now();
+    const Eigen::VectorXd h = H.cocone(k - 1, alpha.values());
+    cocone_s.push_back(seconds_since(start));
+    const double plain_res = relative(K.coboundary(k - 1) * h - alpha.values(), alpha.values());
+    const Primitive p = H.primitive(alpha);
+    plain.push_back(plain_res);
+    exact.push_back(p.residual);
+    gain.push_back(relative(h, alpha.values()));
+    checks.push_back({"d beta = alpha for closed " + std::to_string(k) + "-cochains alpha = d gamma",
+                      p.exact && p.residual <= tolerance,
+                      "relative residual " + figure(p.residual) + (H.perfect() ? "" : " (with the Morse correction; plain dH alpha: " + figure(plain_res) + ")") +
+                          ", tolerance " + figure(tolerance)});
+  }
+  j["residuals"] = {{"homotopy", homotopy}, {"exactness_plain", plain}, {"exactness", exact}, {"cocone_gain", gain}};
+  j["seconds"] = {{"matching", matching_s}, {"cocone", cocone_s}};
+  return j;
+}
+
+Run add_verify(CLI::App& app) {
+  auto* cmd = app.add_subcommand("verify", "Check d d = 0, Stokes, p del + del p = I and Hd + dH = I on a mesh");
+  struct Options {
+    std::string path;
+    long long root = -1;
+    unsigned seed = 1;
+    int retries = 3;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("mesh", o->path, "Mesh file")->required();
+  cmd->add_option("--root", o->root, "Root vertex of the cone (0-based; default: a centre of the mesh)");
+  cmd->add_option("--seed", o->seed, "Seed of the random test data");
+  cmd->add_option("--retries", o->retries, "Further matchings to try when one leaves extra critical cells")
+      ->check(CLI::Range(0, 100));
+  cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
+  return [=] {
+    auto start = std::chrono::steady_clock::now();
+    const Mesh mesh = io::read_mesh(o->path);
+    const SimplicialComplex K = mesh.complex();
+    for (int k = 1; k <= K.dimension(); ++k) K.boundary(k);
+    const double build_s = seconds_since(start);
+    start = std::chrono::steady_clock::now();
+    MatchingOptions m;
+    m.root = static_cast<Index>(o->root);
+    m.retries = o->retries;
+    std::vector<Check> checks = verify_calculus(K, o->seed);
+    nlohmann::json homotopy = verify_homotopy(K, m, o->seed, checks);
+    const double verify_s = seconds_since(start);
+    bool all = true;
+    for (const Check& c : checks) all = all && c.passed;
+    if (o->json) {
+      print_json({{"schema", schema}, {"command", "verify"}, {"file", o->path}, {"complex", describe_complex(K)},
+                  {"homotopy", homotopy}, {"checks", to_json(checks)}, {"passed", all},
+                  {"seconds", {{"read_and_build", build_s}, {"verify", verify_s}}}});
+    } else {
+      std::cout << o->path << ": " << K.dimension() << "-dimensional, " << K.num_top_simplices() << " top simplices\n";
+      std::cout << "  critical cells per degree " << homotopy["critical"].dump() << ", Betti numbers "
+                << homotopy["betti"].dump() << (homotopy["contractible"] ? " (contractible)" : " (NOT contractible)")
+                << ", root " << homotopy["root"] << ", longest gradient path " << homotopy["longest_path"].dump() << "\n";
+      print_checks(checks);
+      std::cout << (all ? "all identities hold" : "AN IDENTITY IS BROKEN") << " (read " << build_s << " s, verify "
+                << verify_s << " s, matching " << homotopy["seconds"]["matching"] << " s)\n";
+    }
+    return all ? 0 : 1;
+  };
+}
+
+}  // namespace dec::cli
