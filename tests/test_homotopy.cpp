@@ -3,6 +3,7 @@
 // primitives of exact cochains with imperfect matchings.
 
 #include <dec/cochain.hpp>
+#include <dec/examples.hpp>
 #include <dec/generators.hpp>
 #include <dec/homotopy.hpp>
 
@@ -10,6 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
+
+#include <array>
+#include <numeric>
+#include <set>
 
 using namespace dec;
 using LongVector = Eigen::Matrix<long long, Eigen::Dynamic, 1>;
@@ -262,4 +267,58 @@ TEST(HomotopyInput, BadRequestsAreRefused) {
   const HomotopyOperator H(K);
   test::expect_input_error([&] { H.primitive(Cochain(K, 1, Eigen::VectorXd::Unit(K.num_simplices(1), 0))); },
                            {"not closed"});
+}
+
+TEST(Homotopy, PaperExamplesGrowInTheirOwnOrder) {
+  // The generators' order of top simplices is a one-ring cone augmentation
+  // (DPL Example 37, Example 26): a perfect matching with no search.
+  for (const Mesh& m : {regular_plane(6), star_ball(2, 4), star_ball(3, 3)}) {
+    const SimplicialComplex K = m.complex();
+    MatchingOptions o;
+    o.growth_order.resize(K.num_top_simplices());
+    std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
+    const HomotopyOperator H(K, o);
+    EXPECT_TRUE(H.perfect()) << m.source;
+    std::mt19937 rng(12);
+    if (H.perfect()) expect_perfect_identities(K, H, rng);
+  }
+  // Example 46 is not contractible: one independent loop.
+  EXPECT_EQ(HomotopyOperator(example46().complex()).betti_numbers(), (std::vector<int>{1, 1, 0}));
+}
+
+TEST(Homotopy, RandomBallsCutFromAGrid) {
+  // Random unions of face-adjacent grid cubes: mostly balls. Wherever the
+  // Betti numbers say acyclic, the identities (or the corrected primitive)
+  // must hold.
+  std::mt19937 rng(13);
+  int balls = 0, perfect = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::set<std::array<int, 3>> cubes{{2, 2, 2}};
+    std::uniform_int_distribution<int> axis(0, 2), side(0, 1);
+    while (cubes.size() < 20) {
+      auto it = cubes.begin();
+      std::advance(it, rng() % cubes.size());
+      std::array<int, 3> c = *it;
+      c[axis(rng)] += side(rng) ? 1 : -1;
+      if (std::min({c[0], c[1], c[2]}) >= 0 && std::max({c[0], c[1], c[2]}) < 5) cubes.insert(c);
+    }
+    const Mesh m = cube_grid({5, 5, 5}, [&](int i, int j, int k) { return cubes.count({i, j, k}) > 0; },
+                             trial % 2 ? CubeSplit::kuhn : CubeSplit::example42);
+    const SimplicialComplex K = m.complex();
+    const HomotopyOperator H(K);
+    if (!H.acyclic()) continue;
+    ++balls;
+    if (H.perfect()) {
+      ++perfect;
+      expect_perfect_identities(K, H, rng);
+    }
+    for (int k = 1; k <= 3; ++k) {
+      const Eigen::VectorXd gamma = random_longs(K.num_simplices(k - 1), rng).cast<double>();
+      const Primitive p = H.primitive(Cochain(K, k, K.coboundary(k - 1) * gamma));
+      EXPECT_TRUE(p.exact);
+      EXPECT_LT(p.residual, 1e-12);
+    }
+  }
+  EXPECT_GT(balls, 6);
+  EXPECT_EQ(perfect, balls) << "a ball of 20 cubes should grow without critical cells";
 }
