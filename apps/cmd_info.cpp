@@ -2,9 +2,13 @@
 
 #include "commands.hpp"
 
+#include <dec/error.hpp>
+#include <dec/geometry.hpp>
 #include <dec/io/mesh_io.hpp>
 
+#include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace dec::cli {
 
@@ -44,6 +48,80 @@ nlohmann::json describe_complex(const SimplicialComplex& K) {
 
 namespace {
 
+// The metric diagnostics of `info` ("geometry" key, docs/cli-json.md): the
+// Delaunay / well-centredness findings, a report of each diagonal star and
+// the most negative entry of the facet star (the worst non-Delaunay
+// facet). `source` prefixes the message of a geometry error (e.g. a
+// zero-volume simplex), which is bad input.
+nlohmann::json describe_geometry(const SimplicialComplex& K, const std::string& source) {
+  try {
+    const Geometry G(K);
+    const int n = K.dimension();
+    nlohmann::json j;
+    j["well_centered"] = G.well_centered();
+    j["delaunay"] = G.delaunay();
+    nlohmann::json stars = nlohmann::json::array();
+    for (int k = 0; k <= n; ++k) {
+      const StarReport r = G.star_report(k);
+      stars.push_back({{"degree", k},
+                       {"count", K.num_simplices(k)},
+                       {"zero", r.zero},
+                       {"negative", r.negative},
+                       {"min", r.min_ratio},
+                       {"max", r.max_ratio},
+                       {"argmin", r.argmin},
+                       {"argmax", r.argmax},
+                       {"argmin_simplex", r.argmin < 0 ? nlohmann::json() : nlohmann::json(K.describe(k, r.argmin))},
+                       {"argmax_simplex", r.argmax < 0 ? nlohmann::json() : nlohmann::json(K.describe(k, r.argmax))}});
+    }
+    j["stars"] = stars;
+    // The most negative entry of ⋆_{n−1} among those not classified as
+    // zero: the facet whose dual edge is most inverted, or null.
+    nlohmann::json worst;  // null
+    if (n >= 1) {
+      const Eigen::VectorXd& s = G.hodge_star(n - 1);
+      const Eigen::VectorXi zero = G.zero_star_entries(n - 1);
+      std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
+      for (Index i = 0; i < zero.size(); ++i) is_zero[static_cast<std::size_t>(zero[i])] = 1;
+      Index arg = -1;
+      for (Index f = 0; f < s.size(); ++f)
+        if (!is_zero[static_cast<std::size_t>(f)] && s[f] < 0 && (arg < 0 || s[f] < s[arg])) arg = f;
+      if (arg >= 0)
+        worst = {{"degree", n - 1}, {"id", arg}, {"simplex", K.describe(n - 1, arg)}, {"star", s[arg]},
+                 {"dual_volume", G.dual_volume(n - 1)[arg]}};
+    }
+    j["worst_facet"] = worst;
+    return j;
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
+void print_geometry(const nlohmann::json& g) {
+  std::cout << "  geometry: " << (g["delaunay"].get<bool>() ? "Delaunay" : "not Delaunay") << ", "
+            << (g["well_centered"].get<bool>() ? "well-centered" : "not well-centered") << "\n";
+  for (const auto& s : g["stars"]) {
+    std::cout << "    star " << s["degree"] << ": " << s["count"] << " entries, " << s["zero"] << " zero, "
+              << s["negative"] << " negative";
+    if (!s["argmin_simplex"].is_null())
+      std::cout << "; min " << number(s["min"].get<double>()) << " at " << s["argmin_simplex"].get<std::string>()
+                << ", max " << number(s["max"].get<double>()) << " at " << s["argmax_simplex"].get<std::string>();
+    std::cout << "\n";
+  }
+  const auto& w = g["worst_facet"];
+  if (w.is_null())
+    std::cout << "    worst facet: none (no negative dual volume)\n";
+  else
+    std::cout << "    worst facet: " << w["simplex"].get<std::string>() << ", star "
+              << number(w["star"].get<double>()) << "\n";
+}
+
 void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json& c) {
   std::cout << path << ": " << c["dimension"] << "-dimensional complex in R^" << c["ambient_dimension"] << "\n";
   std::cout << "  simplices per dimension: ";
@@ -69,23 +147,33 @@ void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json&
 }  // namespace
 
 Run add_info(CLI::App& app) {
-  auto* cmd = app.add_subcommand("info", "Counts, Euler characteristic, boundary, components, orientation");
+  auto* cmd =
+      app.add_subcommand("info", "Counts, Euler characteristic, boundary, components, orientation, Hodge stars");
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto topology_only = std::make_shared<bool>(false);
   cmd->add_option("mesh", *path, "Mesh file (.mesh)")->required();
   cmd->add_flag("--json", *json, "Print one JSON document (docs/cli-json.md)");
+  cmd->add_flag("--topology-only", *topology_only,
+                "Skip the metric diagnostics (Hodge stars, Delaunay, well-centredness): compute no geometry");
   return [=] {
     const Mesh mesh = io::read_mesh(*path);
     const SimplicialComplex K = mesh.complex();
     nlohmann::json c = describe_complex(K);
+    // Metric diagnostics need positions (a combinatorial complex has none).
+    std::optional<nlohmann::json> g;
+    if (!*topology_only && K.has_positions()) g = describe_geometry(K, *path);
     if (*json) {
       nlohmann::json labels = nlohmann::json::array();
       for (const LabelBlock& block : mesh.label_blocks)
         labels.push_back({{"name", block.name}, {"dimension", block.dimension}, {"count", block.simplices.rows()}});
-      print_json({{"schema", schema}, {"command", "info"}, {"file", *path},
-                  {"format", io::format_of(*path)}, {"complex", c}, {"label_blocks", labels}});
+      nlohmann::json doc{{"schema", schema}, {"command", "info"}, {"file", *path},
+                         {"format", io::format_of(*path)}, {"complex", c}, {"label_blocks", labels}};
+      if (g) doc["geometry"] = *g;
+      print_json(doc);
     } else {
       print_text(*path, mesh, c);
+      if (g) print_geometry(*g);
     }
     return 0;
   };

@@ -27,6 +27,7 @@ Run add_info(CLI::App& app);
 Run add_generate(CLI::App& app);
 Run add_demo(CLI::App& app);
 Run add_verify(CLI::App& app);
+Run add_export(CLI::App& app);
 
 /// One verified property: its name, whether it held, and the figures.
 struct Check {

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const auto generate = dec::cli::add_generate(app);
   const auto demo = dec::cli::add_demo(app);
   const auto verify = dec::cli::add_verify(app);
+  const auto export_ = dec::cli::add_export(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "generate") return generate();
       if (sub->get_name() == "demo") return demo();
       if (sub->get_name() == "verify") return verify();
+      if (sub->get_name() == "export") return export_();
     }
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";

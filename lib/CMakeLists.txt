@@ -12,6 +12,8 @@ add_library(dec
   src/refine.cpp
   src/de_rham.cpp
   src/homotopy.cpp
+  src/geometry.cpp
+  src/whitney.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp
 )

@@ -23,6 +23,8 @@ dec_add_test(test_examples test_examples.cpp)
 dec_add_test(test_refine test_refine.cpp)
 dec_add_test(test_de_rham test_de_rham.cpp)
 dec_add_test(test_homotopy test_homotopy.cpp)
+dec_add_test(test_whitney test_whitney.cpp)
+dec_add_test(test_geometry test_geometry.cpp)
 # White-box test of an internal piece of the library.
 dec_add_test(test_face_sort test_face_sort.cpp)
 target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)

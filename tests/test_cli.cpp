@@ -365,3 +365,243 @@ TEST(CliVerify, BadFileIsOneLineError) {
   EXPECT_NE(r.err.find("does-not-exist.mesh"), std::string::npos);
   EXPECT_TRUE(r.out.empty());
 }
+
+// --- info: metric diagnostics ("geometry") -----------------------------------
+
+namespace {
+
+// A generated mesh in the test's temp directory, removed at scope exit.
+struct TempMesh {
+  std::string path;
+  TempMesh(const std::string& name, std::vector<std::string> generate_args) : path(temp_path(name)) {
+    generate_args.insert(generate_args.begin(), "generate");
+    generate_args.push_back("-o");
+    generate_args.push_back(path);
+    const Result r = run(generate_args);
+    EXPECT_EQ(r.status, 0) << show(generate_args, r);
+  }
+  ~TempMesh() { fs::remove(path); }
+};
+
+// Two tetrahedra, the second flat (its four vertices in the plane z = 0):
+// combinatorially fine, metrically degenerate.
+const char* const flat_mesh = "MeshVersionFormatted 2\nDimension 3\nVertices\n5\n"
+                              "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 1 0 0\n"
+                              "Tetrahedra\n2\n1 2 3 4 0\n2 3 5 1 0\nEnd\n";
+
+}  // namespace
+
+TEST(CliInfoGeometry, KuhnCubeIsDelaunayWithZeroEdgeStars) {
+  const TempMesh cube("kuhn_info.mesh", {"cube", "--n", "2", "--split", "kuhn"});
+  const json doc = run_json({"info", cube.path, "--json"}, "info");
+  const json g = at(doc, "/geometry");
+  ASSERT_TRUE(g.is_object()) << doc.dump(2);
+  EXPECT_EQ(at(g, "/delaunay"), true) << g.dump(2);
+  EXPECT_TRUE(at(g, "/well_centered").is_boolean());
+  ASSERT_TRUE(at(g, "/stars").is_array());
+  ASSERT_EQ(at(g, "/stars").size(), 4u) << g.dump(2);
+  const json counts = at(doc, "/complex/simplex_counts");
+  for (int k = 0; k <= 3; ++k) {
+    const json s = at(g, "/stars/" + std::to_string(k));
+    EXPECT_EQ(at(s, "/degree"), k);
+    EXPECT_EQ(at(s, "/count"), counts[k]);
+    EXPECT_EQ(at(s, "/negative"), 0) << s.dump(2);  // Delaunay
+    EXPECT_TRUE(at(s, "/min").is_number() && at(s, "/max").is_number()) << s.dump(2);
+    EXPECT_LE(at(s, "/min").get<double>(), at(s, "/max").get<double>());
+    EXPECT_TRUE(at(s, "/argmin").is_number_integer() && at(s, "/argmax").is_number_integer()) << s.dump(2);
+    EXPECT_TRUE(at(s, "/argmin_simplex").is_string() && at(s, "/argmax_simplex").is_string()) << s.dump(2);
+  }
+  // The face and body diagonals of a Kuhn box have zero dual area.
+  EXPECT_GT(at(g, "/stars/1/zero").get<int>(), 0) << g.dump(2);
+  EXPECT_EQ(at(g, "/stars/0/zero"), 0) << g.dump(2);
+  EXPECT_TRUE(at(g, "/worst_facet").is_null()) << g.dump(2);
+  // The topology summary is unchanged.
+  EXPECT_EQ(counts, json({27, 98, 120, 48}));
+  EXPECT_EQ(at(doc, "/complex/euler_characteristic"), 1);
+
+  const Result text = run({"info", cube.path});
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("geometry: Delaunay"), std::string::npos) << text.out;
+}
+
+TEST(CliInfoGeometry, TopologyOnlyOmitsTheGeometryKeyAndKeepsTheComplex) {
+  const TempMesh cube("kuhn_topo.mesh", {"cube", "--n", "2", "--split", "kuhn"});
+  const json full = run_json({"info", cube.path, "--json"}, "info");
+  const json topo = run_json({"info", cube.path, "--topology-only", "--json"}, "info");
+  EXPECT_TRUE(full.contains("geometry"));
+  EXPECT_FALSE(topo.contains("geometry")) << topo.dump(2);
+  EXPECT_EQ(at(topo, "/complex"), at(full, "/complex"));
+  const Result text = run({"info", cube.path, "--topology-only"});
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_EQ(text.out.find("geometry"), std::string::npos) << text.out;
+}
+
+TEST(CliInfoGeometry, ZeroVolumeTetrahedronIsAnErrorUnlessTopologyOnly) {
+  const std::string path = write_temp("flat.mesh", flat_mesh);
+  expect_one_line_error({"info", path, "--json"}, {path, "Tetrahedra 2", "zero volume"});
+  expect_one_line_error({"info", path}, {path, "Tetrahedra 2", "zero volume"});
+  // No metric quantity is computed with --topology-only.
+  const json doc = run_json({"info", path, "--topology-only", "--json"}, "info");
+  EXPECT_EQ(at(doc, "/complex/simplex_counts/3"), 2);
+  EXPECT_FALSE(doc.contains("geometry"));
+  fs::remove(path);
+}
+
+// --- export -----------------------------------------------------------------
+
+namespace {
+
+struct Mtx {
+  std::string header;
+  long rows = -1, cols = -1, nnz = -1;
+  std::vector<std::tuple<long, long, double>> entries;  // 0-based
+};
+
+// Reads a Matrix Market coordinate file (header, % comments, sizes, entries).
+Mtx read_mtx(const std::string& path) {
+  Mtx m;
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  std::getline(in, m.header);
+  std::string line;
+  while (std::getline(in, line) && !line.empty() && line[0] == '%') {
+  }
+  std::istringstream(line) >> m.rows >> m.cols >> m.nnz;
+  long i = 0, j = 0;
+  double v = 0;
+  while (in >> i >> j >> v) m.entries.emplace_back(i - 1, j - 1, v);
+  EXPECT_EQ(static_cast<long>(m.entries.size()), m.nnz) << path;
+  for (const auto& [r, c, x] : m.entries) {
+    EXPECT_TRUE(r >= 0 && r < m.rows && c >= 0 && c < m.cols) << path << ": entry " << r << " " << c;
+    (void)x;
+  }
+  return m;
+}
+
+std::vector<std::vector<int>> read_simplices(const std::string& path) {
+  std::vector<std::vector<int>> rows;
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::vector<int> row;
+    int v = 0;
+    while (s >> v) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(CliExport, D0D1Star1WritesMatrixMarketFilesAndSimplexLists) {
+  const TempMesh cube("kuhn_export.mesh", {"cube", "--n", "2", "--split", "kuhn"});
+  const std::string dir = temp_path("export_dir") + "/nested";
+  fs::remove_all(temp_path("export_dir"));
+  const json doc = run_json({"export", cube.path, "--ops", "d0,d1,star1", "--format", "mtx", "-o", dir, "--json"},
+                            "export");
+  EXPECT_EQ(at(doc, "/file"), cube.path);
+  EXPECT_EQ(at(doc, "/directory"), dir);
+  ASSERT_EQ(at(doc, "/operators").size(), 3u) << doc.dump(2);
+  const std::vector<std::tuple<std::string, long, long, long, std::string>> expected{
+      {"d0", 98, 27, 2 * 98, "integer"}, {"d1", 120, 98, 3 * 120, "integer"}, {"star1", 98, 98, 98, "real"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto& [name, rows, cols, nnz, field] = expected[i];
+    const json op = at(doc, "/operators/" + std::to_string(i));
+    EXPECT_EQ(at(op, "/name"), name);
+    EXPECT_EQ(at(op, "/file"), (fs::path(dir) / (name + ".mtx")).string());
+    EXPECT_EQ(at(op, "/rows"), rows);
+    EXPECT_EQ(at(op, "/cols"), cols);
+    EXPECT_EQ(at(op, "/nnz"), nnz);
+    EXPECT_EQ(at(op, "/field"), field);
+    const Mtx m = read_mtx(dir + "/" + name + ".mtx");
+    EXPECT_EQ(m.header, "%%MatrixMarket matrix coordinate " + field + " general") << name;
+    EXPECT_EQ(m.rows, rows) << name;
+    EXPECT_EQ(m.cols, cols) << name;
+    EXPECT_EQ(m.nnz, nnz) << name;
+  }
+  EXPECT_EQ(at(doc, "/simplices"),
+            json({{{"degree", 0}, {"file", (fs::path(dir) / "simplices0.txt").string()}, {"count", 27}},
+                  {{"degree", 1}, {"file", (fs::path(dir) / "simplices1.txt").string()}, {"count", 98}},
+                  {{"degree", 2}, {"file", (fs::path(dir) / "simplices2.txt").string()}, {"count", 120}}}))
+      << doc.dump(2);
+  const auto s0 = read_simplices(dir + "/simplices0.txt");
+  const auto s1 = read_simplices(dir + "/simplices1.txt");
+  EXPECT_EQ(s0.size(), 27u);
+  EXPECT_EQ(s1.size(), 98u);
+  EXPECT_FALSE(fs::exists(dir + "/simplices3.txt"));
+
+  // The ordering contract: row e of d0 is −1 at its first (smaller) vertex,
+  // +1 at its second, the vertices of line e of simplices1.txt.
+  const Mtx d0 = read_mtx(dir + "/d0.mtx");
+  std::vector<std::vector<std::pair<long, double>>> row(98);
+  for (const auto& [r, c, v] : d0.entries) row[static_cast<std::size_t>(r)].emplace_back(c, v);
+  for (std::size_t e = 0; e < s1.size(); ++e) {
+    ASSERT_EQ(s1[e].size(), 2u);
+    EXPECT_LT(s1[e][0], s1[e][1]);
+    std::sort(row[e].begin(), row[e].end());
+    EXPECT_EQ(row[e], (std::vector<std::pair<long, double>>{{s1[e][0], -1.0}, {s1[e][1], 1.0}})) << "edge " << e;
+  }
+
+  // d1 d0 = 0, from the files.
+  const Mtx d1 = read_mtx(dir + "/d1.mtx");
+  std::vector<std::vector<double>> product(120, std::vector<double>(27, 0.0));
+  for (const auto& [i, k, a] : d1.entries)
+    for (const auto& [k2, j, b] : d0.entries)
+      if (k == k2) product[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] += a * b;
+  double max_abs = 0;
+  for (const auto& r : product)
+    for (double x : r) max_abs = std::max(max_abs, std::abs(x));
+  EXPECT_EQ(max_abs, 0.0);
+
+  // ⋆1 is diagonal, with entries ≥ 0 up to noise (Kuhn boxes are Delaunay).
+  const Mtx star = read_mtx(dir + "/star1.mtx");
+  for (const auto& [r, c, v] : star.entries) {
+    EXPECT_EQ(r, c);
+    EXPECT_GT(v, -1e-12);
+  }
+  fs::remove_all(temp_path("export_dir"));
+}
+
+TEST(CliExport, UnknownOperatorIsOneLineErrorNamingItAndWritesNothing) {
+  const TempMesh cube("kuhn_export_bad.mesh", {"cube", "--n", "1", "--split", "kuhn"});
+  const std::string dir = temp_path("export_unknown");
+  fs::remove_all(dir);
+  expect_one_line_error({"export", cube.path, "--ops", "d0,frobnicate", "-o", dir}, {"frobnicate", "star1inv"});
+  expect_one_line_error({"export", cube.path, "--ops", "d3", "-o", dir, "--json"}, {"'d3'"});
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(CliExport, InverseStarWithZeroEntriesFailsAndWritesNothing) {
+  const TempMesh cube("kuhn_export_inv.mesh", {"cube", "--n", "2", "--split", "kuhn"});
+  const std::string dir = temp_path("export_inv");
+  fs::remove_all(dir);
+  expect_one_line_error({"export", cube.path, "--ops", "d0,star1inv", "-o", dir, "--json"},
+                        {cube.path, "star1inv", "zero"});
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(CliExport, CombinatorialOperatorsNeedNoGeometry) {
+  // A flat tetrahedron breaks every metric operator but not d or the dual d.
+  const std::string path = write_temp("flat_export.mesh", flat_mesh);
+  const std::string dir = temp_path("export_flat");
+  fs::remove_all(dir);
+  const json doc = run_json({"export", path, "--ops", "d0,d1,d2,duald0", "-o", dir, "--json"}, "export");
+  EXPECT_EQ(at(doc, "/operators/3/field"), "integer");
+  EXPECT_EQ(at(doc, "/operators/3/rows"), 7);  // duald0 = −∂3: triangles × tetrahedra
+  EXPECT_EQ(at(doc, "/operators/3/cols"), 2);
+  EXPECT_TRUE(fs::exists(dir + "/simplices3.txt"));
+  fs::remove_all(dir);
+  expect_one_line_error({"export", path, "--ops", "d0,star0", "-o", dir}, {path, "star0", "zero volume"});
+  EXPECT_FALSE(fs::exists(dir));
+  fs::remove(path);
+}
+
+TEST(CliExport, OnlyMtxFormatIsAccepted) {
+  const std::vector<std::string> args{"export", "x.mesh", "--ops", "d0", "--format", "csv", "-o", "out"};
+  const Result r = run(args);
+  EXPECT_NE(r.status, 0) << show(args, r);
+  EXPECT_NE(r.status, 1) << show(args, r);  // a usage error (CLI11)
+  EXPECT_EQ(r.out, "") << show(args, r);
+}

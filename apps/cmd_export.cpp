@@ -1,0 +1,311 @@
+// `dec export MESH --ops d0,d1,star1,... --format mtx -o DIR`: the DEC
+// operators of a mesh as Matrix Market files, with the simplex lists that
+// give their row and column order (docs/export.md).
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <dec/error.hpp>
+#include <dec/geometry.hpp>
+#include <dec/io/mesh_io.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+
+namespace dec::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Kind {
+  coboundary,
+  star,
+  inverse_star,
+  dual_star,
+  dual_coboundary,
+  codifferential,
+  laplacian,
+  weak_laplacian
+};
+
+// One family of operators: its name prefix/suffix, the range of its index
+// and the primal simplex degrees of its rows and columns.
+struct Family {
+  Kind kind;
+  const char* prefix;
+  const char* suffix;
+  int lo, hi_offset;  // index range lo..n+hi_offset
+  bool integer;       // entries ±1: Matrix Market "integer" field
+  bool metric;        // needs the geometry
+};
+
+const Family families[] = {
+    {Kind::coboundary, "d", "", 0, -1, true, false},
+    {Kind::star, "star", "", 0, 0, false, true},
+    {Kind::inverse_star, "star", "inv", 0, 0, false, true},
+    {Kind::dual_star, "dualstar", "", 0, 0, false, true},
+    {Kind::dual_coboundary, "duald", "", 0, -1, true, false},
+    {Kind::codifferential, "codif", "", 1, 0, false, true},
+    {Kind::laplacian, "laplacian", "", 0, 0, false, true},
+    {Kind::weak_laplacian, "weaklaplacian", "", 0, 0, false, true},
+};
+
+struct Op {
+  std::string name;
+  const Family* family;
+  int index;
+  int row_degree, col_degree;  // primal simplex degrees of the row / column space
+};
+
+std::string name_of(const Family& f, int i) { return f.prefix + std::to_string(i) + f.suffix; }
+
+std::string valid_names(int n) {
+  std::string list;
+  for (const Family& f : families)
+    for (int i = f.lo; i <= n + f.hi_offset; ++i) list += (list.empty() ? "" : ", ") + name_of(f, i);
+  return list;
+}
+
+// The operator named `name` on an n-dimensional complex, or nothing.
+std::optional<Op> parse_op(const std::string& name, int n) {
+  for (const Family& f : families)
+    for (int i = f.lo; i <= n + f.hi_offset; ++i) {
+      if (name != name_of(f, i)) continue;
+      Op op{name, &f, i, i, i};
+      switch (f.kind) {
+        case Kind::coboundary: op.row_degree = i + 1; break;  // C^i → C^{i+1}
+        case Kind::dual_coboundary:  // (−1)^k ∂_k, k = n − i
+          op.row_degree = n - i - 1;
+          op.col_degree = n - i;
+          break;
+        case Kind::codifferential: op.row_degree = i - 1; break;  // C^i → C^{i−1}
+        default: break;                                           // square
+      }
+      return op;
+    }
+  return std::nullopt;
+}
+
+// Comma-separated names, each once, in the order given.
+std::vector<Op> parse_ops(const std::string& list, int n) {
+  std::vector<Op> ops;
+  std::set<std::string> seen;
+  std::stringstream in(list);
+  std::string name;
+  std::size_t count = 0;
+  while (std::getline(in, name, ',')) {
+    ++count;
+    if (name.empty()) throw std::invalid_argument("--ops: empty operator name in '" + list + "'");
+    const std::optional<Op> op = parse_op(name, n);
+    if (!op)
+      throw std::invalid_argument("--ops: unknown operator '" + name + "' (valid for this " + std::to_string(n) +
+                                  "-dimensional mesh: " + valid_names(n) + ")");
+    if (seen.insert(name).second) ops.push_back(*op);
+  }
+  if (count == 0 || list.back() == ',') throw std::invalid_argument("--ops: empty operator name in '" + list + "'");
+  return ops;
+}
+
+SparseMatrix compute(const Op& op, const SimplicialComplex& K, const Geometry* G) {
+  const int i = op.index;
+  switch (op.family->kind) {
+    case Kind::coboundary: return SparseMatrix(K.coboundary(i));
+    case Kind::star: return G->hodge_star_matrix(i);
+    case Kind::inverse_star: return G->inverse_hodge_star(i);
+    case Kind::dual_star: return G->dual_hodge_star(i);
+    case Kind::dual_coboundary: {
+      // The dual d is combinatorial, (−1)^k ∂_k with k = n − j: computed
+      // here so that it needs no geometry (Geometry::dual_coboundary gives
+      // the same matrix).
+      const int k = K.dimension() - i;
+      return (k % 2 ? -1.0 : 1.0) * K.boundary(k);
+    }
+    case Kind::codifferential: return G->codifferential(i);
+    case Kind::laplacian: return G->laplacian(i);
+    case Kind::weak_laplacian: return G->weak_laplacian(i);
+  }
+  throw std::logic_error("export: unhandled operator");
+}
+
+struct File {
+  std::string path;
+  std::FILE* f;
+  explicit File(const std::string& p) : path(p), f(std::fopen(p.c_str(), "w")) {
+    if (!f) throw FileError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  ~File() {
+    if (f) std::fclose(f);
+  }
+  void close() {
+    const bool failed = std::ferror(f) != 0;
+    const int rc = std::fclose(f);
+    f = nullptr;
+    if (failed || rc != 0) throw FileError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+};
+
+// Matrix Market coordinate format, 1-based, entries column by column,
+// rows ascending within a column.
+void write_mtx(const std::string& path, const SparseMatrix& M, bool integer, const std::string& comment) {
+  File out(path);
+  std::fprintf(out.f, "%%%%MatrixMarket matrix coordinate %s general\n", integer ? "integer" : "real");
+  std::fprintf(out.f, "%% %s\n", comment.c_str());
+  std::fprintf(out.f, "%lld %lld %lld\n", static_cast<long long>(M.rows()), static_cast<long long>(M.cols()),
+               static_cast<long long>(M.nonZeros()));
+  std::vector<std::pair<Index, double>> column;
+  for (Index c = 0; c < M.outerSize(); ++c) {
+    column.clear();
+    for (SparseMatrix::InnerIterator it(M, c); it; ++it) column.emplace_back(it.row(), it.value());
+    std::sort(column.begin(), column.end());  // rows ascending, whatever the storage order
+    for (const auto& [r, v] : column) {
+      if (integer)
+        std::fprintf(out.f, "%lld %lld %lld\n", static_cast<long long>(r) + 1, static_cast<long long>(c) + 1,
+                     std::llround(v));
+      else
+        std::fprintf(out.f, "%lld %lld %.17g\n", static_cast<long long>(r) + 1, static_cast<long long>(c) + 1, v);
+    }
+  }
+  out.close();
+}
+
+void write_simplices(const std::string& path, const SimplicialComplex& K, int k) {
+  File out(path);
+  const IndexMatrixView s = K.simplices(k);
+  for (Index r = 0; r < s.rows(); ++r) {
+    for (Index c = 0; c < s.cols(); ++c) std::fprintf(out.f, c ? " %d" : "%d", s(r, c));
+    std::fputc('\n', out.f);
+  }
+  out.close();
+}
+
+std::string describe_op(const Op& op, int n) {
+  const int i = op.index;
+  std::ostringstream s;
+  switch (op.family->kind) {
+    case Kind::coboundary:
+      s << "coboundary d_" << i << ": primal " << i << "-cochains -> primal " << i + 1 << "-cochains";
+      break;
+    case Kind::star:
+      s << "diagonal Hodge star *_" << i << ": primal " << i << "-cochains -> dual " << n - i << "-cochains";
+      break;
+    case Kind::inverse_star:
+      s << "inverse Hodge star *_" << i << "^-1: dual " << n - i << "-cochains -> primal " << i << "-cochains";
+      break;
+    case Kind::dual_star:
+      s << "dual Hodge star (-1)^(k(n-k)) *_" << i << "^-1: dual " << n - i << "-cochains -> primal " << i
+        << "-cochains";
+      break;
+    case Kind::dual_coboundary:
+      s << "dual coboundary (-1)^k del_k, k = " << n - i << ": dual " << i << "-cochains -> dual " << i + 1
+        << "-cochains";
+      break;
+    case Kind::codifferential:
+      s << "codifferential delta_" << i << ": primal " << i << "-cochains -> primal " << i - 1 << "-cochains";
+      break;
+    case Kind::laplacian: s << "Laplace-de Rham Delta_" << i << " on primal " << i << "-cochains"; break;
+    case Kind::weak_laplacian:
+      s << "weak Laplacian *_" << i << " Delta_" << i << " on primal " << i << "-cochains";
+      break;
+  }
+  s << "; rows: simplices" << op.row_degree << ".txt, columns: simplices" << op.col_degree << ".txt";
+  return s.str();
+}
+
+}  // namespace
+
+Run add_export(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Write DEC operators as Matrix Market files (docs/export.md)");
+  struct Options {
+    std::string mesh, ops, format = "mtx", directory;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("mesh", o->mesh, "Mesh file (.mesh)")->required();
+  cmd->add_option("--ops", o->ops,
+                  "Comma-separated operators: d0.., star0.., star0inv.., dualstar0.., duald0.., codif1.., "
+                  "laplacian0.., weaklaplacian0..")
+      ->required();
+  cmd->add_option("--format", o->format, "Output format: mtx (Matrix Market, default)")->check(CLI::IsMember({"mtx"}));
+  cmd->add_option("-o,--output", o->directory, "Output directory (created if missing)")->required();
+  cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
+  return [=] {
+    const Mesh mesh = io::read_mesh(o->mesh);
+    const SimplicialComplex K = mesh.complex();
+    const int n = K.dimension();
+    const std::vector<Op> ops = parse_ops(o->ops, n);
+
+    // Only what was asked is computed: no geometry for d and duald alone.
+    bool metric = false;
+    for (const Op& op : ops) metric = metric || op.family->metric;
+    std::unique_ptr<Geometry> geometry;
+    // Everything is computed before anything is written: a failing operator
+    // (e.g. an inverse star with zero entries) leaves no files behind.
+    std::vector<SparseMatrix> matrices;
+    try {
+      if (metric) geometry = std::make_unique<Geometry>(K);
+    } catch (const InputError& e) {
+      throw InputError(o->mesh + ": " + e.what());
+    }
+    for (const Op& op : ops) {
+      try {
+        matrices.push_back(compute(op, K, geometry.get()));
+      } catch (const InputError& e) {
+        throw InputError(o->mesh + ": " + op.name + ": " + e.what());
+      }
+    }
+    std::set<int> degrees;
+    for (const Op& op : ops) degrees.insert({op.row_degree, op.col_degree});
+
+    const fs::path dir(o->directory);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+      throw FileError("cannot create directory '" + o->directory + "'" + (ec ? ": " + ec.message() : ""));
+
+    nlohmann::json operators = nlohmann::json::array(), simplices = nlohmann::json::array();
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      const Op& op = ops[i];
+      const SparseMatrix& M = matrices[i];
+      const std::string file = (dir / (op.name + ".mtx")).string();
+      write_mtx(file, M, op.family->integer, describe_op(op, n));
+      operators.push_back({{"name", op.name},
+                           {"file", file},
+                           {"rows", M.rows()},
+                           {"cols", M.cols()},
+                           {"nnz", M.nonZeros()},
+                           {"field", op.family->integer ? "integer" : "real"}});
+    }
+    for (const int k : degrees) {
+      const std::string file = (dir / ("simplices" + std::to_string(k) + ".txt")).string();
+      write_simplices(file, K, k);
+      simplices.push_back({{"degree", k}, {"file", file}, {"count", K.num_simplices(k)}});
+    }
+    if (o->json) {
+      print_json({{"schema", schema},
+                  {"command", "export"},
+                  {"file", o->mesh},
+                  {"directory", o->directory},
+                  {"operators", operators},
+                  {"simplices", simplices}});
+    } else {
+      for (const auto& op : operators)
+        std::cout << "wrote " << op["file"].get<std::string>() << ": " << op["rows"] << " x " << op["cols"] << ", "
+                  << op["nnz"] << " entries (" << op["field"].get<std::string>() << ")\n";
+      for (const auto& s : simplices)
+        std::cout << "wrote " << s["file"].get<std::string>() << ": " << s["count"] << " " << s["degree"]
+                  << "-simplices\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace dec::cli

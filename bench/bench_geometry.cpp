@@ -1,0 +1,69 @@
+// All circumcentric Hodge stars ⋆0..⋆n of the unit box (Example 42 split),
+// against building the complex with all d_k in the same run.
+//
+//   bench_geometry [N=56] [repetitions=3]
+
+#include <dec/complex.hpp>
+#include <dec/generators.hpp>
+#include <dec/geometry.hpp>
+
+#include <malloc.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+long peak_rss() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss * 1024L;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 56;
+  const int reps = argc > 2 ? std::max(2, std::atoi(argv[2])) : 4;
+  // Repetitions after the first reuse the heap's pages (as a long-running
+  // program would): the first is reported as cold, the median of the rest
+  // as warm.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, -1);
+  const dec::Mesh mesh = dec::box(n);
+  std::vector<double> build, stars;
+  long rss_complex = 0, rss_stars = 0;
+  double T = 0, check = 0;
+  for (int r = 0; r < reps; ++r) {
+    auto t0 = Clock::now();
+    const dec::SimplicialComplex K = mesh.complex();
+    for (int k = 1; k <= K.dimension(); ++k) K.boundary(k);
+    build.push_back(seconds(t0));
+    rss_complex = std::max(rss_complex, peak_rss());
+    T = static_cast<double>(K.num_top_simplices());
+    t0 = Clock::now();
+    const dec::Geometry G(K);
+    for (int k = 0; k <= K.dimension(); ++k) check += G.hodge_star(k).sum();
+    stars.push_back(seconds(t0));
+    rss_stars = std::max(rss_stars, peak_rss());
+  }
+  std::printf("box n=%d: %.0f tetrahedra\n", n, T);
+  std::printf("cold (first repetition): complex + all d_k %.3f s; all stars %.3f s\n", build[0], stars[0]);
+  build.erase(build.begin());
+  stars.erase(stars.begin());
+  if (build.empty()) return 0;
+  std::printf("warm (median of %zu): complex + all d_k %.3f s; all stars star0..star3 (volumes, circumcenters, dual"
+              " volumes) %.3f s; ratio stars / complex %.2f\n",
+              build.size(), median(build), median(stars), median(stars) / median(build));
+  std::printf("peak RSS: %.0f bytes/tet after the complex, %.0f with the stars (checksum %.6g)\n", rss_complex / T,
+              rss_stars / T, check);
+  return 0;
+}

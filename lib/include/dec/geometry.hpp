@@ -1,0 +1,146 @@
+#pragma once
+/// @file geometry.hpp
+/// Circumcentric duals and diagonal Hodge stars (DEC paper §2–§5, design
+/// notes "Circumcentric dual", "Hodge star").
+///
+/// Everything is intrinsic: it depends on the edge lengths only, through a
+/// per-simplex frame (an upper-triangular R with RᵀR = Gram matrix of the
+/// edge vectors from the first vertex). With positions, R comes from a QR
+/// factorisation of the edge vectors (accurate on slivers and far from the
+/// origin); with edge lengths only, from the Cholesky factor of the Gram
+/// matrix of squared lengths, whose relative accuracy is about ε·aspect²
+/// (docs/geometry.md). Surfaces in R^3, abstract complexes with a local
+/// metric and embedded meshes share this one code path.
+///
+/// - |σ^k|: volume (|vertex| = 1). c(σ): circumcenter in σ's own affine
+///   hull, as barycentric coordinates.
+/// - |⋆σ^k|: the signed circumcentric dual volume, Σ over flags
+///   σ^k ≺ σ^{k+1} ≺ … ≺ σ^n of Π_j h_j / (n−k)!, with h_j the signed
+///   distance from c(σ^{j+1}) to the hull of σ^j in σ^{j+1} (positive on
+///   the side of the opposite vertex): the elementary simplices
+///   [c(σ^k), …, c(σ^n)] have mutually orthogonal edges. Dual cells of
+///   boundary simplices are truncated at the boundary (only flags inside
+///   the complex count). |⋆σ^n| = 1.
+/// - ⋆_k = diag(|⋆σ^k| / |σ^k|), primal k-cochains → dual (n−k)-cochains;
+///   the dual → primal star is (−1)^{k(n−k)} ⋆_k⁻¹.
+/// - Negative dual volumes (non-well-centered, non-Delaunay meshes) are
+///   kept, never made absolute: `star_report()` counts them.
+///
+/// Each quantity is computed on first request and cached;
+/// `computed_quantities()` lists what was built. The geometry refers to its
+/// complex, which must outlive it.
+
+#include <dec/cochain.hpp>
+#include <dec/complex.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dec {
+
+/// Barycentric coordinates, one simplex a row.
+using BarycentricMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct GeometryOptions {
+  /// A star entry is zero when |⋆σ| ≤ zero_tolerance · h^{n−k}, h the
+  /// longest edge of the top simplices around σ (volumes from Gram
+  /// determinants carry ~1e-10·h^{n−k} of noise).
+  double zero_tolerance = 1e-8;
+};
+
+/// Findings about one diagonal star ⋆_k.
+struct StarReport {
+  int degree = 0;
+  Index zero = 0;          ///< entries classified as zero
+  Index negative = 0;      ///< entries below −tolerance (negative dual volumes)
+  double min_ratio = 0;    ///< min and max of ⋆_k's entries not classified as zero
+  double max_ratio = 0;
+  Index argmin = -1;       ///< simplex with the smallest such entry (−1 if all are zero)
+  Index argmax = -1;
+};
+
+class Geometry {
+ public:
+  /// The metric of the complex's vertex positions.
+  /// @throws InputError if the complex has no positions.
+  explicit Geometry(const SimplicialComplex& complex, const GeometryOptions& options = {});
+  /// An intrinsic metric: one length per edge, in `simplices(1)` order.
+  /// @throws InputError on a non-positive or non-finite length (naming the edge).
+  Geometry(const SimplicialComplex& complex, Eigen::VectorXd edge_lengths, const GeometryOptions& options = {});
+  ~Geometry();
+  Geometry(Geometry&&) noexcept;
+
+  const SimplicialComplex& complex() const { return *complex_; }
+  bool from_positions() const { return lengths_.size() == 0; }
+  const GeometryOptions& options() const { return options_; }
+
+  /// |σ^k| for every k-simplex (#F_k); 1 for vertices.
+  /// @throws InputError naming a simplex of zero volume (or a violated
+  ///         triangle inequality, for edge lengths).
+  const Eigen::VectorXd& volume(int k) const;
+  /// Barycentric coordinates of each k-simplex's circumcenter (#F_k × (k+1)).
+  const BarycentricMatrix& circumcenter_barycentric(int k) const;
+  /// Circumcenters as points (#F_k × N); needs positions.
+  Eigen::MatrixXd circumcenters(int k) const;
+  /// Signed |⋆σ^k| (#F_k).
+  const Eigen::VectorXd& dual_volume(int k) const;
+  /// Signed support volume |V_σ| = |σ| |⋆σ| k!(n−k)!/n!; sums to |K| per degree.
+  Eigen::VectorXd support_volume(int k) const;
+
+  /// Diagonal of ⋆_k (#F_k).
+  const Eigen::VectorXd& hodge_star(int k) const;
+  /// Zero / negative entries, extremes.
+  StarReport star_report(int k) const;
+  /// Entries of ⋆_k classified as zero (ids, ascending).
+  Eigen::VectorXi zero_star_entries(int k) const;
+  /// ⋆_k as a diagonal sparse matrix.
+  SparseMatrix hodge_star_matrix(int k) const;
+  /// ⋆_k⁻¹. @throws InputError when an entry is zero (naming how many and
+  ///         the first simplex): use the weak forms or the Galerkin star.
+  SparseMatrix inverse_hodge_star(int k) const;
+  /// Dual → primal star on dual (n−k)-cochains: (−1)^{k(n−k)} ⋆_k⁻¹.
+  SparseMatrix dual_hodge_star(int k) const;
+
+  /// The dual exterior derivative on dual j-cochains: (−1)^k ∂_k, k = n − j
+  /// (Hirani's sign; no boundary terms), #F_{k−1} × #F_k.
+  SparseMatrix dual_coboundary(int j) const;
+  /// Codifferential on primal k-cochains, 1 ≤ k ≤ n:
+  /// δ = (−1)^{n(k+1)+1} ⋆̃ d̃ ⋆_k, built from the dual d and the dual star;
+  /// it equals ⋆_{k−1}⁻¹ d_{k−1}ᵀ ⋆_k. Needs ⋆_{k−1} invertible.
+  SparseMatrix codifferential(int k) const;
+  /// Laplace–de Rham Δ_k = d δ + δ d on primal k-cochains (Δ_0 = δ_1 d_0 =
+  /// −∇², positive semidefinite). Needs the stars it inverts invertible.
+  SparseMatrix laplacian(int k) const;
+  /// ⋆_k Δ_k = d_kᵀ ⋆_{k+1} d_k + ⋆_k d_{k−1} ⋆_{k−1}⁻¹ d_{k−1}ᵀ ⋆_k: symmetric,
+  /// never inverts ⋆_k (k = 0: the cotan-type stiffness d_0ᵀ ⋆_1 d_0); for
+  /// k ≥ 1 it still inverts ⋆_{k−1}, and refuses when that has zeros.
+  SparseMatrix weak_laplacian(int k) const;
+
+  /// Discrete L² product ⟨α, β⟩ = αᵀ ⋆_k β of primal k-cochains (not the
+  /// DEC paper's §12 formula, which is off by C(n, k)).
+  double inner_product(const Cochain& a, const Cochain& b) const;
+  double norm(const Cochain& a) const;
+
+  /// ⟨∇λ_i, ∇λ_j⟩ on top simplex t ((n+1) × (n+1)), λ its barycentric
+  /// coordinates in the order of its sorted vertices (row t of
+  /// `simplices(n)`): the Galerkin / Whitney forms' metric.
+  /// @throws InputError for a bad t or a simplex of zero volume.
+  Eigen::MatrixXd gradient_inner_products(Index t) const;
+
+  /// Well-centered: every circumcenter strictly inside its simplex.
+  bool well_centered() const;
+  /// Delaunay in the DEC sense: every dual edge length |⋆σ^{n−1}| ≥ 0.
+  bool delaunay() const;
+
+  std::vector<std::string> computed_quantities() const;
+
+ private:
+  struct Cache;
+  const SimplicialComplex* complex_;
+  Eigen::VectorXd lengths_;
+  GeometryOptions options_;
+  std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace dec

@@ -1,0 +1,405 @@
+// Circumcentric duals and Hodge stars: closed forms, an independent flag
+// computation, cotan Laplacian, adjointness of δ, invariances, zero and
+// negative entries, and what a topology-only job leaves out.
+
+#include <dec/examples.hpp>
+#include <dec/generators.hpp>
+#include <dec/geometry.hpp>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+#include <cmath>
+#include <functional>
+
+using namespace dec;
+
+namespace {
+
+double factorial(int n) { return n < 2 ? 1.0 : n * factorial(n - 1); }
+
+// Circumcenter of the points (rows), by the normal equations in their
+// affine hull: c = p0 + E (EᵀE)⁻¹ b, b_i = ½|e_i|².
+Eigen::VectorXd circumcenter(const Eigen::MatrixXd& P) {
+  const Index k = P.rows() - 1;
+  if (k == 0) return P.row(0).transpose();
+  Eigen::MatrixXd E(P.cols(), k);
+  for (Index i = 0; i < k; ++i) E.col(i) = (P.row(i + 1) - P.row(0)).transpose();
+  Eigen::VectorXd b(k);
+  for (Index i = 0; i < k; ++i) b[i] = 0.5 * E.col(i).squaredNorm();
+  return P.row(0).transpose() + E * (E.transpose() * E).lu().solve(b);
+}
+
+// k-volume of the simplex with these points (rows): sqrt(det Gram)/k!.
+double simplex_volume(const Eigen::MatrixXd& P) {
+  const Index k = P.rows() - 1;
+  if (k == 0) return 1;
+  Eigen::MatrixXd E(P.cols(), k);
+  for (Index i = 0; i < k; ++i) E.col(i) = (P.row(i + 1) - P.row(0)).transpose();
+  return std::sqrt(std::max(0.0, (E.transpose() * E).determinant())) / factorial(static_cast<int>(k));
+}
+
+// Barycentric coordinate, in simplex P, of point x, for vertex `opposite`.
+double barycentric(const Eigen::MatrixXd& P, const Eigen::VectorXd& x, Index opposite) {
+  const Index k = P.rows() - 1;
+  Eigen::MatrixXd A(P.cols() + 1, k + 1);
+  A.topRows(P.cols()) = P.transpose();
+  A.row(P.cols()).setOnes();
+  Eigen::VectorXd rhs(P.cols() + 1);
+  rhs << x, 1;
+  return A.colPivHouseholderQr().solve(rhs)[opposite];
+}
+
+// Signed dual volumes of every k-simplex by brute force over the flags of
+// each top simplex, with explicit circumcenter points (independent of the
+// library's height recursion). Also the support volumes, as volumes of
+// conv(σ, c(σ^{k+1}), …, c(σ^n)).
+struct BruteForce {
+  std::vector<Eigen::VectorXd> dual, support;
+};
+
+BruteForce brute_force(const SimplicialComplex& K) {
+  const int n = K.dimension();
+  BruteForce out;
+  for (int k = 0; k <= n; ++k) {
+    out.dual.push_back(Eigen::VectorXd::Zero(K.num_simplices(k)));
+    out.support.push_back(Eigen::VectorXd::Zero(K.num_simplices(k)));
+  }
+  const IndexMatrixView tops = K.simplices(n);
+  for (Index t = 0; t < tops.rows(); ++t) {
+    std::vector<int> all(tops.row(t).data(), tops.row(t).data() + n + 1);
+    // Flags as chains of vertex subsets, built by removing one vertex at a time.
+    std::function<void(std::vector<std::vector<int>>&)> walk = [&](std::vector<std::vector<int>>& chain) {
+      const std::vector<int> lowest = chain.back();  // a copy: chain grows below
+      const int k = static_cast<int>(lowest.size()) - 1;
+      // Record the flag from `lowest` up to the top.
+      Eigen::MatrixXd C(n - k + 1, K.ambient_dimension());
+      double sign = 1;
+      for (int j = k; j <= n; ++j) {
+        const std::vector<int>& s = chain[n - j];
+        Eigen::MatrixXd P(s.size(), K.ambient_dimension());
+        for (std::size_t i = 0; i < s.size(); ++i) P.row(static_cast<Index>(i)) = K.positions().row(s[i]);
+        C.row(j - k) = circumcenter(P).transpose();
+        if (j < n) {  // sign of c(σ^{j+1}) against the face σ^j
+          const std::vector<int>& up = chain[n - j - 1];
+          Eigen::MatrixXd Q(up.size(), K.ambient_dimension());
+          Index opposite = 0;
+          for (std::size_t i = 0; i < up.size(); ++i) {
+            Q.row(static_cast<Index>(i)) = K.positions().row(up[i]);
+            if (std::find(s.begin(), s.end(), up[i]) == s.end()) opposite = static_cast<Index>(i);
+          }
+          sign *= barycentric(Q, circumcenter(Q), opposite) >= 0 ? 1 : -1;
+        }
+      }
+      const Index id = K.find_simplex(lowest);
+      out.dual[k][id] += sign * simplex_volume(C);
+      Eigen::MatrixXd S(k + 1 + n - k, K.ambient_dimension());
+      for (int i = 0; i <= k; ++i) S.row(i) = K.positions().row(lowest[i]);
+      S.bottomRows(n - k) = C.bottomRows(n - k);
+      out.support[k][id] += sign * simplex_volume(S);
+      if (k == 0) return;
+      for (int drop = 0; drop <= k; ++drop) {
+        std::vector<int> next = lowest;
+        next.erase(next.begin() + drop);
+        chain.push_back(next);
+        walk(chain);
+        chain.pop_back();
+      }
+    };
+    std::vector<std::vector<int>> chain{all};
+    walk(chain);
+  }
+  out.dual[n].setOnes();  // |⋆σ^n| = 1 by convention
+  return out;
+}
+
+SimplicialComplex perturbed(Mesh m, double amount, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amount, amount);
+  for (Index v = 0; v < m.vertices.rows(); ++v)
+    for (Index a = 0; a < m.vertices.cols(); ++a) m.vertices(v, a) += u(rng);
+  return m.complex();
+}
+
+double max_abs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+}  // namespace
+
+TEST(Geometry, UnitRightTriangleHasItsClosedForm) {
+  PositionMatrix V(3, 2);
+  V << 0, 0, 1, 0, 0, 1;
+  Eigen::MatrixXi T(1, 3);
+  T << 0, 1, 2;
+  const SimplicialComplex K(T, V);
+  const Geometry G(K);
+  EXPECT_DOUBLE_EQ(G.volume(2)[0], 0.5);
+  EXPECT_NEAR(G.circumcenters(2)(0, 0), 0.5, 1e-15);  // the hypotenuse midpoint
+  // ⋆0: the right-angle vertex gets the square [0,½]², the others 1/8.
+  EXPECT_NEAR(G.hodge_star(0)[0], 0.25, 1e-15);
+  EXPECT_NEAR(G.hodge_star(0)[1], 0.125, 1e-15);
+  EXPECT_NEAR(G.hodge_star(0)[2], 0.125, 1e-15);
+  // ⋆1: legs ½ (dual edge ½ over length 1), hypotenuse 0 (circumcenter on it).
+  EXPECT_NEAR(G.hodge_star(1)[K.find_simplex({0, 1})], 0.5, 1e-15);
+  EXPECT_NEAR(G.hodge_star(1)[K.find_simplex({0, 2})], 0.5, 1e-15);
+  EXPECT_NEAR(G.hodge_star(1)[K.find_simplex({1, 2})], 0.0, 1e-15);
+  EXPECT_EQ(G.zero_star_entries(1), (Eigen::VectorXi(1) << K.find_simplex({1, 2})).finished());
+  EXPECT_DOUBLE_EQ(G.hodge_star(2)[0], 2.0);
+}
+
+TEST(Geometry, RegularTetrahedronHasItsClosedForm) {
+  PositionMatrix V(4, 3);
+  V << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;  // edge a = 2√2
+  Eigen::MatrixXi T(1, 4);
+  T << 0, 1, 2, 3;
+  const SimplicialComplex K(T, V);
+  const Geometry G(K);
+  const double a = 2 * std::sqrt(2.0);
+  const double volume = a * a * a / (6 * std::sqrt(2.0)), area = std::sqrt(3.0) / 4 * a * a;
+  const double inradius = a / (2 * std::sqrt(6.0)), face_inradius = a / (2 * std::sqrt(3.0));
+  EXPECT_NEAR(G.volume(3)[0], volume, 1e-14 * volume);
+  for (Index i = 0; i < 4; ++i) EXPECT_NEAR(G.hodge_star(0)[i], volume / 4, 1e-14);
+  for (Index e = 0; e < 6; ++e) EXPECT_NEAR(G.hodge_star(1)[e], face_inradius * inradius / a, 1e-14);
+  for (Index f = 0; f < 4; ++f) EXPECT_NEAR(G.hodge_star(2)[f], inradius / area, 1e-14);
+  EXPECT_TRUE(G.well_centered());
+}
+
+TEST(Geometry, DualVolumesMatchAnIndependentFlagComputation) {
+  for (const SimplicialComplex& K :
+       {perturbed(box(2, CubeSplit::kuhn), 0.1, 1), perturbed(kuhn_grid(2, 3), 0.1, 2), icosphere(1).complex(),
+        perturbed(kuhn_grid(4, 1), 0.05, 3)}) {
+    const Geometry G(K);
+    const BruteForce b = brute_force(K);
+    for (int k = 0; k <= K.dimension(); ++k) {
+      EXPECT_LT(max_abs(G.dual_volume(k) - b.dual[k]), 1e-12) << "k=" << k << " n=" << K.dimension();
+      EXPECT_LT(max_abs(G.support_volume(k) - b.support[k]), 1e-12) << "support, k=" << k;
+    }
+  }
+}
+
+TEST(Geometry, SupportVolumesAndVertexDualsSumToTheVolume) {
+  for (const SimplicialComplex& K : {perturbed(box(3), 0.05, 4), perturbed(kuhn_grid(2, 4), 0.08, 5)}) {
+    const Geometry G(K);
+    const double total = G.volume(K.dimension()).sum();
+    EXPECT_NEAR(G.dual_volume(0).sum(), total, 1e-13 * total);
+    for (int k = 0; k <= K.dimension(); ++k) EXPECT_NEAR(G.support_volume(k).sum(), total, 1e-13 * total) << k;
+  }
+}
+
+TEST(Geometry, TriangleStarGivesTheCotanLaplacian) {
+  const SimplicialComplex K = perturbed(kuhn_grid(2, 4), 0.08, 6);
+  const Geometry G(K);
+  const SparseMatrix L = G.weak_laplacian(0);  // d0ᵀ ⋆1 d0
+  // Independent: −½(cot α + cot β) off the diagonal, per triangle.
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(K.num_vertices(), K.num_vertices());
+  const IndexMatrixView T = K.simplices(2);
+  for (Index t = 0; t < T.rows(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      const int a = T(t, i), b = T(t, (i + 1) % 3), o = T(t, (i + 2) % 3);
+      const Eigen::Vector2d u = K.positions().row(a) - K.positions().row(o), w = K.positions().row(b) - K.positions().row(o);
+      const double cot = u.dot(w) / std::abs(u.x() * w.y() - u.y() * w.x());
+      C(a, b) -= cot / 2, C(b, a) -= cot / 2, C(a, a) += cot / 2, C(b, b) += cot / 2;
+    }
+  EXPECT_LT((Eigen::MatrixXd(L) - C).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT(max_abs(L * Eigen::VectorXd::Ones(L.rows())), 1e-13);  // constants in the kernel
+}
+
+TEST(Geometry, KuhnTetrahedronIsNotTheP1Element) {
+  // One Kuhn tetrahedron 000–100–110–111: circumcentric ⋆1 gives 1/8, 1/4,
+  // 1/8 on the path edges where the P1 (dihedral-cotan) element gives 1/6.
+  PositionMatrix V(4, 3);
+  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 1, 1, 1;
+  Eigen::MatrixXi T(1, 4);
+  T << 0, 1, 2, 3;
+  const SimplicialComplex K(T, V);
+  const Geometry G(K);
+  EXPECT_NEAR(G.hodge_star(1)[K.find_simplex({0, 1})], 1.0 / 8, 1e-15);
+  EXPECT_NEAR(G.hodge_star(1)[K.find_simplex({1, 2})], 1.0 / 4, 1e-15);
+  EXPECT_NEAR(G.hodge_star(1)[K.find_simplex({2, 3})], 1.0 / 8, 1e-15);
+  // P1: −K_ij = |T| ∇λ_i·∇λ_j summed with the sign of the stiffness.
+  const Eigen::MatrixXd g = G.gradient_inner_products(0);
+  EXPECT_NEAR(-g(0, 1) * G.volume(3)[0], 1.0 / 6, 1e-15);
+  EXPECT_NEAR(-g(1, 2) * G.volume(3)[0], 1.0 / 6, 1e-15);
+}
+
+TEST(Geometry, KuhnCubeAgreesWithP1AroundInteriorEdges) {
+  const SimplicialComplex K = box(2, CubeSplit::kuhn).complex();
+  const Geometry G(K);
+  const SparseMatrix L = G.weak_laplacian(0);
+  Eigen::MatrixXd P1 = Eigen::MatrixXd::Zero(K.num_vertices(), K.num_vertices());
+  const IndexMatrixView T = K.simplices(3);
+  for (Index t = 0; t < T.rows(); ++t) {
+    const Eigen::MatrixXd g = G.gradient_inner_products(t) * G.volume(3)[t];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) P1(T(t, i), T(t, j)) += g(i, j);
+  }
+  const IndexMatrixView E = K.simplices(1);
+  for (Index e = 0; e < E.rows(); ++e)
+    if (!K.on_boundary(1)[e]) EXPECT_NEAR(L.coeff(E(e, 0), E(e, 1)), P1(E(e, 0), E(e, 1)), 1e-14) << K.describe(1, e);
+}
+
+TEST(Geometry, HodgeStarsComposeToTheSign) {
+  const SimplicialComplex K = icosphere(2).complex();
+  const Geometry G(K);
+  for (int k = 0; k <= 2; ++k) {
+    const SparseMatrix SS = G.dual_hodge_star(k) * G.hodge_star_matrix(k);
+    const double sign = (k * (2 - k)) % 2 ? -1.0 : 1.0;
+    EXPECT_LT((Eigen::MatrixXd(SS) - sign * Eigen::MatrixXd::Identity(SS.rows(), SS.cols())).cwiseAbs().maxCoeff(),
+              1e-12);
+  }
+}
+
+TEST(Geometry, CodifferentialIsTheAdjointOfDOnClosedSurfaces) {
+  // ⟨dα, β⟩ = ⟨α, δβ⟩ wherever δ exists (the torus's diagonal edges have
+  // ⋆1 = 0, so δ_2 = ⋆1⁻¹ d1ᵀ ⋆2 does not).
+  for (const SimplicialComplex& K : {icosphere(2).complex(), torus_surface(12, 6).complex()}) {
+    const Geometry G(K);
+    for (int k = 0; k < 2; ++k) {
+      if (G.zero_star_entries(k).size() > 0) continue;
+      const Eigen::VectorXd a = Eigen::VectorXd::Random(K.num_simplices(k));
+      const Eigen::VectorXd b = Eigen::VectorXd::Random(K.num_simplices(k + 1));
+      const Cochain alpha(K, k, a), beta(K, k + 1, b);
+      const Cochain da(K, k + 1, K.coboundary(k) * a), db(K, k, G.codifferential(k + 1) * b);
+      const double lhs = G.inner_product(da, beta), rhs = G.inner_product(alpha, db);
+      EXPECT_NEAR(lhs, rhs, 1e-12 * (std::abs(lhs) + 1)) << "k=" << k;
+      // And δ = ⋆⁻¹ dᵀ ⋆ (the sign convention of the dual d makes it so).
+      const SparseMatrix direct =
+          G.inverse_hodge_star(k) * SparseMatrix(SparseMatrix(K.coboundary(k)).transpose()) * G.hodge_star_matrix(k + 1);
+      EXPECT_LT((Eigen::MatrixXd(G.codifferential(k + 1)) - Eigen::MatrixXd(direct)).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+  EXPECT_EQ(Geometry(icosphere(2).complex()).zero_star_entries(1).size(), 0);
+}
+
+TEST(Geometry, LaplacianOfSquaredRadiusIsMinusTwoN) {
+  const SimplicialComplex K = box(3).complex();
+  const Geometry G(K);
+  Eigen::VectorXd f(K.num_vertices());
+  for (Index v = 0; v < f.size(); ++v) f[v] = K.positions().row(v).squaredNorm();
+  const Eigen::VectorXd Lf = G.laplacian(0) * f;
+  for (Index v = 0; v < f.size(); ++v)
+    if (!K.on_boundary(0)[v]) EXPECT_NEAR(Lf[v], -6.0, 1e-12) << v;
+}
+
+TEST(Geometry, InvariantUnderRigidMotionAndScaling) {
+  Mesh m = box(2, CubeSplit::kuhn);
+  const SimplicialComplex K = perturbed(m, 0.05, 8);
+  const Geometry G(K);
+  const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const double s = 3.5;
+  PositionMatrix X = (K.positions() * Q.transpose() * s).rowwise() + Eigen::RowVector3d(5, -2, 7);
+  const SimplicialComplex M(K.simplices(3), X);
+  const Geometry H(M);
+  for (int k = 0; k <= 3; ++k) {
+    const double factor = std::pow(s, 3 - 2 * k);  // ⋆_k scales as length^{n−2k}
+    EXPECT_LT(max_abs(H.hodge_star(k) - factor * G.hodge_star(k)), 1e-12 * max_abs(factor * G.hodge_star(k))) << k;
+  }
+}
+
+TEST(Geometry, DyadicTranslationBy2To27IsExactAndBy1e8WithinInputRounding) {
+  const Mesh m = box(4, CubeSplit::kuhn);  // coordinates i/4: dyadic
+  const SimplicialComplex K = m.complex();
+  const Geometry G(K);
+  PositionMatrix X = m.vertices.array() + std::ldexp(1.0, 27);
+  const SimplicialComplex K2(m.simplices, X);
+  const Geometry G2(K2);
+  for (int k = 0; k <= 3; ++k) EXPECT_EQ(G2.hodge_star(k), G.hodge_star(k)) << k;
+  // By 1e8 the input itself is rounded by ulp(1e8) ≈ 1.5e-8 against h = 1/4.
+  PositionMatrix Y = m.vertices.array() + 1e8;
+  const SimplicialComplex K3(m.simplices, Y);
+  const Geometry G3(K3);
+  const double tolerance = 4 * 1.5e-8 / 0.25;
+  for (int k = 0; k <= 3; ++k)
+    EXPECT_LT(max_abs(G3.hodge_star(k) - G.hodge_star(k)), tolerance * max_abs(G.hodge_star(k))) << k;
+}
+
+TEST(Geometry, ZeroEntriesOnStructuredMeshesAreRecognised) {
+  for (CubeSplit split : {CubeSplit::kuhn, CubeSplit::example42}) {
+    const SimplicialComplex K = box(3, split).complex();
+    const Geometry G(K);
+    const StarReport r1 = G.star_report(1), r2 = G.star_report(2);
+    EXPECT_GT(r1.zero, K.num_simplices(1) / 4) << to_string(split);
+    EXPECT_GT(r2.zero, K.num_simplices(2) / 4) << to_string(split);
+    EXPECT_EQ(r1.negative, 0);
+    EXPECT_TRUE(G.delaunay());
+    EXPECT_FALSE(G.well_centered());
+    test::expect_input_error([&] { G.inverse_hodge_star(1); }, {"entries are zero", "weak form"});
+    // The same zeros from edge lengths alone (Gram-based frames).
+    Eigen::VectorXd lengths(K.num_simplices(1));
+    for (Index e = 0; e < lengths.size(); ++e)
+      lengths[e] = (K.positions().row(K.simplices(1)(e, 0)) - K.positions().row(K.simplices(1)(e, 1))).norm();
+    const Geometry I(K, lengths);
+    EXPECT_EQ(I.zero_star_entries(1), G.zero_star_entries(1));
+    EXPECT_LT(max_abs(I.hodge_star(1) - G.hodge_star(1)), 1e-12);
+  }
+}
+
+TEST(Geometry, NonDelaunayPairHasANegativeDualEdge) {
+  PositionMatrix V(4, 2);
+  V << 0, 0, 2, 0, 1, 0.2, 1, -0.2;
+  Eigen::MatrixXi T(2, 3);
+  T << 0, 1, 2, 0, 3, 1;
+  const SimplicialComplex K(T, V);
+  const Geometry G(K);
+  const Index shared = K.find_simplex({0, 1});
+  EXPECT_LT(G.dual_volume(1)[shared], 0);
+  const StarReport r = G.star_report(1);
+  EXPECT_EQ(r.negative, 1);
+  EXPECT_EQ(r.argmin, shared);
+  EXPECT_FALSE(G.delaunay());
+}
+
+TEST(Geometry, TopologyOnlyWorkNeverComputesAMetric) {
+  const SimplicialComplex K(box(2).simplices);  // no positions
+  test::expect_input_error([&] { Geometry G(K); }, {"no vertex positions"});
+  const SimplicialComplex P = box(2).complex();
+  const Geometry G(P);
+  EXPECT_TRUE(G.computed_quantities().empty());
+  G.volume(1);
+  EXPECT_EQ(G.computed_quantities(), (std::vector<std::string>{"volume(1)", "circumcenter(1)"}));
+  G.hodge_star(2);
+  const auto names = G.computed_quantities();
+  EXPECT_NE(std::find(names.begin(), names.end(), "hodge_star(2)"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "hodge_star(1)"), names.end());
+}
+
+TEST(Geometry, EdgeVectorFramesStayAccurateOnSliversWhereGramFramesDoNot) {
+  // A needle tetrahedron of aspect 1e6, its long edges at the frame's
+  // base vertex: volume from positions (QR of edge vectors) against the
+  // exact value, and from lengths (Gram / Cholesky, ~ε·aspect²).
+  const double eps = 1e-6;
+  PositionMatrix V(4, 3);
+  V << 1, 0, 0, 0, 0, 0, 0, eps, 0, 0, 0, eps;
+  Eigen::MatrixXi T(1, 4);
+  T << 0, 1, 2, 3;
+  const SimplicialComplex K(T, V);
+  const double exact = eps * eps / 6;
+  const Geometry Gp(K);
+  EXPECT_LT(std::abs(Gp.volume(3)[0] - exact) / exact, 1e-14);
+  Eigen::VectorXd lengths(6);
+  for (Index e = 0; e < 6; ++e) lengths[e] = (V.row(K.simplices(1)(e, 0)) - V.row(K.simplices(1)(e, 1))).norm();
+  const Geometry Gl(K, lengths);
+  const double gram_error = std::abs(Gl.volume(3)[0] - exact) / exact;
+  EXPECT_LT(gram_error, 10 * 2.2e-16 / (eps * eps));  // ≤ 10 ε·aspect² (measured 8.9e-5): documented
+  RecordProperty("gram_relative_volume_error_at_aspect_1e6", std::to_string(gram_error));
+}
+
+TEST(GeometryInput, BadLengthsAndDegenerateSimplicesAreRefused) {
+  const SimplicialComplex K = kuhn_grid(2, 1).complex();
+  test::expect_input_error([&] { Geometry G(K, Eigen::VectorXd::Ones(2)); }, {"2 edge lengths", "5 edges"});
+  Eigen::VectorXd l = Eigen::VectorXd::Ones(5);
+  l[0] = -1;
+  test::expect_input_error([&] { Geometry G(K, l); }, {"length -1", "edge 0"});
+  l.setOnes();
+  l[K.find_simplex({0, 3})] = 5;  // triangle inequality violated
+  test::expect_input_error([&] { Geometry(K, l).volume(2); }, {"zero volume", "triangle inequality"});
+  PositionMatrix V(3, 2);
+  V << 0, 0, 1, 1, 2, 2;  // collinear
+  Eigen::MatrixXi T(1, 3);
+  T << 0, 1, 2;
+  const SimplicialComplex C(T, V);
+  test::expect_input_error([&] { Geometry(C).volume(2); }, {"zero volume", "[0 1 2]"});
+}
