@@ -403,3 +403,56 @@ TEST(GeometryInput, BadLengthsAndDegenerateSimplicesAreRefused) {
   const SimplicialComplex C(T, V);
   test::expect_input_error([&] { Geometry(C).volume(2); }, {"zero volume", "[0 1 2]"});
 }
+
+TEST(Geometry, DualCodifferentialIsTheAdjointOfTheDualD) {
+  // On dual cochains the product is ⟨β, γ⟩ = βᵀ ⋆̃ γ with ⋆̃ = (−1)^{k(n−k)} ⋆_k⁻¹
+  // (dual (n−k) → primal k) taken positive: βᵀ ⋆_k⁻¹ γ.
+  const SimplicialComplex K = icosphere(2).complex();
+  const Geometry G(K);
+  const int n = 2;
+  for (int j = 0; j < n; ++j) {
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(K.num_simplices(n - j));
+    const Eigen::VectorXd c = Eigen::VectorXd::Random(K.num_simplices(n - j - 1));
+    auto product = [&](int jj, const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+      return x.dot(G.hodge_star(n - jj).cwiseInverse().cwiseProduct(y));
+    };
+    const double lhs = product(j + 1, G.dual_coboundary(j) * b, c);
+    const double rhs = product(j, b, G.dual_codifferential(j + 1) * c);
+    EXPECT_NEAR(lhs, rhs, 1e-10 * (std::abs(lhs) + 1)) << "j=" << j;
+  }
+  // Δ̃ on dual 0-forms (per triangle) annihilates constants and is positive
+  // semidefinite in that product. A dual 0-cell is oriented by its
+  // triangle's sorted vertex order, so "constant" is the consistent
+  // orientation's sign per triangle.
+  const SparseMatrix L = G.dual_laplacian(0);
+  EXPECT_LT(max_abs(L * K.orientation().sign.cast<double>()), 1e-10);
+  EXPECT_GT(max_abs(L * Eigen::VectorXd::Ones(L.cols())), 1.0);
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(L.cols());
+  EXPECT_GE(x.dot(G.hodge_star(2).cwiseInverse().cwiseProduct(L * x)), -1e-12);
+}
+
+TEST(Geometry, DivergenceOfThePositionFieldIsN) {
+  // X = x, X♭ = d(|x|²/2): div X = −δ X♭ = 3 at interior vertices.
+  const SimplicialComplex K = box(3).complex();
+  const Geometry G(K);
+  Eigen::VectorXd half_r2(K.num_vertices());
+  for (Index v = 0; v < half_r2.size(); ++v) half_r2[v] = 0.5 * K.positions().row(v).squaredNorm();
+  const Eigen::VectorXd div = G.divergence() * (K.coboundary(0) * half_r2);
+  for (Index v = 0; v < div.size(); ++v)
+    if (!K.on_boundary(0)[v]) EXPECT_NEAR(div[v], 3.0, 1e-12) << v;
+}
+
+TEST(Geometry, StarsScaleExactlyForExtremeScales) {
+  // libigl's habit: rerun a mesh scaled by 1e8 and 1e-8.
+  const Mesh m = box(2, CubeSplit::kuhn);
+  const SimplicialComplex K = perturbed(m, 0.05, 9);
+  const Geometry G(K);
+  for (double s : {1e8, 1e-8}) {
+    const SimplicialComplex S(K.simplices(3), PositionMatrix(K.positions() * s));
+    const Geometry H(S);
+    for (int k = 0; k <= 3; ++k) {
+      const double factor = std::pow(s, 3 - 2 * k);
+      EXPECT_LT(max_abs(H.hodge_star(k) / factor - G.hodge_star(k)), 1e-12 * max_abs(G.hodge_star(k))) << s << " " << k;
+    }
+  }
+}

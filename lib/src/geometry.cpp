@@ -378,6 +378,28 @@ SparseMatrix Geometry::codifferential(int k) const {
   return sign * (dual_hodge_star(k - 1) * (dual_coboundary(n - k) * hodge_star_matrix(k)));
 }
 
+SparseMatrix Geometry::dual_codifferential(int j) const {
+  const SimplicialComplex& K = *complex_;
+  const int n = K.dimension();
+  if (j < 1 || j > n) throw InputError("dual_codifferential: dual degree must be in 1..n");
+  const double sign = (n * (j + 1) + 1) % 2 ? -1.0 : 1.0;
+  const int k = n - j;  // β lives on the duals of k-simplices
+  return sign * (hodge_star_matrix(k + 1) * (SparseMatrix(K.coboundary(k)) * dual_hodge_star(k)));
+}
+
+SparseMatrix Geometry::dual_laplacian(int j) const {
+  const SimplicialComplex& K = *complex_;
+  const int n = K.dimension();
+  if (j < 0 || j > n) throw InputError("dual_laplacian: dual degree must be in 0..n");
+  const Index size = K.num_simplices(n - j);
+  SparseMatrix L(size, size);
+  if (j > 0) L += dual_coboundary(j - 1) * dual_codifferential(j);
+  if (j < n) L += dual_codifferential(j + 1) * dual_coboundary(j);
+  return L;
+}
+
+SparseMatrix Geometry::divergence() const { return -codifferential(1); }
+
 SparseMatrix Geometry::laplacian(int k) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();

@@ -117,6 +117,19 @@ class Geometry {
   /// k ≥ 1 it still inverts ⋆_{k−1}, and refuses when that has zeros.
   SparseMatrix weak_laplacian(int k) const;
 
+  /// Codifferential on dual j-cochains, 1 ≤ j ≤ n: δ̃ = (−1)^{n(j+1)+1} ⋆ d ⋆̃,
+  /// dual j → primal (n−j) → primal (n−j+1) → dual (j−1). Needs ⋆_{n−j}
+  /// invertible.
+  SparseMatrix dual_codifferential(int j) const;
+  /// Laplace–de Rham on dual j-cochains: Δ̃ = d̃ δ̃ + δ̃ d̃ (the dual d without
+  /// boundary terms: on a complex with boundary this is the Laplacian of
+  /// the truncated dual cells with no boundary condition added).
+  SparseMatrix dual_laplacian(int j) const;
+  /// Divergence of DEC Def. 9.1, div X = −δ X♭, as the operator taking the
+  /// primal 1-cochain X♭ to a primal 0-cochain: −δ_1 = −⋆_0⁻¹ d_0ᵀ ⋆_1
+  /// (n ≥ 1). The flat X ↦ X♭ itself is not provided.
+  SparseMatrix divergence() const;
+
   /// Discrete L² product ⟨α, β⟩ = αᵀ ⋆_k β of primal k-cochains (not the
   /// DEC paper's §12 formula, which is off by C(n, k)).
   double inner_product(const Cochain& a, const Cochain& b) const;
