@@ -5,6 +5,7 @@
 #include <dec/examples.hpp>
 #include <dec/generators.hpp>
 #include <dec/geometry.hpp>
+#include <dec/homotopy.hpp>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -353,8 +354,15 @@ TEST(Geometry, NonDelaunayPairHasANegativeDualEdge) {
 }
 
 TEST(Geometry, TopologyOnlyWorkNeverComputesAMetric) {
-  const SimplicialComplex K(box(2).simplices);  // no positions
+  const SimplicialComplex K(box(2).simplices);  // no positions: any metric request throws
   test::expect_input_error([&] { Geometry G(K); }, {"no vertex positions"});
+  // d, ∂ and exactness run on it all the same.
+  const SparseMatrix dd = SparseMatrix(K.coboundary(1)) * SparseMatrix(K.coboundary(0));
+  EXPECT_TRUE(test::exactly_zero(dd));
+  const HomotopyOperator H(K);
+  EXPECT_TRUE(H.perfect());
+  const Eigen::VectorXd a = K.coboundary(0) * Eigen::VectorXd::LinSpaced(K.num_vertices(), 0, 1);
+  EXPECT_LT((K.coboundary(0) * H.cocone(0, a) - a).cwiseAbs().maxCoeff(), 1e-14);
   const SimplicialComplex P = box(2).complex();
   const Geometry G(P);
   EXPECT_TRUE(G.computed_quantities().empty());
