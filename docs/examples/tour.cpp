@@ -7,6 +7,7 @@
 #include <dec/complex.hpp>
 #include <dec/de_rham.hpp>
 #include <dec/generators.hpp>
+#include <dec/geometry.hpp>
 
 #include <Eigen/SparseCholesky>
 
@@ -57,8 +58,6 @@ int main() {
 
   // 6. Solve something: recover the potential u with du = α, u(0) = 0,
   //    from the normal equations d0ᵀ d0 u = d0ᵀ α (vertex 0 eliminated).
-  //    (The metric version, with the Hodge star ⋆1, arrives with the
-  //    geometry layer.)
   const dec::SparseMatrix L = d0.transpose() * d0;
   const Eigen::VectorXd rhs = d0.transpose() * alpha.values();
   const int n = static_cast<int>(L.rows());
@@ -70,9 +69,24 @@ int main() {
   std::cout << "potential recovered, max error " << error << "\n";
   if (error > 1e-12) return 4;
 
-  // 7. Generated meshes: the 6·4³ tetrahedra of the unit box (Example 42).
+  // 7. Take a star and solve with it: the circumcentric ⋆1 of the square
+  //    (0.5 on the sides, 0 on the diagonal, whose dual edge has length 0:
+  //    both circumcenters are the square's centre), and the discrete
+  //    Poisson problem Δu = δ d u = ⋆0⁻¹ d0ᵀ ⋆1 d0 u = f with u = 0 at
+  //    vertices 0, 1, 3 and f = 1 at vertex 2, in its symmetric weak form
+  //    d0ᵀ ⋆1 d0 u = ⋆0 f.
+  const dec::Geometry G(K);
+  const Eigen::VectorXd& star1 = G.hodge_star(1);  // one value per edge, edge order as above
+  std::cout << "star1: " << star1.transpose() << " (zero entries: " << G.zero_star_entries(1).size() << ")\n";
+  if (G.zero_star_entries(1).size() != 1) return 5;
+  const dec::SparseMatrix A = G.weak_laplacian(0);  // d0ᵀ ⋆1 d0, the cotan Laplacian
+  const double u2 = G.hodge_star(0)[2] / A.coeff(2, 2);  // the one free unknown
+  std::cout << "u at vertex 2: " << u2 << "\n";
+  if (std::abs(u2 - 0.25) > 1e-15) return 6;  // ⋆0 = 1/4 there (1/8 per triangle), (d0ᵀ⋆1 d0)_22 = ½ + ½
+
+  // 8. Generated meshes: the 6·4³ tetrahedra of the unit box (Example 42).
   const dec::SimplicialComplex B = dec::box(4).complex();
-  if (B.euler_characteristic() != 1 || B.num_top_simplices() != 384) return 5;
+  if (B.euler_characteristic() != 1 || B.num_top_simplices() != 384) return 7;
   std::cout << "tour ok\n";
   return 0;
 }
