@@ -1,4 +1,6 @@
 #include <dec/de_rham.hpp>
+
+#include "local_faces.hpp"
 #include <dec/error.hpp>
 
 #include <Eigen/LU>
@@ -10,11 +12,7 @@
 namespace dec {
 namespace {
 
-double factorial(int n) {
-  double f = 1;
-  for (int i = 2; i <= n; ++i) f *= i;
-  return f;
-}
+using detail::factorial;
 
 // All β ∈ N^parts with Σβ = total, in lexicographic order.
 void compositions(int total, int parts, std::vector<int>& beta, int at, std::vector<std::vector<int>>& out) {

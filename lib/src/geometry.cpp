@@ -22,11 +22,7 @@ struct Geometry::Cache {
 
 namespace {
 
-double factorial(int n) {
-  double f = 1;
-  for (int i = 2; i <= n; ++i) f *= i;
-  return f;
-}
+using detail::factorial;
 
 // Householder QR of the N × k column-major block `E` in place; the upper
 // triangle of its first k rows is R (diagonal signs arbitrary).

@@ -12,6 +12,12 @@ long long binomial(int n, int k) {
   return r;
 }
 
+double factorial(int n) {
+  double f = 1;
+  for (int i = 2; i <= n; ++i) f *= i;
+  return f;
+}
+
 LocalFaces::LocalFaces(int n) : n_(n), subsets_(n + 1), positions_(n + 1), drop_(n + 1) {
   if (n < 0 || n > 30) throw std::out_of_range("LocalFaces: dimension out of range");
   for (int k = 0; k <= n; ++k) {

@@ -12,6 +12,8 @@ namespace dec::detail {
 
 /// n choose k for small arguments (0 when k < 0 or k > n).
 long long binomial(int n, int k);
+/// n! as a double (volumes of reference simplices, quadrature weights).
+double factorial(int n);
 
 class LocalFaces {
  public:

@@ -12,11 +12,7 @@ namespace dec {
 
 namespace {
 
-double factorial(int n) {
-  double f = 1;
-  for (int i = 2; i <= n; ++i) f *= i;
-  return f;
-}
+using detail::factorial;
 
 // Determinant of the m × m matrix in `a` (row-major, overwritten) by
 // Gaussian elimination with partial pivoting.
