@@ -373,3 +373,39 @@ TEST(SimplicialComplexInput, DegreeOutOfRangeIsRefused) {
   expect_input_error([&] { K.coboundary(2); }, {"coboundary(2)"});
   expect_input_error([&] { K.simplices(3); }, {"simplices(3)"});
 }
+
+TEST(SimplicialComplexInput, HugeVertexIndexIsRefusedWithoutOverflow) {
+  Eigen::MatrixXi T(1, 2);
+  T << 0, std::numeric_limits<int>::max();
+  expect_input_error([&] { SimplicialComplex K(T); }, {"vertex index 2147483647", "too large"});
+}
+
+TEST(SimplicialComplex, PointCloudNumbersItsPointsAsVertices) {
+  // n = 0: the 0-simplices are the vertices, in vertex order; the top
+  // table maps each input row to its vertex.
+  Eigen::MatrixXi S(3, 1);
+  S << 2, 0, 1;
+  const SimplicialComplex K(S);
+  EXPECT_EQ(K.simplices(0)(0, 0), 0);
+  EXPECT_EQ(K.simplices(0)(2, 0), 2);
+  EXPECT_EQ(K.find_simplex({2}), 2);
+  EXPECT_EQ(K.top_simplex_faces(0)(0, 0), 2);
+}
+
+TEST(SimplicialComplex, CopyOfAMovedFromComplexDoesNotCrash) {
+  SimplicialComplex K = box(1).complex();
+  SimplicialComplex L(std::move(K));
+  const SimplicialComplex M(K);  // NOLINT: moved-from on purpose
+  EXPECT_EQ(L.num_top_simplices(), 6);
+}
+
+TEST(SimplicialComplex, HighDimensionalSimplexBuildsQuickly) {
+  // Local face tables rank subsets combinatorially (no quadratic search).
+  Eigen::MatrixXi s(1, 17);
+  for (int i = 0; i < 17; ++i) s(0, i) = i;
+  const SimplicialComplex K(s);
+  EXPECT_EQ(K.num_simplices(8), 24310);  // C(17, 9)
+  Eigen::MatrixXi t(1, 22);
+  for (int i = 0; i < 22; ++i) t(0, i) = i;
+  expect_input_error([&] { SimplicialComplex L(t); }, {"dimension 21", "at most 20"});
+}

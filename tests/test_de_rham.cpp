@@ -184,3 +184,14 @@ TEST(DeRham, BadRequestsAreRefused) {
   const SimplicialComplex C(box(1).simplices);
   test::expect_input_error([&] { de_rham(C, 0, [](const double*, double*) {}); }, {"no vertex positions"});
 }
+
+TEST(DeRham, ZeroFormsAreExactPointValues) {
+  PositionMatrix V(2, 1);
+  V << 0.1, 0.7;
+  Eigen::MatrixXi T(1, 2);
+  T << 0, 1;
+  const SimplicialComplex K(T, V);
+  const Cochain f = de_rham(K, 0, [](const double* x, double* out) { out[0] = x[0]; });
+  EXPECT_EQ(f[0], 0.1);
+  EXPECT_EQ(f[1], 0.7);
+}

@@ -130,3 +130,7 @@ TEST(Generators, BadParametersAreRefused) {
                            {"no cube"});
   test::expect_input_error([] { parse_cube_split("hex"); }, {"hex", "ex42", "kuhn"});
 }
+
+TEST(Generators, KuhnGridRefusesSizesBeyondIntIndices) {
+  test::expect_input_error([] { kuhn_grid(2, 65536); }, {"kuhn_grid", "int indices"});
+}

@@ -322,3 +322,26 @@ TEST(Homotopy, RandomBallsCutFromAGrid) {
   EXPECT_GT(balls, 6);
   EXPECT_EQ(perfect, balls) << "a ball of 20 cubes should grow without critical cells";
 }
+
+TEST(HomotopyInput, RootAndGrowthOrderAreExclusive) {
+  const SimplicialComplex K = box(1).complex();
+  MatchingOptions o;
+  o.root = 3;
+  o.growth_order.resize(K.num_top_simplices());
+  std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
+  test::expect_input_error([&] { HomotopyOperator H(K, o); }, {"root or a growth order"});
+  o.growth_order.clear();
+  o.root = -2;
+  test::expect_input_error([&] { HomotopyOperator H(K, o); }, {"root vertex -2"});
+}
+
+TEST(Homotopy, ExactnessDoesNotDependOnUnits) {
+  // A closed, non-exact 1-cochain scaled by 1e-12 is still not exact.
+  const SimplicialComplex K = solid_torus(3, 1).complex();
+  const HomotopyOperator H(K);
+  const Eigen::VectorXd omega = H.projection(1, Eigen::VectorXd::Unit(K.num_simplices(1), H.critical()[1][0]));
+  for (double s : {1.0, 1e-6, 1e-12}) {
+    const Primitive p = H.primitive(Cochain(K, 1, s * omega));
+    EXPECT_FALSE(p.exact) << s;
+  }
+}

@@ -83,3 +83,14 @@ TEST(Mesh, BadElementsInAFileAreNamedAsInTheFile) {
   test::expect_input_error([&] { io::read_medit(rep).complex(); },
                            {"repeat.mesh", "Tetrahedra 2", "vertex 5 appears twice"});
 }
+
+TEST(Mesh, LabelBlockWhoseShapeDisagreesWithItsDimensionIsRefused) {
+  Mesh m = box(1);
+  LabelBlock b;
+  b.name = "Triangles";
+  b.dimension = 2;
+  b.simplices.resize(1, 2);
+  b.simplices << 0, 1;
+  m.label_blocks.push_back(b);
+  test::expect_input_error([&] { m.complex(); }, {"Triangles", "needs 3 vertices a row, not 2"});
+}

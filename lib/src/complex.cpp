@@ -155,11 +155,13 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   const Index T = simplices.rows;
   const int m = static_cast<int>(simplices.cols);
   if (T == 0 || m == 0) throw InputError(where + "empty mesh: no simplices");
-  if (m > 31) throw InputError(where + "simplices of dimension " + std::to_string(m - 1) + " (at most 30 supported)");
+  if (m > 21) throw InputError(where + "simplices of dimension " + std::to_string(m - 1) + " (at most 20 supported)");
   if (num_input_vertices < 0) {
     int largest = -1;
     for (Index t = 0; t < T; ++t)
       for (int i = 0; i < m; ++i) largest = std::max(largest, simplices(t, i));
+    if (largest == std::numeric_limits<int>::max())
+      throw InputError(where + "vertex index " + std::to_string(largest) + " is too large (indices are int)");
     num_input_vertices = static_cast<Index>(largest) + 1;
   }
   const Index nv = num_input_vertices;
@@ -238,7 +240,7 @@ SimplicialComplex::SimplicialComplex(const SimplicialComplex& other)
       vertex_of_input_(other.vertex_of_input_),
       options_(other.options_),
       cache_(new Cache(other.n_)) {
-  cache_->copy_from(*other.cache_);
+  if (other.cache_) cache_->copy_from(*other.cache_);  // else moved-from: nothing to share
 }
 
 SimplicialComplex& SimplicialComplex::operator=(const SimplicialComplex& other) {
@@ -301,7 +303,7 @@ long long SimplicialComplex::euler_characteristic() const {
 
 IndexMatrixView SimplicialComplex::simplices(int k) const {
   check_degree(k, 0, n_, "simplices");
-  if (k == n_) return IndexMatrixView(top_.data(), num_top_, n_ + 1);
+  if (k == n_ && k > 0) return IndexMatrixView(top_.data(), num_top_, n_ + 1);  // n = 0: vertices, below
   const FaceTable& f = faces(k);
   return IndexMatrixView(f.simplices.data(), f.count, k + 1);
 }

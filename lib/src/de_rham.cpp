@@ -97,7 +97,10 @@ Cochain de_rham(const SimplicialComplex& K, int k, const FormField& form, int ex
   const PositionMatrix& X = K.positions();
   const int C = form_components(N, k);
   const auto I = multi_indices(N, k);
-  const SimplexQuadrature q = grundmann_moller(k, exact_degree);
+  // k = 0: ∫ over a point is the value there; no quadrature rule (the
+  // Grundmann–Möller rule on T_0 sums several weights to 1, inexactly).
+  const SimplexQuadrature q = k == 0 ? SimplexQuadrature{Eigen::MatrixXd::Ones(1, 1), Eigen::VectorXd::Ones(1)}
+                                     : grundmann_moller(k, exact_degree);
   Eigen::VectorXd values(simplices.rows());
   Eigen::VectorXd x(N), omega(C), minors(C);
   Eigen::MatrixXd J(N, k), minor(k, k);

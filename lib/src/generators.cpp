@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -161,8 +162,13 @@ Mesh hollow_cube(int n, int wall, CubeSplit split) {
 Mesh kuhn_grid(int d, int n) {
   if (d < 1 || d > 8) throw InputError("kuhn_grid: dimension must be in 1..8");
   if (n < 1) throw InputError("kuhn_grid: needs at least one cube per side");
-  long long points = 1, cubes = 1;
-  for (int a = 0; a < d; ++a) points *= n + 1, cubes *= n;
+  long long points = 1, cubes = 1, factorial = 1;
+  for (int a = 0; a < d; ++a) {
+    points *= n + 1, cubes *= n, factorial *= a + 1;
+    if (points > std::numeric_limits<int>::max() || cubes * factorial > std::numeric_limits<int>::max())
+      throw InputError("kuhn_grid: " + std::to_string(d) + "-dimensional grid with n = " + std::to_string(n) +
+                       " has more simplices or vertices than int indices hold");
+  }
   const auto simplices = kuhn_cube(d);
   Mesh mesh;
   mesh.vertices.resize(static_cast<Index>(points), d);

@@ -70,11 +70,14 @@ int exact_rank(LongMatrix m) {
 
 HomotopyOperator::HomotopyOperator(const SimplicialComplex& K, const MatchingOptions& options)
     : complex_(&K), n_(K.dimension()) {
-  if (options.root >= K.num_vertices()) {
+  if (options.root >= K.num_vertices() || options.root < -1) {
     std::ostringstream msg;
     msg << "homotopy: root vertex " << options.root << " is not a vertex (the complex has " << K.num_vertices() << ")";
     throw InputError(msg.str());
   }
+  if (options.root >= 0 && !options.growth_order.empty())
+    throw InputError("homotopy: give a root or a growth order, not both (with a growth order the root is the first "
+                     "vertex of the first top simplex)");
   Index root = options.root;
   if (root < 0 && options.growth_order.empty() && n_ > 0) {
     // A centre of the 1-skeleton: midpoint of a long breadth-first path.
@@ -114,7 +117,9 @@ HomotopyOperator::HomotopyOperator(const SimplicialComplex& K, const MatchingOpt
     std::mt19937 rng(options.shuffle_seed + 12345u);
     for (int attempt = 0; attempt < options.retries && total(critical_) > needed; ++attempt) {
       HomotopyOperator other = *this;
-      const Index r = std::uniform_int_distribution<Index>(0, K.num_vertices() - 1)(rng);
+      // A root the caller chose is kept; only the queue order changes.
+      const Index r = options.root >= 0 ? options.root
+                                        : std::uniform_int_distribution<Index>(0, K.num_vertices() - 1)(rng);
       other.match(r, options, static_cast<std::uint32_t>(rng()) | 1u);
       ++attempts_;
       if (total(other.critical_) < total(critical_)) {
@@ -529,7 +534,7 @@ Primitive HomotopyOperator::primitive(const Cochain& alpha) const {
     Eigen::VectorXd mu = Eigen::VectorXd::Zero(D.cols());
     if (D.cols() > 0) mu = D.completeOrthogonalDecomposition().solve(b);
     const double mismatch = b.size() ? (D * mu - b).cwiseAbs().maxCoeff() : 0.0;
-    out.exact = mismatch <= 1e-9 * std::max(1.0, b.cwiseAbs().maxCoeff());
+    out.exact = mismatch <= 1e-9 * scale;  // relative to α: the answer must not depend on units
     Eigen::VectorXd lift = Eigen::VectorXd::Zero(K.num_simplices(k));
     for (Index i = 0; i < mu.size(); ++i) lift[critical_[k][i]] = mu[i];
     out.beta.values() += projection(k, lift);

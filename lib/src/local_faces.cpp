@@ -19,7 +19,7 @@ double factorial(int n) {
 }
 
 LocalFaces::LocalFaces(int n) : n_(n), subsets_(n + 1), positions_(n + 1), drop_(n + 1) {
-  if (n < 0 || n > 30) throw std::out_of_range("LocalFaces: dimension out of range");
+  if (n < 0 || n > 20) throw std::out_of_range("LocalFaces: dimension out of range");
   for (int k = 0; k <= n; ++k) {
     // Lexicographic (k+1)-subsets of {0..n}: start at {0..k}, advance the
     // rightmost position that can move.
@@ -47,12 +47,19 @@ LocalFaces::LocalFaces(int n) : n_(n), subsets_(n + 1), positions_(n + 1), drop_
 }
 
 int LocalFaces::index(int k, std::uint32_t m) const {
-  // A linear search: these tables have at most C(31, 16) entries and are
-  // only searched while they are built.
-  const auto& v = subsets_[k];
-  auto it = std::find(v.begin(), v.end(), m);
-  if (it == v.end()) throw std::logic_error("LocalFaces::index: not a face");
-  return static_cast<int>(it - v.begin());
+  // Lexicographic rank of the subset s_0 < … < s_k of {0..n}: for each
+  // position i, the subsets that agree before i and have a smaller value
+  // v there, C(n − v, k − i) of them for each v.
+  long long rank = 0;
+  int previous = -1, i = 0;
+  for (int v = 0; v <= n_; ++v) {
+    if (!(m >> v & 1u)) continue;
+    for (int smaller = previous + 1; smaller < v; ++smaller) rank += binomial(n_ - smaller, k - i);
+    previous = v;
+    ++i;
+  }
+  if (i != k + 1) throw std::logic_error("LocalFaces::index: not a k-face");
+  return static_cast<int>(rank);
 }
 
 }  // namespace dec::detail

@@ -17,7 +17,7 @@ double factorial(int n);
 
 class LocalFaces {
  public:
-  /// Faces of a top simplex of dimension n (n ≤ 30).
+  /// Faces of a top simplex of dimension n (n ≤ 20: 2^21 local faces).
   explicit LocalFaces(int n);
 
   int dimension() const { return n_; }

@@ -18,6 +18,13 @@ SimplicialComplex Mesh::complex() const {
 
 Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block, const std::string& source,
                        int index_base) {
+  if (block.simplices.cols() != block.dimension + 1) {
+    std::ostringstream msg;
+    if (!source.empty()) msg << source << ": ";
+    msg << block.name << ": a block of " << block.dimension << "-simplices needs " << block.dimension + 1
+        << " vertices a row, not " << block.simplices.cols();
+    throw InputError(msg.str());
+  }
   Eigen::VectorXi ids(block.simplices.rows());
   const Eigen::VectorXi& vertex_of = complex.vertex_of_input();
   std::vector<int> vertices(static_cast<std::size_t>(block.simplices.cols()));

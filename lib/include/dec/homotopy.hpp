@@ -46,14 +46,17 @@ struct MatchingOptions {
   Index root = -1;
   /// Explicit growth order: top simplices in the order they are added
   /// (DPL one-ring cone augmentation); each step pairs the new faces of
-  /// that simplex. Empty: automatic (greedy coreduction from the root).
+  /// that simplex, and the root is the first vertex of the first one (so
+  /// `root` must then stay −1). Empty: automatic, breadth-first through
+  /// shared facets from the root, deferring simplices that do not expand.
   std::vector<int> growth_order;
   /// Non-zero: shuffle the order in which candidate pairs are taken
   /// (tests; it changes which pairs, and signs ε, occur).
   std::uint32_t shuffle_seed = 0;
   /// Automatic matching only: when it leaves more critical simplices than
-  /// the Betti numbers require, retry this many times from other roots
-  /// (shuffled), keeping the matching with the fewest critical simplices.
+  /// the Betti numbers require, retry this many times with shuffled queues
+  /// (from other roots unless `root` was given), keeping the matching with
+  /// the fewest critical simplices.
   int retries = 3;
 };
 

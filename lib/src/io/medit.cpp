@@ -482,6 +482,7 @@ void check_writable(const Mesh& mesh, const std::string& name) {
     fail_write(name, "Medit stores 2D or 3D vertices, not " + std::to_string(ambient) + "D");
   }
   check_labels(mesh.vertex_labels, num_vertices, name, "Vertices");
+  if (mesh.simplices.rows() == 0) fail_write(name, "no top simplices: the reader would refuse it as an empty mesh");
   for (Index i = 0; i < num_vertices; ++i) {
     if (!mesh.vertices.row(i).allFinite()) {
       fail_write(name, "vertex " + std::to_string(i + mesh.index_base) + " has a coordinate that is not finite");
