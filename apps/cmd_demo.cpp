@@ -6,11 +6,13 @@
 
 #include <dec/cochain.hpp>
 #include <dec/generators.hpp>
+#include <dec/geometry.hpp>
 
 #include <Eigen/LU>
 
 #include <chrono>
 #include <iostream>
+#include <cmath>
 #include <random>
 #include <sstream>
 
@@ -58,6 +60,25 @@ std::vector<Check> verify_box(const SimplicialComplex& K) {
                       !S->boundary_complex() && S->vertex_components().count == 1;
   checks.push_back({"boundary is a closed, connected, orientable surface with chi = 2", sphere,
                     S ? "chi = " + std::to_string(S->euler_characteristic()) : "no boundary"});
+
+  // Geometry: support volumes tile the unit box in every degree, and the
+  // circumcentric Laplacian of |x|² is −2n at interior vertices.
+  const Geometry G(K);
+  double worst_sum = 0;
+  for (int k = 0; k <= n; ++k) worst_sum = std::max(worst_sum, std::abs(G.support_volume(k).sum() - 1.0));
+  std::ostringstream tiles;
+  tiles << "max |sum |V_s| - 1| = " << worst_sum << " over degrees";
+  checks.push_back({"support volumes sum to the volume of the box in every degree", worst_sum < 1e-12, tiles.str()});
+  Eigen::VectorXd r2(K.num_vertices());
+  for (Index v = 0; v < r2.size(); ++v) r2[v] = K.positions().row(v).squaredNorm();
+  const Eigen::VectorXd lap = G.laplacian(0) * r2;
+  double worst_lap = 0;
+  for (Index v = 0; v < r2.size(); ++v)
+    if (!K.on_boundary(0)[v]) worst_lap = std::max(worst_lap, std::abs(lap[v] + 2.0 * n));
+  std::ostringstream laplace;
+  laplace << "max error " << worst_lap << " at interior vertices; star1 has " << G.star_report(1).zero << " of "
+          << K.num_simplices(1) << " entries zero (cube diagonals)";
+  checks.push_back({"Laplacian of |x|^2 is -2n inside", worst_lap < 1e-10, laplace.str()});
   return checks;
 }
 
