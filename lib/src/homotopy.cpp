@@ -151,7 +151,7 @@ void HomotopyOperator::match(Index root, const MatchingOptions& options, std::ui
   epsilon_.assign(n_ + 1, {});
   order_.assign(n_ + 1, {});
   critical_.assign(n_ + 1, {});
-  longest_.clear();
+  longest_ = std::make_shared<Longest>();
   std::vector<std::vector<char>> added(n_ + 1);
   for (int k = 0; k <= n_; ++k) {
     const Index cells = K.num_simplices(k);
@@ -314,10 +314,10 @@ void HomotopyOperator::match(Index root, const MatchingOptions& options, std::ui
 
 int HomotopyOperator::longest_path(int k) const {
   if (k < 0 || k >= n_) throw InputError("longest_path: degree out of range");
-  std::lock_guard<std::mutex> lock(*longest_mutex_);
-  if (longest_.empty()) {
+  std::call_once(longest_->once, [&] {
     // The depth of the sweep's recursion: 1 + the deepest other facet.
-    longest_.assign(n_ + 1, 0);
+    std::vector<int>& longest = longest_->value;
+    longest.assign(n_ + 1, 0);
     for (int j = 0; j < n_; ++j) {
       std::vector<int> depth(up_[j].size(), 0);
       const SparseMatrix& B = complex_->boundary(j + 1);
@@ -327,11 +327,11 @@ int HomotopyOperator::longest_path(int k) const {
         for (Index i = B.outerIndexPtr()[tau]; i < B.outerIndexPtr()[tau + 1]; ++i)
           if (B.innerIndexPtr()[i] != sigma) d = std::max(d, depth[B.innerIndexPtr()[i]]);
         depth[sigma] = d + 1;
-        longest_[j] = std::max(longest_[j], d + 1);
+        longest[j] = std::max(longest[j], d + 1);
       }
     }
-  }
-  return longest_[k];
+  });
+  return longest_->value[k];
 }
 
 template <class S>

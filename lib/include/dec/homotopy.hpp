@@ -146,8 +146,13 @@ class HomotopyOperator {
   std::vector<std::vector<signed char>> epsilon_;    // [k][σ]: [τ : σ]
   std::vector<std::vector<int>> order_;              // [k]: lower k-cells in growth order
   std::vector<std::vector<int>> critical_;           // [k]
-  mutable std::vector<int> longest_;                 // [k], on request
-  std::shared_ptr<std::mutex> longest_mutex_ = std::make_shared<std::mutex>();
+  // The longest gradient paths, computed once on request; copies share
+  // it (the matching of a copy is the same), match() starts a new one.
+  struct Longest {
+    std::once_flag once;
+    std::vector<int> value;
+  };
+  std::shared_ptr<Longest> longest_ = std::make_shared<Longest>();
   std::vector<Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>> morse_;  // [k]
   std::vector<int> betti_;
 };
