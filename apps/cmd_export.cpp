@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <dec/cochain.hpp>
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 #include <dec/io/mesh_io.hpp>
@@ -122,13 +123,7 @@ SparseMatrix compute(const Op& op, const SimplicialComplex& K, const Geometry* G
     case Kind::star: return G->hodge_star_matrix(i);
     case Kind::inverse_star: return G->inverse_hodge_star(i);
     case Kind::dual_star: return G->dual_hodge_star(i);
-    case Kind::dual_coboundary: {
-      // The dual d is combinatorial, (−1)^k ∂_k with k = n − j: computed
-      // here so that it needs no geometry (Geometry::dual_coboundary gives
-      // the same matrix).
-      const int k = K.dimension() - i;
-      return (k % 2 ? -1.0 : 1.0) * K.boundary(k);
-    }
+    case Kind::dual_coboundary: return dual_coboundary(K, i);  // combinatorial: no geometry
     case Kind::codifferential: return G->codifferential(i);
     case Kind::laplacian: return G->laplacian(i);
     case Kind::weak_laplacian: return G->weak_laplacian(i);

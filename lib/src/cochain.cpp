@@ -62,6 +62,14 @@ void check_size(const SimplicialComplex& complex, int degree, Side side, Index s
 }
 }  // namespace
 
+SparseMatrix dual_coboundary(const SimplicialComplex& complex, int j) {
+  const int n = complex.dimension(), k = n - j;
+  if (k < 1 || k > n) throw InputError("dual_coboundary: dual degree must be in 0..n−1");
+  // Dual j-cells are the duals of primal k-simplices; Hirani's sign
+  // (docs/conventions.md) makes δ = ⋆⁻¹ dᵀ ⋆ exact.
+  return (k % 2 ? -1.0 : 1.0) * complex.boundary(k);
+}
+
 Cochain exterior_derivative(const SimplicialComplex& complex, const Cochain& alpha) {
   const int n = complex.dimension(), j = alpha.degree();
   if (j >= n) {
@@ -73,11 +81,7 @@ Cochain exterior_derivative(const SimplicialComplex& complex, const Cochain& alp
   check_size(complex, j, alpha.side(), alpha.size(), "exterior_derivative");
   if (alpha.side() == Side::primal)
     return Cochain(complex, j + 1, complex.coboundary(j) * alpha.values(), Side::primal);
-  // Dual j-cells are the duals of primal k-simplices, k = n − j; the dual
-  // derivative is d̃ = (−1)^k ∂_k (Hirani's convention, docs/conventions.md).
-  const int k = n - j;
-  const double sign = k % 2 ? -1.0 : 1.0;
-  return Cochain(complex, j + 1, sign * (complex.boundary(k) * alpha.values()), Side::dual);
+  return Cochain(complex, j + 1, dual_coboundary(complex, j) * alpha.values(), Side::dual);
 }
 
 Chain boundary(const SimplicialComplex& complex, const Chain& c) {

@@ -361,11 +361,7 @@ SparseMatrix Geometry::dual_hodge_star(int k) const {
   return ((k * (n - k)) % 2 ? -1.0 : 1.0) * inverse_hodge_star(k);
 }
 
-SparseMatrix Geometry::dual_coboundary(int j) const {
-  const int n = complex_->dimension(), k = n - j;
-  if (k < 1 || k > n) throw InputError("dual_coboundary: dual degree must be in 0..n−1");
-  return (k % 2 ? -1.0 : 1.0) * complex_->boundary(k);
-}
+SparseMatrix Geometry::dual_coboundary(int j) const { return dec::dual_coboundary(*complex_, j); }
 
 SparseMatrix Geometry::codifferential(int k) const {
   const int n = complex_->dimension();

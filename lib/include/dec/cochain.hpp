@@ -63,6 +63,11 @@ double pairing(const Cochain& alpha, const Chain& c);
 /// @throws InputError on a degree with no derivative, or a size mismatch.
 Cochain exterior_derivative(const SimplicialComplex& complex, const Cochain& alpha);
 
+/// The dual exterior derivative as a matrix, on dual j-cochains (0 ≤ j < n):
+/// d̃ = (−1)^k ∂_k with k = n − j, #F_{k−1} × #F_k. Purely combinatorial.
+/// @throws InputError for j outside 0..n−1.
+SparseMatrix dual_coboundary(const SimplicialComplex& complex, int j);
+
 /// Boundary of a primal k-chain, 1 ≤ k ≤ n: ∂_k c.
 /// @throws InputError for dual chains, k = 0, or a size mismatch.
 Chain boundary(const SimplicialComplex& complex, const Chain& c);

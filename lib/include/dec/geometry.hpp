@@ -103,7 +103,8 @@ class Geometry {
   SparseMatrix dual_hodge_star(int k) const;
 
   /// The dual exterior derivative on dual j-cochains: (−1)^k ∂_k, k = n − j
-  /// (Hirani's sign; no boundary terms), #F_{k−1} × #F_k.
+  /// (Hirani's sign; no boundary terms), #F_{k−1} × #F_k; the same as the
+  /// free `dec::dual_coboundary(complex, j)`, which needs no geometry.
   SparseMatrix dual_coboundary(int j) const;
   /// Codifferential on primal k-cochains, 1 ≤ k ≤ n:
   /// δ = (−1)^{n(k+1)+1} ⋆̃ d̃ ⋆_k, built from the dual d and the dual star;
