@@ -284,23 +284,17 @@ Eigen::VectorXi Geometry::zero_star_entries(int k) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
   const Eigen::VectorXd& d = dual_volume(k);
+  const Eigen::VectorXd* edge_length = n >= 1 ? &volume(1) : nullptr;  // already built by dual_volume
   {
     std::lock_guard<std::mutex> lock(cache_->mutex);
     if (!cache_->scale[k]) {
       // h: the longest edge of the top simplices around each k-simplex.
       auto scale = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Zero(K.num_simplices(k)));
       const IndexMatrixView faces = K.top_simplex_faces(k);
-      const IndexMatrixView verts = K.top_simplex_faces(0);
-      const IndexMatrixView edges = n >= 1 ? K.top_simplex_faces(1) : verts;
-      for (Index t = 0; t < K.num_top_simplices(); ++t) {
+      const IndexMatrixView edges = K.top_simplex_faces(n >= 1 ? 1 : 0);
+      for (Index t = 0; t < K.num_top_simplices() && edge_length; ++t) {
         double h = 0;
-        if (from_positions()) {
-          for (int a = 0; a <= n; ++a)
-            for (int b = a + 1; b <= n; ++b)
-              h = std::max(h, (K.positions().row(verts(t, a)) - K.positions().row(verts(t, b))).norm());
-        } else {
-          for (Index e = 0; e < edges.cols(); ++e) h = std::max(h, lengths_[edges(t, e)]);
-        }
+        for (Index e = 0; e < edges.cols(); ++e) h = std::max(h, (*edge_length)[edges(t, e)]);
         for (Index c = 0; c < faces.cols(); ++c) (*scale)[faces(t, c)] = std::max((*scale)[faces(t, c)], h);
       }
       cache_->scale[k] = scale;
