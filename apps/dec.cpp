@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const auto demo = dec::cli::add_demo(app);
   const auto verify = dec::cli::add_verify(app);
   const auto export_ = dec::cli::add_export(app);
+  const auto tetrahedralize = dec::cli::add_tetrahedralize(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "demo") return demo();
       if (sub->get_name() == "verify") return verify();
       if (sub->get_name() == "export") return export_();
+      if (sub->get_name() == "tetrahedralize") return tetrahedralize();
     }
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";

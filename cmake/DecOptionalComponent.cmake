@@ -1,13 +1,17 @@
 # dec_optional_component(NAME DOC PACKAGE)
 #
-# Defines the cache option DEC_WITH_<NAME>. Unset, it becomes ON when
-# find_package(<PACKAGE>) succeeds and OFF otherwise; set ON explicitly, a
-# missing package is a configure error; set OFF, the package is not looked
-# for. The components' code arrives with their own issues; the option and
-# the lookup are fixed now so that they can plug in.
+# Defines the cache option DEC_WITH_<NAME> = AUTO (default), ON or OFF.
+# AUTO builds the component when find_package(<PACKAGE>) succeeds, looked
+# up again at every configure (a package installed later is picked up);
+# ON makes a missing package a configure error; OFF does not look for it.
+# In the calling scope DEC_WITH_<NAME> is then ON or OFF.
 function(dec_optional_component name doc package)
   set(var DEC_WITH_${name})
-  if(DEFINED ${var} AND NOT ${var})
+  set(${var} AUTO CACHE STRING "${doc} (AUTO, ON or OFF)")
+  set_property(CACHE ${var} PROPERTY STRINGS AUTO ON OFF)
+  string(TOUPPER "${${var}}" mode)
+  if(mode STREQUAL "OFF" OR mode STREQUAL "FALSE" OR mode STREQUAL "0" OR mode STREQUAL "NO")
+    set(${var} OFF PARENT_SCOPE)
     return()
   endif()
   if(${package} STREQUAL "SuiteSparse")
@@ -15,11 +19,10 @@ function(dec_optional_component name doc package)
   endif()
   find_package(${package} QUIET)
   if(${package}_FOUND)
-    set(${var} ON CACHE BOOL "${doc}")
-  elseif(DEFINED ${var} AND ${var})
-    message(FATAL_ERROR "DEC_WITH_${name}=ON but ${package} was not found")
+    set(${var} ON PARENT_SCOPE)
+  elseif(mode STREQUAL "AUTO")
+    set(${var} OFF PARENT_SCOPE)
   else()
-    set(${var} OFF CACHE BOOL "${doc}")
+    message(FATAL_ERROR "DEC_WITH_${name}=${${var}} but ${package} was not found")
   endif()
-  set(${var} ${${var}} PARENT_SCOPE)
 endfunction()

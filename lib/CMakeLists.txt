@@ -16,6 +16,8 @@ add_library(dec
   src/whitney.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp
+  src/io/surface.cpp
+  src/io/volume_formats.cpp
 )
 add_library(dec::dec ALIAS dec)
 target_include_directories(dec PUBLIC
@@ -74,4 +76,13 @@ if(DEC_WITH_SUITESPARSE)
   # decConfig.cmake finds SuiteSparse with this module (no upstream config).
   install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindSuiteSparse.cmake
     DESTINATION ${DEC_INSTALL_CMAKEDIR})
+endif()
+
+# Optional components: separate libraries (dec::cgal, dec::assimp), so the
+# core's dependencies stay Eigen alone (and its licence simple).
+if(DEC_WITH_CGAL)
+  add_subdirectory(cgal)
+endif()
+if(DEC_WITH_ASSIMP)
+  add_subdirectory(assimp)
 endif()

@@ -2,6 +2,7 @@
 // data, never SimplicialComplex: combinatorial checks belong to
 // Mesh::complex() and are tested with it.
 
+#include <algorithm>
 #include <dec/error.hpp>
 #include <dec/io/medit.hpp>
 #include <dec/io/mesh_io.hpp>
@@ -516,23 +517,25 @@ TEST(MeshIoRegistry, UnknownExtensionNamesFileExtensionAndKnownFormats) {
 }
 
 TEST(MeshIoRegistry, UnknownExplicitFormatIsRejected) {
-  EXPECT_TRUE(throws_file_error([] { dec::io::read_mesh("cube.mesh", "nonsense"); },
+  EXPECT_TRUE(throws_file_error([] { dec::io::read_mesh("cube.mesh", {"nonsense"}); },
                                 {"cube.mesh", "unknown mesh format 'nonsense'"}));
 }
 
 TEST(MeshIoRegistry, ExplicitFormatOverridesTheExtension) {
   const std::string path = temp_path("medit-content.txt");
-  dec::io::write_mesh(path, two_tetrahedra(), "medit");
-  EXPECT_EQ(dec::io::read_mesh(path, "medit").simplices.rows(), 2);
+  dec::io::write_mesh(path, two_tetrahedra(), {"medit"});
+  EXPECT_EQ(dec::io::read_mesh(path, {"medit"}).simplices.rows(), 2);
 }
 
 TEST(MeshIoRegistry, RegisteredFormatsAreListedAndTakeOverExtensions) {
-  EXPECT_EQ(dec::io::readable_formats(), std::vector<std::string>{"medit"});
-  EXPECT_EQ(dec::io::writable_formats(), std::vector<std::string>{"medit"});
+  const std::vector<std::string> readable = dec::io::readable_formats();
+  const std::vector<std::string> writable = dec::io::writable_formats();
+  EXPECT_NE(std::find(readable.begin(), readable.end(), "medit"), readable.end());
+  EXPECT_NE(std::find(writable.begin(), writable.end(), "medit"), writable.end());
 
   // The registry outlives this test, so the reader owns its counter.
   const auto reads = std::make_shared<int>(0);
-  dec::io::register_format("test-read-only", {"TST"}, [reads](const std::string&) {
+  dec::io::register_format("test-read-only", {"TST"}, [reads](const std::string&, const dec::io::ReadOptions&) {
     ++*reads;
     return two_tetrahedra();
   }, nullptr);
@@ -542,10 +545,14 @@ TEST(MeshIoRegistry, RegisteredFormatsAreListedAndTakeOverExtensions) {
   EXPECT_TRUE(throws_file_error([] { dec::io::write_mesh("a.tst", two_tetrahedra()); },
                                 {"a.tst", "'test-read-only' cannot be written"}));
 
-  dec::io::register_format("test-other", {"tst"}, [](const std::string&) { return Mesh(); }, nullptr);
+  dec::io::register_format("test-other", {"tst"}, [](const std::string&, const dec::io::ReadOptions&) { return Mesh(); }, nullptr);
   EXPECT_EQ(dec::io::format_of("a.tst"), "test-other");
-  EXPECT_EQ(dec::io::readable_formats(), (std::vector<std::string>{"medit", "test-other", "test-read-only"}));
-  EXPECT_EQ(dec::io::writable_formats(), std::vector<std::string>{"medit"});
+  std::vector<std::string> expected = readable;
+  expected.push_back("test-other");
+  expected.push_back("test-read-only");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(dec::io::readable_formats(), expected);  // sorted by name
+  EXPECT_EQ(dec::io::writable_formats(), writable);
 }
 
 // --- files in meshes/bad -------------------------------------------------------

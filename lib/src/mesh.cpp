@@ -1,7 +1,9 @@
 #include <dec/error.hpp>
 #include <dec/mesh.hpp>
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 namespace dec {
 
@@ -14,6 +16,15 @@ SimplicialComplex Mesh::complex() const {
   SimplicialComplex K(simplices.cast<int>(), vertices, options);
   for (const LabelBlock& block : label_blocks) locate(K, block, source, index_base);
   return K;
+}
+
+Index unused_vertex_count(const Mesh& mesh) {
+  std::vector<char> used(static_cast<std::size_t>(mesh.vertices.rows()), 0);
+  for (Index i = 0; i < mesh.simplices.size(); ++i) {
+    const int v = mesh.simplices.data()[i];
+    if (v >= 0 && v < mesh.vertices.rows()) used[static_cast<std::size_t>(v)] = 1;
+  }
+  return static_cast<Index>(std::count(used.begin(), used.end(), 0));
 }
 
 Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block, const std::string& source,

@@ -39,6 +39,15 @@ struct Mesh {
   std::string element_name = "simplex";
   /// Index base of element and vertex numbers in messages (1 for Medit).
   int index_base = 0;
+  /// True when the reader could not keep the file's vertex numbering
+  /// (assimp, STL's merged corners): rows of `vertices` are then not the
+  /// file's vertex numbers.
+  bool renumbered = false;
+  /// What the reader noticed or repaired at the user's request, one line
+  /// each, e.g. "12 vertices are used by no face and are left out of the
+  /// complex", "merged 5,994 exactly equal positions". Never a silent
+  /// repair: the `dec` program prints these as warnings.
+  std::vector<std::string> warnings;
 
   int dimension() const { return static_cast<int>(simplices.cols()) - 1; }
 
@@ -47,6 +56,10 @@ struct Mesh {
   /// bad input, or when a labelled element is not a simplex of the complex.
   SimplicialComplex complex() const;
 };
+
+/// Number of rows of `mesh.vertices` that no top simplex uses (they are
+/// left out of the complex; SimplicialComplex::input_of_vertex maps back).
+Index unused_vertex_count(const Mesh& mesh);
 
 /// The ids, in `complex`, of the elements of a label block.
 /// @throws InputError naming the element when one is not a simplex of it.

@@ -8,6 +8,8 @@
 #include <dec/error.hpp>
 #include <dec/io/medit.hpp>
 
+#include "text_io.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -23,6 +25,15 @@
 
 namespace dec::io {
 namespace {
+
+using detail::BufferedWriter;
+using detail::equals_ignoring_case;
+using detail::Parsed;
+using detail::parse_double;
+using detail::parse_integer;
+using detail::quote;
+using detail::read_file;
+using detail::Tokenizer;
 
 // --- keywords -----------------------------------------------------------
 
@@ -71,16 +82,6 @@ const char* simplex_keyword(int k) {
   return names[k];
 }
 
-char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
-
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (ascii_lower(a[i]) != ascii_lower(b[i])) return false;
-  }
-  return true;
-}
-
 // Index into `keywords`, or -1.
 int find_keyword(std::string_view token) {
   for (int i = 0; i < num_keywords; ++i) {
@@ -90,91 +91,6 @@ int find_keyword(std::string_view token) {
 }
 
 // --- tokens ---------------------------------------------------------------
-
-// A token as it may appear in a message: binary garbage must not flood or
-// corrupt a one-line message, so at most 40 characters, non-printable
-// bytes shown as '?'.
-std::string quote(std::string_view token) {
-  constexpr std::size_t max_chars = 40;
-  std::string text = "'";
-  for (std::size_t i = 0; i < std::min(token.size(), max_chars); ++i) {
-    const unsigned char c = static_cast<unsigned char>(token[i]);
-    text += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
-  }
-  if (token.size() > max_chars) text += "...";
-  return text + "'";
-}
-
-bool is_space(char c) {
-  return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-// Whitespace-separated tokens of a text; `#` starts a comment to the end
-// of the line. Tracks the line of the last token for messages.
-class Tokenizer {
- public:
-  explicit Tokenizer(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
-
-  // The next token, or an empty view at the end of the text.
-  std::string_view next() {
-    while (p_ != end_) {
-      if (*p_ == '\n') {
-        ++line_;
-        ++p_;
-      } else if (is_space(*p_)) {
-        ++p_;
-      } else if (*p_ == '#') {
-        while (p_ != end_ && *p_ != '\n') ++p_;
-      } else {
-        break;
-      }
-    }
-    if (p_ == end_) return {};
-    token_line_ = line_;
-    const char* start = p_;
-    while (p_ != end_ && !is_space(*p_) && *p_ != '#') ++p_;
-    return {start, static_cast<std::size_t>(p_ - start)};
-  }
-
-  // Line of the last token returned: where a message should point, also
-  // at the end of the file (the line where the file stops).
-  int line() const { return token_line_; }
-
-  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
-
- private:
-  const char* p_;
-  const char* end_;
-  int line_ = 1;
-  int token_line_ = 1;
-};
-
-// from_chars rejects a leading '+', which C's strtod/strtol (and thus
-// other Medit writers' readers) accept.
-const char* skip_plus(std::string_view token) {
-  const char* first = token.data();
-  if (token.size() > 1 && first[0] == '+' && first[1] != '-') ++first;
-  return first;
-}
-
-enum class Parsed { Ok, NotANumber, OutOfRange };
-
-Parsed parse_integer(std::string_view token, long long& value) {
-  const char* last = token.data() + token.size();
-  const auto [ptr, ec] = std::from_chars(skip_plus(token), last, value);
-  if (ptr != last || ec == std::errc::invalid_argument) return Parsed::NotANumber;
-  return ec == std::errc::result_out_of_range ? Parsed::OutOfRange : Parsed::Ok;
-}
-
-// Locale-independent and correctly rounded, so that %.17g output reads
-// back bit-identical.
-Parsed parse_double(std::string_view token, double& value) {
-  const char* last = token.data() + token.size();
-  const auto [ptr, ec] = std::from_chars(skip_plus(token), last, value);
-  if (ptr != last || ec == std::errc::invalid_argument) return Parsed::NotANumber;
-  if (ec == std::errc::result_out_of_range || !std::isfinite(value)) return Parsed::OutOfRange;
-  return Parsed::Ok;
-}
 
 // "out of range 1..n", or why no index can be in range.
 std::string range_text(long long n, const char* what) {
@@ -515,37 +431,6 @@ void check_writable(const Mesh& mesh, const std::string& name) {
   }
 }
 
-// Formats into a buffer flushed in large chunks: per-number stream
-// insertion is several times slower on million-element meshes.
-class BufferedWriter {
- public:
-  explicit BufferedWriter(std::ostream& out) : out_(out) {}
-  ~BufferedWriter() { flush(); }
-
-  void text(std::string_view s) {
-    buffer_ += s;
-    if (buffer_.size() >= chunk) flush();
-  }
-  void number(long long value) { append(std::to_chars(scratch_, scratch_ + sizeof scratch_, value)); }
-  // Same digits as %.17g (enough for a bit-exact round trip), but not
-  // subject to the C locale's decimal point.
-  void number(double value) {
-    append(std::to_chars(scratch_, scratch_ + sizeof scratch_, value, std::chars_format::general, 17));
-  }
-  void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    buffer_.clear();
-  }
-
- private:
-  void append(std::to_chars_result result) { text({scratch_, static_cast<std::size_t>(result.ptr - scratch_)}); }
-
-  static constexpr std::size_t chunk = 1 << 20;
-  std::ostream& out_;
-  std::string buffer_;
-  char scratch_[64];
-};
-
 void write_block(BufferedWriter& w, int dimension, const IndexMatrix& simplices, const Eigen::VectorXi& labels) {
   w.text(simplex_keyword(dimension));
   w.text("\n");
@@ -588,18 +473,6 @@ void write_checked(std::ostream& out, const Mesh& mesh) {
   w.flush();
 }
 
-std::string read_file(const std::string& path) {
-  errno = 0;
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw FileError("cannot open '" + path + "': " + std::strerror(errno));
-  std::string text;
-  char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
-  if (std::ferror(file.get())) throw FileError("cannot read '" + path + "': " + std::strerror(errno));
-  return text;
-}
-
 }  // namespace
 
 Mesh read_medit(const std::string& path) {
@@ -608,10 +481,7 @@ Mesh read_medit(const std::string& path) {
 }
 
 Mesh read_medit(std::istream& in, const std::string& name) {
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) text.append(buffer, static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw FileError(name + ": read error");
+  const std::string text = detail::read_stream(in, name);
   return MeditReader(text, name).read();
 }
 

@@ -8,6 +8,8 @@
 #include <dec/io/medit.hpp>
 #include <dec/io/mesh_io.hpp>
 
+#include "io_support.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -25,8 +27,16 @@ struct Format {
 struct Registry {
   Registry() {
     formats["medit"] = {{"mesh"},
-                        [](const std::string& path) { return read_medit(path); },
-                        [](const std::string& path, const Mesh& mesh) { write_medit(path, mesh); }};
+                        [](const std::string& path, const ReadOptions&) { return read_medit(path); },
+                        [](const std::string& path, const Mesh& mesh, const WriteOptions& options) {
+                          detail::require_no_fields(path, "Medit", options);
+                          write_medit(path, mesh);
+                        }};
+    for (auto list : {detail::surface_formats(), detail::volume_formats()}) {
+      for (auto& entry : list) {
+        formats[entry.name] = {std::move(entry.extensions), std::move(entry.reader), std::move(entry.writer)};
+      }
+    }
   }
   std::mutex mutex;
   std::map<std::string, Format> formats;  // by name; sorted, so listings are stable
@@ -127,12 +137,29 @@ std::string format_of(const std::string& path) {
   return format_from_extension(r, path, Use::Read);
 }
 
-Mesh read_mesh(const std::string& path, const std::string& format) {
-  return lookup(path, format, Use::Read).reader(path);
+Mesh read_mesh(const std::string& path, const ReadOptions& options) {
+  Mesh mesh = lookup(path, options.format, Use::Read).reader(path, options);
+  if (const Index unused = unused_vertex_count(mesh); unused > 0) {
+    mesh.warnings.push_back(std::to_string(unused) + " of " + std::to_string(mesh.vertices.rows()) +
+                            " vertices are used by no element and are left out of the complex "
+                            "(the complex keeps the map to the file's numbering)");
+  }
+  return mesh;
 }
 
-void write_mesh(const std::string& path, const Mesh& mesh, const std::string& format) {
-  lookup(path, format, Use::Write).writer(path, mesh);
+void write_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {
+  lookup(path, options.format, Use::Write).writer(path, mesh, options);
 }
+
+namespace detail {
+
+void require_no_fields(const std::string& path, const std::string& format, const WriteOptions& options) {
+  if (!options.fields.empty()) {
+    throw FileError(path + ": the " + format + " format cannot hold field '" + options.fields.front().name +
+                    "' (write VTU, .vtu, to attach cochains)");
+  }
+}
+
+}  // namespace detail
 
 }  // namespace dec::io

@@ -1,0 +1,1 @@
+# dec::assimp: surface import through assimp. In progress.

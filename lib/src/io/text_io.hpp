@@ -1,0 +1,219 @@
+#pragma once
+/// @file io/text_io.hpp (internal)
+/// What every reader and writer of the library shares: loading a file into
+/// memory, a pointer tokenizer that tracks lines, locale-independent
+/// number parsing, quoting of untrusted tokens for messages, and a
+/// buffered writer. Readers load the whole file and parse with pointers:
+/// files of millions of elements must read in about a second.
+
+#include <dec/error.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <istream>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+namespace dec::io::detail {
+
+inline char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+inline bool equals_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (ascii_lower(a[i]) != ascii_lower(b[i])) return false;
+  }
+  return true;
+}
+
+/// A token as it may appear in a message: binary garbage must not flood or
+/// corrupt a one-line message, so at most 40 characters, non-printable
+/// bytes shown as '?'.
+inline std::string quote(std::string_view token) {
+  constexpr std::size_t max_chars = 40;
+  std::string text = "'";
+  for (std::size_t i = 0; i < std::min(token.size(), max_chars); ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    text += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
+  }
+  if (token.size() > max_chars) text += "...";
+  return text + "'";
+}
+
+inline bool is_space(char c) {
+  return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/// Whitespace-separated tokens of a text; `comment` (if not '\0') starts a
+/// comment to the end of the line. Tracks the line of the last token for
+/// messages. next() crosses lines; next_in_line() does not, for
+/// line-oriented formats (OBJ's "f 1 2 3", OFF's face records).
+class Tokenizer {
+ public:
+  explicit Tokenizer(std::string_view text, char comment = '#')
+      : p_(text.data()), end_(text.data() + text.size()), comment_(comment) {}
+
+  /// The next token, or an empty view at the end of the text.
+  std::string_view next() {
+    while (p_ != end_) {
+      if (*p_ == '\n') {
+        ++line_;
+        ++p_;
+      } else if (is_space(*p_)) {
+        ++p_;
+      } else if (*p_ == comment_ && comment_ != '\0') {
+        while (p_ != end_ && *p_ != '\n') ++p_;
+      } else {
+        break;
+      }
+    }
+    return take();
+  }
+
+  /// The next token on the current line, or an empty view at its end (the
+  /// newline is left for next()/skip_line()).
+  std::string_view next_in_line() {
+    while (p_ != end_ && *p_ != '\n' && is_space(*p_)) ++p_;
+    if (p_ != end_ && *p_ == comment_ && comment_ != '\0') {
+      while (p_ != end_ && *p_ != '\n') ++p_;
+    }
+    if (p_ == end_ || *p_ == '\n') return {};
+    return take();
+  }
+
+  /// Skips to the start of the next line.
+  void skip_line() {
+    while (p_ != end_ && *p_ != '\n') ++p_;
+    if (p_ != end_) {
+      ++p_;
+      ++line_;
+    }
+  }
+
+  /// The rest of the current line (without the newline), consumed.
+  std::string_view rest_of_line() {
+    const char* start = p_;
+    while (p_ != end_ && *p_ != '\n') ++p_;
+    std::string_view rest(start, static_cast<std::size_t>(p_ - start));
+    if (!rest.empty() && rest.back() == '\r') rest.remove_suffix(1);
+    return rest;
+  }
+
+  /// Line of the last token returned: where a message should point, also
+  /// at the end of the file (the line where the file stops).
+  int line() const { return token_line_; }
+  /// Line the tokenizer is on now.
+  int current_line() const { return line_; }
+
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
+  /// Where the tokenizer is: for formats that switch to binary data after
+  /// a text header (PLY).
+  const char* position() const { return p_; }
+
+ private:
+  std::string_view take() {
+    if (p_ == end_) return {};
+    token_line_ = line_;
+    const char* start = p_;
+    while (p_ != end_ && !is_space(*p_) && !(*p_ == comment_ && comment_ != '\0')) ++p_;
+    return {start, static_cast<std::size_t>(p_ - start)};
+  }
+
+  const char* p_;
+  const char* end_;
+  char comment_;
+  int line_ = 1;
+  int token_line_ = 1;
+};
+
+/// from_chars rejects a leading '+', which C's strtod/strtol (and thus
+/// other writers' readers) accept.
+inline const char* skip_plus(std::string_view token) {
+  const char* first = token.data();
+  if (token.size() > 1 && first[0] == '+' && first[1] != '-') ++first;
+  return first;
+}
+
+enum class Parsed { Ok, NotANumber, OutOfRange };
+
+inline Parsed parse_integer(std::string_view token, long long& value) {
+  const char* last = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(skip_plus(token), last, value);
+  if (ptr != last || ec == std::errc::invalid_argument) return Parsed::NotANumber;
+  return ec == std::errc::result_out_of_range ? Parsed::OutOfRange : Parsed::Ok;
+}
+
+/// Locale-independent and correctly rounded, so that %.17g output reads
+/// back bit-identical. OutOfRange: overflow, NaN or Inf.
+inline Parsed parse_double(std::string_view token, double& value) {
+  const char* last = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(skip_plus(token), last, value);
+  if (ptr != last || ec == std::errc::invalid_argument) return Parsed::NotANumber;
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value)) return Parsed::OutOfRange;
+  return Parsed::Ok;
+}
+
+/// The whole file. @throws FileError naming it when it cannot be opened
+/// or read.
+inline std::string read_file(const std::string& path) {
+  errno = 0;
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw FileError("cannot open '" + path + "': " + std::strerror(errno));
+  std::string text;
+  char buffer[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
+  if (std::ferror(file.get())) throw FileError("cannot read '" + path + "': " + std::strerror(errno));
+  return text;
+}
+
+/// The whole stream; `name` is used in the message on a read error.
+inline std::string read_stream(std::istream& in, const std::string& name) {
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) text.append(buffer, static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw FileError(name + ": read error");
+  return text;
+}
+
+/// Formats into a buffer flushed in large chunks: per-number stream
+/// insertion is several times slower on million-element meshes.
+class BufferedWriter {
+ public:
+  explicit BufferedWriter(std::ostream& out) : out_(out) {}
+  ~BufferedWriter() { flush(); }
+  BufferedWriter(const BufferedWriter&) = delete;
+  BufferedWriter& operator=(const BufferedWriter&) = delete;
+
+  void text(std::string_view s) {
+    buffer_ += s;
+    if (buffer_.size() >= chunk) flush();
+  }
+  void bytes(const void* data, std::size_t size) { text({static_cast<const char*>(data), size}); }
+  void number(long long value) { append(std::to_chars(scratch_, scratch_ + sizeof scratch_, value)); }
+  /// Same digits as %.17g (enough for a bit-exact round trip), but not
+  /// subject to the C locale's decimal point.
+  void number(double value) {
+    append(std::to_chars(scratch_, scratch_ + sizeof scratch_, value, std::chars_format::general, 17));
+  }
+  void flush() {
+    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    buffer_.clear();
+  }
+
+ private:
+  void append(std::to_chars_result result) { text({scratch_, static_cast<std::size_t>(result.ptr - scratch_)}); }
+
+  static constexpr std::size_t chunk = 1 << 20;
+  std::ostream& out_;
+  std::string buffer_;
+  char scratch_[64];
+};
+
+}  // namespace dec::io::detail
