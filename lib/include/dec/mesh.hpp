@@ -7,7 +7,9 @@
 #include <dec/complex.hpp>
 #include <dec/types.hpp>
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dec {
@@ -33,6 +35,13 @@ struct Mesh {
   Eigen::VectorXi simplex_labels;
   /// Lower-dimensional labelled elements.
   std::vector<LabelBlock> label_blocks;
+  /// Names of labels where the file gives them (Gmsh $PhysicalNames), by
+  /// (dimension of the elements, label).
+  std::map<std::pair<int, int>, std::string> label_names;
+  /// The file's number of each vertex row when the file numbers vertices
+  /// with gaps or out of order (Gmsh node tags, TetGen indices); empty when
+  /// row r is the file's vertex r + index_base.
+  Eigen::VectorXi vertex_ids;
   /// Where it came from (file name or generator), used in messages.
   std::string source;
   /// Name of the top element block, e.g. "Tetrahedra", used in messages.
