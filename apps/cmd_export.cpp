@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "mesh_input.hpp"
 
 namespace dec::cli {
 
@@ -220,11 +221,12 @@ std::string describe_op(const Op& op, int n) {
 Run add_export(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Write DEC operators as Matrix Market files (docs/export.md)");
   struct Options {
-    std::string mesh, ops, format = "mtx", directory;
+    MeshInput input;
+    std::string ops, format = "mtx", directory;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("mesh", o->mesh, "Mesh file (.mesh)")->required();
+  add_mesh_input(cmd, o->input);
   cmd->add_option("--ops", o->ops,
                   "Comma-separated operators: d0.., star0.., star0inv.., dualstar0.., duald0.., codif1.., "
                   "laplacian0.., weaklaplacian0..")
@@ -233,7 +235,7 @@ Run add_export(CLI::App& app) {
   cmd->add_option("-o,--output", o->directory, "Output directory (created if missing)")->required();
   cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
   return [=] {
-    const Mesh mesh = io::read_mesh(o->mesh);
+    const Mesh mesh = load_mesh(o->input);
     const SimplicialComplex K = mesh.complex();
     const int n = K.dimension();
     const std::vector<Op> ops = parse_ops(o->ops, n);
@@ -248,13 +250,13 @@ Run add_export(CLI::App& app) {
     try {
       if (metric) geometry = std::make_unique<Geometry>(K);
     } catch (const InputError& e) {
-      throw InputError(o->mesh + ": " + e.what());
+      throw InputError(o->input.path + ": " + e.what());
     }
     for (const Op& op : ops) {
       try {
         matrices.push_back(compute(op, K, geometry.get()));
       } catch (const InputError& e) {
-        throw InputError(o->mesh + ": " + op.name + ": " + e.what());
+        throw InputError(o->input.path + ": " + op.name + ": " + e.what());
       }
     }
     std::set<int> degrees;
@@ -287,7 +289,8 @@ Run add_export(CLI::App& app) {
     if (o->json) {
       print_json({{"schema", schema},
                   {"command", "export"},
-                  {"file", o->mesh},
+                  {"file", o->input.path},
+                  {"input", describe_input(o->input, mesh)},
                   {"directory", o->directory},
                   {"operators", operators},
                   {"simplices", simplices}});

@@ -40,9 +40,9 @@ void check_applies(const CLI::Option* option, const std::string& name, const std
 Run add_generate(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Write a generated mesh; the format follows the extension");
   struct Options {
-    std::string shape, output, split = "ex42", lattice = "equilateral", sphere = "cross";
+    std::string shape, output, format, split = "ex42", lattice = "equilateral", sphere = "cross";
     int n = 4, wall = -1, minor = -1, level = 2, dim = 2, shells = 3, refine = 0;
-    bool json = false;
+    bool json = false, binary = false;
   };
   auto o = std::make_shared<Options>();
   const std::vector<std::string> shapes{"cube",      "solid-torus", "hollow-cube", "icosphere",
@@ -83,6 +83,8 @@ Run add_generate(CLI::App& app) {
                       "on the sphere)")
           ->check(CLI::Range(0, 8));
   cmd->add_option("-o,--output", o->output, "Output file")->required();
+  cmd->add_option("--format", o->format, "Output format, overriding the extension (dec formats lists them)");
+  cmd->add_flag("--binary", o->binary, "PLY/STL/VTU: write binary instead of ascii");
   cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
   return [=] {
     const std::string& shape = o->shape;
@@ -133,10 +135,13 @@ Run add_generate(CLI::App& app) {
       mesh = refine(mesh, o->refine, refinement);
       params["refine"] = o->refine;
     }
-    io::write_mesh(o->output, mesh);
+    io::WriteOptions write;
+    write.format = o->format;
+    write.binary = o->binary;
+    io::write_mesh(o->output, mesh, write);
     if (o->json) {
       print_json({{"schema", schema}, {"command", "generate"}, {"shape", shape}, {"parameters", params},
-                  {"file", o->output}, {"format", io::format_of(o->output)},
+                  {"file", o->output}, {"format", o->format.empty() ? io::format_of(o->output) : o->format},
                   {"vertices", mesh.vertices.rows()}, {"simplices", mesh.simplices.rows()}});
     } else {
       std::cout << "wrote " << o->output << ": " << mesh.source << ", " << mesh.vertices.rows() << " vertices, "

@@ -1,6 +1,7 @@
 // `dec info MESH`: what a mesh file holds, as a complex.
 
 #include "commands.hpp"
+#include "mesh_input.hpp"
 
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
@@ -128,7 +129,7 @@ void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json&
   for (std::size_t k = 0; k < c["simplex_counts"].size(); ++k) std::cout << (k ? ", " : "") << c["simplex_counts"][k];
   std::cout << "\n  Euler characteristic: " << c["euler_characteristic"] << "\n";
   if (c["unused_input_vertices"] != 0)
-    std::cout << "  warning: " << c["unused_input_vertices"] << " vertices are used by no simplex (left out)\n";
+    std::cout << "  " << c["unused_input_vertices"] << " vertices are used by no simplex (left out)\n";
   std::cout << "  components: " << c["components"]["vertex_connected"] << " (vertex-connected), "
             << c["components"]["facet_connected"] << " (facet-connected)\n";
   std::cout << "  boundary simplices per dimension: ";
@@ -149,30 +150,31 @@ void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json&
 Run add_info(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("info", "Counts, Euler characteristic, boundary, components, orientation, Hodge stars");
-  auto path = std::make_shared<std::string>();
+  auto input = std::make_shared<MeshInput>();
   auto json = std::make_shared<bool>(false);
   auto topology_only = std::make_shared<bool>(false);
-  cmd->add_option("mesh", *path, "Mesh file (.mesh)")->required();
+  add_mesh_input(cmd, *input);
   cmd->add_flag("--json", *json, "Print one JSON document (docs/cli-json.md)");
   cmd->add_flag("--topology-only", *topology_only,
                 "Skip the metric diagnostics (Hodge stars, Delaunay, well-centredness): compute no geometry");
   return [=] {
-    const Mesh mesh = io::read_mesh(*path);
+    const Mesh mesh = load_mesh(*input);
+    const std::string& path = input->path;
     const SimplicialComplex K = mesh.complex();
     nlohmann::json c = describe_complex(K);
     // Metric diagnostics need positions (a combinatorial complex has none).
     std::optional<nlohmann::json> g;
-    if (!*topology_only && K.has_positions()) g = describe_geometry(K, *path);
+    if (!*topology_only && K.has_positions()) g = describe_geometry(K, path);
     if (*json) {
       nlohmann::json labels = nlohmann::json::array();
       for (const LabelBlock& block : mesh.label_blocks)
         labels.push_back({{"name", block.name}, {"dimension", block.dimension}, {"count", block.simplices.rows()}});
-      nlohmann::json doc{{"schema", schema}, {"command", "info"}, {"file", *path},
-                         {"format", io::format_of(*path)}, {"complex", c}, {"label_blocks", labels}};
+      nlohmann::json doc{{"schema", schema}, {"command", "info"}, {"file", path},
+                         {"format", describe_input(*input, mesh)["format"]}, {"input", describe_input(*input, mesh)}, {"complex", c}, {"label_blocks", labels}};
       if (g) doc["geometry"] = *g;
       print_json(doc);
     } else {
-      print_text(*path, mesh, c);
+      print_text(path, mesh, c);
       if (g) print_geometry(*g);
     }
     return 0;

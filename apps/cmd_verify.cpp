@@ -4,6 +4,7 @@
 // timings. A non-contractible mesh is a finding, not a failure.
 
 #include "commands.hpp"
+#include "mesh_input.hpp"
 
 #include <dec/cochain.hpp>
 #include <dec/io/mesh_io.hpp>
@@ -182,14 +183,14 @@ nlohmann::json verify_homotopy(const SimplicialComplex& K, const MatchingOptions
 Run add_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand("verify", "Check d d = 0, Stokes, p del + del p = I and Hd + dH = I on a mesh");
   struct Options {
-    std::string path;
+    MeshInput input;
     long long root = -1;
     unsigned seed = 1;
     int retries = 3;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("mesh", o->path, "Mesh file")->required();
+  add_mesh_input(cmd, o->input);
   cmd->add_option("--root", o->root, "Root vertex of the cone (0-based; default: a centre of the mesh)");
   cmd->add_option("--seed", o->seed, "Seed of the random test data");
   cmd->add_option("--retries", o->retries, "Further matchings to try when one leaves extra critical cells")
@@ -197,7 +198,7 @@ Run add_verify(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
   return [=] {
     auto start = std::chrono::steady_clock::now();
-    const Mesh mesh = io::read_mesh(o->path);
+    const Mesh mesh = load_mesh(o->input);
     const SimplicialComplex K = mesh.complex();
     for (int k = 1; k <= K.dimension(); ++k) K.boundary(k);
     const double build_s = seconds_since(start);
@@ -211,11 +212,12 @@ Run add_verify(CLI::App& app) {
     bool all = true;
     for (const Check& c : checks) all = all && c.passed;
     if (o->json) {
-      print_json({{"schema", schema}, {"command", "verify"}, {"file", o->path}, {"complex", describe_complex(K)},
+      print_json({{"schema", schema}, {"command", "verify"}, {"file", o->input.path}, {"input", describe_input(o->input, mesh)},
+                  {"complex", describe_complex(K)},
                   {"homotopy", homotopy}, {"checks", to_json(checks)}, {"passed", all},
                   {"seconds", {{"read_and_build", build_s}, {"verify", verify_s}}}});
     } else {
-      std::cout << o->path << ": " << K.dimension() << "-dimensional, " << K.num_top_simplices() << " top simplices\n";
+      std::cout << o->input.path << ": " << K.dimension() << "-dimensional, " << K.num_top_simplices() << " top simplices\n";
       std::cout << "  critical cells per degree " << homotopy["critical"].dump() << ", Betti numbers "
                 << homotopy["betti"].dump() << (homotopy["contractible"] ? " (contractible)" : " (NOT contractible)")
                 << ", root " << homotopy["root"] << ", longest gradient path " << homotopy["longest_path"].dump() << "\n";

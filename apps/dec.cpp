@@ -1,6 +1,7 @@
 // The `dec` command-line program: subcommands over the public API.
 
 #include "commands.hpp"
+#include "mesh_input.hpp"
 
 #include <dec/error.hpp>
 
@@ -10,12 +11,19 @@ int main(int argc, char** argv) {
   CLI::App app{"dec: discrete exterior calculus on simplicial meshes"};
   app.require_subcommand(0, 1);
   dec::cli::Run run;
+  try {
+    dec::cli::register_component_formats();
+  } catch (const std::exception& e) {
+    std::cerr << "dec: error: " << e.what() << "\n";
+    return 1;
+  }
   const auto info = dec::cli::add_info(app);
   const auto generate = dec::cli::add_generate(app);
   const auto demo = dec::cli::add_demo(app);
   const auto verify = dec::cli::add_verify(app);
   const auto export_ = dec::cli::add_export(app);
   const auto tetrahedralize = dec::cli::add_tetrahedralize(app);
+  const auto formats = dec::cli::add_formats(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +41,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "verify") return verify();
       if (sub->get_name() == "export") return export_();
       if (sub->get_name() == "tetrahedralize") return tetrahedralize();
+      if (sub->get_name() == "formats") return formats();
     }
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";

@@ -16,6 +16,7 @@ add_library(dec
   src/whitney.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp
+  src/io/merge.cpp
   src/io/surface.cpp
   src/io/volume_formats.cpp
 )

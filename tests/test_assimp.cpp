@@ -1,0 +1,178 @@
+// The assimp component: scenes become meshes with merged corners, node
+// transformations applied, polygons only on request, and clear errors.
+
+#include <dec/assimp/assimp_io.hpp>
+#include <dec/error.hpp>
+#include <dec/examples.hpp>
+#include <dec/io/mesh_io.hpp>
+
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using dec::Mesh;
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "dec_test_assimp";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const unsigned v = (bytes[i] << 16) | ((i + 1 < bytes.size() ? bytes[i + 1] : 0) << 8) |
+                       (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[v & 63] : '=';
+  }
+  return out;
+}
+
+// A glTF 2.0 scene (embedded buffer): one mesh "square" of two triangles
+// over four vertices, instanced by two nodes, the second translated by
+// (10, 0, 0); a third node "tri" holds a lone triangle mesh.
+std::string gltf_scene() {
+  const float positions[] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0,  // square
+                             0, 0, 5, 1, 0, 5, 0, 1, 5};          // tri
+  const std::uint16_t indices[] = {0, 1, 2, 0, 2, 3, 0, 1, 2};
+  std::vector<unsigned char> bytes(sizeof positions + sizeof indices);
+  std::memcpy(bytes.data(), positions, sizeof positions);
+  std::memcpy(bytes.data() + sizeof positions, indices, sizeof indices);
+  const std::string uri = "data:application/octet-stream;base64," + base64(bytes);
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,2]}],
+ "nodes":[{"name":"a","mesh":0},{"name":"b","mesh":0,"translation":[10,0,0]},{"name":"tri","mesh":1}],
+ "meshes":[{"name":"square","primitives":[{"attributes":{"POSITION":0},"indices":1}]},
+           {"name":"lonely","primitives":[{"attributes":{"POSITION":2},"indices":3}]}],
+ "buffers":[{"byteLength":)" + std::to_string(bytes.size()) + R"(,"uri":")" + uri + R"("}],
+ "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":84,"byteLength":12},
+                {"buffer":0,"byteOffset":48,"byteLength":36},{"buffer":0,"byteOffset":96,"byteLength":6}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+              {"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"},
+              {"bufferView":2,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,5],"max":[1,1,5]},
+              {"bufferView":3,"componentType":5123,"count":3,"type":"SCALAR"}]})";
+}
+
+TEST(Assimp, SceneNodesAreTransformedAndInstancesCopied) {
+  const fs::path path = scratch("scene.gltf");
+  write_text(path, gltf_scene());
+  const Mesh mesh = dec::assimp::read(path.string());
+  EXPECT_TRUE(mesh.renumbered);
+  EXPECT_EQ(mesh.simplices.rows(), 5);  // two squares of two, one triangle
+  EXPECT_EQ(mesh.vertices.rows(), 11);  // 4 + 4 + 3 after the merge
+  // The translated instance sits at x in [10, 11].
+  EXPECT_EQ(mesh.vertices.col(0).maxCoeff(), 11.0);
+  const dec::SimplicialComplex K = mesh.complex();
+  EXPECT_EQ(K.vertex_components().count, 3);
+  ASSERT_FALSE(mesh.warnings.empty());
+  EXPECT_NE(mesh.warnings.front().find("renumbers"), std::string::npos);
+}
+
+TEST(Assimp, MeshOrNodeIsPickedByNameOrIndex) {
+  const fs::path path = scratch("pick.gltf");
+  write_text(path, gltf_scene());
+  dec::io::ReadOptions options;
+  options.mesh_name = "tri";  // a node's name
+  EXPECT_EQ(dec::assimp::read(path.string(), options).simplices.rows(), 1);
+  options.mesh_name = "square";  // a mesh's name: both of its instances
+  EXPECT_EQ(dec::assimp::read(path.string(), options).simplices.rows(), 4);
+  options.mesh_name.clear();
+  options.mesh_index = 1;
+  EXPECT_EQ(dec::assimp::read(path.string(), options).simplices.rows(), 1);
+  options.mesh_index = 7;
+  dec::test::expect_input_error([&] { dec::assimp::read(path.string(), options); },
+                                {path.string(), "no mesh at index 7", "the scene has 2"});
+  options.mesh_index = -1;
+  options.mesh_name = "nothing";
+  dec::test::expect_input_error([&] { dec::assimp::read(path.string(), options); },
+                                {path.string(), "no mesh or node named 'nothing'"});
+}
+
+TEST(Assimp, CornersMergeExactlyOrWithinTheTolerance) {
+  // An icosphere written with one vertex per face corner; one corner is
+  // moved by 1e-5 so that only a tolerance merge closes the surface.
+  const dec::Mesh sphere = dec::icosphere(1);
+  std::string obj;
+  int corner = 0;
+  for (Eigen::Index t = 0; t < sphere.simplices.rows(); ++t) {
+    for (int i = 0; i < 3; ++i) {
+      const auto p = sphere.vertices.row(sphere.simplices(t, i));
+      const double wobble = (t == 0 && i == 0) ? 1e-5 : 0.0;  // assimp keeps floats
+      char line[128];
+      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p[0] + wobble, p[1], p[2]);
+      obj += line;
+    }
+    obj += "f " + std::to_string(corner + 1) + " " + std::to_string(corner + 2) + " " + std::to_string(corner + 3) + "\n";
+    corner += 3;
+  }
+  const fs::path path = scratch("soup.obj");
+  write_text(path, obj);
+  const Mesh exact = dec::assimp::read(path.string());
+  EXPECT_EQ(exact.vertices.rows(), sphere.vertices.rows() + 1);
+  EXPECT_TRUE(exact.complex().boundary_complex().has_value());  // the moved corner opens it
+  dec::io::ReadOptions options;
+  options.merge_tolerance = 1e-4;  // of the diagonal, 2: the merge radius is 2e-4
+  const Mesh merged = dec::assimp::read(path.string(), options);
+  EXPECT_EQ(merged.vertices.rows(), sphere.vertices.rows());
+  EXPECT_FALSE(merged.complex().boundary_complex().has_value());  // closed
+  EXPECT_NE(merged.warnings.front().find("1 merges within the tolerance"), std::string::npos) << merged.warnings.front();
+}
+
+TEST(Assimp, PolygonsNeedTriangulationAndAreCounted) {
+  const fs::path path = scratch("quad.obj");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  dec::test::expect_input_error([&] { dec::assimp::read(path.string()); },
+                                {path.string(), "1 polygons with more than three corners", "triangulate"});
+  dec::io::ReadOptions options;
+  options.triangulate = true;
+  const Mesh mesh = dec::assimp::read(path.string(), options);
+  EXPECT_EQ(mesh.simplices.rows(), 2);
+  EXPECT_EQ(mesh.vertices.rows(), 4);
+  bool reported = false;
+  for (const auto& w : mesh.warnings) reported = reported || w.find("triangulated 1 polygons") != std::string::npos;
+  EXPECT_TRUE(reported);
+}
+
+TEST(Assimp, BadFilesAreNamedWithTheReason) {
+  dec::test::expect_input_error([] { dec::assimp::read("/nonexistent/x.gltf"); },
+                                {"/nonexistent/x.gltf", "No such file"});
+  const fs::path garbage = scratch("garbage.gltf");
+  write_text(garbage, "{ this is not json");
+  dec::test::expect_input_error([&] { dec::assimp::read(garbage.string()); }, {garbage.string(), "assimp"});
+}
+
+TEST(Assimp, RegistersOnlyExtensionsWithoutABuiltInReader) {
+  const std::vector<std::string> before = dec::io::readable_formats();
+  const std::string obj_format = dec::io::format_of("x.obj");
+  dec::assimp::register_formats();
+  EXPECT_EQ(dec::io::format_of("x.obj"), obj_format);  // the core keeps OBJ
+  EXPECT_EQ(dec::io::format_of("x.gltf"), "assimp");
+  EXPECT_EQ(dec::io::format_of("x.DAE"), "assimp");
+  const fs::path path = scratch("registry.gltf");
+  write_text(path, gltf_scene());
+  EXPECT_EQ(dec::io::read_mesh(path.string()).simplices.rows(), 5);
+  dec::io::ReadOptions forced;
+  forced.format = "assimp";
+  const fs::path quad = scratch("forced.obj");
+  write_text(quad, "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
+  EXPECT_TRUE(dec::io::read_mesh(quad.string(), forced).renumbered);
+}
+
+}  // namespace
