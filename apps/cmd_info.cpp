@@ -33,6 +33,7 @@ nlohmann::json describe_complex(const SimplicialComplex& K) {
   j["orientation"] = {{"pseudomanifold", o.pseudomanifold},
                       {"orientable", o.orientable},
                       {"non_manifold_facets", o.non_manifold_faces},
+                      {"non_manifold_vertices", o.non_manifold_vertices},
                       {"flipped", o.flipped},
                       {"message", o.message}};
   nlohmann::json b;

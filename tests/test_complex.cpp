@@ -3,6 +3,7 @@
 
 #include <dec/complex.hpp>
 #include <dec/error.hpp>
+#include <dec/examples.hpp>
 #include <dec/generators.hpp>
 
 #include <Eigen/LU>
@@ -408,4 +409,35 @@ TEST(SimplicialComplex, HighDimensionalSimplexBuildsQuickly) {
   Eigen::MatrixXi t(1, 22);
   for (int i = 0; i < 22; ++i) t(0, i) = i;
   expect_input_error([&] { SimplicialComplex L(t); }, {"dimension 21", "at most 20"});
+}
+
+// --- non-manifold vertices ----------------------------------------------------------
+
+TEST(NonManifoldVertices, BowTiesAndTouchingConesAreFound) {
+  // Two triangles sharing only vertex 2 (a bow-tie), plus a manifold fan.
+  Eigen::MatrixXi bow(2, 3);
+  bow << 0, 1, 2, 2, 3, 4;
+  const SimplicialComplex B(bow);
+  EXPECT_TRUE(B.orientation().pseudomanifold);
+  EXPECT_EQ(B.orientation().non_manifold_vertices, 1);
+  EXPECT_EQ(B.orientation().first_non_manifold_vertex, 2);
+  EXPECT_NE(B.orientation().message.find("non-manifold vertices"), std::string::npos) << B.orientation().message;
+  // Two tetrahedra touching at vertex 3 only; then a third joining them
+  // through faces makes the star connected again.
+  Eigen::MatrixXi cones(2, 4);
+  cones << 0, 1, 2, 3, 3, 4, 5, 6;
+  EXPECT_EQ(SimplicialComplex(cones).orientation().non_manifold_vertices, 1);
+  Eigen::MatrixXi joined(4, 4);
+  joined << 0, 1, 2, 3, 3, 4, 5, 6, 1, 2, 3, 4, 2, 3, 4, 5;
+  EXPECT_EQ(SimplicialComplex(joined).orientation().non_manifold_vertices, 0);
+}
+
+TEST(NonManifoldVertices, ManifoldsHaveNone) {
+  EXPECT_EQ(dec::icosphere(2).complex().orientation().non_manifold_vertices, 0);
+  EXPECT_EQ(dec::box(3).complex().orientation().non_manifold_vertices, 0);
+  EXPECT_EQ(dec::regular_plane(4).complex().orientation().non_manifold_vertices, 0);
+  // Two squares (four triangles each) touching at one corner vertex.
+  Eigen::MatrixXi two(4, 3);
+  two << 0, 1, 2, 0, 2, 3, 2, 4, 5, 2, 5, 6;
+  EXPECT_EQ(SimplicialComplex(two).orientation().non_manifold_vertices, 1);
 }

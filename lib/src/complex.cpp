@@ -511,6 +511,46 @@ Components SimplicialComplex::top_components() const {
 
 // --- orientation --------------------------------------------------------------------
 
+// A vertex is manifold-like when the top simplices around it form one
+// component under adjacency through the (n−1)-simplices that contain it.
+// Union–find over the (top simplex, local vertex) slots: neighbours t, u
+// across facet f join their slots of each vertex of f. A vertex then has
+// as many components as it has root slots. O(T·n²), no search.
+void SimplicialComplex::count_non_manifold_vertices(const std::vector<std::uint32_t>& first,
+                                                    const std::vector<std::uint32_t>& second,
+                                                    OrientationReport& r) const {
+  if (n_ < 2) return;
+  const int L = n_ + 1;
+  const IndexMatrixView tops = simplices(n_);
+  std::vector<std::uint32_t> parent(static_cast<std::size_t>(num_top_) * L);
+  std::iota(parent.begin(), parent.end(), 0u);
+  const auto find = [&](std::uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  for (std::size_t f = 0; f < first.size(); ++f) {
+    if (second[f] == none) continue;
+    // Local facet j omits sorted vertex position n − j; the other
+    // positions of t and u list the facet's vertices in the same order.
+    const std::uint32_t t = first[f] / L, u = second[f] / L;
+    const int skip_t = n_ - static_cast<int>(first[f] % L), skip_u = n_ - static_cast<int>(second[f] % L);
+    for (int i = 0, a = 0, b = 0; i < n_; ++i, ++a, ++b) {
+      if (a == skip_t) ++a;
+      if (b == skip_u) ++b;
+      const std::uint32_t x = find(t * L + a), y = find(u * L + b);
+      if (x != y) parent[std::max(x, y)] = std::min(x, y);
+    }
+  }
+  std::vector<int> roots(static_cast<std::size_t>(num_simplices(0)), 0);
+  for (std::uint32_t s = 0; s < parent.size(); ++s) {
+    if (find(s) == s) ++roots[static_cast<std::size_t>(tops(s / L, s % L))];
+  }
+  for (std::size_t v = 0; v < roots.size(); ++v) {
+    if (roots[v] > 1 && r.non_manifold_vertices++ == 0) r.first_non_manifold_vertex = static_cast<Index>(v);
+  }
+}
+
 const OrientationReport& SimplicialComplex::orientation() const {
   return lazy(cache_->mutex, cache_->orientation, [&](OrientationReport& r) {
     r.sign = input_orientation_;
@@ -544,6 +584,7 @@ const OrientationReport& SimplicialComplex::orientation() const {
       const int f = facets.data()[o];
       (first[f] == none ? first[f] : second[f]) = o;
     }
+    count_non_manifold_vertices(first, second, r);
     auto incidence = [&](int j) { return (n_ - j) % 2 ? -1 : 1; };
     Eigen::VectorXi sign = Eigen::VectorXi::Zero(num_top_);
     std::vector<int> queue;
@@ -581,6 +622,10 @@ const OrientationReport& SimplicialComplex::orientation() const {
     std::ostringstream msg;
     msg << "orientable pseudomanifold; " << r.flipped << " of " << num_top_
         << " top simplices are oriented against their input order";
+    if (r.non_manifold_vertices > 0) {
+      msg << "; " << r.non_manifold_vertices << " non-manifold vertices (star not connected through "
+          << n_ - 1 << "-simplices), the first " << describe(0, r.first_non_manifold_vertex);
+    }
     r.message = msg.str();
   });
 }

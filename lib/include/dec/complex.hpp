@@ -28,6 +28,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <cstdint>
 #include <vector>
 
 namespace dec {
@@ -67,6 +68,12 @@ struct OrientationReport {
   /// (n−1)-simplices in more than two n-simplices; the first one, or −1.
   Index non_manifold_faces = 0;
   Index first_non_manifold_face = -1;
+  /// Vertices whose star is not connected through (n−1)-simplices (n ≥ 2):
+  /// the pinch point of a bow-tie, two cones touching at their apex. The
+  /// complex and its calculus are still valid there; its dual cell and a
+  /// tetrahedralisation's input are not. Counted in a pseudomanifold only.
+  Index non_manifold_vertices = 0;
+  Index first_non_manifold_vertex = -1;
   /// An (n−1)-simplex around which the propagated orientation contradicts
   /// itself (a Möbius-type twist), or −1.
   Index conflict_face = -1;
@@ -199,6 +206,8 @@ class SimplicialComplex {
   std::string describe(int k, Index id) const;
 
  private:
+  void count_non_manifold_vertices(const std::vector<std::uint32_t>& first, const std::vector<std::uint32_t>& second,
+                                   OrientationReport& report) const;
   struct Cache;
   struct FaceTable;
   // The caller's simplex matrix as a strided view: in place for int
