@@ -19,6 +19,9 @@ add_library(dec
   src/io/merge.cpp
   src/io/surface.cpp
   src/io/volume_formats.cpp
+  src/io/gmsh.cpp
+  src/io/tetgen.cpp
+  src/io/vtu.cpp
 )
 add_library(dec::dec ALIAS dec)
 target_include_directories(dec PUBLIC
