@@ -1053,3 +1053,31 @@ TEST(VtuWrite, ReadGmshThenWriteVtuKeepsLabelsAndNames) {
 }
 
 }  // namespace
+
+namespace {
+
+// Messages of Mesh::complex() and locate() name vertices by the file's
+// node tags when the file numbers with gaps.
+TEST(GmshMessages, ComplexErrorsNameNodeTags) {
+  dec::Mesh mesh;
+  mesh.vertices = Eigen::MatrixXd::Zero(4, 3);
+  mesh.vertices.row(1) << 1, 0, 0;
+  mesh.vertices.row(2) << 0, 1, 0;
+  mesh.vertices.row(3) << 0, 0, 1;
+  mesh.simplices.resize(1, 4);
+  mesh.simplices << 0, 1, 2, 2;  // vertex row 2 twice
+  mesh.vertex_ids = (Eigen::VectorXi(4) << 10, 20, 30, 40).finished();
+  mesh.index_base = 1;
+  mesh.source = "gaps.msh";
+  dec::test::expect_input_error([&] { mesh.complex(); }, {"gaps.msh", "vertex 30 appears twice"});
+  mesh.simplices << 0, 1, 2, 3;
+  dec::LabelBlock block;
+  block.name = "triangle";
+  block.dimension = 2;
+  block.simplices.resize(1, 3);
+  block.simplices << 0, 1, 1;
+  mesh.label_blocks.push_back(block);
+  dec::test::expect_input_error([&] { mesh.complex(); }, {"gaps.msh", "[10 20 20]"});
+}
+
+}  // namespace

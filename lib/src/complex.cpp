@@ -115,7 +115,7 @@ void SimplicialComplex::init(const SimplexRows& simplices, const Eigen::Ref<cons
     for (Index c = 0; c < P.cols(); ++c)
       if (!std::isfinite(P(r, c))) {
         std::ostringstream msg;
-        msg << prefix(options) << "vertex " << r + options.vertex_base << ": coordinate " << c << " is "
+        msg << prefix(options) << "vertex " << options.vertex_name(r) << ": coordinate " << c << " is "
             << (std::isnan(P(r, c)) ? "NaN" : "infinite");
         throw InputError(msg.str());
       }
@@ -195,7 +195,7 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
     for (int i = 1; i < m; ++i)
       if (row[i] == row[i - 1]) {
         std::ostringstream msg;
-        msg << element(t) << ": vertex " << row[i] + options.vertex_base
+        msg << element(t) << ": vertex " << options.vertex_name(row[i])
             << " appears twice (a simplex needs distinct vertices)";
         throw InputError(msg.str());
       }
@@ -660,7 +660,7 @@ std::string SimplicialComplex::describe(int k, Index id) const {
   }
   const IndexMatrixView rows = simplices(k);
   s << " [";
-  for (int i = 0; i <= k; ++i) s << (i ? " " : "") << input_vertex_[rows(id, i)] + options_.vertex_base;
+  for (int i = 0; i <= k; ++i) s << (i ? " " : "") << options_.vertex_name(input_vertex_[rows(id, i)]);
   s << "]";
   return s.str();
 }

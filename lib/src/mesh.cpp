@@ -13,8 +13,9 @@ SimplicialComplex Mesh::complex() const {
   options.element_name = element_name;
   options.element_base = index_base;
   options.vertex_base = index_base;
+  options.vertex_ids = vertex_ids;
   SimplicialComplex K(simplices.cast<int>(), vertices, options);
-  for (const LabelBlock& block : label_blocks) locate(K, block, source, index_base);
+  for (const LabelBlock& block : label_blocks) locate(K, block, source, index_base, vertex_ids);
   return K;
 }
 
@@ -28,7 +29,7 @@ Index unused_vertex_count(const Mesh& mesh) {
 }
 
 Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block, const std::string& source,
-                       int index_base) {
+                       int index_base, const Eigen::VectorXi& vertex_ids) {
   if (block.simplices.cols() != block.dimension + 1) {
     std::ostringstream msg;
     if (!source.empty()) msg << source << ": ";
@@ -51,7 +52,10 @@ Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block
       std::ostringstream msg;
       if (!source.empty()) msg << source << ": ";
       msg << block.name << " " << r + index_base << " [";
-      for (Index i = 0; i < block.simplices.cols(); ++i) msg << (i ? " " : "") << block.simplices(r, i) + index_base;
+      for (Index i = 0; i < block.simplices.cols(); ++i) {
+        const int v = block.simplices(r, i);
+        msg << (i ? " " : "") << (v >= 0 && v < vertex_ids.size() ? vertex_ids[v] : v + index_base);
+      }
       msg << "]: not a " << block.dimension << "-simplex of the " << complex.dimension()
           << "-dimensional complex (a labelled element must be a face of the mesh)";
       throw InputError(msg.str());

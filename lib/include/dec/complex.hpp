@@ -43,6 +43,14 @@ struct BuildOptions {
   std::string element_name = "simplex"; ///< e.g. "Tetrahedra"
   int element_base = 0;                ///< number of the first element in messages
   int vertex_base = 0;                 ///< number of the first vertex in messages
+  /// The file's number of each input vertex row, for files that number
+  /// with gaps (Gmsh node tags); empty: row + vertex_base.
+  Eigen::VectorXi vertex_ids;
+
+  /// How messages name input vertex row `row`.
+  long long vertex_name(long long row) const {
+    return row >= 0 && row < vertex_ids.size() ? vertex_ids[static_cast<Index>(row)] : row + vertex_base;
+  }
 };
 
 /// Connected components.

@@ -72,7 +72,10 @@ Index unused_vertex_count(const Mesh& mesh);
 
 /// The ids, in `complex`, of the elements of a label block.
 /// @throws InputError naming the element when one is not a simplex of it.
+/// Messages number vertices as the file does: `vertex_ids` when given
+/// (Mesh::vertex_ids), else row + index_base.
 Eigen::VectorXi locate(const SimplicialComplex& complex, const LabelBlock& block,
-                       const std::string& source = {}, int index_base = 0);
+                       const std::string& source = {}, int index_base = 0,
+                       const Eigen::VectorXi& vertex_ids = Eigen::VectorXi());
 
 }  // namespace dec
