@@ -1,18 +1,326 @@
-// dec tetrahedralize: in progress (CGAL component).
+// `dec tetrahedralize`: tetrahedral meshes with the CGAL component
+// (docs/cli-tetrahedralize.md):
+//   dec tetrahedralize SURFACE -o OUT [criteria] [--optimize LIST] [--seed N]
+//   dec tetrahedralize --box x0,y0,z0,x1,y1,z1 --size h -o OUT
+//   dec tetrahedralize --points FILE -o OUT          (Delaunay of the vertices)
+//   dec tetrahedralize SURFACE --check               (the surface checks only)
+// Built without the component, the subcommand and its options exist and it
+// fails with one line saying so.
 
 #include "commands.hpp"
+#include "mesh_input.hpp"
 
+#include <dec/error.hpp>
+#include <dec/io/mesh_io.hpp>
 #include <dec/version.hpp>
+#if DEC_WITH_CGAL
+#include <dec/cgal/delaunay.hpp>
+#include <dec/cgal/surface_check.hpp>
+#include <dec/cgal/tetrahedralize.hpp>
+#include <dec/cgal/version.hpp>
+#endif
 
+#include <cstdint>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace dec::cli {
 
+namespace {
+
+struct TetrahedralizeOptions {
+  MeshInput input;       // SURFACE (positional) and the reader options
+  std::string points;    // --points FILE
+  std::vector<double> box;
+  std::string output;
+  double size = 0, cell_size = 0, facet_size = 0, facet_distance = 0, facet_angle = 25, radius_edge = 3,
+         edge_size = 0, feature_angle = 60, time_limit = 0;
+  std::vector<std::string> optimize;
+  std::uint32_t seed = 0;
+  long long max_vertices = 0;
+  bool check_only = false, json = false;
+};
+
+#if DEC_WITH_CGAL
+
+nlohmann::json to_json(const cgal::SurfaceDefect& d) {
+  return {{"count", d.count}, {"message", d.count > 0 ? nlohmann::json(d.message) : nlohmann::json()}};
+}
+
+nlohmann::json describe_surface(const cgal::SurfaceReport& r) {
+  const cgal::SurfaceDefect* problem = r.first_problem();
+  return {{"triangles", r.triangles},
+          {"vertices", r.vertices},
+          {"edges", r.edges},
+          {"components", r.components},
+          {"closed", r.closed()},
+          {"manifold", r.manifold()},
+          {"consistently_oriented", r.consistently_oriented()},
+          {"self_intersecting", r.self_intersecting()},
+          {"self_intersection_checked", r.self_intersection_checked},
+          {"volume_checked", r.volume_checked},
+          {"outward_oriented", r.outward_oriented()},
+          {"enclosed_volume", r.volume_checked ? nlohmann::json(r.enclosed_volume) : nlohmann::json()},
+          {"meshable", r.meshable()},
+          {"problem", problem ? nlohmann::json(problem->message) : nlohmann::json()},
+          {"boundary_edges", to_json(r.boundary_edges)},
+          {"non_manifold_edges", to_json(r.non_manifold_edges)},
+          {"non_manifold_vertices", to_json(r.non_manifold_vertices)},
+          {"orientation_conflicts", to_json(r.orientation_conflicts)},
+          {"degenerate_faces", to_json(r.degenerate_faces)},
+          {"self_intersections", to_json(r.self_intersections)},
+          {"inward_components", to_json(r.inward_components)}};
+}
+
+// What Mesh_3 needs, as checks (text output).
+std::vector<Check> surface_checks(const cgal::SurfaceReport& r) {
+  auto defect = [](const char* name, const cgal::SurfaceDefect& d, const char* none) {
+    return Check{name, d.count == 0, d.count == 0 ? std::string(none) : d.message};
+  };
+  std::vector<Check> checks{defect("closed", r.boundary_edges, "no boundary edge"),
+                            defect("manifold edges", r.non_manifold_edges, "every edge in two faces or fewer"),
+                            defect("manifold vertices", r.non_manifold_vertices, "one fan of faces at each vertex"),
+                            defect("consistent orientation", r.orientation_conflicts, "no edge run twice one way"),
+                            defect("no zero-area face", r.degenerate_faces, "every face has positive area")};
+  if (r.self_intersection_checked)
+    checks.push_back(defect("no self-intersection", r.self_intersections, "no two faces intersect"));
+  else
+    checks.push_back({"no self-intersection", false, "not checked: the surface is not an oriented manifold"});
+  return checks;
+}
+
+void print_surface(const std::string& name, const cgal::SurfaceReport& r) {
+  std::cout << "surface " << name << ": " << r.triangles << " triangles, " << r.vertices << " vertices, "
+            << r.components << (r.components == 1 ? " component" : " components") << "\n";
+  print_checks(surface_checks(r));
+  if (r.volume_checked) {
+    std::cout << "  enclosed volume " << r.enclosed_volume << "; "
+              << (r.outward_oriented()
+                      ? std::string("oriented outward")
+                      : std::to_string(r.inward_components.count) + " of " + std::to_string(r.components) +
+                            " components oriented inward (allowed: the inside test ignores orientation)")
+              << "\n";
+  }
+}
+
+nlohmann::json describe_options(const cgal::MeshingOptions& o) {
+  nlohmann::json optimisers = nlohmann::json::array();
+  for (const auto& [name, opt] : {std::pair{"odt", &o.odt}, {"lloyd", &o.lloyd}, {"perturb", &o.perturb},
+                                  {"exude", &o.exude}})
+    if (opt->enabled) optimisers.push_back(name);
+  return {{"size", o.size},
+          {"cell_size", o.cell_size},
+          {"facet_size", o.facet_size},
+          {"facet_distance", o.facet_distance},
+          {"facet_angle", o.facet_angle},
+          {"cell_radius_edge_ratio", o.cell_radius_edge_ratio},
+          {"edge_size", o.edge_size},
+          {"feature_angle", o.feature_angle},
+          {"manifold", o.manifold},
+          {"max_vertices", o.max_vertices},
+          {"optimize", optimisers},
+          {"time_limit", o.perturb.time_limit},
+          {"seed", o.seed}};
+}
+
+cgal::MeshingOptions meshing_options(const TetrahedralizeOptions& t, const CLI::App* cmd) {
+  cgal::MeshingOptions o;
+  o.size = t.size;
+  o.cell_size = t.cell_size;
+  o.facet_size = t.facet_size;
+  o.facet_distance = t.facet_distance;
+  o.facet_angle = t.facet_angle;
+  o.cell_radius_edge_ratio = t.radius_edge;
+  o.edge_size = t.edge_size;
+  o.feature_angle = t.feature_angle;
+  o.max_vertices = static_cast<Index>(t.max_vertices);
+  o.seed = t.seed;
+  if (cmd->get_option("--optimize")->count() > 0) {
+    for (cgal::OptimiserOptions* opt : {&o.odt, &o.lloyd, &o.perturb, &o.exude}) opt->enabled = false;
+    for (const std::string& name : t.optimize) {
+      if (name == "odt") o.odt.enabled = true;
+      if (name == "lloyd") o.lloyd.enabled = true;
+      if (name == "perturb") o.perturb.enabled = true;
+      if (name == "exude") o.exude.enabled = true;
+    }
+  }
+  for (cgal::OptimiserOptions* opt : {&o.odt, &o.lloyd, &o.perturb, &o.exude}) opt->time_limit = t.time_limit;
+  return o;
+}
+
+// The meshing options given on the command line, for refusing them with
+// --points (a Delaunay triangulation has no criteria).
+std::vector<std::string> meshing_flags_given(const CLI::App* cmd) {
+  std::vector<std::string> given;
+  for (const char* name : {"--size", "--cell-size", "--facet-size", "--facet-distance", "--facet-angle",
+                           "--radius-edge", "--edge-size", "--feature-angle", "--optimize", "--time-limit", "--seed",
+                           "--max-vertices"})
+    if (cmd->get_option(name)->count() > 0) given.push_back(name);
+  return given;
+}
+
+int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
+  const bool has_surface = !t.input.path.empty(), has_box = !t.box.empty(), has_points = !t.points.empty();
+  if (has_surface + has_box + has_points != 1)
+    throw InputError("tetrahedralize needs exactly one input: a SURFACE file, --box or --points");
+  if (t.check_only && !has_surface) throw InputError("--check applies to a SURFACE file, not to --box or --points");
+  if (!t.check_only && t.output.empty()) throw InputError("tetrahedralize needs -o OUT (or --check)");
+  if (t.check_only && !t.output.empty()) throw InputError("--check writes nothing: drop -o " + t.output);
+  // An unknown output format fails before any work.
+  const std::string format = t.check_only ? std::string() : io::format_of(t.output);
+
+  nlohmann::json doc{{"schema", schema}, {"command", "tetrahedralize"}};
+  if (t.check_only) {
+    const Mesh surface = load_mesh(t.input, t.json);
+    const cgal::SurfaceReport report = cgal::check_surface(surface);
+    if (t.json) {
+      doc["input"] = describe_input(t.input, surface);
+      doc["input"]["kind"] = "surface";
+      doc["surface"] = describe_surface(report);
+      print_json(doc);
+    } else {
+      print_surface(t.input.path, report);
+    }
+    return report.meshable() ? 0 : 1;
+  }
+
+  Mesh mesh;
+  cgal::MeshingStatistics stats;
+  if (has_points) {
+    if (const auto given = meshing_flags_given(cmd); !given.empty())
+      throw InputError(given.front() + " applies to a SURFACE or --box, not to --points (a Delaunay triangulation)");
+    MeshInput points = t.input;
+    points.path = t.points;
+    const Mesh input = load_mesh(points, t.json);
+    const auto start = std::chrono::steady_clock::now();
+    mesh = cgal::delaunay(input);
+    stats.total_seconds = seconds_since(start);
+    doc["input"] = describe_input(points, input);
+    doc["input"]["kind"] = "points";
+  } else if (has_box) {
+    if (cmd->get_option("--size")->count() == 0) throw InputError("--box needs --size h");
+    const Eigen::Vector3d lower(t.box[0], t.box[1], t.box[2]), upper(t.box[3], t.box[4], t.box[5]);
+    mesh = cgal::tetrahedralize_box(lower, upper, t.size, meshing_options(t, cmd), &stats);
+    doc["input"] = {{"kind", "box"}, {"box", t.box}};
+  } else {
+    const Mesh surface = load_mesh(t.input, t.json);
+    mesh = cgal::tetrahedralize(surface, meshing_options(t, cmd), &stats);
+    doc["input"] = describe_input(t.input, surface);
+    doc["input"]["kind"] = "surface";
+  }
+  io::write_mesh(t.output, mesh);
+  if (!t.json)
+    for (const std::string& warning : stats.warnings) std::cerr << "dec: warning: " << mesh.source << ": " << warning << "\n";
+
+  if (t.json) {
+    doc["file"] = t.output;
+    doc["format"] = format;
+    doc["cgal_version"] = cgal::cgal_version();
+    doc["mesh"] = {{"source", mesh.source},
+                   {"dimension", mesh.dimension()},
+                   {"vertices", mesh.vertices.rows()},
+                   {"simplices", mesh.simplices.rows()}};
+    doc["seconds"] = {{"total", stats.total_seconds}};
+    if (!has_points) {
+      doc["surface"] = describe_surface(stats.surface);
+      doc["options"] = describe_options(stats.options);
+      doc["mesh"].update({{"boundary_triangles", stats.boundary_triangles},
+                          {"feature_edges", stats.feature_edges},
+                          {"corners", stats.corners},
+                          {"surface_patches", stats.surface_patches},
+                          {"volume", stats.volume},
+                          {"min_dihedral_angle", stats.min_dihedral_angle},
+                          {"max_dihedral_angle", stats.max_dihedral_angle}});
+      nlohmann::json optimisers = nlohmann::json::array();
+      for (const auto& r : stats.optimisers)
+        optimisers.push_back({{"name", r.name}, {"result", r.result}, {"seconds", r.seconds}});
+      doc["optimisers"] = optimisers;
+      doc["seconds"]["refine"] = stats.refine_seconds;
+      doc["warnings"] = stats.warnings;
+    }
+    print_json(doc);
+    return 0;
+  }
+  if (has_surface) print_surface(t.input.path, stats.surface);
+  if (!has_points) {
+    const cgal::MeshingOptions& o = stats.options;
+    std::cout << "Mesh_3 (CGAL " << cgal::cgal_version() << "): size " << o.size << ", cell size " << o.cell_size
+              << ", facet size " << o.facet_size << ", facet distance " << o.facet_distance << ", facet angle "
+              << o.facet_angle << ", radius-edge " << o.cell_radius_edge_ratio << ", edge size " << o.edge_size
+              << ", feature angle " << o.feature_angle << ", seed " << o.seed << "\n";
+    std::cout << "  refine " << stats.refine_seconds << " s";
+    for (const auto& r : stats.optimisers) std::cout << "; " << r.name << " " << r.result << " " << r.seconds << " s";
+    std::cout << "; total " << stats.total_seconds << " s\n";
+    std::cout << "  " << stats.tetrahedra << " tetrahedra, " << stats.vertices << " vertices, "
+              << stats.boundary_triangles << " boundary triangles in " << stats.surface_patches << " patches, "
+              << stats.corners << " corners, " << stats.feature_edges << " feature edges\n";
+    std::cout << "  volume " << stats.volume << ", dihedral angles " << stats.min_dihedral_angle << " to "
+              << stats.max_dihedral_angle << " degrees\n";
+  }
+  std::cout << "wrote " << t.output << ": " << mesh.source << ", " << mesh.vertices.rows() << " vertices, "
+            << mesh.simplices.rows() << (mesh.dimension() == 3 ? " tetrahedra" : " triangles") << "\n";
+  return 0;
+}
+
+#endif  // DEC_WITH_CGAL
+
+}  // namespace
+
 Run add_tetrahedralize(CLI::App& app) {
-  app.add_subcommand("tetrahedralize", "Tetrahedralise a closed surface (CGAL component)");
-  return [] {
-    std::cerr << "dec: error: tetrahedralize is not implemented yet\n";
-    return 1;
+  auto* cmd = app.add_subcommand(
+      "tetrahedralize",
+      "Tetrahedralise the volume a closed triangle surface encloses (CGAL Mesh_3), a box, or the Delaunay "
+      "triangulation of a mesh file's vertices (CGAL component)");
+  auto t = std::make_shared<TetrahedralizeOptions>();
+  add_mesh_input(cmd, t->input, "Closed triangle surface (any readable format)");
+  cmd->get_option("mesh")->required(false);
+  cmd->add_option("--box", t->box, "Mesh the box x0,y0,z0,x1,y1,z1 instead (needs --size)")
+      ->delimiter(',')
+      ->expected(6);
+  cmd->add_option("--points", t->points, "Delaunay triangulation of this mesh file's vertices instead");
+  cmd->add_option("-o,--output", t->output, "Output mesh file (format from the extension)");
+  cmd->add_flag("--check", t->check_only,
+                "Only check the surface (closed, manifold, oriented, no self-intersection); exit 1 if it cannot "
+                "be meshed");
+  cmd->add_option("--size", t->size, "Target edge length h (default: bounding-box diagonal / 10)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--cell-size", t->cell_size, "Upper bound on tetrahedra's circumradius (default h)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--facet-size", t->facet_size, "Upper bound on boundary facets' Delaunay-ball radius (default h)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--facet-distance", t->facet_distance, "Upper bound on facets' distance to the surface (default h/10)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--facet-angle", t->facet_angle, "Lower bound on boundary facets' angles, degrees (default 25)")
+      ->check(CLI::Range(0.0, 30.0));
+  cmd->add_option("--radius-edge", t->radius_edge,
+                  "Upper bound on tetrahedra's circumradius / shortest edge (default 3; 0: none)")
+      ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--edge-size", t->edge_size, "Upper bound on edge length along sharp features (default h)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--feature-angle", t->feature_angle,
+                  "Sharp features: edges whose face normals differ by more than this, degrees (default 60; 0: none)")
+      ->check(CLI::Range(0.0, 179.0));
+  cmd->add_option("--optimize", t->optimize,
+                  "Optimisers to run, comma-separated from odt, lloyd, perturb, exude, or none (default perturb,exude)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"odt", "lloyd", "perturb", "exude", "none"}));
+  cmd->add_option("--time-limit", t->time_limit,
+                  "Time limit of each optimiser, seconds (default 0: none; a limit makes the mesh timing-dependent)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", t->seed, "Seed of Mesh_3's random numbers (default 0): same seed, same mesh");
+  cmd->add_option("--max-vertices", t->max_vertices, "Fail when the mesh would need more vertices (default 0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", t->json, "Print one JSON document (docs/cli-tetrahedralize.md)");
+  return [t, cmd]() -> int {
+#if DEC_WITH_CGAL
+    return run(*t, cmd);
+#else
+    (void)cmd;
+    throw std::runtime_error("dec was built without the CGAL component (DEC_WITH_CGAL=OFF)");
+#endif
   };
 }
 

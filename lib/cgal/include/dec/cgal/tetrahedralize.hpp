@@ -1,0 +1,160 @@
+#pragma once
+/// @file cgal/tetrahedralize.hpp
+/// Tetrahedral meshes of the volume a closed triangle surface encloses,
+/// with CGAL's Mesh_3 (Delaunay refinement; Rineau & Yvinec, "Meshing 3D
+/// domains bounded by piecewise smooth surfaces", IMR 2007), on a
+/// polyhedral domain with sharp features protected
+/// (CGAL::Polyhedral_mesh_domain_with_features_3).
+///
+/// Part of the optional component dec::cgal (CGAL's Mesh_3 is
+/// GPL-3.0-or-later). The API takes and returns dec::Mesh only.
+///
+/// The region meshed is the one of odd ray-crossing parity
+/// (cgal/surface_check.hpp): nested closed shells give the region between
+/// them, whatever their orientation. Sharp edges (dihedral angle between
+/// the normals of two faces above `feature_angle`) and the corners where
+/// they meet are protected: they appear as mesh edges and vertices (a
+/// cube keeps its corners exactly and its edges as chains of mesh edges).
+/// Mesh_3 approximates the *polyhedral* surface, not a smooth surface it
+/// may sample: volumes converge to the polyhedron's.
+///
+/// Determinism: Mesh_3 draws random numbers (initial points, the
+/// perturber). `tetrahedralize` seeds every generator CGAL uses from
+/// `MeshingOptions::seed` (CGAL::get_default_random(), the domain's
+/// generator) and runs sequentially, so the same surface, options and CGAL
+/// version give the same mesh, bit for bit, as long as no optimiser stops
+/// on its time limit (a time limit makes the result depend on the
+/// machine's speed; the defaults set none).
+
+#include <dec/cgal/surface_check.hpp>
+#include <dec/mesh.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dec::cgal {
+
+/// One of Mesh_3's optimisers (CGAL 5.5 User Manual, Mesh_3 §
+/// "Optimization phase"): run in the order odt, lloyd, perturb, exude.
+struct OptimiserOptions {
+  bool enabled = false;
+  /// Seconds; 0: no limit. A limit makes the result timing-dependent.
+  double time_limit = 0;
+  /// odt, lloyd: iterations at most; 0: CGAL's limit (1000) or
+  /// convergence. Ignored by perturb and exude.
+  int max_iterations = 0;
+  /// perturb, exude: the dihedral angle (degrees) they try to reach for
+  /// every tetrahedron; 0: CGAL's default (improve the smallest angle as
+  /// far as they can). Ignored by odt and lloyd.
+  double sliver_bound = 0;
+};
+
+/// Mesh_3's criteria (CGAL::Mesh_criteria_3 named parameters) and the
+/// optimisers. Lengths are absolute. A length of 0 is "derived from `size`"
+/// as stated; the statistics return the values used.
+struct MeshingOptions {
+  /// The target edge length h. 0: a tenth of the surface's bounding-box
+  /// diagonal.
+  double size = 0;
+  /// Upper bound on the circumradius of tetrahedra (cell_size); 0: h.
+  double cell_size = 0;
+  /// Upper bound on the radius of boundary facets' surface Delaunay balls
+  /// (facet_size); 0: h.
+  double facet_size = 0;
+  /// Upper bound on the distance between a boundary facet's circumcentre
+  /// and the centre of its surface Delaunay ball (facet_distance); 0: h/10.
+  double facet_distance = 0;
+  /// Lower bound (degrees) on boundary facets' angles (facet_angle);
+  /// termination is guaranteed up to 30; 0: no bound.
+  double facet_angle = 25;
+  /// Upper bound on tetrahedra's circumradius / shortest edge
+  /// (cell_radius_edge_ratio); termination is guaranteed from 2 on;
+  /// 0: no bound.
+  double cell_radius_edge_ratio = 3;
+  /// Upper bound on the length of mesh edges on sharp features (edge_size,
+  /// the protecting balls' sizing); 0: h.
+  double edge_size = 0;
+  /// Edges whose two faces' normals differ by more than this (degrees)
+  /// are sharp features; ≤ 0: no features are detected.
+  double feature_angle = 60;
+  /// Ask Mesh_3 for a manifold boundary surface (CGAL::parameters::manifold()):
+  /// the boundary triangles then form a 2-manifold, as a simplicial
+  /// complex for DEC needs.
+  bool manifold = true;
+  /// Stop with an error when the mesh would need more vertices; 0: no limit.
+  Index max_vertices = 0;
+  OptimiserOptions odt;
+  OptimiserOptions lloyd;
+  OptimiserOptions perturb{true};
+  OptimiserOptions exude{true};
+  /// Seed of every random generator Mesh_3 uses.
+  std::uint32_t seed = 0;
+};
+
+/// What an optimiser did.
+struct OptimiserReport {
+  std::string name;     ///< "odt", "lloyd", "perturb", "exude"
+  std::string result;   ///< CGAL's return code, e.g. "BOUND_REACHED", "CONVERGENCE_REACHED"
+  double seconds = 0;
+};
+
+/// Figures of a tetrahedralisation.
+struct MeshingStatistics {
+  Index vertices = 0;            ///< vertices of the tetrahedra
+  Index tetrahedra = 0;
+  Index boundary_triangles = 0;  ///< the "Triangles" label block
+  Index feature_edges = 0;       ///< mesh edges on protected sharp features
+  Index corners = 0;             ///< mesh vertices at protected corners
+  Index surface_patches = 0;     ///< patches of the surface between sharp features
+  double volume = 0;             ///< sum of the tetrahedra's volumes
+  double min_dihedral_angle = 0; ///< degrees, over all tetrahedra
+  double max_dihedral_angle = 0; ///< degrees
+  double refine_seconds = 0;     ///< domain set-up and Delaunay refinement
+  double total_seconds = 0;      ///< everything, checks and conversion included
+  std::vector<OptimiserReport> optimisers;  ///< those that ran, in order
+  MeshingOptions options;        ///< the options used, derived lengths filled in
+  SurfaceReport surface;         ///< the input's checks
+  /// What CGAL warned about during the call, one line each (CGAL would
+  /// print these on std::cerr; they are collected here instead).
+  std::vector<std::string> warnings;
+};
+
+/// Tetrahedralises the region enclosed by `surface` (closed triangles in
+/// R^3, as `require_closed_volume_boundary` demands).
+///
+/// Result: `vertices` (#V × 3), `simplices` (#T × 4) positively oriented
+/// (det[b−a, c−a, d−a] > 0), every vertex used; `simplex_labels` = Mesh_3's
+/// subdomain index (1); one LabelBlock "Triangles" (dimension 2) with the
+/// boundary facets, oriented outward (right-hand normal out of the mesh),
+/// labels = surface patch index (≥ 1: the parts of the surface between
+/// sharp features, so at least one per closed component; all 1 when
+/// `feature_angle` ≤ 0); `element_name`
+/// "Tetrahedra", `index_base` 0, `source` "tetrahedralize(<surface source>,
+/// size=h)".
+/// Every closed component of the surface gets initial points of its own
+/// (a few of its vertices), so none is left out; this is checked.
+/// @throws InputError naming the surface's source for an unmeshable
+///         surface (see require_closed_volume_boundary), invalid options,
+///         an empty result or a component left out (size too large), or
+///         `max_vertices` reached.
+Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options = {},
+                    MeshingStatistics* statistics = nullptr);
+
+/// The triangle surface of the box [lower, upper] (8 vertices, 12
+/// triangles, two per side, outward), source "box_surface(...)".
+/// @throws InputError unless lower < upper in every coordinate (finite).
+Mesh box_surface(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
+
+/// Tetrahedralises the box [lower, upper] with target edge length `h`
+/// (overrides `options.size`): `tetrahedralize(box_surface(lower, upper))`.
+/// The box's 8 corners are mesh vertices and its 12 edges chains of mesh
+/// edges (sharp features at 90°; `options.feature_angle` must stay below
+/// 90), so its volume is exact up to round-off.
+/// @throws InputError for a bad box, h ≤ 0, or feature_angle ∉ (0, 90).
+Mesh tetrahedralize_box(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, double h,
+                        const MeshingOptions& options = {}, MeshingStatistics* statistics = nullptr);
+
+}  // namespace dec::cgal
