@@ -49,6 +49,13 @@ if(TARGET dec_cli)
   target_compile_definitions(test_cli PRIVATE DEC_CLI="$<TARGET_FILE:dec_cli>" DEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_cli dec_cli)
   gtest_discover_tests(test_cli PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+  if(TARGET dec::cgal)
+    add_executable(test_cli_tetrahedralize test_cli_tetrahedralize.cpp)
+    target_link_libraries(test_cli_tetrahedralize PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+    target_compile_definitions(test_cli_tetrahedralize PRIVATE DEC_CLI="$<TARGET_FILE:dec_cli>")
+    add_dependencies(test_cli_tetrahedralize dec_cli)
+    gtest_discover_tests(test_cli_tetrahedralize PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+  endif()
 endif()
 
 # The examples of docs/api.md compile and run as tests.
@@ -87,3 +94,39 @@ add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DARGS=${CMAKE_CURRENT_BINARY_DIR}/consumer_args.cmake ${_dec_config_arg}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 300 RUN_SERIAL TRUE)
+
+# --- The readers under AddressSanitizer and UndefinedBehaviorSanitizer
+# (tests/fuzz_readers.cpp, label "asan"): the core is compiled a second
+# time with the sanitizers, and a deterministic mutation driver feeds every
+# reader truncated and corrupted files. With -DDEC_BUILD_FUZZERS=ON and
+# clang the same driver is also a libFuzzer target (docs/io.md, "Fuzzing").
+option(DEC_TEST_SANITIZERS "Build the reader fuzz test under ASan and UBSan" ON)
+option(DEC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+if((DEC_TEST_SANITIZERS OR DEC_BUILD_FUZZERS) AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  get_target_property(_dec_sources dec SOURCES)
+  list(TRANSFORM _dec_sources PREPEND ${PROJECT_SOURCE_DIR}/lib/)
+  add_library(dec_sanitized STATIC ${_dec_sources})
+  target_include_directories(dec_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/lib/include ${PROJECT_BINARY_DIR}/include)
+  target_link_libraries(dec_sanitized PUBLIC Eigen3::Eigen)
+  target_compile_features(dec_sanitized PUBLIC cxx_std_17)
+  set(_dec_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(dec_sanitized PUBLIC ${_dec_sanitizers} -O1 -g)
+  target_link_options(dec_sanitized PUBLIC ${_dec_sanitizers})
+  if(DEC_TEST_SANITIZERS)
+    add_executable(fuzz_readers fuzz_readers.cpp)
+    target_link_libraries(fuzz_readers PRIVATE dec_sanitized)
+    add_test(NAME fuzz_readers COMMAND fuzz_readers 300)
+    set_tests_properties(fuzz_readers PROPERTIES LABELS asan TIMEOUT 600
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1")
+  endif()
+  if(DEC_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "DEC_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    add_executable(fuzz_readers_libfuzzer fuzz_readers.cpp)
+    target_compile_definitions(fuzz_readers_libfuzzer PRIVATE DEC_LIBFUZZER)
+    target_compile_options(fuzz_readers_libfuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_readers_libfuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_readers_libfuzzer PRIVATE dec_sanitized)
+  endif()
+endif()

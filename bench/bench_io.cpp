@@ -1,0 +1,107 @@
+// Loading a 10^6-triangle surface into a complex, and where the time goes:
+// our binary STL and PLY readers (STL: with the exact corner merge), and
+// assimp on the same files (its import alone, then our conversion of its
+// scene and the merge), against building the complex with all its boundary
+// operators from the mesh that was read. All in one process, in one run.
+//
+//   bench_io [n_major=1000] [n_minor=500] [repetitions=3]
+//
+// The torus surface has 2·n_major·n_minor triangles (10^6 by default).
+// Reported: median seconds of each step and the ratios reader / build
+// (issue: "our part should not dominate").
+
+#include <dec/complex.hpp>
+#include <dec/examples.hpp>
+#include <dec/io/mesh_io.hpp>
+#include <dec/version.hpp>
+#if DEC_WITH_ASSIMP
+#include <dec/assimp/assimp_io.hpp>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median_seconds(int repetitions, const std::function<void()>& step) {
+  std::vector<double> times;
+  for (int r = 0; r < repetitions; ++r) {
+    const auto start = Clock::now();
+    step();
+    times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+long long build_all(const dec::Mesh& mesh) {
+  const dec::SimplicialComplex K = mesh.complex();
+  long long nnz = 0;
+  for (int k = 1; k <= K.dimension(); ++k) nnz += K.boundary(k).nonZeros();
+  return nnz;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n_major = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const int n_minor = argc > 2 ? std::atoi(argv[2]) : 500;
+  const int repetitions = argc > 3 ? std::atoi(argv[3]) : 3;
+  const dec::Mesh torus = dec::torus_surface(n_major, n_minor);
+  const auto dir = std::filesystem::temp_directory_path() / "dec_bench_io";
+  std::filesystem::create_directories(dir);
+  const std::string stl = (dir / "torus.stl").string(), ply = (dir / "torus.ply").string();
+  dec::io::WriteOptions binary;
+  binary.binary = true;
+  dec::io::write_mesh(stl, torus, binary);
+  dec::io::write_mesh(ply, torus, binary);
+  std::printf("bench_io: torus surface, %lld triangles, %lld vertices; binary STL %.0f MB, PLY %.0f MB\n",
+              static_cast<long long>(torus.simplices.rows()), static_cast<long long>(torus.vertices.rows()),
+              std::filesystem::file_size(stl) / 1e6, std::filesystem::file_size(ply) / 1e6);
+
+  long long sink = 0;
+  dec::Mesh read_back;
+  const double build = median_seconds(repetitions, [&] { sink += build_all(torus); });
+  const double ply_read = median_seconds(repetitions, [&] { read_back = dec::io::read_mesh(ply); });
+  sink += read_back.vertices.rows();
+  const double stl_read = median_seconds(repetitions, [&] { read_back = dec::io::read_mesh(stl); });
+  sink += read_back.vertices.rows();
+  std::printf("  complex + all boundary operators (baseline)  %.3f s\n", build);
+  std::printf("  dec read, binary PLY                         %.3f s   ratio to build %.2f\n", ply_read,
+              ply_read / build);
+  std::printf("  dec read, binary STL (with exact merge)      %.3f s   ratio to build %.2f\n", stl_read,
+              stl_read / build);
+#if DEC_WITH_ASSIMP
+  for (const std::string& path : {ply, stl}) {
+    const double import = median_seconds(repetitions, [&] {
+      Assimp::Importer importer;
+      const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+      sink += scene ? scene->mNumMeshes : 0;
+    });
+    const double whole = median_seconds(repetitions, [&] { read_back = dec::assimp::read(path); });
+    sink += read_back.vertices.rows();
+    const char* name = path == ply ? "PLY" : "STL";
+    std::printf("  assimp %s: import %.3f s, + our conversion and merge %.3f s (%.0f%% ours); "
+                "load into a complex %.3f s, of which the build is %.0f%%\n",
+                name, import, whole - import, 100 * (whole - import) / whole, whole + build,
+                100 * build / (whole + build));
+  }
+#else
+  std::printf("  (built without the assimp component: no assimp figures)\n");
+#endif
+  std::printf("  checksum %lld\n", sink);
+  std::filesystem::remove_all(dir);
+  return 0;
+}
