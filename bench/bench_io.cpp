@@ -2,7 +2,8 @@
 // our binary STL and PLY readers (STL: with the exact corner merge), and
 // assimp on the same files (its import alone, then our conversion of its
 // scene and the merge), against building the complex with all its boundary
-// operators from the mesh that was read. All in one process, in one run.
+// operators from the mesh that was read, and assimp's own JoinIdenticalVertices
+// (which dec does not use). All in one process, in one run.
 //
 //   bench_io [n_major=1000] [n_minor=500] [repetitions=3]
 //
@@ -90,6 +91,12 @@ int main(int argc, char** argv) {
       const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
       sink += scene ? scene->mNumMeshes : 0;
     });
+    // What assimp's own vertex joining would cost instead of our merge.
+    const double joined = median_seconds(repetitions, [&] {
+      Assimp::Importer importer;
+      const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_JoinIdenticalVertices);
+      sink += scene ? scene->mNumMeshes : 0;
+    });
     const double whole = median_seconds(repetitions, [&] { read_back = dec::assimp::read(path); });
     sink += read_back.vertices.rows();
     const char* name = path == ply ? "PLY" : "STL";
@@ -97,6 +104,8 @@ int main(int argc, char** argv) {
                 "load into a complex %.3f s, of which the build is %.0f%%\n",
                 name, import, whole - import, 100 * (whole - import) / whole, whole + build,
                 100 * build / (whole + build));
+    std::printf("  assimp %s with its JoinIdenticalVertices (not used): %.3f s, %.1f x the import alone\n", name,
+                joined, joined / import);
   }
 #else
   std::printf("  (built without the assimp component: no assimp figures)\n");

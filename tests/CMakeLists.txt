@@ -130,3 +130,4 @@ if((DEC_TEST_SANITIZERS OR DEC_BUILD_FUZZERS) AND CMAKE_CXX_COMPILER_ID MATCHES 
     target_link_libraries(fuzz_readers_libfuzzer PRIVATE dec_sanitized)
   endif()
 endif()
+dec_add_test(test_sample_meshes test_sample_meshes.cpp)
