@@ -95,7 +95,7 @@ nlohmann::json describe_geometry(const SimplicialComplex& K, const std::string& 
     j["worst_facet"] = worst;
     return j;
   } catch (const InputError& e) {
-    throw InputError(source + ": " + e.what());
+    throw InputError(source + ": " + e.what() + " (dec info --topology-only skips the geometry)");
   }
 }
 

@@ -17,7 +17,12 @@ add_library(dec
   src/io/medit.cpp
   src/io/mesh_io.cpp
   src/io/merge.cpp
-  src/io/surface.cpp
+  src/io/surface_support.cpp
+  src/io/surface_formats.cpp
+  src/io/obj.cpp
+  src/io/off.cpp
+  src/io/ply.cpp
+  src/io/stl.cpp
   src/io/volume_formats.cpp
   src/io/gmsh.cpp
   src/io/tetgen.cpp

@@ -2,102 +2,25 @@
 // executable (DEC_CLI) as a subprocess and checks its exit status, stdout
 // and stderr against the contract in docs/cli-json.md.
 
+#include "cli_support.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// The value at a JSON pointer ("/complex/euler_characteristic"), or null
-// when it is missing (never the assertion of a const operator[]).
-json at(const json& doc, const std::string& pointer) {
-  const json::json_pointer p(pointer);
-  return doc.contains(p) ? doc.at(p) : json();
-}
-
-struct Result {
-  int status = -1;  // exit code, or −signal if killed by a signal
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "dec_cli_" + name; }
-
-std::string write_temp(const std::string& name, const std::string& content) {
-  const std::string path = temp_path(name);
-  std::ofstream(path, std::ios::binary) << content;
-  return path;
-}
-
-// Runs DEC_CLI with `args` (no shell), stdout and stderr captured through
-// files (no pipe deadlock however much either stream holds).
-Result run(const std::vector<std::string>& args) {
-  static std::atomic<int> counter{0};
-  const std::string stem = temp_path(std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string out_path = stem + ".out", err_path = stem + ".err";
-
-  std::vector<std::string> argv_storage{DEC_CLI};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  Result r;
-  if (spawned != 0) {
-    ADD_FAILURE() << "cannot start " << DEC_CLI << ": " << std::strerror(spawned);
-    return r;
-  }
-  int wstatus = 0;
-  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
-  }
-  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : WIFSIGNALED(wstatus) ? -WTERMSIG(wstatus) : -1;
-  r.out = slurp(out_path);
-  r.err = slurp(err_path);
-  fs::remove(out_path);
-  fs::remove(err_path);
-  return r;
-}
-
-std::string show(const std::vector<std::string>& args, const Result& r) {
-  std::ostringstream s;
-  s << "dec";
-  for (const auto& a : args) s << ' ' << a;
-  s << "\n  exit status " << r.status << "\n  stdout: " << r.out << "\n  stderr: " << r.err;
-  return s.str();
-}
+using namespace dec::test;  // cli_support.hpp
 
 // Runs `args`, expects exit 0, empty stderr and one JSON document on
 // stdout with the common keys; returns it.

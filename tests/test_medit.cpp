@@ -7,6 +7,8 @@
 #include <dec/io/medit.hpp>
 #include <dec/io/mesh_io.hpp>
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,34 +28,7 @@ namespace {
 
 using dec::FileError;
 using dec::Mesh;
-
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + name; }
-
-std::string write_temp(const std::string& name, const std::string& content) {
-  const std::string path = temp_path(name);
-  std::ofstream(path, std::ios::binary) << content;
-  return path;
-}
-
-// Passes when `action` throws FileError whose message contains every one
-// of `parts`; shows the message otherwise.
-::testing::AssertionResult throws_file_error(const std::function<void()>& action,
-                                             const std::vector<std::string>& parts) {
-  try {
-    action();
-  } catch (const FileError& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      if (message.find(part) == std::string::npos) {
-        return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << part << "\"";
-      }
-    }
-    return ::testing::AssertionSuccess();
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
-}
+using namespace dec::test;  // test_support.hpp
 
 // Reads `content` as the file `name` and expects FileError with `parts`
 // (the file name is always expected).
@@ -74,21 +49,6 @@ const char* const four_vertices =
     "1 0 0 0\n"
     "0 1 0 0\n"
     "0 0 1 0\n";
-
-// Bit-level equality: distinguishes -0.0 from 0.0 and is what "exact
-// round trip" means.
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void expect_same_positions(const dec::PositionMatrix& a, const dec::PositionMatrix& b) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.cols(), b.cols());
-  for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    for (Eigen::Index j = 0; j < a.cols(); ++j) {
-      EXPECT_TRUE(same_bits(a(i, j), b(i, j))) << "vertex " << i << " coordinate " << j << ": " << a(i, j)
-                                               << " vs " << b(i, j);
-    }
-  }
-}
 
 // Two tetrahedra sharing a face, with coordinates that need all 17
 // significant digits, signed zero, a subnormal and the largest double.

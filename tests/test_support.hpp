@@ -5,11 +5,14 @@
 #include <dec/error.hpp>
 #include <dec/mesh.hpp>
 
+#include "file_support.hpp"
+
 #include <Eigen/LU>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <set>
@@ -68,6 +71,42 @@ inline double signed_volume_times_factorial(const Mesh& m, Index t) {
   Eigen::MatrixXd e(d, d);
   for (int i = 0; i < d; ++i) e.row(i) = m.vertices.row(m.simplices(t, i + 1)) - m.vertices.row(m.simplices(t, 0));
   return e.determinant();
+}
+
+/// Bit-level equality: distinguishes -0.0 from 0.0 and is what "exact
+/// round trip" means.
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// Positions equal bit for bit (the first difference is reported).
+inline void expect_same_positions(const PositionMatrix& a, const PositionMatrix& b) {
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.cols(), b.cols());
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      ASSERT_TRUE(same_bits(a(i, j), b(i, j)))
+          << "vertex " << i << " coordinate " << j << ": " << a(i, j) << " vs " << b(i, j);
+    }
+  }
+}
+
+/// Passes when `action` throws FileError whose message contains every one
+/// of `parts`; shows the message otherwise (and on success).
+inline ::testing::AssertionResult throws_file_error(const std::function<void()>& action,
+                                                    const std::vector<std::string>& parts) {
+  try {
+    action();
+  } catch (const FileError& e) {
+    const std::string message = e.what();
+    for (const std::string& part : parts) {
+      if (message.find(part) == std::string::npos) {
+        return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << part << "\"";
+      }
+    }
+    return ::testing::AssertionSuccess() << message;
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
+  }
+  return ::testing::AssertionFailure() << "did not throw";
 }
 
 }  // namespace dec::test

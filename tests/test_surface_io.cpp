@@ -8,12 +8,16 @@
 #include <dec/io/mesh_io.hpp>
 #include <dec/io/surface.hpp>
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -24,47 +28,19 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <typeinfo>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace {
 
 using dec::FileError;
 using dec::Mesh;
+using namespace dec::test;  // test_support.hpp
 using dec::io::ReadOptions;
 using dec::io::WriteOptions;
-
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "surface-io-" + name; }
-
-std::string write_temp(const std::string& name, const std::string& bytes) {
-  const std::string path = temp_path(name);
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-// Passes when `action` throws FileError whose message has every one of
-// `parts`; shows the message otherwise.
-::testing::AssertionResult fails_with(const std::function<void()>& action, const std::vector<std::string>& parts) {
-  try {
-    action();
-  } catch (const FileError& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      if (message.find(part) == std::string::npos) {
-        return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << part << "\"";
-      }
-    }
-    return ::testing::AssertionSuccess() << message;
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
-}
 
 using TextReader = Mesh (*)(std::string_view, const std::string&, const ReadOptions&);
 
@@ -73,7 +49,7 @@ using TextReader = Mesh (*)(std::string_view, const std::string&, const ReadOpti
 ::testing::AssertionResult read_fails(TextReader reader, const std::string& name, const std::string& text,
                                       std::vector<std::string> parts, const ReadOptions& options = {}) {
   parts.push_back(name + ":");
-  return fails_with([&] { reader(text, name, options); }, parts);
+  return throws_file_error([&] { reader(text, name, options); }, parts);
 }
 
 Mesh obj(const std::string& text, const ReadOptions& options = {}) { return dec::io::read_obj(text, "t.obj", options); }
@@ -90,19 +66,6 @@ dec::IndexMatrix rows(std::initializer_list<std::initializer_list<int>> list) {
     ++i;
   }
   return m;
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void expect_same_positions(const dec::PositionMatrix& a, const dec::PositionMatrix& b) {
-  ASSERT_EQ(a.rows(), b.rows());
-  ASSERT_EQ(a.cols(), b.cols());
-  for (Eigen::Index i = 0; i < a.rows(); ++i) {
-    for (Eigen::Index j = 0; j < a.cols(); ++j) {
-      ASSERT_TRUE(same_bits(a(i, j), b(i, j)))
-          << "vertex " << i << " coordinate " << j << ": " << a(i, j) << " vs " << b(i, j);
-    }
-  }
 }
 
 bool has_warning(const Mesh& mesh, const std::string& part) {
@@ -779,7 +742,7 @@ TEST(SurfaceRoundTrip, StlKeepsEveryCornerUpToTheMergeRenumbering) {
     options.binary = binary;
     dec::io::write_stl(path, mesh, options);
     if (binary) {
-      EXPECT_NE(slurp(path).substr(0, 5), "solid");
+      EXPECT_NE(read_whole(path).substr(0, 5), "solid");
     }
     const Mesh back = dec::io::read_stl(path);
     ASSERT_EQ(back.simplices.rows(), mesh.simplices.rows());
@@ -880,7 +843,7 @@ TEST(SurfaceWriteErrors, WhatAFormatCannotHoldIsRejectedBeforeTheFileIsCreated) 
     std::filesystem::remove(path);
     std::vector<std::string> all = parts;
     all.push_back(path);
-    EXPECT_TRUE(fails_with([&] { dec::io::write_mesh(path, m, options); }, all));
+    EXPECT_TRUE(throws_file_error([&] { dec::io::write_mesh(path, m, options); }, all));
     EXPECT_FALSE(std::filesystem::exists(path)) << path;
   };
   WriteOptions field;
@@ -981,7 +944,7 @@ TEST(SurfaceRegistry, ReadMeshDispatchesOnTheExtensionAndTheComplexBuilds) {
   EXPECT_EQ(dec::io::read_obj(in, "the sphere").source, "the sphere");
   ReadOptions as_obj;
   as_obj.format = "obj";
-  EXPECT_EQ(dec::io::read_mesh(write_temp("sphere.txt", slurp(path)), as_obj).simplices.rows(), 80);
+  EXPECT_EQ(dec::io::read_mesh(write_temp("sphere.txt", read_whole(path)), as_obj).simplices.rows(), 80);
 }
 
 TEST(BadSurfaceFiles, EachIsRejectedWithItsNameAndReason) {
@@ -1010,7 +973,7 @@ TEST(BadSurfaceFiles, EachIsRejectedWithItsNameAndReason) {
       parts = reason->second;
       parts.front() = path + parts.front();
     }
-    EXPECT_TRUE(fails_with([&] { dec::io::read_mesh(path); }, parts)) << file;
+    EXPECT_TRUE(throws_file_error([&] { dec::io::read_mesh(path); }, parts)) << file;
   }
   EXPECT_GE(files, static_cast<int>(reasons.size()));
 }
@@ -1018,8 +981,24 @@ TEST(BadSurfaceFiles, EachIsRejectedWithItsNameAndReason) {
 TEST(SurfaceReadErrors, MissingFileNamesFileAndSystemReason) {
   for (const std::string extension : {"obj", "off", "ply", "stl"}) {
     const std::string path = temp_path("does-not-exist." + extension);
-    EXPECT_TRUE(fails_with([&] { dec::io::read_mesh(path); }, {"cannot open '" + path + "'"}));
+    EXPECT_TRUE(throws_file_error([&] { dec::io::read_mesh(path); }, {"cannot open '" + path + "'"}));
   }
+}
+
+TEST(SurfaceRead, AFileWhoseSizeIsNotKnownInAdvanceReadsTheSame) {
+  // A named pipe has no size to read at once: the reader reads it in
+  // chunks; more than one chunk (64 KB) of comments before the data.
+  const std::string text = std::string(100000, '#') + "\nOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string path = temp_path("pipe.off");
+  std::remove(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
+  std::thread writer([&] { std::ofstream(path, std::ios::binary) << text; });
+  Mesh mesh;
+  EXPECT_NO_THROW(mesh = dec::io::read_off(path));
+  writer.join();
+  std::remove(path.c_str());
+  EXPECT_EQ(mesh.vertices, dec::io::read_off(text, "text").vertices);
+  EXPECT_EQ(mesh.simplices.rows(), 1);
 }
 
 // Valid files of every reader, small enough to truncate at every length.

@@ -38,31 +38,9 @@ namespace {
 namespace fs = std::filesystem;
 using dec::FileError;
 using dec::Mesh;
+using namespace dec::test;  // test_support.hpp
 
 // --- files ------------------------------------------------------------------------
-
-// A directory of this process's own, so parallel test runs do not collide.
-std::string temp_path(const std::string& name) {
-  static const fs::path dir = [] {
-    fs::path d = fs::path(::testing::TempDir()) / ("dec_volume_io_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return (dir / name).string();
-}
-
-std::string write_temp(const std::string& name, const std::string& content) {
-  const std::string path = temp_path(name);
-  std::ofstream(path, std::ios::binary) << content;
-  return path;
-}
-
-std::string read_whole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // `text` with its line `line` (1-based) replaced by `replacement` (which
 // may hold several lines, or be empty to delete the line).
@@ -79,25 +57,6 @@ std::string replace_line(const std::string& text, int line, const std::string& r
   return out;
 }
 
-// Passes when `action` throws FileError whose message contains every one
-// of `parts`.
-::testing::AssertionResult throws_file_error(const std::function<void()>& action,
-                                             const std::vector<std::string>& parts) {
-  try {
-    action();
-  } catch (const FileError& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      if (message.find(part) == std::string::npos) {
-        return ::testing::AssertionFailure() << "message \"" << message << "\" lacks \"" << part << "\"";
-      }
-    }
-    return ::testing::AssertionSuccess();
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
-}
 
 // --- the test mesh: two tetrahedra with labelled faces, edge and corner ------
 

@@ -24,6 +24,8 @@ add_library(dec::cgal ALIAS dec_cgal)
 target_include_directories(dec_cgal PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The core's internal headers (union_find.hpp), not installed.
+target_include_directories(dec_cgal PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_link_libraries(dec_cgal PUBLIC dec::dec PRIVATE CGAL::CGAL)
 target_compile_features(dec_cgal PUBLIC cxx_std_17)
 # Our own code warnings-clean; CGAL's headers come from /usr/include (a

@@ -3,6 +3,7 @@
 
 #include "face_sort.hpp"
 #include "local_faces.hpp"
+#include "union_find.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,30 +75,19 @@ const char* simplex_noun(int k) {
   return k < 4 ? names[k] : nullptr;
 }
 
-// Union-find with path halving.
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(int size) : parent(size) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
+// Components numbered by their first element (the sets' roots are their
+// smallest members).
+Components components_of(detail::UnionFind& sets) {
+  Components c;
+  c.label.resize(static_cast<Index>(sets.size()));
+  std::vector<int> id(static_cast<std::size_t>(sets.size()), -1);
+  for (int i = 0; i < sets.size(); ++i) {
+    const int r = sets.find(i);
+    if (id[static_cast<std::size_t>(r)] < 0) id[static_cast<std::size_t>(r)] = c.count++;
+    c.label[static_cast<Index>(i)] = id[static_cast<std::size_t>(r)];
   }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-  Components components() {
-    Components c;
-    c.label.resize(static_cast<Index>(parent.size()));
-    std::vector<int> id(parent.size(), -1);
-    for (std::size_t i = 0; i < parent.size(); ++i) {
-      const int r = find(static_cast<int>(i));
-      if (id[r] < 0) id[r] = c.count++;
-      c.label[static_cast<Index>(i)] = id[r];
-    }
-    return c;
-  }
-};
+  return c;
+}
 
 }  // namespace
 
@@ -489,14 +479,14 @@ SimplicialComplex SimplicialComplex::skeleton(int k) const {
 // --- connectivity -----------------------------------------------------------------
 
 Components SimplicialComplex::vertex_components() const {
-  DisjointSets sets(num_vertices());
+  detail::UnionFind sets(num_vertices());
   for (Index t = 0; t < num_top_; ++t)
     for (int i = 1; i <= n_; ++i) sets.unite(top_[t * (n_ + 1)], top_[t * (n_ + 1) + i]);
-  return sets.components();
+  return components_of(sets);
 }
 
 Components SimplicialComplex::top_components() const {
-  DisjointSets sets(num_top_);
+  detail::UnionFind sets(num_top_);
   if (n_ > 0) {
     const IndexMatrixView facets = top_simplex_faces(n_ - 1);
     std::vector<int> first(static_cast<std::size_t>(num_simplices(n_ - 1)), -1);
@@ -506,7 +496,7 @@ Components SimplicialComplex::top_components() const {
         if (f < 0) f = static_cast<int>(t); else sets.unite(f, static_cast<int>(t));
       }
   }
-  return sets.components();
+  return components_of(sets);
 }
 
 // --- orientation --------------------------------------------------------------------

@@ -8,6 +8,7 @@
 #include <dec/error.hpp>
 
 #include "numbering.hpp"
+#include "union_find.hpp"  // lib/src
 
 #include <Eigen/Geometry>
 
@@ -46,22 +47,6 @@ struct FaceEdge {
   Index face;
   int slot;       // the face runs through it from corner slot to slot + 1
   bool forward;   // from == low
-};
-
-// Union–find over corners (face, slot).
-struct DisjointSets {
-  std::vector<Index> parent;
-  explicit DisjointSets(Index n) : parent(static_cast<std::size_t>(n)) {
-    std::iota(parent.begin(), parent.end(), Index{0});
-  }
-  Index find(Index x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-      parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-      x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-  }
-  void unite(Index a, Index b) { parent[static_cast<std::size_t>(find(a))] = find(b); }
 };
 
 int slot_of(const Mesh& mesh, Index face, int vertex) {
@@ -144,7 +129,7 @@ SurfaceReport check_surface(const Mesh& surface) {
   std::sort(sides.begin(), sides.end(), [](const FaceEdge& a, const FaceEdge& b) {
     return std::tie(a.low, a.high, a.face, a.slot) < std::tie(b.low, b.high, b.face, b.slot);
   });
-  DisjointSets fans(3 * num_faces);  // corners joined across the edges at their vertex
+  dec::detail::UnionFind fans(3 * num_faces);  // corners (face, slot) joined across the edges at their vertex
   // The first offence of each kind, as (face, slot) of the edge's first side
   // in file order, and the group of sides it came from.
   struct First {

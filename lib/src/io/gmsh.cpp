@@ -25,7 +25,9 @@ namespace dec::io {
 namespace {
 
 using detail::parse_double;
+using detail::integer_problem;
 using detail::parse_integer;
+using detail::real_problem;
 using detail::Parsed;
 using detail::quote;
 using detail::Tokenizer;
@@ -210,8 +212,7 @@ class GmshReader {
   long long integer(std::string_view token, const char* what) const {
     long long value = 0;
     const Parsed parsed = parse_integer(token, value);
-    if (parsed == Parsed::NotANumber) fail_record(std::string(what) + " " + quote(token) + " is not an integer");
-    if (parsed == Parsed::OutOfRange) fail_record(std::string(what) + " " + quote(token) + " is too large");
+    if (parsed != Parsed::Ok) fail_record(integer_problem(what, token, parsed));
     return value;
   }
 
@@ -236,8 +237,7 @@ class GmshReader {
   double coordinate(std::string_view token) const {
     double value = 0;
     const Parsed parsed = parse_double(token, value);
-    if (parsed == Parsed::NotANumber) fail_record("coordinate " + quote(token) + " is not a number");
-    if (parsed == Parsed::OutOfRange) fail_record("coordinate " + quote(token) + " is not a finite number");
+    if (parsed != Parsed::Ok) fail_record(real_problem("coordinate", token, parsed));
     return value;
   }
 

@@ -17,7 +17,7 @@ struct FormatEntry {
   Writer writer;
 };
 
-/// The built-in formats of each module (surface.cpp: obj, off, ply, stl;
+/// The built-in formats of each module (surface_formats.cpp: obj, off, ply, stl;
 /// gmsh.cpp, tetgen.cpp, vtu.cpp: the volume formats).
 std::vector<FormatEntry> surface_formats();
 std::vector<FormatEntry> volume_formats();

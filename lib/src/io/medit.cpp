@@ -11,12 +11,10 @@
 #include "text_io.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <istream>
 #include <limits>
 #include <memory>
@@ -31,6 +29,7 @@ using detail::equals_ignoring_case;
 using detail::Parsed;
 using detail::parse_double;
 using detail::parse_integer;
+using detail::real_problem;
 using detail::quote;
 using detail::read_file;
 using detail::Tokenizer;
@@ -264,12 +263,7 @@ class MeditReader {
       for (int c = 0; c < dimension_; ++c) {
         const std::string_view token = entry("Vertices", i, count, "vertices");
         const Parsed parsed = parse_double(token, coordinates[c]);
-        if (parsed == Parsed::NotANumber) {
-          fail(element("Vertices", i) + ": coordinate " + quote(token) + " is not a number");
-        }
-        if (parsed == Parsed::OutOfRange) {
-          fail(element("Vertices", i) + ": coordinate " + quote(token) + " is not a finite number");
-        }
+        if (parsed != Parsed::Ok) fail(element("Vertices", i) + ": " + real_problem("coordinate", token, parsed));
       }
       const int label = read_label(entry("Vertices", i, count, "vertices"), "Vertices", i);
       for (int c = 0; c < dimension_; ++c) vertices_(i, c) = coordinates[c];
@@ -487,19 +481,13 @@ Mesh read_medit(std::istream& in, const std::string& name) {
 
 void write_medit(const std::string& path, const Mesh& mesh) {
   check_writable(mesh, path);
-  errno = 0;
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw FileError("cannot open '" + path + "' for writing: " + std::strerror(errno));
-  write_checked(out, mesh);
-  out.close();
-  if (!out) throw FileError("cannot write '" + path + "': " + std::strerror(errno));
+  detail::write_file(path, [&](std::ostream& out) { write_checked(out, mesh); });
 }
 
 void write_medit(std::ostream& out, const Mesh& mesh) {
   const std::string name = "Medit output";
   check_writable(mesh, name);
-  write_checked(out, mesh);
-  if (!out) throw FileError(name + ": write failed");
+  detail::write_stream(out, name, [&](std::ostream& o) { write_checked(o, mesh); });
 }
 
 }  // namespace dec::io

@@ -2,9 +2,10 @@
 /// @file io/text_io.hpp (internal)
 /// What every reader and writer of the library shares: loading a file into
 /// memory, a pointer tokenizer that tracks lines, locale-independent
-/// number parsing, quoting of untrusted tokens for messages, and a
-/// buffered writer. Readers load the whole file and parse with pointers:
-/// files of millions of elements must read in about a second.
+/// number parsing and its messages, quoting of untrusted tokens for
+/// messages, opening a file to write, and a buffered writer. Readers load
+/// the whole file and parse with pointers: files of millions of elements
+/// must read in about a second.
 
 #include <dec/error.hpp>
 
@@ -12,13 +13,17 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <istream>
 #include <memory>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace dec::io::detail {
 
@@ -46,9 +51,7 @@ inline std::string quote(std::string_view token) {
   return text + "'";
 }
 
-inline bool is_space(char c) {
-  return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
+inline bool is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 /// Whitespace-separated tokens of a text; `comment` (if not '\0') starts a
 /// comment to the end of the line. Tracks the line of the last token for
@@ -159,16 +162,51 @@ inline Parsed parse_double(std::string_view token, double& value) {
   return Parsed::Ok;
 }
 
+/// What is wrong with a token that should be an integer, as the readers
+/// say it: "<what> '<token>' is not an integer" or "... is too large";
+/// empty when `parsed` is Ok.
+inline std::string integer_problem(std::string_view what, std::string_view token, Parsed parsed) {
+  if (parsed == Parsed::Ok) return {};
+  return std::string(what) + " " + quote(token) +
+         (parsed == Parsed::NotANumber ? " is not an integer" : " is too large");
+}
+
+/// The same for a real number: "<what> '<token>' is not a number" or
+/// "... is not a finite number" (overflow, NaN, Inf).
+inline std::string real_problem(std::string_view what, std::string_view token, Parsed parsed) {
+  if (parsed == Parsed::Ok) return {};
+  return std::string(what) + " " + quote(token) +
+         (parsed == Parsed::NotANumber ? " is not a number" : " is not a finite number");
+}
+
+/// The size of a regular file, or 0 where it cannot be known in advance
+/// (a pipe, a device, a directory: its read then fails as such). Only a
+/// hint: reading stops at the end of the file whatever its size is by then.
+inline std::size_t size_hint(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  return error ? 0 : static_cast<std::size_t>(size);
+}
+
 /// The whole file. @throws FileError naming it when it cannot be opened
-/// or read.
+/// or read. One read into a string of the file's size (growing a string
+/// chunk by chunk is three times slower on 50 MB); a file whose size is not
+/// known in advance, or that grows meanwhile, is read on in chunks.
 inline std::string read_file(const std::string& path) {
   errno = 0;
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw FileError("cannot open '" + path + "': " + std::strerror(errno));
-  std::string text;
-  char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
+  // One byte more than the size: a first read that fills it all means there is more.
+  std::string text(size_hint(path) + 1, '\0');
+  errno = 0;  // what the size query left is not the read's reason
+  const std::size_t first = std::fread(text.data(), 1, text.size(), file.get());
+  if (first < text.size()) {
+    text.resize(first);
+  } else {
+    char buffer[1 << 16];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
+  }
   if (std::ferror(file.get())) throw FileError("cannot read '" + path + "': " + std::strerror(errno));
   return text;
 }
@@ -180,6 +218,25 @@ inline std::string read_stream(std::istream& in, const std::string& name) {
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) text.append(buffer, static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw FileError(name + ": read error");
   return text;
+}
+
+/// Opens `path`, has `write(std::ostream&)` fill it, and reports a
+/// failure naming the file: what every path overload of a writer does.
+template <class Write>
+void write_file(const std::string& path, Write&& write) {
+  errno = 0;
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw FileError("cannot open '" + path + "' for writing: " + std::strerror(errno));
+  write(out);
+  out.close();
+  if (!out) throw FileError("cannot write '" + path + "': " + std::strerror(errno));
+}
+
+/// The same for a stream of the caller's; `name` is used in the message.
+template <class Write>
+void write_stream(std::ostream& out, const std::string& name, Write&& write) {
+  write(out);
+  if (!out) throw FileError(name + ": write failed");
 }
 
 /// Formats into a buffer flushed in large chunks: per-number stream
@@ -215,5 +272,21 @@ class BufferedWriter {
   std::string buffer_;
   char scratch_[64];
 };
+
+inline bool host_is_little_endian() {
+  const std::uint16_t one = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+/// Little-endian bytes of a value, whatever the host.
+template <class T>
+void put_little_endian(BufferedWriter& w, T value) {
+  unsigned char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  if (!host_is_little_endian()) std::reverse(bytes, bytes + sizeof(T));
+  w.bytes(bytes, sizeof(T));
+}
 
 }  // namespace dec::io::detail

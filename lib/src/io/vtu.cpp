@@ -9,12 +9,9 @@
 
 #include "text_io.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <string>
@@ -79,13 +76,6 @@ struct Piece {
 };
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) { throw FileError(path + ": " + what); }
-
-bool little_endian() {
-  const std::uint16_t one = 1;
-  unsigned char first = 0;
-  std::memcpy(&first, &one, 1);
-  return first == 1;
-}
 
 // Text for an XML attribute value.
 std::string escape(const std::string& text) {
@@ -237,7 +227,7 @@ class VtuWriter {
 
   void write(const Piece& piece) {
     w_.text("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"");
-    w_.text(little_endian() ? "LittleEndian" : "BigEndian");
+    w_.text(detail::host_is_little_endian() ? "LittleEndian" : "BigEndian");
     w_.text("\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"");
     w_.number(static_cast<long long>(piece.num_points));
     w_.text("\" NumberOfCells=\"");
@@ -327,16 +317,6 @@ class VtuWriter {
   std::vector<const DataArray*> appended_;
 };
 
-template <class Write>
-void write_file(const std::string& path, const Write& write) {
-  errno = 0;
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw FileError("cannot open '" + path + "' for writing: " + std::strerror(errno));
-  write(out);
-  out.close();
-  if (!out) throw FileError("cannot write '" + path + "': " + std::strerror(errno));
-}
-
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 }  // namespace
@@ -413,17 +393,17 @@ std::vector<std::string> write_vtu(const std::string& path, const Mesh& mesh, co
 
   std::vector<std::string> written;
   const auto write_piece = [&](const Piece& piece) {
-    write_file(piece.path, [&](std::ostream& out) { VtuWriter(out, options.binary).write(piece); });
+    detail::write_file(piece.path, [&](std::ostream& out) { VtuWriter(out, options.binary).write(piece); });
     written.push_back(piece.path);
   };
   write_piece(main);
   for (const auto& [k, piece] : forms) write_piece(piece);
   if (!forms.empty()) {
     const std::string collection = stem_of(path) + ".vtm";
-    write_file(collection, [&](std::ostream& out) {
+    detail::write_file(collection, [&](std::ostream& out) {
       BufferedWriter w(out);
       w.text("<?xml version=\"1.0\"?>\n<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"");
-      w.text(little_endian() ? "LittleEndian" : "BigEndian");
+      w.text(detail::host_is_little_endian() ? "LittleEndian" : "BigEndian");
       w.text("\" header_type=\"UInt64\">\n  <vtkMultiBlockDataSet>\n");
       int index = 0;
       const auto entry = [&](const std::string& name, const std::string& file) {

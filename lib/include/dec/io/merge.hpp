@@ -19,10 +19,13 @@ struct MergeReport {
 
 /// Merges the rows of `vertices` at exactly equal positions (−0.0 equals
 /// 0.0) and, when `tolerance` > 0, positions closer than `tolerance` ×
-/// the bounding-box diagonal (transitively: chains of close points merge;
-/// any ambient dimension). Rewrites `simplices` to the merged rows. Rows
-/// are kept in order of first appearance, so the result does not depend on
-/// hashing and is the same on every run. Deterministic, O(N log N).
+/// the bounding-box diagonal: at a Euclidean distance strictly less than
+/// it (transitively: chains of close points merge; any ambient dimension;
+/// a tolerance above 1 merges all rows into one). Rewrites `simplices` to
+/// the merged rows. Rows are kept in order of first appearance, so the
+/// result does not depend on hashing and is the same on every run.
+/// Deterministic, O(N log N); distinct positions closer to each other than
+/// 2^-40 × the bounding box are compared pairwise.
 /// @param[in,out] vertices   #V × N positions, replaced by the merged ones
 /// @param[in,out] simplices  #T × (k+1) rows of `vertices`, renumbered
 /// @param[out]    first_row  optional: for each merged vertex, the first

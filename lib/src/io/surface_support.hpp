@@ -1,0 +1,167 @@
+#pragma once
+/// @file io/surface_support.hpp (internal)
+/// What the surface readers and writers (obj.cpp, off.cpp, ply.cpp,
+/// stl.cpp) share: messages naming the file and line, the checks of read
+/// options, the faces read so far (with fan triangulation), the matrices
+/// of what was read, and the checks every writer makes of a mesh.
+///
+/// The readers load the whole file and parse it with pointers (text_io.hpp)
+/// and keep the file's numbering (STL has none to keep: its corners are
+/// merged). Every reader checks syntax, counts, index ranges, finite
+/// coordinates and the corners of each face; combinatorial checks across
+/// faces are Mesh::complex()'s. A count read from a file never reserves
+/// more than the rest of the file could hold (bounded_reserve).
+
+#include <dec/io/surface.hpp>
+
+#include "text_io.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace dec::io::detail {
+
+// --- messages
+
+/// "name: what" and "name:line: what", as FileError.
+[[noreturn]] void fail_in(const std::string& name, const std::string& what);
+[[noreturn]] void fail_at(const std::string& name, int line, const std::string& what);
+
+/// 3000000 → "3,000,000": counts in warnings are read by people.
+std::string count_text(long long n);
+/// The shortest text that reads back as `value`.
+std::string number_text(double value);
+/// "1 triangle", "3,000 triangles".
+std::string plural(long long n, const char* one, const char* many);
+/// "out of range 0..7", or why no index can be in range.
+std::string range_text(long long count, int base);
+/// "'a', 'b', 'c'" (at most ten), for messages that list the meshes of a file.
+std::string name_list(const std::vector<std::string>& names);
+/// "coordinate 'x' is not a number" / "... is not a finite number".
+std::string coordinate_problem(std::string_view token, Parsed parsed);
+
+std::string_view trim(std::string_view text);
+
+// --- reading
+
+/// @throws FileError when a ReadOptions field is out of its range.
+void check_options(const std::string& name, const ReadOptions& options);
+/// Formats that hold one mesh: mesh_name / mesh_index can only name it.
+void require_single_mesh(const std::string& name, const char* format, const ReadOptions& options);
+
+/// Elements to reserve for `count` records when each takes at least
+/// `min_bytes` of the `remaining` bytes: a larger count is a truncated (or
+/// hostile) file, whose reading stops at the end of the data.
+inline std::size_t bounded_reserve(long long count, std::size_t remaining, std::size_t min_bytes) {
+  return static_cast<std::size_t>(std::min<long long>(count, static_cast<long long>(remaining / min_bytes)));
+}
+
+// What can be wrong with one face's corners, by itself.
+struct FaceCheck {
+  enum Kind { Ok, TooFew, Repeated, Polygon } kind = Ok;
+  std::size_t first = 0, second = 0;  // Repeated: positions of the two equal corners
+};
+
+// The triangles of the faces read so far: triangles as they are, polygons
+// fan-triangulated from their first corner when the user asked for it.
+class Faces {
+ public:
+  explicit Faces(bool triangulate) : triangulate_(triangulate) {}
+
+  /// Adds a face of 0-based vertex rows, or returns what is wrong with it.
+  FaceCheck add(const std::vector<int>& corners) {
+    const std::size_t n = corners.size();
+    if (n < 3) return {FaceCheck::TooFew};
+    if (const FaceCheck repeat = find_repeat(corners); repeat.kind != FaceCheck::Ok) return repeat;
+    if (n > 3 && !triangulate_) return {FaceCheck::Polygon};
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      triangles.push_back(corners[0]);
+      triangles.push_back(corners[i]);
+      triangles.push_back(corners[i + 1]);
+    }
+    if (n > 3) ++polygons;
+    return {};
+  }
+
+  std::size_t rows() const { return triangles.size() / 3; }
+
+  /// The warning of a triangulation, or empty.
+  std::string triangulation_warning() const {
+    if (polygons == 0) return {};
+    return "fan-triangulated " + plural(polygons, "polygon", "polygons") + " (faces of more than 3 corners); " +
+           "the mesh has " + plural(static_cast<long long>(rows()), "triangle", "triangles") +
+           ", numbered in the order of their faces";
+  }
+
+  std::vector<int> triangles;  // three rows per triangle
+  long long polygons = 0;      // faces of more than three corners, triangulated
+
+ private:
+  FaceCheck find_repeat(const std::vector<int>& corners) {
+    const std::size_t n = corners.size();
+    if (n <= 16) {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+          if (corners[i] == corners[j]) return {FaceCheck::Repeated, i, j};
+        }
+      }
+      return {};
+    }
+    // Long polygons: sort (vertex, position) pairs; O(n log n).
+    sorted_.clear();
+    for (std::size_t i = 0; i < n; ++i) sorted_.emplace_back(corners[i], i);
+    std::sort(sorted_.begin(), sorted_.end());
+    for (std::size_t i = 1; i < n; ++i) {
+      if (sorted_[i].first == sorted_[i - 1].first) {
+        return {FaceCheck::Repeated, sorted_[i - 1].second, sorted_[i].second};
+      }
+    }
+    return {};
+  }
+
+  bool triangulate_;
+  std::vector<std::pair<int, std::size_t>> sorted_;
+};
+
+/// The reason of a FaceCheck, with vertex numbers of the file (`base`).
+std::string describe(const FaceCheck& check, const std::vector<int>& corners, int base);
+
+/// Row-major coordinates / rows as the matrices of a Mesh.
+PositionMatrix positions_from(const std::vector<double>& coordinates, int dimension);
+IndexMatrix simplices_from(const std::vector<int>& rows, int columns);
+
+static_assert(sizeof(float) == 4 && sizeof(double) == 8, "PLY and STL need IEEE float32 and float64");
+
+/// The path and stream overloads of a reader of a text (or bytes) in
+/// memory: the file or stream read whole, named in the messages.
+using TextReader = Mesh (*)(std::string_view, const std::string&, const ReadOptions&);
+inline Mesh read_path(TextReader read, const std::string& path, const ReadOptions& options) {
+  return read(read_file(path), path, options);
+}
+inline Mesh read_from(TextReader read, std::istream& in, const std::string& name, const ReadOptions& options) {
+  return read(read_stream(in, name), name, options);
+}
+
+// --- writing
+
+/// What every surface format needs of a mesh: at least one top simplex of
+/// the dimensions it holds (triangles, and segments if `lines_too`),
+/// indices in range, finite positions, and an ambient dimension in
+/// [min_ambient, max_ambient]. @throws FileError naming `name`.
+void check_mesh(const Mesh& mesh, const std::string& name, const char* format, bool lines_too, int min_ambient,
+                int max_ambient);
+
+/// A degree-0 field on the file's vertex rows: the complex's value at the
+/// row's vertex, NaN where the complex leaves the row out.
+Eigen::VectorXd values_on_rows(const Field& field, const Eigen::VectorXi& vertex_of_input, Index num_vertices,
+                               const std::string& name);
+
+/// x y z of a row, with z = 0 for 2D positions.
+void write_position(BufferedWriter& w, const Mesh& mesh, Index row);
+
+}  // namespace dec::io::detail
