@@ -131,3 +131,7 @@ if((DEC_TEST_SANITIZERS OR DEC_BUILD_FUZZERS) AND CMAKE_CXX_COMPILER_ID MATCHES 
   endif()
 endif()
 dec_add_test(test_sample_meshes test_sample_meshes.cpp)
+if(TARGET dec::suitesparse)
+  dec_add_test(test_solvers test_solvers.cpp)
+  target_link_libraries(test_solvers PRIVATE dec::suitesparse)
+endif()

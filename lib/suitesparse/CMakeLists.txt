@@ -1,0 +1,32 @@
+# dec::suitesparse: sparse linear solvers (docs/solvers.md) with
+# SuiteSparse backends (CHOLMOD, UMFPACK, SPQR) next to Eigen's CG and
+# SimplicialLDLT. SuiteSparse stays private: the public headers include
+# only Eigen and dec, so users need no SuiteSparse include path.
+if(NOT TARGET SuiteSparse::SuiteSparse)
+  list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+  find_package(SuiteSparse REQUIRED)
+endif()
+if(NOT SuiteSparse_BLAS_VENDOR STREQUAL "OpenBLAS")
+  message(STATUS "dec::suitesparse: OpenBLAS not found, linking BLAS '${BLAS_LIBRARIES}' "
+                 "(CHOLMOD is ~13x slower with the reference BLAS: install libopenblas-dev)")
+endif()
+add_library(dec_suitesparse
+  src/linear_solver.cpp
+  src/cholmod_backend.cpp
+  src/umfpack_backend.cpp
+  src/spqr_backend.cpp
+  src/eigen_backends.cpp
+  src/dirichlet.cpp)
+add_library(dec::suitesparse ALIAS dec_suitesparse)
+set_target_properties(dec_suitesparse PROPERTIES EXPORT_NAME suitesparse POSITION_INDEPENDENT_CODE ON
+  VERSION ${dec_VERSION} SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR})
+target_include_directories(dec_suitesparse PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(dec_suitesparse PUBLIC dec::dec PRIVATE SuiteSparse::SuiteSparse)
+target_compile_options(dec_suitesparse PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+install(TARGETS dec_suitesparse EXPORT decTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/dec DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
