@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -81,6 +82,20 @@ inline std::string show(const std::vector<std::string>& args, const Result& r) {
   for (const auto& a : args) s << ' ' << a;
   s << "\n  exit status " << r.status << "\n  stdout: " << r.out << "\n  stderr: " << r.err;
   return s.str();
+}
+
+// The error contract: exit 1, nothing on stdout, exactly one line on
+// stderr, "dec: error: ..." containing every fragment.
+inline void expect_one_line_error(const std::vector<std::string>& args, const std::vector<std::string>& fragments) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 1) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+  EXPECT_EQ(r.err.rfind("dec: error: ", 0), 0u) << show(args, r);
+  ASSERT_FALSE(r.err.empty()) << show(args, r);
+  EXPECT_EQ(r.err.back(), '\n') << show(args, r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
+  for (const auto& f : fragments)
+    EXPECT_NE(r.err.find(f), std::string::npos) << "stderr lacks '" << f << "'\n" << show(args, r);
 }
 
 }  // namespace dec::test

@@ -1,0 +1,126 @@
+// The dec program on users' files: every format by extension or by
+// --input-format, the reader's warnings on stderr and in the JSON, the
+// opt-in repairs (--triangulate, --mesh), and bad files of every format
+// as one-line errors (docs/io.md, docs/cli-json.md "The input object").
+
+#include "cli_support.hpp"
+
+#include <dec/version.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace dec::test;
+
+json run_json(const std::vector<std::string>& args) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 0) << show(args, r);
+  return r.status == 0 ? json::parse(r.out) : json();
+}
+
+TEST(CliFiles, EveryBadFileOfEveryFormatIsAOneLineErrorNamingIt) {
+  const fs::path dir = fs::path(DEC_SOURCE_DIR) / "meshes" / "bad";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".md") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    SCOPED_TRACE(path);
+    expect_one_line_error({"info", path, "--topology-only"}, {path});
+  }
+  EXPECT_GE(files, 15);
+}
+
+TEST(CliFiles, SampleMeshesOfEveryFormatVerify) {
+  for (const std::string name : {"cube.mesh", "ball.mesh", "sphere.obj", "torus.ply", "disk.off"}) {
+    const std::string path = std::string(DEC_SOURCE_DIR) + "/meshes/" + name;
+    const json doc = run_json({"verify", path, "--json"});
+    EXPECT_EQ(at(doc, "/passed"), true) << name;
+    EXPECT_EQ(at(doc, "/input/warnings"), json::array()) << name;
+  }
+}
+
+TEST(CliFiles, InputFormatOverridesTheExtension) {
+  const std::string medit = write_temp("cube_as.txt", "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n"
+                                                      "0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4 0\nEnd\n");
+  expect_one_line_error({"info", medit}, {medit, "unknown mesh format '.txt'"});
+  const json doc = run_json({"info", medit, "--input-format", "medit", "--json"});
+  EXPECT_EQ(at(doc, "/input/format"), "medit");
+  EXPECT_EQ(at(doc, "/complex/simplex_counts/3"), 1);
+  expect_one_line_error({"info", medit, "--input-format", "nonsense"}, {medit, "unknown mesh format 'nonsense'"});
+}
+
+TEST(CliFiles, UnusedVerticesAreAWarningOnStderrAndInTheJson) {
+  const std::string path = write_temp("unused.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nf 1 2 3\n");
+  const Result r = run({"info", path, "--json", "--topology-only"});
+  ASSERT_EQ(r.status, 0) << show({"info", path}, r);
+  EXPECT_NE(r.err.find("dec: warning: " + path + ": 1 of 4 vertices are used by no element"), std::string::npos)
+      << r.err;
+  const json doc = json::parse(r.out);
+  ASSERT_EQ(at(doc, "/input/warnings").size(), 1u);
+  EXPECT_EQ(at(doc, "/complex/unused_input_vertices"), 1);
+  EXPECT_EQ(at(doc, "/input/renumbered"), false);
+}
+
+TEST(CliFiles, PolygonsAreAnErrorUnlessTriangulationIsAskedFor) {
+  const std::string path = write_temp("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  expect_one_line_error({"info", path}, {path, "triangulate"});
+  const Result r = run({"info", path, "--triangulate", "--json"});
+  ASSERT_EQ(r.status, 0) << show({"info", path, "--triangulate"}, r);
+  EXPECT_NE(r.err.find("dec: warning: "), std::string::npos);
+  EXPECT_EQ(at(json::parse(r.out), "/complex/simplex_counts/2"), 2);
+}
+
+TEST(CliFiles, OneObjectOfSeveralIsPickedByNameOrIndex) {
+  const std::string path =
+      write_temp("two.obj", "o first\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+                            "o second\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\nf 4 5 6\nf 5 7 6\n");
+  EXPECT_EQ(at(run_json({"info", path, "--json", "--topology-only"}), "/complex/simplex_counts/2"), 3);
+  EXPECT_EQ(at(run_json({"info", path, "--mesh", "second", "--json", "--topology-only"}), "/complex/simplex_counts/2"), 2);
+  EXPECT_EQ(at(run_json({"info", path, "--mesh", "#0", "--json", "--topology-only"}), "/complex/simplex_counts/2"), 1);
+  expect_one_line_error({"info", path, "--mesh", "#x"}, {"--mesh #x", "non-negative integer"});
+  expect_one_line_error({"info", path, "--mesh", "third"}, {path, "third"});
+}
+
+TEST(CliFiles, StlIsRenumberedAndSaysSo) {
+  const std::string stl = temp_path("sphere.stl");
+  ASSERT_EQ(run({"generate", "icosphere", "--level", "1", "-o", stl, "--binary"}).status, 0);
+  const Result r = run({"info", stl, "--json", "--topology-only"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json doc = json::parse(r.out);
+  EXPECT_EQ(at(doc, "/input/renumbered"), true);
+  EXPECT_EQ(at(doc, "/complex/simplex_counts/0"), 42);
+  EXPECT_NE(r.err.find("merged 240 corners into 42 vertices"), std::string::npos) << r.err;
+}
+
+TEST(CliFiles, FormatsListsWhatThisBuildReadsAndWrites) {
+  const json doc = run_json({"formats", "--json"});
+  for (const std::string f : {"medit", "obj", "off", "ply", "stl", "gmsh", "tetgen"})
+    EXPECT_NE(std::find(doc["read"].begin(), doc["read"].end(), f), doc["read"].end()) << f;
+  for (const std::string f : {"medit", "obj", "off", "ply", "stl", "vtu"})
+    EXPECT_NE(std::find(doc["write"].begin(), doc["write"].end(), f), doc["write"].end()) << f;
+  const bool assimp = std::find(doc["read"].begin(), doc["read"].end(), "assimp") != doc["read"].end();
+  EXPECT_EQ(assimp, DEC_WITH_ASSIMP == 1);
+}
+
+#if DEC_WITH_ASSIMP
+TEST(CliFiles, AssimpReadsWhatTheCoreDoesNotAndRenumbers) {
+  const std::string path = write_temp("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const json doc = run_json({"info", path, "--input-format", "assimp", "--json", "--topology-only"});
+  EXPECT_EQ(at(doc, "/input/renumbered"), true);
+  EXPECT_EQ(at(doc, "/complex/simplex_counts/2"), 1);
+  const std::string dae = write_temp("broken.dae", "<COLLADA>not really</COLLADA>");
+  expect_one_line_error({"info", dae}, {dae, "assimp"});
+}
+#endif
+
+}  // namespace
