@@ -464,3 +464,30 @@ TEST(Geometry, StarsScaleExactlyForExtremeScales) {
     }
   }
 }
+
+namespace {
+
+// weak_laplacian(0) is assembled from the edge list; it must be the
+// product d0ᵀ ⋆1 d0 it stands for: same pattern (zero weights included),
+// same values up to the order of summation on the diagonal.
+TEST(Geometry, WeakLaplacianOfZeroFormsIsTheProductD0tStar1D0) {
+  for (const SimplicialComplex& K :
+       {perturbed(box(3), 0.05, 7), box(3, CubeSplit::kuhn).complex(), perturbed(kuhn_grid(2, 5), 0.08, 8)}) {
+    const Geometry G(K);
+    const SparseMatrix d(K.coboundary(0));
+    const SparseMatrix product = SparseMatrix(d.transpose()) * G.hodge_star_matrix(1) * d;
+    const SparseMatrix L = G.weak_laplacian(0);
+    ASSERT_EQ(L.nonZeros(), product.nonZeros());
+    const double scale = G.hodge_star(1).cwiseAbs().maxCoeff();
+    for (int j = 0; j < L.outerSize(); ++j) {
+      SparseMatrix::InnerIterator a(L, j), b(product, j);
+      for (; a && b; ++a, ++b) {
+        ASSERT_EQ(a.row(), b.row());
+        EXPECT_NEAR(a.value(), b.value(), 1e-14 * scale);
+      }
+      EXPECT_FALSE(a || b) << "column " << j;
+    }
+  }
+}
+
+}  // namespace

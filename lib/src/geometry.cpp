@@ -9,6 +9,7 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 namespace dec {
 
@@ -395,9 +396,49 @@ SparseMatrix Geometry::laplacian(int k) const {
   return L;
 }
 
+namespace {
+
+// d_0ᵀ diag(w) d_0 assembled straight from the edge list in O(#edges): on
+// a 10^6-tetrahedron box the general sparse products took 0.6–0.85 s, the
+// Poisson demos' whole operator. Same pattern as the product (both
+// off-diagonal entries of every edge and every diagonal, zero weights
+// included). Edges are sorted tuples (a < b) in lexicographic order, so
+// column j lists its lower neighbours (edges (a, j), increasing a), then
+// j, then its upper neighbours (edges (j, b), increasing b): three passes
+// over the edges fill each column already sorted.
+SparseMatrix edge_laplacian(const SimplicialComplex& K, const Eigen::VectorXd& w) {
+  const Index nv = K.num_simplices(0);
+  const IndexMatrixView E = K.simplices(1);
+  const Index ne = static_cast<Index>(E.rows());
+  SparseMatrix L(nv, nv);
+  L.resizeNonZeros(nv + 2 * ne);
+  int* outer = L.outerIndexPtr();
+  std::fill(outer, outer + nv + 1, 0);
+  for (Index e = 0; e < ne; ++e) ++outer[E(e, 0) + 1], ++outer[E(e, 1) + 1];
+  for (Index j = 0; j < nv; ++j) outer[j + 1] += outer[j] + 1;  // + 1: the diagonal
+  std::vector<int> next(outer, outer + nv);
+  int* row = L.innerIndexPtr();
+  double* value = L.valuePtr();
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(nv);
+  for (Index e = 0; e < ne; ++e) {  // lower neighbours of b
+    const int a = E(e, 0), b = E(e, 1);
+    row[next[b]] = a, value[next[b]++] = -w[e];
+    diagonal[a] += w[e], diagonal[b] += w[e];
+  }
+  for (Index j = 0; j < nv; ++j) row[next[j]] = static_cast<int>(j), value[next[j]++] = diagonal[j];
+  for (Index e = 0; e < ne; ++e) {  // upper neighbours of a
+    const int a = E(e, 0), b = E(e, 1);
+    row[next[a]] = b, value[next[a]++] = -w[e];
+  }
+  return L;
+}
+
+}  // namespace
+
 SparseMatrix Geometry::weak_laplacian(int k) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
+  if (k == 0 && n >= 1) return edge_laplacian(K, hodge_star(1));
   SparseMatrix L(K.num_simplices(k), K.num_simplices(k));
   if (k < n) {
     const SparseMatrix d(K.coboundary(k));
