@@ -10,20 +10,27 @@ if(NOT SuiteSparse_BLAS_VENDOR STREQUAL "OpenBLAS")
   message(STATUS "dec::suitesparse: OpenBLAS not found, linking BLAS '${BLAS_LIBRARIES}' "
                  "(CHOLMOD is ~13x slower with the reference BLAS: install libopenblas-dev)")
 endif()
+# Spectra (libspectra-dev, header-only) for the shift-invert Lanczos of
+# src/eigen.cpp; private, and only its headers are used.
+if(NOT TARGET Spectra::Spectra)
+  find_package(spectra 1.0 CONFIG REQUIRED)
+endif()
 add_library(dec_suitesparse
   src/linear_solver.cpp
   src/cholmod_backend.cpp
   src/umfpack_backend.cpp
   src/spqr_backend.cpp
   src/eigen_backends.cpp
-  src/dirichlet.cpp)
+  src/dirichlet.cpp
+  src/eigen.cpp)
 add_library(dec::suitesparse ALIAS dec_suitesparse)
 set_target_properties(dec_suitesparse PROPERTIES EXPORT_NAME suitesparse POSITION_INDEPENDENT_CODE ON
   VERSION ${dec_VERSION} SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR})
 target_include_directories(dec_suitesparse PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dec_suitesparse PUBLIC dec::dec PRIVATE SuiteSparse::SuiteSparse)
+target_link_libraries(dec_suitesparse PUBLIC dec::dec PRIVATE SuiteSparse::SuiteSparse
+  $<BUILD_INTERFACE:Spectra::Spectra>)  # header-only: nothing to export
 target_compile_options(dec_suitesparse PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 install(TARGETS dec_suitesparse EXPORT decTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

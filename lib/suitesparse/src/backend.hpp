@@ -31,6 +31,10 @@ std::unique_ptr<LinearSolver::Backend> make_spqr_backend();
 std::unique_ptr<LinearSolver::Backend> make_cg_backend();
 std::unique_ptr<LinearSolver::Backend> make_ldlt_backend();
 
+/// max |A_ij − A_ji| over the stored entries and their mirrors, without
+/// forming Aᵀ (linear_solver.cpp; also the eigensolver's check of K and M).
+double max_asymmetry(const SparseMatrix& A);
+
 /// Copies of a column-major matrix's index arrays as SuiteSparse_long
 /// (`long` on Linux), for the *_l_ / umfpack_dl_ interfaces.
 struct LongIndexCopy {

@@ -37,36 +37,6 @@ void row_sums(const SparseMatrix& A, double& norm_inf, double& ones_inf) {
   ones_inf = A.rows() ? sum.cwiseAbs().maxCoeff() : 0;
 }
 
-// max |A_ij − A_ji| without forming Aᵀ (no fresh memory: build notes):
-// each entry's mirror is found by binary search in its (sorted) column.
-double max_asymmetry(const SparseMatrix& A) {
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-  double worst = 0;
-  for (Eigen::Index j = 0; j < A.cols(); ++j)
-    for (int q = outer[j]; q < outer[j + 1]; ++q) {
-      const int i = inner[q];
-      if (i >= j) continue;  // each pair once, from its upper entry; lower-only entries below
-      const int* begin = inner + outer[i];
-      const int* end = inner + outer[i + 1];
-      const int* mirror = std::lower_bound(begin, end, static_cast<int>(j));
-      const double other = mirror != end && *mirror == j ? value[mirror - inner] : 0.0;
-      worst = std::max(worst, std::abs(value[q] - other));
-    }
-  // Entries below the diagonal whose mirror is absent.
-  for (Eigen::Index j = 0; j < A.cols(); ++j)
-    for (int q = outer[j]; q < outer[j + 1]; ++q) {
-      const int i = inner[q];
-      if (i <= j) continue;
-      const int* begin = inner + outer[i];
-      const int* end = inner + outer[i + 1];
-      const int* mirror = std::lower_bound(begin, end, static_cast<int>(j));
-      if (mirror == end || *mirror != j) worst = std::max(worst, std::abs(value[q]));
-    }
-  return worst;
-}
-
 void check_finite(const Eigen::Ref<const Eigen::MatrixXd>& B, const char* what) {
   for (Eigen::Index j = 0; j < B.cols(); ++j)
     for (Eigen::Index i = 0; i < B.rows(); ++i)
@@ -118,6 +88,36 @@ double one_norm(const SparseMatrix& A) {
 }
 
 }  // namespace
+
+// max |A_ij − A_ji| without forming Aᵀ (no fresh memory: build notes):
+// each entry's mirror is found by binary search in its (sorted) column.
+double max_asymmetry(const SparseMatrix& A) {
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  double worst = 0;
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    for (int q = outer[j]; q < outer[j + 1]; ++q) {
+      const int i = inner[q];
+      if (i >= j) continue;  // each pair once, from its upper entry; lower-only entries below
+      const int* begin = inner + outer[i];
+      const int* end = inner + outer[i + 1];
+      const int* mirror = std::lower_bound(begin, end, static_cast<int>(j));
+      const double other = mirror != end && *mirror == j ? value[mirror - inner] : 0.0;
+      worst = std::max(worst, std::abs(value[q] - other));
+    }
+  // Entries below the diagonal whose mirror is absent.
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    for (int q = outer[j]; q < outer[j + 1]; ++q) {
+      const int i = inner[q];
+      if (i <= j) continue;
+      const int* begin = inner + outer[i];
+      const int* end = inner + outer[i + 1];
+      const int* mirror = std::lower_bound(begin, end, static_cast<int>(j));
+      if (mirror == end || *mirror != j) worst = std::max(worst, std::abs(value[q]));
+    }
+  return worst;
+}
 
 const char* to_string(Method method) {
   switch (method) {
