@@ -10,12 +10,14 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
 #include <cmath>
 #include <functional>
+#include <random>
 
 using namespace dec;
 
@@ -491,3 +493,95 @@ TEST(Geometry, WeakLaplacianOfZeroFormsIsTheProductD0tStar1D0) {
 }
 
 }  // namespace
+
+TEST(Geometry, WeightedStarIsLinearInTheWeightsAndReducesToTheStar) {
+  const SimplicialComplex K = perturbed(box(3, CubeSplit::kuhn), 0.15, 5);
+  const Geometry G(K);
+  const Index T = K.num_top_simplices();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> weight(0.5, 2.0);
+  Eigen::VectorXd a(T), b(T);
+  for (Index t = 0; t < T; ++t) a[t] = weight(rng), b[t] = weight(rng);
+  for (int k = 0; k <= 3; ++k) {
+    const double scale = G.hodge_star(k).cwiseAbs().maxCoeff();
+    EXPECT_LE((G.weighted_hodge_star(k, Eigen::VectorXd::Ones(T)) - G.hodge_star(k)).cwiseAbs().maxCoeff(),
+              1e-14 * scale);
+    const Eigen::VectorXd sum = G.weighted_hodge_star(k, a + 3 * b);
+    const Eigen::VectorXd parts = G.weighted_hodge_star(k, a) + 3 * G.weighted_hodge_star(k, b);
+    EXPECT_LE((sum - parts).cwiseAbs().maxCoeff(), 1e-13 * scale) << "k = " << k;
+  }
+  // ⋆_n: one top simplex, its own weight.
+  EXPECT_LE((G.weighted_hodge_star(3, a) - a.cwiseQuotient(G.volume(3))).cwiseAbs().maxCoeff(),
+            1e-14 * G.hodge_star(3).maxCoeff());
+}
+
+TEST(Geometry, WeightedStarRefusesBadWeights) {
+  const Mesh mesh = box(1);
+  const SimplicialComplex K = mesh.complex();
+  const Geometry G(K);
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(K.num_top_simplices());
+  EXPECT_THROW(G.weighted_hodge_star(1, Eigen::VectorXd::Ones(2)), InputError);
+  w[4] = 0;
+  try {
+    G.weighted_hodge_star(1, w);
+    FAIL() << "a zero weight was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is 0"), std::string::npos) << e.what();
+  }
+  w[4] = std::nan("");
+  EXPECT_THROW(G.weighted_hodge_star(1, w), InputError);
+}
+
+// A layered conductivity with contrast 1e6 on a mesh aligned with the
+// layers: −div(κ∇u) = 0, u = 0 at z = 0, u = 1 at z = 1, natural on the
+// sides. The exact solution is piecewise linear in z with the flux κu'
+// continuous, and the circumcentric weighted star reproduces it: each
+// dual cell's flux balance is exact for a field constant in each layer.
+TEST(Geometry, WeightedStarReproducesTheLayeredSolutionToRoundOff) {
+  for (const CubeSplit split : {CubeSplit::kuhn, CubeSplit::example42}) {
+    const Mesh mesh = box(6, split);
+    const SimplicialComplex K = mesh.complex();
+    const Geometry G(K);
+    const double k_low = 1, k_high = 1e6;
+    Eigen::VectorXd kappa(K.num_top_simplices());
+    const IndexMatrixView tets = K.simplices(3);
+    for (Index t = 0; t < tets.rows(); ++t) {
+      double z = 0;
+      for (int i = 0; i < 4; ++i) z += K.positions()(tets(t, i), 2) / 4;
+      kappa[t] = z < 0.5 ? k_low : k_high;
+    }
+    const SparseMatrix d0 = K.coboundary(0);
+    const SparseMatrix A = d0.transpose() * G.weighted_hodge_star(1, kappa).asDiagonal() * d0;
+    const double flux = 2 / (1 / k_low + 1 / k_high);
+    const auto exact = [&](double z) { return z < 0.5 ? flux * z / k_low : flux * (0.5 / k_low + (z - 0.5) / k_high); };
+    std::vector<Index> free;
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(K.num_vertices());
+    for (Index v = 0; v < K.num_vertices(); ++v) {
+      const double z = K.positions()(v, 2);
+      if (z == 0 || z == 1) u[v] = z;
+      else free.push_back(v);
+    }
+    const Index m = static_cast<Index>(free.size());
+    std::vector<Index> position(K.num_vertices(), -1);
+    for (Index i = 0; i < m; ++i) position[free[i]] = i;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+    for (Index c = 0; c < A.outerSize(); ++c)
+      for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+        if (position[it.row()] < 0) continue;
+        if (position[c] >= 0) entries.emplace_back(position[it.row()], position[c], it.value());
+        else rhs[position[it.row()]] -= it.value() * u[c];
+      }
+    SparseMatrix A_II(m, m);
+    A_II.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SimplicialLDLT<SparseMatrix> solver(A_II);
+    ASSERT_EQ(solver.info(), Eigen::Success);
+    const Eigen::VectorXd x = solver.solve(rhs);
+    double worst = 0;
+    for (Index i = 0; i < m; ++i) worst = std::max(worst, std::abs(x[i] - exact(K.positions()(free[i], 2))));
+    // u is O(1); the system's condition grows with the contrast (1e6) and
+    // n² — round-off of ε·1e6·n² ~ 1e-8 at worst, far below the O(h²) = 3e-2
+    // error of a scheme that only approximates the layers.
+    EXPECT_LE(worst, 1e-8) << to_string(split);
+  }
+}

@@ -441,3 +441,25 @@ TEST(Whitney, IntrinsicGeometryGivesTheSameMatrices) {
     EXPECT_TRUE(close(Eigen::MatrixXd(p1_stiffness(intrinsic)), Eigen::MatrixXd(p1_stiffness(c.g())), 1e-10)) << c.name;
   }
 }
+
+TEST(Whitney, WeightedMassMatrixScalesEachTopSimplex) {
+  const Mesh mesh = box(2, CubeSplit::kuhn);
+  const SimplicialComplex K = mesh.complex();
+  const Geometry G(K);
+  const Index T = K.num_top_simplices();
+  Eigen::VectorXd w(T);
+  for (Index t = 0; t < T; ++t) w[t] = 1.0 + t % 5;
+  for (int k = 0; k <= 3; ++k) {
+    const SparseMatrix plain = whitney_mass_matrix(G, k);
+    EXPECT_LE((SparseMatrix(whitney_mass_matrix(G, k, Eigen::VectorXd::Ones(T)) - plain)).norm(), 1e-14 * plain.norm());
+    const SparseMatrix weighted = whitney_mass_matrix(G, k, w);
+    EXPECT_EQ((SparseMatrix(weighted) - SparseMatrix(weighted.transpose())).norm(), 0.0) << "exactly symmetric, k = " << k;
+    // Constant 0-form 1: 1ᵀ M_0^w 1 = ∫ w = Σ_t w_t |t|.
+    if (k == 0)
+      EXPECT_NEAR(Eigen::VectorXd::Ones(K.num_vertices()).dot(weighted * Eigen::VectorXd::Ones(K.num_vertices())),
+                  w.dot(G.volume(3)), 1e-13);
+  }
+  w[0] = -1;
+  EXPECT_THROW(whitney_mass_matrix(G, 1, w), InputError);
+  EXPECT_THROW(whitney_mass_matrix(G, 1, Eigen::VectorXd::Ones(3)), InputError);
+}

@@ -213,13 +213,39 @@ Eigen::MatrixXd Geometry::circumcenters(int k) const {
 }
 
 const Eigen::VectorXd& Geometry::dual_volume(int k) const {
-  const SimplicialComplex& K = *complex_;
-  const int n = K.dimension();
+  const int n = complex_->dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
   {
     std::lock_guard<std::mutex> lock(cache_->mutex);
     if (cache_->dual[k]) return *cache_->dual[k];
   }
+  std::vector<Eigen::VectorXd> dual = accumulate_dual_volumes(nullptr);
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  for (int j = 0; j <= n; ++j)
+    if (!cache_->dual[j]) cache_->dual[j] = std::make_shared<Eigen::VectorXd>(std::move(dual[j]));
+  return *cache_->dual[k];
+}
+
+Eigen::VectorXd Geometry::weighted_hodge_star(int k, const Eigen::VectorXd& top_weights) const {
+  const SimplicialComplex& K = *complex_;
+  const int n = K.dimension();
+  if (k < 0 || k > n) throw InputError("weighted_hodge_star: degree out of range");
+  if (top_weights.size() != K.num_top_simplices())
+    throw InputError("weighted_hodge_star: " + std::to_string(top_weights.size()) + " weights for " +
+                     std::to_string(K.num_top_simplices()) + " top simplices");
+  for (Index t = 0; t < top_weights.size(); ++t)
+    if (!(top_weights[t] > 0) || !std::isfinite(top_weights[t])) {
+      std::ostringstream msg;
+      msg << "weighted_hodge_star: the weight of " << K.describe(n, t) << " is " << top_weights[t]
+          << " (weights must be positive and finite)";
+      throw InputError(msg.str());
+    }
+  return accumulate_dual_volumes(&top_weights)[k].cwiseQuotient(volume(k));
+}
+
+std::vector<Eigen::VectorXd> Geometry::accumulate_dual_volumes(const Eigen::VectorXd* top_weights) const {
+  const SimplicialComplex& K = *complex_;
+  const int n = K.dimension();
   // All degrees at once: one pass over the top simplices, each summing its
   // flags by dynamic programming from the top down:
   //   P(σ^n) = 1,  P(σ^j) = Σ_{σ^{j+1} ⊃ σ^j} h(σ^j ⊂ σ^{j+1}) P(σ^{j+1}),
@@ -259,13 +285,13 @@ const Eigen::VectorXd& Geometry::dual_volume(int k) const {
         }
         P[j][c] = sum;
       }
+    // A material weights the part of each dual cell inside t (the flags
+    // through t are exactly that part).
+    const double w = top_weights ? (*top_weights)[t] : 1.0;
     for (int j = 0; j <= n; ++j)
-      for (int c = 0; c < local.count(j); ++c) dual[j][faces[j](t, c)] += P[j][c] * inverse_factorial[j];
+      for (int c = 0; c < local.count(j); ++c) dual[j][faces[j](t, c)] += w * P[j][c] * inverse_factorial[j];
   }
-  std::lock_guard<std::mutex> lock(cache_->mutex);
-  for (int j = 0; j <= n; ++j)
-    if (!cache_->dual[j]) cache_->dual[j] = std::make_shared<Eigen::VectorXd>(std::move(dual[j]));
-  return *cache_->dual[k];
+  return dual;
 }
 
 Eigen::VectorXd Geometry::support_volume(int k) const {

@@ -41,6 +41,10 @@ double determinant(double* a, int m) {
 }  // namespace
 
 SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k) {
+  return whitney_mass_matrix(geometry, k, Eigen::VectorXd::Ones(geometry.complex().num_top_simplices()));
+}
+
+SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k, const Eigen::VectorXd& top_weights) {
   const SimplicialComplex& K = geometry.complex();
   const int n = K.dimension();
   if (k < 0 || k > n) {
@@ -48,7 +52,19 @@ SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k) {
     msg << "whitney_mass_matrix: degree " << k << " is outside 0.." << n;
     throw InputError(msg.str());
   }
-  const Eigen::VectorXd& volume = geometry.volume(n);  // throws on a degenerate top simplex
+  if (top_weights.size() != K.num_top_simplices())
+    throw InputError("whitney_mass_matrix: " + std::to_string(top_weights.size()) + " weights for " +
+                     std::to_string(K.num_top_simplices()) + " top simplices");
+  for (Index t = 0; t < top_weights.size(); ++t)
+    if (!(top_weights[t] > 0) || !std::isfinite(top_weights[t])) {
+      std::ostringstream msg;
+      msg << "whitney_mass_matrix: the weight of " << K.describe(n, t) << " is " << top_weights[t]
+          << " (weights must be positive and finite)";
+      throw InputError(msg.str());
+    }
+  // ∫_K w⟨W_σ, W_τ⟩ with w constant on each top simplex: each local matrix
+  // scaled by its simplex's weight.
+  const Eigen::VectorXd volume = geometry.volume(n).cwiseProduct(top_weights);  // throws on a degenerate top simplex
   const Index F = K.num_simplices(k);
   const IndexMatrixView faces = K.top_simplex_faces(k);
   const Index T = K.num_top_simplices();

@@ -90,6 +90,15 @@ class Geometry {
 
   /// Diagonal of ⋆_k (#F_k).
   const Eigen::VectorXd& hodge_star(int k) const;
+  /// ⋆_k of a piecewise-constant material: the part of each dual cell
+  /// ⋆σ inside top simplex t is scaled by w_t, i.e. Σ_t w_t |⋆σ ∩ t| / |σ|
+  /// (the flags σ ≺ … ≺ t of the definition above, weighted by their top
+  /// simplex). E.g. a conductivity κ in the stiffness d_0ᵀ ⋆_1^κ d_0, a
+  /// permittivity ε in ⋆_1^ε. Not cached. All weights 1 give hodge_star(k).
+  /// @param[in] top_weights  #T positive, finite weights, one per top simplex
+  /// @throws InputError on a wrong size or a weight ≤ 0 or non-finite
+  ///         (naming the top simplex).
+  Eigen::VectorXd weighted_hodge_star(int k, const Eigen::VectorXd& top_weights) const;
   /// Zero / negative entries, extremes.
   StarReport star_report(int k) const;
   /// Entries of ⋆_k classified as zero (ids, ascending).
@@ -151,6 +160,9 @@ class Geometry {
 
  private:
   struct Cache;
+  // |⋆σ^j| for every degree j in one pass over the top simplices, each
+  // top simplex's flags scaled by its weight when given.
+  std::vector<Eigen::VectorXd> accumulate_dual_volumes(const Eigen::VectorXd* top_weights) const;
   const SimplicialComplex* complex_;
   Eigen::VectorXd lengths_;
   GeometryOptions options_;

@@ -59,6 +59,12 @@ namespace dec {
 /// @throws InputError if k is outside 0..n, or (from Geometry::volume) a
 ///         top simplex has zero volume.
 SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k);
+/// The same with a piecewise-constant material: M_k[σ, τ] = ∫_K w ⟨W_σ, W_τ⟩,
+/// w = top_weights[t] on top simplex t (the Galerkin counterpart of
+/// Geometry::weighted_hodge_star).
+/// @throws InputError as above, and on a wrong size or a weight ≤ 0 or
+///         non-finite (naming the top simplex).
+SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k, const Eigen::VectorXd& top_weights);
 
 /// The P1 (linear Lagrange) stiffness matrix Σ_T |T| ⟨∇λ_i, ∇λ_j⟩,
 /// #V × #V, symmetric positive semidefinite, constants in its kernel; it
