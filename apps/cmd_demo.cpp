@@ -7,6 +7,10 @@
 #include <dec/cochain.hpp>
 #include <dec/generators.hpp>
 #include <dec/geometry.hpp>
+#include <dec/version.hpp>
+#if DEC_WITH_SUITESPARSE
+#include "harmonic.hpp"
+#endif
 
 #include <Eigen/LU>
 
@@ -106,16 +110,29 @@ Run add_demo(CLI::App& app) {
     for (Check& c : verify_box(K)) checks.push_back(std::move(c));
     const nlohmann::json homotopy = verify_homotopy(K, MatchingOptions{}, 42, checks);
     const double verify_time = seconds_since(checked);
+    // The harmonic section (solver component): Poisson on this box and
+    // its refinement, error and time.
+    nlohmann::json harmonic_json;
+    std::vector<Check> harmonic_checks;
+#if DEC_WITH_SUITESPARSE
+    harmonic_checks.push_back(harmonic::demo_poisson(o->n, parse_cube_split(o->split), harmonic_json));
+#endif
     bool all = true;
     for (const Check& c : checks) all = all && c.passed;
+    for (const Check& c : harmonic_checks) all = all && c.passed;
     if (o->json) {
       print_json({{"schema", schema}, {"command", "demo"}, {"mesh", mesh.source}, {"complex", describe_complex(K)},
-                  {"homotopy", homotopy}, {"checks", to_json(checks)}, {"passed", all},
+                  {"homotopy", homotopy}, {"checks", to_json(checks)}, {"harmonic", harmonic_json},
+                  {"harmonic_checks", to_json(harmonic_checks)}, {"passed", all},
                   {"seconds", {{"build", build}, {"verify", verify_time}}}});
     } else {
       std::cout << "dec demo: " << mesh.source << ", " << K.num_vertices() << " vertices, "
                 << K.num_top_simplices() << " tetrahedra (built with all boundary operators in " << build << " s)\n";
       print_checks(checks);
+      if (!harmonic_checks.empty()) {
+        std::cout << "harmonic (dec harmonic poisson):\n";
+        print_checks(harmonic_checks);
+      }
       std::cout << (all ? "all checks passed" : "SOME CHECKS FAILED") << " in " << verify_time << " s\n";
     }
     return all ? 0 : 1;

@@ -31,6 +31,8 @@ Run add_export(CLI::App& app);
 /// Without the CGAL component the subcommand exists and says so.
 Run add_tetrahedralize(CLI::App& app);
 Run add_formats(CLI::App& app);
+/// Without the SuiteSparse component the subcommand exists and says so.
+Run add_harmonic(CLI::App& app);
 
 /// One verified property: its name, whether it held, and the figures.
 struct Check {

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   const auto export_ = dec::cli::add_export(app);
   const auto tetrahedralize = dec::cli::add_tetrahedralize(app);
   const auto formats = dec::cli::add_formats(app);
+  const auto harmonic = dec::cli::add_harmonic(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "export") return export_();
       if (sub->get_name() == "tetrahedralize") return tetrahedralize();
       if (sub->get_name() == "formats") return formats();
+      if (sub->get_name() == "harmonic") return harmonic();
     }
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";

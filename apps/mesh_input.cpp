@@ -10,8 +10,9 @@
 
 namespace dec::cli {
 
-void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& description) {
-  cmd->add_option("mesh", input.path, description)->required();
+void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& description, bool required) {
+  auto* mesh = cmd->add_option("mesh", input.path, description);
+  if (required) mesh->required();
   cmd->add_option("--input-format", input.options.format,
                   "Format of the mesh file, overriding its extension (dec formats lists them)");
   cmd->add_flag("--triangulate", input.options.triangulate,

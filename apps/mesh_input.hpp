@@ -19,7 +19,9 @@ struct MeshInput {
 };
 
 /// Adds the positional `mesh` argument and the reader options to `cmd`.
-void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& description = "Mesh file");
+/// Without `required`, an empty path means "no file given".
+void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& description = "Mesh file",
+                    bool required = true);
 
 /// Reads the mesh; prints each of its warnings to stderr as
 /// "dec: warning: FILE: ..." unless `quiet` (the JSON output has them).

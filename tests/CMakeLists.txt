@@ -44,6 +44,9 @@ endif()
 # White-box test of an internal piece of the library.
 dec_add_test(test_face_sort test_face_sort.cpp)
 target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+# The demo applications' reports (apps/report.cpp is not in a library).
+dec_add_test(test_report test_report.cpp ${PROJECT_SOURCE_DIR}/apps/report.cpp)
+target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 
 # The dec program as a subprocess (tests/test_cli.cpp, docs/cli-json.md).
 if(TARGET dec_cli)

@@ -1,0 +1,107 @@
+// `dec harmonic <poisson|laplace|spectrum|hodge>` (docs/harmonic.md):
+// registration of the subcommands and their options. Built without the
+// SuiteSparse component, the subcommand exists and says so.
+
+#include "commands.hpp"
+#include "mesh_input.hpp"
+
+#include <dec/error.hpp>
+#include <dec/version.hpp>
+#if DEC_WITH_SUITESPARSE
+#include "harmonic.hpp"
+#endif
+
+#include <memory>
+
+namespace dec::cli {
+
+#if DEC_WITH_SUITESPARSE
+
+Run add_harmonic(CLI::App& app) {
+  auto* cmd = app.add_subcommand("harmonic", "Harmonic demos with the sparse solvers, error against run time "
+                                             "(docs/harmonic.md)");
+  cmd->require_subcommand(1);
+  auto o = std::make_shared<harmonic::Options>();
+  struct Problem {
+    const char* name;
+    const char* help;
+  };
+  const Problem problems[] = {
+      {"poisson", "-lap u = f with Dirichlet data: manufactured solution, errors and observed order"},
+      {"laplace", "A harmonic function with Dirichlet data on boundary parts (labels or coordinate rules)"},
+      {"spectrum", "Smallest Laplace-Beltrami eigenvalues of a surface (default: icosphere, against l(l+1))"},
+      {"hodge", "Hodge decomposition of a 1-form and the harmonic forms of every degree"},
+  };
+  for (const Problem& p : problems) {
+    auto* sub = cmd->add_subcommand(p.name, p.help);
+    add_mesh_input(sub, o->input, "Mesh file (default: the problem's built-in mesh)", false);
+    sub->add_option("--refine", o->refine, "Refinement levels after the first mesh (default: 3 for the built-in "
+                                           "poisson/spectrum/hodge meshes, else 0)")
+        ->check(CLI::Range(0, 8));
+    sub->add_option("--n", o->n, "Built-in mesh size of the first level (box: cubes per side, icosphere: "
+                                 "subdivisions, torus: cells around)")
+        ->check(CLI::Range(1, 400));
+    sub->add_option("--split", o->split, "Built-in box: kuhn or ex42")->check(CLI::IsMember({"kuhn", "ex42"}));
+    sub->add_option("--solver", o->solvers,
+                    "Solvers, comma separated: automatic, cholmod, umfpack, cg, cg-ic, ldlt, spqr, or all "
+                    "(one curve each in the plot)")
+        ->delimiter(',');
+    sub->add_option("--star", o->star, "diagonal (circumcentric) or galerkin (Whitney mass matrices)")
+        ->check(CLI::IsMember({"diagonal", "galerkin"}));
+    sub->add_option("--csv", o->csv, "Write one CSV row per run to this file");
+    sub->add_option("--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
+    sub->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
+    sub->add_flag("--quiet", o->quiet, "No progress lines on stderr");
+    sub->add_option("--jitter", o->jitter, "Move interior vertices randomly by up to this fraction of their "
+                                           "shortest edge")
+        ->check(CLI::Range(0.0, 0.45));
+    sub->add_option("--seed", o->seed, "Seed of --jitter");
+    sub->add_option("--scale", o->scale, "Multiply every position by this factor");
+    sub->add_option("--translate", o->translate, "Add this to every coordinate (after --scale)");
+    sub->add_option("--stretch", o->stretch, "Per-axis factors, comma separated (needle-shaped elements)")
+        ->delimiter(',');
+    const std::string name = p.name;
+    if (name == "poisson") {
+      sub->add_option("--source", o->source, "f: manufactured, zero, one, or a file of one value per vertex");
+      sub->add_option("--boundary-data", o->boundary_data,
+                      "g: manufactured, zero, one, or a file of one value per vertex (used on the boundary)");
+    }
+    if (name == "poisson" || name == "laplace") {
+      sub->add_option("--coefficient", o->coefficient, "none, or layered: k = 1 below the middle of the last axis, "
+                                                       "--contrast above")
+          ->check(CLI::IsMember({"none", "layered"}));
+      sub->add_option("--contrast", o->contrast, "Ratio of the layered coefficient");
+    }
+    if (name == "laplace")
+      sub->add_option("--dirichlet", o->dirichlet,
+                      "PART=VALUE, repeatable: PART is xmin..zmax, boundary, label:N or name:NAME (the last "
+                      "part listed wins where parts meet)");
+    if (name == "spectrum") sub->add_option("--modes", o->modes, "Eigenvalues to compute")->check(CLI::Range(1, 400));
+    if (name == "hodge") sub->add_option("--degree", o->degree, "Degree of the decomposed form")->check(CLI::Range(0, 3));
+  }
+  return [cmd, o] {
+    for (const auto* sub : cmd->get_subcommands()) {
+      const std::string name = sub->get_name();
+      if (name == "poisson") return harmonic::run_poisson(*o, false);
+      if (name == "laplace") return harmonic::run_poisson(*o, true);
+      if (name == "spectrum") return harmonic::run_spectrum(*o);
+      if (name == "hodge") return harmonic::run_hodge(*o);
+    }
+    return 2;
+  };
+}
+
+#else
+
+Run add_harmonic(CLI::App& app) {
+  auto* cmd = app.add_subcommand("harmonic", "Harmonic demos (needs the SuiteSparse component)");
+  cmd->allow_extras();
+  return []() -> int {
+    throw InputError("harmonic: this dec was built without the SuiteSparse component (DEC_WITH_SUITESPARSE): "
+                     "install libsuitesparse-dev, libopenblas-dev and libspectra-dev and reconfigure");
+  };
+}
+
+#endif
+
+}  // namespace dec::cli

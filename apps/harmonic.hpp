@@ -1,0 +1,92 @@
+#pragma once
+// `dec harmonic <poisson|laplace|spectrum|hodge>`: the harmonic demos over
+// the solver component (docs/harmonic.md). Each runs a sequence of meshes
+// (the mesh and its refinements), solves with one or several solvers,
+// and reports error against run time: a table, --json, a CSV row per run
+// (--csv) and a work-precision diagram (--plot, SVG).
+
+#include "commands.hpp"
+#include "mesh_input.hpp"
+
+#include <dec/generators.hpp>
+#include <dec/mesh.hpp>
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dec::cli::harmonic {
+
+struct Options {
+  MeshInput input;  // the mesh file; empty path = the problem's built-in mesh
+  int refine = -1;  // refinement levels after the first mesh; −1 = the problem's default
+  int n = 0;        // built-in box: cubes per side of the coarsest mesh (0 = default)
+  std::string split = "kuhn";
+  std::vector<std::string> solvers;  // method names, or "all"; empty = automatic
+  std::string star = "diagonal";     // diagonal (circumcentric ⋆) or galerkin (Whitney mass matrices)
+  bool json = false, quiet = false;
+  std::string csv, plot;
+  // Mesh transformations, applied to every level (stiff and extreme cases).
+  double jitter = 0;     // interior vertices moved by up to this fraction of the shortest edge
+  unsigned seed = 1;
+  double scale = 1;      // positions multiplied by this
+  double translate = 0;  // then this added to every coordinate
+  std::vector<double> stretch;  // per-axis factors (needles), applied first
+  // poisson
+  std::string source = "manufactured", boundary_data = "manufactured";
+  // laplace
+  std::vector<std::string> dirichlet;  // PART=VALUE
+  std::string coefficient = "none";    // none or layered
+  double contrast = 1e6;
+  // spectrum
+  int modes = 16;
+  // hodge
+  int degree = 1;
+};
+
+// --- shared by the problems -------------------------------------------------
+
+/// One mesh of the sequence: level 0 is the mesh as read or generated.
+Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level, const std::string& problem);
+/// Longest edge of a complex (the h of the error tables).
+double longest_edge(const SimplicialComplex& complex);
+/// Method names to run: the --solver list ("all" expanded), or {"automatic"}.
+std::vector<std::string> solver_names(const Options& options, const std::vector<std::string>& all);
+/// Least-squares slope of log(error) against log(h); nullopt with fewer
+/// than two usable points.
+std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error);
+
+/// One run of a demo: a CSV row.
+struct Row {
+  std::string problem, mesh, solver, status = "ok";
+  int level = 0;
+  double h = 0;
+  long long vertices = 0, dofs = 0;
+  double build_s = 0, factor_s = 0, solve_s = 0, total_s = 0;
+  double error_l2 = -1, error_max = -1;  // < 0: not known (no exact solution)
+  double relative_l2 = -1, relative_max = -1;
+  // Against the previous level of the same solver; NaN: none.
+  double order_l2 = std::numeric_limits<double>::quiet_NaN(), order_max = std::numeric_limits<double>::quiet_NaN();
+  int iterations = 0;
+  double residual = 0;
+  std::string note;
+};
+
+/// Orders against the previous level of the same solver.
+void fill_orders(std::vector<Row>& rows);
+/// CSV, plot, JSON rows: the outputs every problem writes.
+void write_outputs(const Options& options, const std::string& problem, const std::vector<Row>& rows,
+                   const std::string& error_name);
+nlohmann::json rows_json(const std::vector<Row>& rows);
+void print_rows(const std::vector<Row>& rows, const std::string& error_name);
+
+int run_poisson(const Options& options, bool laplace);
+int run_spectrum(const Options& options);
+int run_hodge(const Options& options);
+
+/// The short harmonic section of `dec demo`: Poisson on the demo's box.
+/// Returns the check, fills `json`.
+Check demo_poisson(int n, CubeSplit split, nlohmann::json& json);
+
+}  // namespace dec::cli::harmonic

@@ -1,0 +1,220 @@
+// What the harmonic demos share: the mesh sequence and its transformations,
+// the observed order, and the outputs (table, JSON, CSV, work-precision SVG).
+
+#include "harmonic.hpp"
+#include "report.hpp"
+
+#include <dec/error.hpp>
+#include <dec/examples.hpp>
+#include <dec/refine.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+
+namespace dec::cli::harmonic {
+
+double longest_edge(const SimplicialComplex& K) {
+  if (K.dimension() < 1) return 0;
+  const IndexMatrixView e = K.simplices(1);
+  double h = 0;
+  for (Index i = 0; i < e.rows(); ++i) h = std::max(h, (K.positions().row(e(i, 0)) - K.positions().row(e(i, 1))).norm());
+  return h;
+}
+
+namespace {
+
+// Interior vertices moved uniformly within a cube of half-width
+// jitter · (shortest edge at the vertex) / √N: a jitter below 1/2 keeps
+// every simplex positively oriented on the boxes (a vertex cannot cross
+// the plane of an opposite face). Boundary vertices stay, so the domain
+// does not change.
+void jitter_vertices(Mesh& mesh, double jitter, unsigned seed) {
+  const SimplicialComplex K = mesh.complex();
+  const int N = static_cast<int>(mesh.vertices.cols());
+  Eigen::VectorXd shortest = Eigen::VectorXd::Constant(K.num_vertices(), std::numeric_limits<double>::infinity());
+  const IndexMatrixView e = K.simplices(1);
+  for (Index i = 0; i < e.rows(); ++i) {
+    const double l = (K.positions().row(e(i, 0)) - K.positions().row(e(i, 1))).norm();
+    for (int j = 0; j < 2; ++j) shortest[e(i, j)] = std::min(shortest[e(i, j)], l);
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto& boundary = K.on_boundary(0);
+  for (Index v = 0; v < K.num_vertices(); ++v) {
+    if (boundary[v]) continue;
+    const double a = jitter * shortest[v] / std::sqrt(static_cast<double>(N));
+    for (int c = 0; c < N; ++c) mesh.vertices(K.input_vertex()[v], c) += a * u(rng);
+  }
+}
+
+}  // namespace
+
+Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level, const std::string& problem) {
+  Mesh mesh;
+  if (file_mesh) {
+    mesh = level == 0 ? *file_mesh : refine(*file_mesh, level);
+  } else if (problem == "spectrum") {
+    mesh = icosphere((o.n > 0 ? o.n : 2) + level);
+  } else if (problem == "hodge") {
+    const int m = (o.n > 0 ? o.n : 24) << level;
+    mesh = torus_surface(m, m / 2);
+  } else {
+    mesh = box((o.n > 0 ? o.n : 4) << level, parse_cube_split(o.split));
+  }
+  std::ostringstream name;
+  name << mesh.source;
+  if (!o.stretch.empty()) {
+    if (static_cast<Index>(o.stretch.size()) != mesh.vertices.cols())
+      throw InputError("--stretch needs one factor per coordinate (" + std::to_string(mesh.vertices.cols()) + ")");
+    for (Index c = 0; c < mesh.vertices.cols(); ++c) {
+      if (!(o.stretch[c] > 0) || !std::isfinite(o.stretch[c])) throw InputError("--stretch factors must be positive");
+      mesh.vertices.col(c) *= o.stretch[c];
+    }
+    name << " stretched";
+    for (double s : o.stretch) name << " " << s;
+  }
+  if (o.jitter > 0) {
+    jitter_vertices(mesh, o.jitter, o.seed + static_cast<unsigned>(level));
+    name << " jittered " << o.jitter;
+  }
+  if (o.scale != 1) {
+    if (!(o.scale > 0) || !std::isfinite(o.scale)) throw InputError("--scale must be positive and finite");
+    mesh.vertices *= o.scale;
+    name << " scaled " << o.scale;
+  }
+  if (o.translate != 0) {
+    mesh.vertices.array() += o.translate;
+    name << " translated " << o.translate;
+  }
+  mesh.source = name.str();
+  return mesh;
+}
+
+std::vector<std::string> solver_names(const Options& o, const std::vector<std::string>& all) {
+  std::vector<std::string> names;
+  for (const std::string& s : o.solvers) {
+    if (s == "all") names.insert(names.end(), all.begin(), all.end());
+    else names.push_back(s);
+  }
+  if (names.empty()) names.push_back("automatic");
+  return names;
+}
+
+std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int m = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (!(h[i] > 0) || !(error[i] > 0)) continue;
+    const double x = std::log(h[i]), y = std::log(error[i]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++m;
+  }
+  if (m < 2 || sxx * m - sx * sx <= 0) return std::nullopt;
+  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+void fill_orders(std::vector<Row>& rows) {
+  std::map<std::string, const Row*> previous;
+  for (Row& r : rows) {
+    auto it = previous.find(r.solver);
+    if (it != previous.end() && r.status == "ok" && it->second->status == "ok" && it->second->h > r.h) {
+      const Row& p = *it->second;
+      const double ratio = std::log(p.h / r.h);
+      if (p.error_l2 > 0 && r.error_l2 > 0) r.order_l2 = std::log(p.error_l2 / r.error_l2) / ratio;
+      if (p.error_max > 0 && r.error_max > 0) r.order_max = std::log(p.error_max / r.error_max) / ratio;
+    }
+    if (r.status == "ok") previous[r.solver] = &r;
+  }
+}
+
+namespace {
+
+std::string number_or_empty(double v) { return v < 0 ? "" : csv_number(v); }
+std::string order_or_empty(double v) { return std::isnan(v) ? "" : csv_number(v); }
+
+}  // namespace
+
+nlohmann::json rows_json(const std::vector<Row>& rows) {
+  nlohmann::json list = nlohmann::json::array();
+  const auto known = [](double v) { return v < 0 ? nlohmann::json() : nlohmann::json(v); };
+  const auto order = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  for (const Row& r : rows)
+    list.push_back({{"level", r.level},
+                    {"mesh", r.mesh},
+                    {"solver", r.solver},
+                    {"status", r.status},
+                    {"h", r.h},
+                    {"vertices", r.vertices},
+                    {"dofs", r.dofs},
+                    {"seconds", {{"build", r.build_s}, {"factor", r.factor_s}, {"solve", r.solve_s}, {"total", r.total_s}}},
+                    {"error", {{"l2", known(r.error_l2)}, {"max", known(r.error_max)},
+                               {"relative_l2", known(r.relative_l2)}, {"relative_max", known(r.relative_max)}}},
+                    {"order", {{"l2", order(r.order_l2)}, {"max", order(r.order_max)}}},
+                    {"iterations", r.iterations},
+                    {"residual", r.residual},
+                    {"note", r.note}});
+  return list;
+}
+
+void print_rows(const std::vector<Row>& rows, const std::string& error_name) {
+  std::cout << "  level  solver        dofs        h          build_s   factor_s  solve_s   " << std::left
+            << std::setw(11) << error_name << std::setw(11) << "rel_max" << "order  status\n";
+  for (const Row& r : rows) {
+    std::ostringstream line;
+    line << std::left << "  " << std::setw(7) << r.level << std::setw(14) << r.solver << std::setw(12) << r.dofs
+         << std::setprecision(3) << std::setw(11) << r.h << std::setw(10) << r.build_s << std::setw(10) << r.factor_s
+         << std::setw(10) << r.solve_s;
+    const auto cell = [&](double v) {
+      std::ostringstream c;
+      if (v < 0) c << "-";
+      else c << std::setprecision(3) << v;
+      line << std::setw(11) << c.str();
+    };
+    cell(r.relative_l2);
+    cell(r.relative_max);
+    std::ostringstream order;
+    if (std::isnan(r.order_l2)) order << "-";
+    else order << std::fixed << std::setprecision(2) << r.order_l2;
+    line << std::setw(7) << order.str() << r.status;
+    if (!r.note.empty()) line << "  " << r.note;
+    std::cout << line.str() << "\n";
+  }
+}
+
+void write_outputs(const Options& o, const std::string& problem, const std::vector<Row>& rows,
+                   const std::string& error_name) {
+  if (!o.csv.empty()) {
+    CsvTable table({"problem", "mesh", "level", "h", "vertices", "dofs", "solver", "status", "build_s", "factor_s",
+                    "solve_s", "total_s", "error_l2", "error_max", "relative_l2", "relative_max", "order_l2",
+                    "order_max", "iterations", "residual", "note"});
+    for (const Row& r : rows)
+      table.add_row({problem, r.mesh, csv_number(r.level), csv_number(r.h), csv_number(r.vertices), csv_number(r.dofs),
+                     r.solver, r.status, csv_number(r.build_s), csv_number(r.factor_s), csv_number(r.solve_s),
+                     csv_number(r.total_s), number_or_empty(r.error_l2), number_or_empty(r.error_max),
+                     number_or_empty(r.relative_l2), number_or_empty(r.relative_max), order_or_empty(r.order_l2),
+                     order_or_empty(r.order_max), csv_number(r.iterations), csv_number(r.residual), r.note});
+    write_text_file(o.csv, table.str());
+  }
+  if (!o.plot.empty()) {
+    std::vector<PlotSeries> series;
+    std::map<std::string, std::size_t> index;
+    for (const Row& r : rows) {
+      if (r.status != "ok") continue;
+      auto [it, inserted] = index.emplace(r.solver, series.size());
+      if (inserted) series.push_back({r.solver, {}, {}});
+      series[it->second].x.push_back(r.total_s);
+      series[it->second].y.push_back(r.relative_l2);
+    }
+    const std::string mesh = rows.empty() ? "" : rows.front().mesh;
+    write_text_file(o.plot, loglog_svg(series, {"dec harmonic " + problem + ": " + error_name + " against run time (" +
+                                                    mesh + " and refinements)",
+                                                "total run time (s): build + factor + solve",
+                                                error_name + " (relative)"}));
+  }
+}
+
+}  // namespace dec::cli::harmonic

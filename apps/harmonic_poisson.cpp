@@ -1,0 +1,518 @@
+// `dec harmonic poisson` and `dec harmonic laplace` (docs/harmonic.md).
+//
+// Poisson: −∇²u = f as the DEC system d0ᵀ ⋆1 d0 u = ⋆0 f (Δ0 = δ1 d0 =
+// −∇², positive; DEC paper §6), u = g on every boundary vertex, by
+// elimination. The default manufactured solution, on the mesh's bounding
+// box mapped to [0,1]^N axis by axis (ξ), is
+//     u = e^{ξ1} sin(πξ2) (ξ3 − ξ3²)     (N = 3),   e^{ξ1} sin(πξ2)   (N = 2),
+// not an eigenfunction of the discrete operator (sin πx sin πy sin πz is
+// one on the boxes, and makes CG stop after one step), with the consistent
+// load f = −Σ_i ∂²u/∂ξ_i² / L_i². Because the solution lives on the
+// normalised box, a mesh scaled or translated has the same relative errors.
+//
+// Laplace: the same operator with f = 0 and u = value on boundary parts
+// chosen by the mesh's labels or by a coordinate rule; natural (zero-flux)
+// conditions elsewhere. A layered coefficient κ enters as the weighted
+// star ⋆1^κ (Geometry::weighted_hodge_star).
+//
+// --star galerkin replaces ⋆1 by the Whitney mass matrix M1 (then
+// d0ᵀ M1 d0 is the P1 stiffness) and ⋆0 f by M0 f.
+
+#include "harmonic.hpp"
+#include "report.hpp"
+
+#include <dec/error.hpp>
+#include <dec/geometry.hpp>
+#include <dec/solvers/dirichlet.hpp>
+#include <dec/whitney.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace dec::cli::harmonic {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// The bounding box, per axis; the axes of nonzero extent are the ones the
+// manufactured solution uses.
+struct Box {
+  Eigen::VectorXd lower, extent;
+  std::vector<int> axes;
+  explicit Box(const PositionMatrix& P) {
+    lower = P.colwise().minCoeff().transpose();
+    extent = P.colwise().maxCoeff().transpose() - lower;
+    const double largest = extent.maxCoeff();
+    for (Index c = 0; c < extent.size(); ++c)
+      if (extent[c] > 1e-12 * largest) axes.push_back(static_cast<int>(c));
+  }
+  double xi(const PositionMatrix& P, Index v, int i) const {
+    const int c = axes[i];
+    return (P(v, c) - lower[c]) / extent[c];
+  }
+};
+
+struct Manufactured {
+  const Box& box;
+  int dimension;
+  double u(const PositionMatrix& P, Index v) const {
+    const double x = box.xi(P, v, 0), y = box.xi(P, v, 1);
+    const double base = std::exp(x) * std::sin(pi * y);
+    return dimension == 3 ? base * (box.xi(P, v, 2) - std::pow(box.xi(P, v, 2), 2)) : base;
+  }
+  double f(const PositionMatrix& P, Index v) const {
+    const double x = box.xi(P, v, 0), y = box.xi(P, v, 1);
+    const double base = std::exp(x) * std::sin(pi * y);
+    const double L1 = box.extent[box.axes[0]], L2 = box.extent[box.axes[1]];
+    if (dimension == 2) return -base / (L1 * L1) + pi * pi * base / (L2 * L2);
+    const double z = box.xi(P, v, 2), L3 = box.extent[box.axes[2]];
+    const double U = base * (z - z * z);
+    return -U / (L1 * L1) + pi * pi * U / (L2 * L2) + 2 * base / (L3 * L3);
+  }
+};
+
+// One value per vertex row of the mesh file, whitespace separated.
+Eigen::VectorXd read_values(const std::string& path, const Mesh& mesh, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the " + what + " file");
+  std::vector<double> values;
+  std::string token;
+  while (in >> token) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != token.size() || !std::isfinite(v))
+      throw InputError(path + ": value " + std::to_string(values.size() + 1) + " of the " + what + " is '" + token +
+                       "', not a finite number");
+    values.push_back(v);
+  }
+  if (static_cast<Index>(values.size()) != mesh.vertices.rows())
+    throw InputError(path + ": " + std::to_string(values.size()) + " " + what + " values for the " +
+                     std::to_string(mesh.vertices.rows()) + " vertices of " + mesh.source +
+                     " (one value per vertex, in the file's vertex order)");
+  return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Index>(values.size()));
+}
+
+// Complex vertex ids of the mesh rows (−1: left out of the complex).
+std::vector<Index> complex_vertex_of_row(const SimplicialComplex& K, Index rows) {
+  std::vector<Index> of(static_cast<std::size_t>(rows), -1);
+  for (Index v = 0; v < K.num_vertices(); ++v) of[K.input_vertex()[v]] = v;
+  return of;
+}
+
+// A Dirichlet part: its vertices and value.
+struct Part {
+  std::string spec;
+  std::vector<Index> vertices;
+  double value = 0;
+};
+
+std::string label_summary(const Mesh& mesh, int n) {
+  std::map<std::pair<int, int>, Index> counts;
+  for (const LabelBlock& b : mesh.label_blocks)
+    for (Index i = 0; i < b.labels.size(); ++i) ++counts[{b.dimension, b.labels[i]}];
+  std::ostringstream out;
+  bool any = false;
+  for (const auto& [key, count] : counts) {
+    if (key.first != n - 1) continue;
+    out << (any ? ", " : "") << "label:" << key.second;
+    auto name = mesh.label_names.find(key);
+    if (name != mesh.label_names.end()) out << " (name:" << name->second << ")";
+    out << " " << count << " elements";
+    any = true;
+  }
+  return any ? out.str() : "none";
+}
+
+Part parse_part(const std::string& spec, const Mesh& mesh, const SimplicialComplex& K, const Box& box) {
+  const auto eq = spec.rfind('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--dirichlet " + spec + ": expected PART=VALUE, e.g. zmin=0, label:3=1, name:inlet=1, boundary=0");
+  Part part;
+  part.spec = spec;
+  const std::string where = spec.substr(0, eq), value = spec.substr(eq + 1);
+  try {
+    std::size_t used = 0;
+    part.value = std::stod(value, &used);
+    if (used != value.size() || !std::isfinite(part.value)) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw InputError("--dirichlet " + spec + ": the value '" + value + "' is not a finite number");
+  }
+  const int n = K.dimension();
+  const auto& boundary = K.on_boundary(0);
+  static const std::vector<std::string> planes{"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+  const auto plane = std::find(planes.begin(), planes.end(), where);
+  if (plane != planes.end()) {
+    const int axis = static_cast<int>(plane - planes.begin()) / 2;
+    const bool upper = (plane - planes.begin()) % 2;
+    if (axis >= K.ambient_dimension()) throw InputError("--dirichlet " + spec + ": the mesh has no " + "xyz"[axis] + std::string(" coordinate"));
+    const double target = upper ? box.lower[axis] + box.extent[axis] : box.lower[axis];
+    const double tolerance = 1e-9 * box.extent.maxCoeff();
+    for (Index v = 0; v < K.num_vertices(); ++v)
+      if (boundary[v] && std::abs(K.positions()(v, axis) - target) <= tolerance) part.vertices.push_back(v);
+  } else if (where == "boundary") {
+    for (Index v = 0; v < K.num_vertices(); ++v)
+      if (boundary[v]) part.vertices.push_back(v);
+  } else if (where.rfind("label:", 0) == 0 || where.rfind("name:", 0) == 0) {
+    int label = 0;
+    if (where[0] == 'l') {
+      try {
+        std::size_t used = 0;
+        label = std::stoi(where.substr(6), &used);
+        if (used + 6 != where.size()) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        throw InputError("--dirichlet " + spec + ": label:N needs an integer N");
+      }
+    } else {
+      bool found = false;
+      for (const auto& [key, name] : mesh.label_names)
+        if (key.first == n - 1 && name == where.substr(5)) label = key.second, found = true;
+      if (!found)
+        throw InputError("--dirichlet " + spec + ": " + mesh.source + " names no boundary group '" + where.substr(5) +
+                         "'; its boundary labels: " + label_summary(mesh, n));
+    }
+    const std::vector<Index> of = complex_vertex_of_row(K, mesh.vertices.rows());
+    std::vector<char> in(static_cast<std::size_t>(K.num_vertices()), 0);
+    for (const LabelBlock& b : mesh.label_blocks) {
+      if (b.dimension != n - 1) continue;
+      for (Index i = 0; i < b.labels.size(); ++i)
+        if (b.labels[i] == label)
+          for (Index c = 0; c < b.simplices.cols(); ++c)
+            if (of[b.simplices(i, c)] >= 0) in[of[b.simplices(i, c)]] = 1;
+    }
+    for (Index v = 0; v < K.num_vertices(); ++v)
+      if (in[v]) part.vertices.push_back(v);
+  } else {
+    throw InputError("--dirichlet " + spec + ": unknown part '" + where +
+                     "' (xmin, xmax, ymin, ymax, zmin, zmax, boundary, label:N, name:NAME)");
+  }
+  if (part.vertices.empty())
+    throw InputError("--dirichlet " + spec + ": no vertex of " + mesh.source + " is in '" + where +
+                     "'; its boundary labels: " + label_summary(mesh, n));
+  return part;
+}
+
+// Barycentric lumped volumes (1/(n+1)) Σ_{t ∋ v} |t|: positive on every
+// mesh, so the vertex L² norm is the same for both stars.
+Eigen::VectorXd lumped_volumes(const Geometry& G) {
+  const SimplicialComplex& K = G.complex();
+  const int n = K.dimension();
+  const Eigen::VectorXd& vol = G.volume(n);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(K.num_vertices());
+  const IndexMatrixView top = K.simplices(n);
+  for (Index t = 0; t < top.rows(); ++t)
+    for (int i = 0; i <= n; ++i) w[top(t, i)] += vol[t] / (n + 1);
+  return w;
+}
+
+solvers::SolverOptions solver_options(const std::string& name) {
+  solvers::SolverOptions s;
+  if (name == "cg-ic") {
+    s.method = solvers::Method::cg;
+    s.preconditioner = solvers::Preconditioner::incomplete_cholesky;
+  } else {
+    s.method = solvers::method_from_name(name);
+  }
+  return s;
+}
+
+// Poisson with the manufactured solution on one built-in box, automatic
+// solver: relative vertex L² error and the seconds of build + factor + solve.
+struct BoxSolve {
+  double relative_l2 = 0, seconds = 0, residual = 0;
+  std::string method;
+  Index unknowns = 0;
+};
+
+BoxSolve solve_box(int n, CubeSplit split) {
+  const auto start = std::chrono::steady_clock::now();
+  const Mesh mesh = box(n, split);
+  const SimplicialComplex K = mesh.complex();
+  const Geometry G(K);
+  const Box bbox(K.positions());
+  const Manufactured m{bbox, 3};
+  Eigen::VectorXd u(K.num_vertices()), f(K.num_vertices());
+  for (Index v = 0; v < K.num_vertices(); ++v) u[v] = m.u(K.positions(), v), f[v] = m.f(K.positions(), v);
+  std::vector<Index> constrained;
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    if (K.on_boundary(0)[v]) constrained.push_back(v);
+  Eigen::VectorXd g(static_cast<Index>(constrained.size()));
+  for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = u[constrained[i]];
+  solvers::DirichletProblem problem(G.weak_laplacian(0), constrained);
+  const Eigen::VectorXd x = problem.solve(G.hodge_star(0).cwiseProduct(f), g);
+  BoxSolve r;
+  r.seconds = seconds_since(start);
+  const Eigen::VectorXd w = lumped_volumes(G);
+  r.relative_l2 = std::sqrt((x - u).cwiseAbs2().dot(w) / u.cwiseAbs2().dot(w));
+  r.residual = problem.report().relative_residual;
+  r.method = solvers::to_string(problem.report().method);
+  r.unknowns = problem.report().rows;
+  return r;
+}
+
+}  // namespace
+
+Check demo_poisson(int n, CubeSplit split, nlohmann::json& json) {
+  const BoxSolve coarse = solve_box(n, split), fine = solve_box(2 * n, split);
+  const double order = std::log2(coarse.relative_l2 / fine.relative_l2);
+  std::ostringstream d;
+  d << "u = e^x sin(pi y)(z - z^2): relative L2 error " << coarse.relative_l2 << " on n = " << n << " ("
+    << coarse.unknowns << " unknowns, " << coarse.method << ", " << coarse.seconds << " s), " << fine.relative_l2
+    << " on n = " << 2 * n << " (" << fine.unknowns << " unknowns, " << fine.method << ", " << fine.seconds
+    << " s): order " << order;
+  const auto run = [](const BoxSolve& r, int size) {
+    return nlohmann::json{{"n", size},           {"unknowns", r.unknowns},   {"solver", r.method},
+                          {"relative_l2", r.relative_l2}, {"seconds", r.seconds}, {"residual", r.residual}};
+  };
+  json = {{"problem", "poisson"}, {"runs", {run(coarse, n), run(fine, 2 * n)}}, {"order_l2", order}};
+  return {"Poisson -lap u = f converges at order 2 (>= 1.8) on the box and its refinement",
+          order >= 1.8 && coarse.residual <= 1e-8 && fine.residual <= 1e-8, d.str()};
+}
+
+int run_poisson(const Options& o, bool laplace) {
+  const std::string problem = laplace ? "laplace" : "poisson";
+  const bool from_file = !o.input.path.empty();
+  std::optional<Mesh> file_mesh;
+  if (from_file) file_mesh = load_mesh(o.input, o.json);
+  const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file || laplace ? 0 : 3));
+  const bool files = o.source != "manufactured" || o.boundary_data != "manufactured";
+  if (files && levels > 1) throw InputError("--source/--boundary-data files hold values of the mesh as read: not with --refine");
+  if (o.star != "diagonal" && o.star != "galerkin") throw InputError("--star must be diagonal or galerkin");
+  const bool galerkin = o.star == "galerkin";
+  const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "cg", "cg-ic", "ldlt", "spqr"});
+  for (const std::string& s : names) solver_options(s);  // unknown names fail before any work
+  const bool default_laplace = laplace && o.dirichlet.empty() && !from_file;
+  if (laplace && o.dirichlet.empty() && from_file) {
+    const SimplicialComplex K = file_mesh->complex();
+    throw InputError("laplace on " + o.input.path +
+                     " needs --dirichlet PART=VALUE (xmin..zmax, boundary, label:N, name:NAME); its boundary labels: " +
+                     label_summary(*file_mesh, K.dimension()));
+  }
+  if (o.coefficient != "none" && o.coefficient != "layered") throw InputError("--coefficient must be none or layered");
+  if (!(o.contrast > 0) || !std::isfinite(o.contrast)) throw InputError("--contrast must be positive and finite");
+
+  std::vector<Row> rows;
+  std::vector<Check> checks;
+  Progress progress(problem, levels * static_cast<int>(names.size()), !o.quiet);
+  std::string solution;
+  for (int level = 0; level < levels; ++level) {
+    const auto start = std::chrono::steady_clock::now();
+    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, problem);
+    const SimplicialComplex K = mesh.complex();
+    const int n = K.dimension();
+    if (n < 1) throw InputError(mesh.source + ": a " + problem + " problem needs edges");
+    const Box box(K.positions());
+    const Geometry G(K);
+
+    // Material: κ = 1 below the middle of the box in its last axis,
+    // `contrast` above (layers aligned with the built-in boxes' planes).
+    std::optional<Eigen::VectorXd> kappa;
+    if (o.coefficient == "layered") {
+      kappa = Eigen::VectorXd::Ones(K.num_top_simplices());
+      const IndexMatrixView top = K.simplices(n);
+      const int axis = box.axes.back();
+      for (Index t = 0; t < top.rows(); ++t) {
+        double c = 0;
+        for (int i = 0; i <= n; ++i) c += K.positions()(top(t, i), axis) / (n + 1);
+        if ((c - box.lower[axis]) / box.extent[axis] > 0.5) (*kappa)[t] = o.contrast;
+      }
+    }
+    const SparseMatrix d0 = K.coboundary(0);
+    SparseMatrix A;
+    if (galerkin) A = kappa ? SparseMatrix(d0.transpose() * whitney_mass_matrix(G, 1, *kappa) * d0) : p1_stiffness(G);
+    else if (kappa) A = d0.transpose() * G.weighted_hodge_star(1, *kappa).asDiagonal() * d0;
+    else A = G.weak_laplacian(0);
+
+    // Boundary vertices, data, load, and the exact solution when known.
+    std::vector<Index> constrained;
+    Eigen::VectorXd g, b = Eigen::VectorXd::Zero(K.num_vertices());
+    std::optional<Eigen::VectorXd> exact;
+    if (!laplace) {
+      if (box.axes.size() != static_cast<std::size_t>(n) && !files)
+        throw InputError(mesh.source + ": the manufactured solution needs a flat mesh (a " + std::to_string(n) +
+                         "-dimensional mesh spanning " + std::to_string(box.axes.size()) +
+                         " axes is curved): give --source FILE and --boundary-data FILE");
+      if (n != 2 && n != 3 && !files) throw InputError(mesh.source + ": the manufactured solution is for 2D and 3D meshes");
+      const auto& on_boundary = K.on_boundary(0);
+      for (Index v = 0; v < K.num_vertices(); ++v)
+        if (on_boundary[v]) constrained.push_back(v);
+      if (constrained.empty())
+        throw InputError(mesh.source + ": the mesh has no boundary, and poisson puts Dirichlet data u = g on every "
+                                       "boundary vertex (a closed surface has none)");
+      const Manufactured m{box, n};
+      Eigen::VectorXd f(K.num_vertices()), u(K.num_vertices());
+      if (o.source == "manufactured" || o.boundary_data == "manufactured")
+        for (Index v = 0; v < K.num_vertices(); ++v) f[v] = m.f(K.positions(), v), u[v] = m.u(K.positions(), v);
+      const auto per_vertex = [&](const std::string& spec, const std::string& what) {
+        if (spec == "zero") return Eigen::VectorXd(Eigen::VectorXd::Zero(K.num_vertices()));
+        if (spec == "one") return Eigen::VectorXd(Eigen::VectorXd::Ones(K.num_vertices()));
+        const Eigen::VectorXd rowsv = read_values(spec, mesh, what);
+        Eigen::VectorXd out(K.num_vertices());
+        for (Index v = 0; v < K.num_vertices(); ++v) out[v] = rowsv[K.input_vertex()[v]];
+        return out;
+      };
+      if (o.source != "manufactured") f = per_vertex(o.source, "source");
+      if (o.boundary_data != "manufactured") u = per_vertex(o.boundary_data, "boundary data");
+      b = galerkin ? Eigen::VectorXd(whitney_mass_matrix(G, 0) * f) : Eigen::VectorXd(G.hodge_star(0).cwiseProduct(f));
+      g.resize(static_cast<Index>(constrained.size()));
+      for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = u[constrained[i]];
+      if (!files) exact = u;
+      solution = files ? "source " + o.source + ", boundary data " + o.boundary_data
+                       : (n == 3 ? "u = e^x sin(pi y) (z - z^2)" : "u = e^x sin(pi y)") +
+                             std::string(" on the bounding box mapped to the unit box");
+    } else {
+      std::vector<std::string> specs = o.dirichlet;
+      if (default_laplace) specs = {"zmin=0", "zmax=1"};
+      if (default_laplace && n != 3) specs = {"xmin=0", "xmax=1"};
+      std::vector<double> value(static_cast<std::size_t>(K.num_vertices()), 0);
+      std::vector<char> set(static_cast<std::size_t>(K.num_vertices()), 0);
+      for (const std::string& s : specs) {
+        const Part part = parse_part(s, mesh, K, box);
+        for (Index v : part.vertices) value[v] = part.value, set[v] = 1;  // the last part listed wins
+      }
+      for (Index v = 0; v < K.num_vertices(); ++v)
+        if (set[v]) constrained.push_back(v);
+      g.resize(static_cast<Index>(constrained.size()));
+      for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = value[constrained[i]];
+      if (default_laplace) {
+        // Piecewise linear in the normalised last axis ζ, flux κu' continuous:
+        // u = q ζ (ζ ≤ ½), q(½ + (ζ − ½)/c) above, q = 2/(1 + 1/c).
+        const double c = kappa ? o.contrast : 1.0, q = 2 / (1 + 1 / c);
+        const int axis = static_cast<int>(box.axes.size()) - 1;
+        exact = Eigen::VectorXd(K.num_vertices());
+        for (Index v = 0; v < K.num_vertices(); ++v) {
+          const double z = box.xi(K.positions(), v, n == 3 ? axis : 0);
+          (*exact)[v] = z <= 0.5 ? q * z : q * (0.5 + (z - 0.5) / c);
+        }
+      }
+      solution = default_laplace ? std::string(kappa ? "piecewise linear across the layers" : "u linear")
+                                 : "harmonic with the given Dirichlet parts, zero flux elsewhere";
+    }
+    const double build = seconds_since(start);
+    const Eigen::VectorXd weights = lumped_volumes(G);
+    const double h = longest_edge(K);
+
+    for (const std::string& name : names) {
+      progress.step(mesh.source + " (" + std::to_string(K.num_vertices()) + " vertices), " + name);
+      Row row;
+      row.problem = problem;
+      row.mesh = mesh.source;
+      row.solver = name;
+      row.level = level;
+      row.h = h;
+      row.vertices = K.num_vertices();
+      row.dofs = K.num_vertices() - static_cast<long long>(constrained.size());
+      row.build_s = build;
+      try {
+        solvers::DirichletOptions d;
+        d.solver = solver_options(name);
+        const auto factor_start = std::chrono::steady_clock::now();
+        solvers::DirichletProblem dirichlet(A, constrained, d);
+        row.factor_s = seconds_since(factor_start);
+        const auto solve_start = std::chrono::steady_clock::now();
+        const Eigen::VectorXd x = dirichlet.solve(b, g);
+        row.solve_s = seconds_since(solve_start);
+        row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
+        row.iterations = dirichlet.report().iterations;
+        row.residual = dirichlet.report().relative_residual;
+        if (exact) {
+          const Eigen::VectorXd e = x - *exact;
+          row.error_l2 = std::sqrt(e.cwiseAbs2().dot(weights));
+          row.error_max = e.cwiseAbs().maxCoeff();
+          const double norm_l2 = std::sqrt(exact->cwiseAbs2().dot(weights)), norm_max = exact->cwiseAbs().maxCoeff();
+          row.relative_l2 = norm_l2 > 0 ? row.error_l2 / norm_l2 : row.error_l2;
+          row.relative_max = norm_max > 0 ? row.error_max / norm_max : row.error_max;
+        } else {
+          // No exact solution: the discrete maximum principle (holds when
+          // the stiffness is an M-matrix, e.g. non-negative stars).
+          const double lo = g.size() ? g.minCoeff() : 0, hi = g.size() ? g.maxCoeff() : 0;
+          const double over = std::max(x.maxCoeff() - hi, lo - x.minCoeff());
+          std::ostringstream note;
+          note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "], data in [" << lo << ", " << hi << "]";
+          if (over > 1e-12 * std::max(1.0, hi - lo)) note << ": outside the data by " << over;
+          row.note = note.str();
+        }
+      } catch (const solvers::SolverError& e) {
+        row.status = "failed";
+        row.note = e.what();
+      }
+      row.total_s = row.build_s + row.factor_s + row.solve_s;
+      rows.push_back(row);
+    }
+  }
+  progress.done();
+  fill_orders(rows);
+
+  // Checks: every solve succeeded with a small residual; the observed
+  // order over the sequence; round-off reproduction where it must hold.
+  bool all_ok = true;
+  double worst_residual = 0;
+  for (const Row& r : rows) {
+    all_ok = all_ok && r.status == "ok";
+    worst_residual = std::max(worst_residual, r.residual);
+  }
+  std::ostringstream residual;
+  residual << "largest relative residual " << worst_residual;
+  checks.push_back({"every solve succeeded with relative residual <= 1e-8", all_ok && worst_residual <= 1e-8, residual.str()});
+  nlohmann::json orders = nlohmann::json::object();
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> per_solver;
+  for (const Row& r : rows)
+    if (r.status == "ok" && r.relative_l2 >= 0) {
+      per_solver[r.solver].first.push_back(r.h);
+      per_solver[r.solver].second.push_back(r.relative_l2);
+    }
+  const bool round_off_case = default_laplace && o.jitter == 0 && !galerkin;
+  for (const auto& [solver, data] : per_solver) {
+    const auto order = fitted_order(data.first, data.second);
+    orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
+    if (!laplace && data.first.size() >= 3 && order) {
+      std::ostringstream d;
+      d << "fitted over " << data.first.size() << " meshes: " << *order;
+      checks.push_back({"observed L2 order of " + solver + " is about 2 (>= 1.8)", *order >= 1.8, d.str()});
+    }
+  }
+  if (default_laplace) {
+    double worst = 0;
+    for (const Row& r : rows)
+      if (r.status == "ok") worst = std::max(worst, r.relative_max);
+    std::ostringstream d;
+    d << "largest relative max error " << worst;
+    if (round_off_case)
+      checks.push_back({std::string("the ") + (o.coefficient == "layered" ? "piecewise-linear layered" : "linear") +
+                            " solution is reproduced to round-off (<= 1e-8)",
+                        worst <= 1e-8, d.str()});
+  }
+  bool passed = true;
+  for (const Check& c : checks) passed = passed && c.passed;
+
+  write_outputs(o, problem, rows, "L2 error");
+  if (o.json) {
+    nlohmann::json doc{{"schema", schema},       {"command", "harmonic"}, {"problem", problem},
+                       {"mesh", rows.front().mesh}, {"star", o.star},        {"coefficient", o.coefficient},
+                       {"solution", solution},   {"runs", rows_json(rows)}, {"order_l2", orders},
+                       {"checks", to_json(checks)}, {"passed", passed}};
+    if (o.coefficient == "layered") doc["contrast"] = o.contrast;
+    if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
+    print_json(doc);
+  } else {
+    std::cout << "dec harmonic " << problem << ": " << (laplace ? "div(k grad u) = 0" : "-lap u = f") << ", "
+              << solution << "; star " << o.star;
+    if (o.coefficient == "layered") std::cout << ", layered coefficient, contrast " << o.contrast;
+    std::cout << "\n";
+    print_rows(rows, "rel_L2");
+    for (const auto& [solver, order] : orders.items())
+      if (!order.is_null() && !laplace) std::cout << "  fitted L2 order, " << solver << ": " << order.get<double>() << "\n";
+    print_checks(checks);
+  }
+  return passed ? 0 : 1;
+}
+
+}  // namespace dec::cli::harmonic

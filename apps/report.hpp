@@ -1,0 +1,136 @@
+#pragma once
+// Reports of the demo applications (`dec harmonic ...`): the CSV rows of a
+// refinement sequence, a log-log work-precision diagram (error against
+// run time, one curve per solver) as an SVG file written here rather than
+// by an external plotting tool, and a progress line on the terminal.
+// Standard library only, so that the output does not depend on what is
+// installed where the demo runs.
+
+#include <cstddef>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace dec::cli {
+
+// --- Log-log plot ------------------------------------------------------
+
+/// One curve of a plot: `x[i]`, `y[i]` is its i-th point. The points need
+/// not be sorted (they are drawn in increasing x). `x` and `y` must have
+/// the same size.
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+};
+
+/// Title, axis labels and the image size in pixels (SVG user units).
+struct PlotOptions {
+  std::string title, x_label, y_label;
+  int width = 720, height = 480;
+};
+
+/// A complete standalone SVG 1.1 document plotting `series` on log10 axes
+/// in x and y. Each axis spans the data plus a small margin (no marker on
+/// the frame), out to whole or half decades and at least one decade, so a
+/// single point gets one decade around it; grid lines and "10^k" labels
+/// mark the decades (thinned to every 2nd, 5th, 10th, ... when there are
+/// too many to read). Each series with at least one drawable point gets a
+/// polyline and point markers (colour from the Okabe-Ito palette and
+/// marker shape by series index); every series gets a legend entry.
+/// Points with a non-positive or non-finite coordinate cannot be placed on
+/// log axes: they are left out and a note in the image says how many.
+/// Without a single drawable point the image says "no data to plot".
+/// All text is XML-escaped; the output is a function of the input only
+/// (locale-independent number formatting).
+/// Throws dec::InputError if a series' x and y differ in size or the image
+/// is too small to hold the axes (below 200 x 150).
+std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions& options);
+
+/// Writes `text` to `path` as is (binary mode: '\n' stays '\n'), replacing
+/// the file. Throws dec::FileError (a dec::InputError) "cannot write PATH:
+/// REASON" when the file cannot be opened or the write fails.
+void write_text_file(const std::string& path, const std::string& text);
+
+// --- CSV ---------------------------------------------------------------
+
+/// A table written as CSV (RFC 4180): the header line, then one line per
+/// row, each ended by '\n'. A field containing a comma, a double quote, CR
+/// or LF is enclosed in double quotes with its quotes doubled; so is an
+/// empty field in a one-column table, which would otherwise be a blank
+/// line that readers skip.
+class CsvTable {
+ public:
+  /// The header; throws dec::InputError if `columns` is empty.
+  explicit CsvTable(std::vector<std::string> columns);
+
+  /// Appends one row; throws dec::InputError if it does not have one cell
+  /// per column (the message gives both counts and the row number).
+  void add_row(std::vector<std::string> cells);
+
+  /// The whole table as CSV text.
+  std::string str() const;
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// The number of rows added (the header is not a row).
+  std::size_t rows() const { return rows_.size(); }
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+/// `v` with 17 significant digits, "C" locale ("0.10000000000000001",
+/// "1e-300"), so that reading it back gives `v` exactly (std::stod does,
+/// except that it throws out_of_range on subnormals; std::strtod reads
+/// those too); "nan", "inf" or "-inf" when `v` is not finite.
+std::string csv_number(double v);
+/// `v` in decimal.
+std::string csv_number(long long v);
+std::string csv_number(unsigned long long v);
+
+/// Any other integer type (int, std::size_t, Index, ...) in decimal: without
+/// this, csv_number(3) would be ambiguous between double and long long.
+/// bool is excluded on purpose: a flag is not a number.
+template <class Integer,
+          std::enable_if_t<std::is_integral_v<Integer> && !std::is_same_v<Integer, bool>, int> = 0>
+std::string csv_number(Integer v) {
+  if constexpr (std::is_signed_v<Integer>) {
+    return csv_number(static_cast<long long>(v));
+  } else {
+    return csv_number(static_cast<unsigned long long>(v));
+  }
+}
+
+// --- Progress ----------------------------------------------------------
+
+/// Progress of a sequence of `total` steps on std::cerr, as
+/// "[3/7] task: what". On a terminal (isatty(2)) it is one line rewritten
+/// in place with '\r' and erased by done(), so that it leaves no trace;
+/// otherwise (a log file, CI) each step is one line. Disabled (e.g. under
+/// --json or --quiet), it writes nothing. Nothing else should write to
+/// std::cerr between steps on a terminal, or it lands on the progress line.
+class Progress {
+ public:
+  /// `total` <= 0 means unknown: steps are shown as "[3] task: what".
+  Progress(std::string task, int total, bool enabled);
+  /// Calls done(): an exception that unwinds past the progress does not
+  /// leave a half line for its error message to be appended to.
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  /// Counts one step and shows it.
+  void step(const std::string& what);
+  /// Erases the line on a terminal; nothing otherwise. Idempotent.
+  void done();
+
+ private:
+  std::string task_;
+  int total_;
+  int count_ = 0;
+  bool enabled_;
+  bool terminal_;
+  std::size_t shown_width_ = 0;  // of the line on the terminal; 0: none
+};
+
+}  // namespace dec::cli
