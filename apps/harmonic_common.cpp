@@ -62,7 +62,7 @@ Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level, const std::s
     mesh = icosphere((o.n > 0 ? o.n : 2) + level);
   } else if (problem == "hodge") {
     const int m = (o.n > 0 ? o.n : 24) << level;
-    mesh = torus_surface(m, m / 2);
+    mesh = torus_surface_staggered(m, m / 2);
   } else {
     mesh = box((o.n > 0 ? o.n : 4) << level, parse_cube_split(o.split));
   }

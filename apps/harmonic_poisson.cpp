@@ -301,6 +301,7 @@ int run_poisson(const Options& o, bool laplace) {
 
   std::vector<Row> rows;
   std::vector<Check> checks;
+  std::vector<std::string> warnings;  // printed after the progress line is gone
   Progress progress(problem, levels * static_cast<int>(names.size()), !o.quiet);
   std::string solution;
   for (int level = 0; level < levels; ++level) {
@@ -398,6 +399,20 @@ int run_poisson(const Options& o, bool laplace) {
     }
     const double build = seconds_since(start);
     const Eigen::VectorXd weights = lumped_volumes(G);
+    // What the circumcentric ⋆1 looks like here (the diagonal star's
+    // behaviour depends on it; the Galerkin star does not).
+    std::string star_note;
+    if (!galerkin) {
+      const StarReport s1 = G.star_report(1);
+      if (s1.negative > 0 || s1.zero > 0)
+        star_note = "star1: " + std::to_string(s1.negative) + " negative, " + std::to_string(s1.zero) + " zero of " +
+                    std::to_string(K.num_simplices(1));
+      if (s1.negative > 0)
+        warnings.push_back(mesh.source + ": star1 has " + std::to_string(s1.negative) + " negative entries of " +
+                           std::to_string(K.num_simplices(1)) +
+                           " (not Delaunay): d0^T star1 d0 may be indefinite, and its error is not controlled on "
+                           "such meshes; --star galerkin is the safe alternative (docs/harmonic.md)");
+    }
     const double h = longest_edge(K);
 
     for (const std::string& name : names) {
@@ -411,6 +426,7 @@ int run_poisson(const Options& o, bool laplace) {
       row.vertices = K.num_vertices();
       row.dofs = K.num_vertices() - static_cast<long long>(constrained.size());
       row.build_s = build;
+      row.note = star_note;
       try {
         solvers::DirichletOptions d;
         d.solver = solver_options(name);
@@ -438,17 +454,19 @@ int run_poisson(const Options& o, bool laplace) {
           std::ostringstream note;
           note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "], data in [" << lo << ", " << hi << "]";
           if (over > 1e-12 * std::max(1.0, hi - lo)) note << ": outside the data by " << over;
-          row.note = note.str();
+          row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
         }
       } catch (const solvers::SolverError& e) {
         row.status = "failed";
-        row.note = e.what();
+        row.note = e.what() + (star_note.empty() ? std::string() : "; " + star_note);
       }
       row.total_s = row.build_s + row.factor_s + row.solve_s;
       rows.push_back(row);
     }
   }
   progress.done();
+  if (!o.json)  // the JSON document lists them
+    for (const std::string& w : warnings) std::cerr << "dec: warning: " << w << "\n";
   fill_orders(rows);
 
   // Checks: every solve succeeded with a small residual; the observed
@@ -498,7 +516,8 @@ int run_poisson(const Options& o, bool laplace) {
     nlohmann::json doc{{"schema", schema},       {"command", "harmonic"}, {"problem", problem},
                        {"mesh", rows.front().mesh}, {"star", o.star},        {"coefficient", o.coefficient},
                        {"solution", solution},   {"runs", rows_json(rows)}, {"order_l2", orders},
-                       {"checks", to_json(checks)}, {"passed", passed}};
+                       {"checks", to_json(checks)}, {"passed", passed},
+                       {"warnings", warnings}};
     if (o.coefficient == "layered") doc["contrast"] = o.contrast;
     if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
     print_json(doc);

@@ -4,6 +4,7 @@
 // paper's structural claims where they can be checked.
 
 #include <dec/examples.hpp>
+#include <dec/geometry.hpp>
 #include <dec/generators.hpp>
 
 #include <Eigen/Geometry>
@@ -445,33 +446,51 @@ TEST(Icosphere, LevelZeroIsTheRegularIcosahedron) {
     EXPECT_NEAR((K.positions().row(e(i, 0)) - K.positions().row(e(i, 1))).norm(), edge, 1e-14);
 }
 
-TEST(TorusSurface, CountsEulerCharacteristicAndOutwardOrientation) {
-  for (auto [N, M] : {std::pair{3, 3}, std::pair{8, 4}, std::pair{64, 32}}) {
-    const double R = 1.0, r = 0.4;
-    const Mesh m = torus_surface(N, M, R, r);
-    SCOPED_TRACE(m.source);
-    const SimplicialComplex K = m.complex();
-    EXPECT_EQ(K.simplex_counts(), (std::vector<Index>{N * M, 3 * N * M, 2 * N * M}));
-    EXPECT_EQ(K.euler_characteristic(), 0);
-    EXPECT_FALSE(K.boundary_complex().has_value());
-    expect_oriented_pseudomanifold(m);
-    if (N * M <= 32) EXPECT_EQ(betti_numbers(K), (std::vector<Index>{1, 2, 1}));
-    // Each normal agrees with the smooth outward normal at its vertices
-    // (the direction from the nearest point of the core circle).
-    for (Index t = 0; t < m.simplices.rows(); ++t) {
-      Eigen::Vector3d x[3], outward = Eigen::Vector3d::Zero();
-      for (int i = 0; i < 3; ++i) {
-        x[i] = m.vertices.row(m.simplices(t, i));
-        const Eigen::Vector3d core = R * Eigen::Vector3d(x[i].x(), x[i].y(), 0).normalized();
-        outward += (x[i] - core).normalized();
-      }
-      ASSERT_GT((x[1] - x[0]).cross(x[2] - x[0]).dot(outward), 0) << "triangle " << t;
+void expect_torus(const Mesh& m, int N, int M, double R, double r) {
+  SCOPED_TRACE(m.source);
+  const SimplicialComplex K = m.complex();
+  EXPECT_EQ(K.simplex_counts(), (std::vector<Index>{N * M, 3 * N * M, 2 * N * M}));
+  EXPECT_EQ(K.euler_characteristic(), 0);
+  EXPECT_FALSE(K.boundary_complex().has_value());
+  expect_oriented_pseudomanifold(m);
+  if (N * M <= 32) EXPECT_EQ(betti_numbers(K), (std::vector<Index>{1, 2, 1}));
+  // Each normal agrees with the smooth outward normal at its vertices
+  // (the direction from the nearest point of the core circle).
+  for (Index t = 0; t < m.simplices.rows(); ++t) {
+    Eigen::Vector3d x[3], outward = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      x[i] = m.vertices.row(m.simplices(t, i));
+      const Eigen::Vector3d core = R * Eigen::Vector3d(x[i].x(), x[i].y(), 0).normalized();
+      outward += (x[i] - core).normalized();
     }
-    const double volume = enclosed_volume(m), exact = 2 * pi * pi * R * r * r;
-    EXPECT_GT(volume, 0);
-    EXPECT_LT(volume, exact);
-    if (N == 64) EXPECT_NEAR(volume, exact, 0.01 * exact);
+    ASSERT_GT((x[1] - x[0]).cross(x[2] - x[0]).dot(outward), 0) << "triangle " << t;
   }
+  const double volume = enclosed_volume(m), exact = 2 * pi * pi * R * r * r;
+  EXPECT_GT(volume, 0);
+  EXPECT_LT(volume, exact);
+  if (N == 64) EXPECT_NEAR(volume, exact, 0.01 * exact);
+}
+
+TEST(TorusSurface, CountsEulerCharacteristicAndOutwardOrientation) {
+  for (auto [N, M] : {std::pair{3, 3}, std::pair{8, 4}, std::pair{64, 32}}) expect_torus(torus_surface(N, M), N, M, 1.0, 0.4);
+  for (auto [N, M] : {std::pair{3, 4}, std::pair{8, 4}, std::pair{64, 32}})
+    expect_torus(torus_surface_staggered(N, M), N, M, 1.0, 0.4);
+}
+
+// The aligned grid's cells are cyclic trapezoids: ⋆1 vanishes on their
+// diagonals. Staggering the rings makes every triangle acute.
+TEST(TorusSurface, StaggeredRingsGiveAPositiveStar) {
+  for (auto [N, M] : {std::pair{24, 12}, std::pair{48, 24}, std::pair{96, 48}}) {
+    const SimplicialComplex aligned = torus_surface(N, M).complex(), staggered = torus_surface_staggered(N, M).complex();
+    EXPECT_EQ(Geometry(aligned).star_report(1).zero, N * M) << "one diagonal per cell";
+    const Geometry G(staggered);
+    const StarReport s = G.star_report(1);
+    EXPECT_EQ(s.zero, 0);
+    EXPECT_EQ(s.negative, 0);
+    EXPECT_GT(s.min_ratio, 0.05 * s.max_ratio) << "no near-zero entry, " << N << " x " << M;
+    EXPECT_TRUE(G.well_centered());
+  }
+  test::expect_input_error([] { torus_surface_staggered(8, 5); }, {"torus_surface_staggered", "even"});
 }
 
 TEST(Examples, BadParametersAreRefused) {

@@ -25,6 +25,7 @@ struct Sample {
 const std::vector<Sample> samples = {
     {"cube.mesh", 3, {1, 0, 0, 0}, false, 2},        {"ball.mesh", 3, {1, 0, 0, 0}, false, 2},
     {"solid-torus.mesh", 3, {1, 1, 0, 0}, false, 0}, {"hollow-ball.mesh", 3, {1, 0, 1, 0}, false, 4},
+    {"solid-torus-lloyd.mesh", 3, {1, 1, 0, 0}, false, 0}, {"hollow-ball-lloyd.mesh", 3, {1, 0, 1, 0}, false, 4},
     {"sphere.obj", 2, {1, 0, 1}, true, 0},           {"torus.ply", 2, {1, 2, 1}, true, 0},
     {"disk.off", 2, {1, 0, 0}, false, 0},
 };
@@ -45,6 +46,16 @@ TEST_P(SampleMesh, HasTheTopologyItsReadmeStates) {
   if (boundary) EXPECT_EQ(boundary->euler_characteristic(), s.boundary_euler);
   // Every element has positive volume (the geometry can be built).
   EXPECT_NO_THROW(dec::Geometry{K});
+  // The -lloyd meshes exist for the diagonal star: every ⋆1, ⋆2 entry
+  // positive, so that it is an inner product (meshes/README.md).
+  if (s.file.find("-lloyd") != std::string::npos) {
+    const dec::Geometry G(K);
+    for (int k = 1; k <= 2; ++k) {
+      const dec::StarReport r = G.star_report(k);
+      EXPECT_EQ(r.zero, 0) << "star " << k;
+      EXPECT_EQ(r.negative, 0) << "star " << k;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, SampleMesh, ::testing::ValuesIn(samples),

@@ -213,4 +213,45 @@ Mesh torus_surface(int n_major, int n_minor, double R, double r) {
   return make_mesh(std::move(x), t, source.str());
 }
 
+Mesh torus_surface_staggered(int n_major, int n_minor, double R, double r) {
+  if (n_major < 3 || n_minor < 4 || n_minor % 2) {
+    std::ostringstream msg;
+    msg << "torus_surface_staggered: needs n_major ≥ 3 and an even n_minor ≥ 4 (got " << n_major << ", " << n_minor
+        << ")";
+    throw InputError(msg.str());
+  }
+  if (!(r > 0) || !(r < R) || !std::isfinite(R)) {
+    std::ostringstream msg;
+    msg << "torus_surface_staggered: needs radii 0 < r < R (got R = " << R << ", r = " << r << ")";
+    throw InputError(msg.str());
+  }
+  const auto id = [n_minor](int i, int j) { return i * n_minor + j; };
+  PositionMatrix x(static_cast<Index>(n_major) * n_minor, 3);
+  for (int i = 0; i < n_major; ++i)
+    for (int j = 0; j < n_minor; ++j) {
+      // Odd rings are rotated by half a step in θ.
+      const double theta = 2 * pi * (i + 0.5 * (j % 2)) / n_major, phi = 2 * pi * j / n_minor;
+      x.row(id(i, j)) << (R + r * std::cos(phi)) * std::cos(theta), (R + r * std::cos(phi)) * std::sin(theta),
+          r * std::sin(phi);
+    }
+  // Between ring j and j+1 each θ step gives one triangle with its base on
+  // each ring; every one steps in θ before φ, so all are outward.
+  std::vector<std::vector<int>> t;
+  for (int i = 0; i < n_major; ++i)
+    for (int j = 0; j < n_minor; ++j) {
+      const int i1 = (i + 1) % n_major, j1 = (j + 1) % n_minor;
+      if (j % 2 == 0) {  // ring j+1 sits half a step ahead: (i, j+1) is above the base (i, j)–(i+1, j)
+        t.push_back({id(i, j), id(i1, j), id(i, j1)});
+        t.push_back({id(i1, j), id(i1, j1), id(i, j1)});
+      } else {  // ring j sits half a step ahead: (i+1, j+1) is below the base (i, j)–(i+1, j)
+        t.push_back({id(i, j), id(i1, j), id(i1, j1)});
+        t.push_back({id(i, j), id(i1, j1), id(i, j1)});
+      }
+    }
+  std::ostringstream source;
+  source << "torus_surface_staggered(n_major=" << n_major << ", n_minor=" << n_minor << ", R=" << R << ", r=" << r
+         << ")";
+  return make_mesh(std::move(x), t, source.str());
+}
+
 }  // namespace dec

@@ -133,4 +133,14 @@ Mesh icosphere(int subdivisions);
 /// @throws InputError unless n_major, n_minor ≥ 3 and 0 < r < R (finite).
 Mesh torus_surface(int n_major, int n_minor, double R = 1.0, double r = 0.4);
 
+/// The same torus with every odd ring (j odd) rotated by half a step in θ,
+/// and each band between two rings cut into triangles with a base on one
+/// ring and the apex on the other. The aligned grid of `torus_surface`
+/// has cells that are isosceles trapezoids, which are cyclic: each cell
+/// diagonal gets ⋆1 = 0. Here, with n_major ≈ 2·n_minor and r/R = 0.4,
+/// every triangle is acute and ⋆1 is positive. Same vertex numbering,
+/// 2·n_major·n_minor triangles, outward oriented, Euler 0.
+/// @throws InputError unless n_major ≥ 3, n_minor ≥ 4 is even, 0 < r < R.
+Mesh torus_surface_staggered(int n_major, int n_minor, double R = 1.0, double r = 0.4);
+
 }  // namespace dec
