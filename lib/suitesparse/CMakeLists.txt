@@ -22,7 +22,8 @@ add_library(dec_suitesparse
   src/spqr_backend.cpp
   src/eigen_backends.cpp
   src/dirichlet.cpp
-  src/eigen.cpp)
+  src/eigen.cpp
+  src/hodge.cpp)
 add_library(dec::suitesparse ALIAS dec_suitesparse)
 set_target_properties(dec_suitesparse PROPERTIES EXPORT_NAME suitesparse POSITION_INDEPENDENT_CODE ON
   VERSION ${dec_VERSION} SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR})

@@ -1,0 +1,639 @@
+// Harmonic forms and the Hodge decomposition (docs/solvers.md, "Harmonic
+// forms and the Hodge decomposition"): the number of harmonic k-forms
+// against the Betti numbers computed exactly by HomotopyOperator
+// (absolute, natural) and their Lefschetz duals b_{n−k} (relative,
+// dirichlet), on surfaces and volumes, with both stars; the forms closed,
+// co-closed and W-orthonormal; decompositions that reconstruct, are
+// orthogonal and reproduce exact and harmonic inputs; the refusals.
+//
+// Which star where (Geometry::star_report, asserted below):
+// - torus_surface: ⋆_1 is zero on every diagonal edge (each grid cell is an
+//   isosceles trapezoid, a cyclic quadrilateral, so both triangles have the
+//   same circumcenter), so the diagonal star has no k = 1;
+// - the twisted torus and the BCC meshes made here are well-centred: every
+//   diagonal star entry is positive, so the diagonal star and the
+//   decomposition apply in every degree;
+// - meshes/solid-torus.mesh, generated boxes and hollow cubes (cube splits):
+//   zeros in ⋆_1 and ⋆_2; meshes/hollow-ball.mesh (CGAL): negative entries
+//   in ⋆_1 and ⋆_2. These use StarKind::galerkin.
+
+#include <dec/error.hpp>
+#include <dec/examples.hpp>
+#include <dec/generators.hpp>
+#include <dec/geometry.hpp>
+#include <dec/homotopy.hpp>
+#include <dec/io/mesh_io.hpp>
+#include <dec/solvers/hodge.hpp>
+#include <dec/whitney.hpp>
+
+#include "test_support.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace dec;
+using namespace dec::solvers;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// A mesh with its complex and geometry (the geometry refers to the complex:
+// never moved).
+struct Scene {
+  explicit Scene(const Mesh& mesh) : complex(mesh.complex()), geometry(complex) {}
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  int dimension() const { return complex.dimension(); }
+  SimplicialComplex complex;
+  Geometry geometry;
+};
+
+// The torus of examples.hpp with ring j turned by j/2 steps about the z axis
+// and split along the other diagonal: near-equilateral triangles, every
+// diagonal star entry positive (torus_surface's are zero on its diagonals).
+// Going once around the tube turns by minor/2 steps, so `minor` is even and
+// ring `minor` is ring 0 shifted by minor/2 vertices.
+Mesh twisted_torus(int major, int minor, double R = 1.0, double r = 0.4) {
+  Mesh mesh;
+  mesh.vertices.resize(major * minor, 3);
+  for (int i = 0; i < major; ++i)
+    for (int j = 0; j < minor; ++j) {
+      const double theta = 2 * pi * (i + 0.5 * j) / major, phi = 2 * pi * j / minor;
+      mesh.vertices.row(i * minor + j) << (R + r * std::cos(phi)) * std::cos(theta),
+          (R + r * std::cos(phi)) * std::sin(theta), r * std::sin(phi);
+    }
+  auto vertex = [&](int i, int j) {
+    if (j == minor) i += minor / 2, j = 0;
+    return (i % major) * minor + j;
+  };
+  mesh.simplices.resize(2 * major * minor, 3);
+  int t = 0;
+  for (int i = 0; i < major; ++i)
+    for (int j = 0; j < minor; ++j) {
+      mesh.simplices.row(t++) << vertex(i, j), vertex(i + 1, j), vertex(i, j + 1);
+      mesh.simplices.row(t++) << vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1);
+    }
+  mesh.source = "twisted_torus";
+  return mesh;
+}
+
+// Body-centred cubic tetrahedra: for every two face-adjacent kept cubes
+// (side h) the octahedron of their centres and shared face, as 4
+// tetrahedra around the centre–centre edge. Each is a disphenoid with
+// acute faces (edges h and h√3/2), so all its faces and itself are
+// well-centred and every dual volume is positive, at the boundary too.
+// Centred at the origin.
+Mesh bcc_octahedra(std::array<int, 3> cells, const std::function<bool(int, int, int)>& keep, double h) {
+  std::map<std::array<int, 3>, int> id;  // doubled lattice coordinates → vertex
+  std::vector<std::array<int, 3>> points;
+  auto vertex = [&](const std::array<int, 3>& p) {
+    const auto [it, inserted] = id.emplace(p, static_cast<int>(points.size()));
+    if (inserted) points.push_back(p);
+    return it->second;
+  };
+  std::vector<std::array<int, 4>> tetrahedra;
+  for (int i = 0; i < cells[0]; ++i)
+    for (int j = 0; j < cells[1]; ++j)
+      for (int k = 0; k < cells[2]; ++k) {
+        if (!keep(i, j, k)) continue;
+        for (int a = 0; a < 3; ++a) {
+          std::array<int, 3> next{i, j, k};
+          if (++next[a] >= cells[a] || !keep(next[0], next[1], next[2])) continue;
+          const std::array<int, 3> c0{2 * i + 1, 2 * j + 1, 2 * k + 1};
+          std::array<int, 3> c1 = c0;
+          c1[a] += 2;
+          const int b = (a + 1) % 3, c = (a + 2) % 3;
+          const int sb[4] = {-1, 1, 1, -1}, sc[4] = {-1, -1, 1, 1};
+          std::array<std::array<int, 3>, 4> corner;
+          for (int q = 0; q < 4; ++q) {
+            corner[q] = c0;
+            corner[q][a] += 1;
+            corner[q][b] += sb[q];
+            corner[q][c] += sc[q];
+          }
+          for (int q = 0; q < 4; ++q)
+            tetrahedra.push_back({vertex(c0), vertex(c1), vertex(corner[q]), vertex(corner[(q + 1) % 4])});
+        }
+      }
+  Mesh mesh;
+  mesh.vertices.resize(static_cast<Index>(points.size()), 3);
+  for (std::size_t v = 0; v < points.size(); ++v)
+    for (int d = 0; d < 3; ++d) mesh.vertices(static_cast<Index>(v), d) = 0.5 * h * (points[v][d] - cells[d]);
+  mesh.simplices.resize(static_cast<Index>(tetrahedra.size()), 4);
+  for (std::size_t t = 0; t < tetrahedra.size(); ++t)
+    for (int d = 0; d < 4; ++d) mesh.simplices(static_cast<Index>(t), d) = tetrahedra[t][d];
+  mesh.source = "bcc_octahedra";
+  return mesh;
+}
+
+// A square ring of cubes: all but the tunnel wall ≤ i, j < n − wall.
+std::function<bool(int, int, int)> ring(int n, int wall) {
+  return [=](int i, int j, int) { return !(i >= wall && i < n - wall && j >= wall && j < n - wall); };
+}
+
+const Scene& twisted() {
+  static const Scene scene(twisted_torus(12, 6));
+  return scene;
+}
+const Scene& bcc_solid_torus() {
+  // Two cubes wide and high, so that some vertices are interior (the
+  // relative exact 1-forms are d of relative 0-forms).
+  static const Scene scene(bcc_octahedra({5, 5, 2}, ring(5, 2), 0.4));
+  return scene;
+}
+
+std::string path(const char* name) { return std::string(DEC_SOURCE_DIR) + "/meshes/" + name; }
+
+SparseMatrix inner_product(const Geometry& geometry, int k, StarKind star) {
+  return star == StarKind::diagonal ? geometry.hodge_star_matrix(k) : whitney_mass_matrix(geometry, k);
+}
+
+bool diagonal_star_positive(const Geometry& geometry, int k) {
+  const StarReport report = geometry.star_report(k);
+  return report.zero == 0 && report.negative == 0;
+}
+
+// Checks one basis with the library's operators re-derived here: W-
+// orthonormal, d_k H = 0, d_{k−1}ᵀ W H = 0 (interior rows for dirichlet),
+// exact zeros on boundary rows for dirichlet, a clear gap.
+void expect_harmonic_basis(const Scene& scene, const HarmonicForms& h, const std::string& label) {
+  const SimplicialComplex& complex = scene.complex;
+  const int k = h.degree, n = complex.dimension();
+  const Eigen::MatrixXd& H = h.forms;
+  ASSERT_EQ(H.rows(), complex.num_simplices(k)) << label;
+  if (h.count() == 0) return;
+  const SparseMatrix W = inner_product(scene.geometry, k, h.star);
+  const Eigen::MatrixXd gram = H.transpose() * (W * H);
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(h.count(), h.count())).cwiseAbs().maxCoeff(), 1e-9) << label;
+  const double size = H.cwiseAbs().maxCoeff();
+  if (k < n)
+    EXPECT_LT((SparseMatrix(complex.coboundary(k)) * H).cwiseAbs().maxCoeff(), 1e-9 * size) << label << " closed";
+  if (k > 0) {
+    Eigen::MatrixXd codifferential = SparseMatrix(complex.coboundary(k - 1)).transpose() * (W * H);
+    const double W_norm = (W.cwiseAbs() * Eigen::VectorXd::Ones(W.cols())).maxCoeff();
+    for (Index r = 0; r < codifferential.rows(); ++r)
+      if (h.boundary == BoundaryCondition::dirichlet && complex.on_boundary(k - 1)[r]) codifferential.row(r).setZero();
+    EXPECT_LT(codifferential.cwiseAbs().maxCoeff(), 1e-9 * W_norm * size) << label << " co-closed";
+  }
+  if (h.boundary == BoundaryCondition::dirichlet)
+    for (Index r = 0; r < H.rows(); ++r)
+      if (complex.on_boundary(k)[r]) ASSERT_EQ(H.row(r).cwiseAbs().maxCoeff(), 0.0) << label << " row " << r;
+  EXPECT_LT(h.closed_residual, 1e-10) << label;
+  EXPECT_LT(h.coclosed_residual, 1e-10) << label;
+  EXPECT_LT(h.gap, 1e-6) << label;
+  EXPECT_TRUE(h.verified) << label;
+}
+
+// b_k for every k, checking each basis; prints the measurements.
+std::vector<int> harmonic_counts(const Scene& scene, const HarmonicOptions& options, const std::string& label) {
+  std::vector<int> counts;
+  for (int k = 0; k <= scene.dimension(); ++k) {
+    const HarmonicForms h = harmonic_forms(scene.geometry, k, options);
+    const std::string name = label + " " + to_string(options.star) + " " + to_string(options.boundary) + " k=" +
+                             std::to_string(k);
+    expect_harmonic_basis(scene, h, name);
+    const double above = h.eigenvalues.size() > h.count() ? h.eigenvalues[h.count()] / h.scale : 0;
+    std::printf("[ harmonic ] %-44s b=%d unknowns=%d %s gap=%.1e λ_b/scale=%.1e closed=%.1e coclosed=%.1e "
+                "laplacian=%d %.3f s\n",
+                name.c_str(), h.count(), h.unknowns, h.dense ? "dense  " : "lanczos", h.gap, above,
+                h.closed_residual, h.coclosed_residual, h.hodge_laplacian, h.seconds);
+    counts.push_back(h.count());
+  }
+  return counts;
+}
+
+std::vector<int> betti(const Scene& scene) { return HomotopyOperator(scene.complex).betti_numbers(); }
+std::vector<int> reversed(std::vector<int> b) { return {b.rbegin(), b.rend()}; }
+
+HarmonicOptions with(StarKind star, BoundaryCondition boundary) {
+  HarmonicOptions options;
+  options.star = star;
+  options.boundary = boundary;
+  return options;
+}
+
+// The smooth field F = (−y + xz, x + y², z + xy), with circulation around
+// both loops of the tori (curl F = (x, x − y, 2)).
+Eigen::Vector3d field(const Eigen::Vector3d& x) {
+  return {-x.y() + x.x() * x.z(), x.x() + x.y() * x.y(), x.z() + x.x() * x.y()};
+}
+
+// ω(edge [v0 v1]) = F(midpoint)·(x1 − x0) (midpoint rule).
+Eigen::VectorXd circulation(const SimplicialComplex& complex) {
+  const auto edges = complex.simplices(1);
+  const PositionMatrix& x = complex.positions();
+  Eigen::VectorXd omega(edges.rows());
+  for (Index e = 0; e < edges.rows(); ++e) {
+    const Eigen::Vector3d a = x.row(edges(e, 0)).transpose(), b = x.row(edges(e, 1)).transpose();
+    omega[e] = field(0.5 * (a + b)).dot(b - a);
+  }
+  return omega;
+}
+
+// ω(triangle [v0 v1 v2]) = F(centroid)·((x1 − x0) × (x2 − x0))/2 (the flux).
+Eigen::VectorXd flux(const SimplicialComplex& complex) {
+  const auto faces = complex.simplices(2);
+  const PositionMatrix& x = complex.positions();
+  Eigen::VectorXd omega(faces.rows());
+  for (Index f = 0; f < faces.rows(); ++f) {
+    const Eigen::Vector3d a = x.row(faces(f, 0)).transpose(), b = x.row(faces(f, 1)).transpose(),
+                          c = x.row(faces(f, 2)).transpose();
+    omega[f] = field((a + b + c) / 3).dot((b - a).cross(c - a)) / 2;
+  }
+  return omega;
+}
+
+Eigen::VectorXd zero_on_boundary(const SimplicialComplex& complex, int k, Eigen::VectorXd omega) {
+  for (Index i = 0; i < omega.size(); ++i)
+    if (complex.on_boundary(k)[i]) omega[i] = 0;
+  return omega;
+}
+
+double star_norm(const Geometry& geometry, int k, const Eigen::VectorXd& x) {
+  return std::sqrt(x.dot(geometry.hodge_star(k).cwiseProduct(x)));
+}
+
+// Checks a decomposition against its definition, with the operators
+// re-derived here: the parts reconstruct ω, are ⋆-orthogonal, exact =
+// d potential, coexact = ⋆⁻¹ dᵀ copotential, and are of the stated sizes
+// relative to ω (0 = at noise level, 1 = must be a real part).
+void expect_decomposition(const Scene& scene, int k, const Eigen::VectorXd& omega, const HodgeDecomposition& h,
+                          std::array<bool, 3> nonzero, const std::string& label) {
+  const SimplicialComplex& complex = scene.complex;
+  const Geometry& geometry = scene.geometry;
+  const int n = complex.dimension();
+  const double size = star_norm(geometry, k, omega);
+  EXPECT_LT(h.reconstruction_error, 1e-10) << label;
+  EXPECT_LT(star_norm(geometry, k, omega - h.exact - h.coexact - h.harmonic) / size, 1e-10) << label;
+  EXPECT_LT(h.orthogonality_exact_coexact, 1e-8) << label;
+  EXPECT_LT(h.orthogonality_exact_harmonic, 1e-8) << label;
+  EXPECT_LT(h.orthogonality_coexact_harmonic, 1e-8) << label;
+  const std::array<const Eigen::VectorXd*, 3> parts{&h.exact, &h.coexact, &h.harmonic};
+  const char* names[3] = {"exact", "coexact", "harmonic"};
+  std::array<double, 3> fraction{};
+  for (int p = 0; p < 3; ++p) {
+    fraction[p] = star_norm(geometry, k, *parts[p]) / size;
+    if (nonzero[p])
+      EXPECT_GT(fraction[p], 1e-3) << label << " " << names[p];
+    else
+      EXPECT_LT(fraction[p], 1e-9) << label << " " << names[p];
+  }
+  // Cosines of the parts that are really there.
+  const Eigen::VectorXd& star = geometry.hodge_star(k);
+  for (int p = 0; p < 3; ++p)
+    for (int q = p + 1; q < 3; ++q)
+      if (nonzero[p] && nonzero[q])
+        EXPECT_LT(std::abs(parts[p]->dot(star.cwiseProduct(*parts[q]))) / (fraction[p] * fraction[q] * size * size),
+                  1e-8)
+            << label << " cos(" << names[p] << ", " << names[q] << ")";
+  if (k > 0) {
+    ASSERT_EQ(h.potential.size(), complex.num_simplices(k - 1));
+    EXPECT_LT((SparseMatrix(complex.coboundary(k - 1)) * h.potential - h.exact).cwiseAbs().maxCoeff(),
+              1e-12 * omega.cwiseAbs().maxCoeff())
+        << label;
+  } else {
+    EXPECT_EQ(h.potential.size(), 0);
+  }
+  if (k < n) {
+    ASSERT_EQ(h.copotential.size(), complex.num_simplices(k + 1));
+    Eigen::VectorXd coexact =
+        (SparseMatrix(complex.coboundary(k)).transpose() * h.copotential).cwiseQuotient(geometry.hodge_star(k));
+    if (h.harmonic_basis.boundary == BoundaryCondition::dirichlet)  // relative: ⋆⁻¹ d_kᵀ b on interior rows
+      coexact = zero_on_boundary(complex, k, coexact);
+    EXPECT_LT((coexact - h.coexact).cwiseAbs().maxCoeff(), 1e-12 * omega.cwiseAbs().maxCoeff() + 1e-300) << label;
+  } else {
+    EXPECT_EQ(h.copotential.size(), 0);
+  }
+  std::printf("[ hodge    ] %-36s |e|=%.3f |c|=%.3f |h|=%.3f recon=%.1e orth=%.1e,%.1e,%.1e "
+              "%s %d+%d it, res %.1e,%.1e %.3f s\n",
+              label.c_str(), fraction[0], fraction[1], fraction[2], h.reconstruction_error,
+              h.orthogonality_exact_coexact, h.orthogonality_exact_harmonic, h.orthogonality_coexact_harmonic,
+              to_string(h.exact_solve.method), h.exact_solve.iterations, h.coexact_solve.iterations,
+              h.exact_solve.relative_residual, h.coexact_solve.relative_residual, h.seconds);
+}
+
+// Runs `call`, expects a SolverError whose message contains every fragment.
+void expect_solver_error(const std::function<void()>& call, const std::vector<std::string>& fragments) {
+  try {
+    call();
+    ADD_FAILURE() << "expected dec::solvers::SolverError";
+  } catch (const SolverError& e) {
+    const std::string what = e.what();
+    for (const auto& fragment : fragments)
+      EXPECT_NE(what.find(fragment), std::string::npos) << "'" << what << "' lacks '" << fragment << "'";
+  }
+}
+
+// Natural counts = the Betti numbers, dirichlet counts = their Lefschetz
+// duals b_{n−k} (an orientable manifold with boundary).
+void expect_betti_numbers_and_duals(const Scene& scene, StarKind star, const std::string& label) {
+  ASSERT_TRUE(scene.complex.orientation().orientable) << label;
+  ASSERT_TRUE(scene.complex.boundary_complex().has_value()) << label;
+  const std::vector<int> b = betti(scene);
+  EXPECT_EQ(harmonic_counts(scene, with(star, BoundaryCondition::natural), label), b) << label;
+  EXPECT_EQ(harmonic_counts(scene, with(star, BoundaryCondition::dirichlet), label), reversed(b)) << label;
+}
+
+}  // namespace
+
+// --- names --------------------------------------------------------------
+
+TEST(HodgeNames, RoundTripAndUnknownNamesListTheNames) {
+  for (BoundaryCondition b : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+    EXPECT_EQ(boundary_condition_from_name(to_string(b)), b);
+  for (StarKind s : {StarKind::diagonal, StarKind::galerkin}) EXPECT_EQ(star_kind_from_name(to_string(s)), s);
+  dec::test::expect_input_error([] { boundary_condition_from_name("neumann"); }, {"neumann", "natural", "dirichlet"});
+  dec::test::expect_input_error([] { star_kind_from_name("lumped"); }, {"lumped", "diagonal", "galerkin"});
+}
+
+// --- counts against the Betti numbers ----------------------------------
+
+TEST(HarmonicForms, TorusSurfaceGalerkinCountsAreBettiNumbers) {
+  const Scene scene(torus_surface(12, 6));
+  ASSERT_EQ(betti(scene), (std::vector<int>{1, 2, 1}));
+  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "torus_surface(12,6)"),
+            betti(scene));
+  // No boundary: relative = absolute.
+  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::dirichlet), "torus_surface(12,6)"),
+            betti(scene));
+}
+
+TEST(HarmonicForms, SampleSurfaceMeshesCountsAreBettiNumbers) {
+  const Scene torus(io::read_mesh(path("torus.ply")));  // torus_surface(24, 12): zeros in ⋆_1
+  EXPECT_GT(torus.geometry.star_report(1).zero, 0);
+  EXPECT_EQ(harmonic_counts(torus, with(StarKind::galerkin, BoundaryCondition::natural), "torus.ply"),
+            (std::vector<int>{1, 2, 1}));
+  const Scene sphere(io::read_mesh(path("sphere.obj")));  // icosphere(3): well-centred
+  for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(sphere.geometry, k)) << k;
+  for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
+    EXPECT_EQ(harmonic_counts(sphere, with(star, BoundaryCondition::natural), "sphere.obj"),
+              (std::vector<int>{1, 0, 1}));
+}
+
+TEST(HarmonicForms, TorusSurfaceDiagonalStarRefusesDegreeOneOnly) {
+  // Every cell is a cyclic trapezoid: ⋆_1 vanishes on the 72 diagonals.
+  const Scene scene(torus_surface(12, 6));
+  EXPECT_EQ(scene.geometry.star_report(1).zero, 72);
+  EXPECT_TRUE(diagonal_star_positive(scene.geometry, 0));
+  EXPECT_TRUE(diagonal_star_positive(scene.geometry, 2));
+  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 1); }, {"harmonic_forms(1)", "⋆_1", "72 entries are zero", "StarKind::galerkin"});
+  // k = 0 and k = 2 need ⋆_1 only as a weight (E, resp. D): a stand-in is
+  // used, the kernel is unchanged, and L is not the Hodge Laplacian.
+  for (int k : {0, 2}) {
+    const HarmonicForms h = harmonic_forms(scene.geometry, k);
+    EXPECT_EQ(h.count(), 1) << k;
+    EXPECT_FALSE(h.hodge_laplacian) << k;
+    expect_harmonic_basis(scene, h, "torus_surface diagonal k=" + std::to_string(k));
+  }
+}
+
+TEST(HarmonicForms, TwistedTorusDiagonalCountsAreBettiNumbers) {
+  const Scene& scene = twisted();
+  for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
+  EXPECT_EQ(harmonic_counts(scene, {}, "twisted_torus(12,6)"), (std::vector<int>{1, 2, 1}));
+  for (int k = 0; k <= 2; ++k) EXPECT_TRUE(harmonic_forms(scene.geometry, k).hodge_laplacian) << k;
+  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "twisted_torus(12,6)"),
+            (std::vector<int>{1, 2, 1}));
+}
+
+TEST(HarmonicForms, LanczosAndDenseSpanTheSameSpace) {
+  // The W-orthogonal projectors H Hᵀ W onto the two bases agree.
+  const Scene& scene = twisted();
+  for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+    HarmonicOptions lanczos = with(star, BoundaryCondition::natural), dense = lanczos;
+    lanczos.dense_max_unknowns = 0;
+    dense.dense_max_unknowns = 100000;
+    const HarmonicForms a = harmonic_forms(scene.geometry, 1, lanczos), b = harmonic_forms(scene.geometry, 1, dense);
+    ASSERT_FALSE(a.dense);
+    ASSERT_TRUE(b.dense);
+    ASSERT_EQ(a.count(), 2);
+    ASSERT_EQ(b.count(), 2);
+    const SparseMatrix W = inner_product(scene.geometry, 1, star);
+    const Eigen::MatrixXd Pa = a.forms * (a.forms.transpose() * W), Pb = b.forms * (b.forms.transpose() * W);
+    EXPECT_LT((Pa - Pb).cwiseAbs().maxCoeff(), 1e-8) << to_string(star);
+    // The eigenvalues above the kernel agree too.
+    EXPECT_NEAR(a.eigenvalues[2], b.eigenvalues[2], 1e-8 * b.eigenvalues[2]) << to_string(star);
+  }
+}
+
+TEST(HarmonicForms, IcosphereCountsAreBettiNumbers) {
+  const Scene scene(icosphere(2));
+  for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
+    EXPECT_EQ(harmonic_counts(scene, with(star, BoundaryCondition::natural), "icosphere(2)"),
+              (std::vector<int>{1, 0, 1}));
+}
+
+TEST(HarmonicForms, SolidTorusMeshGalerkinAbsoluteAndRelative) {
+  const Scene scene(io::read_mesh(path("solid-torus.mesh")));
+  // Example 42 cubes: right angles everywhere, zeros in ⋆_1 and ⋆_2.
+  EXPECT_GT(scene.geometry.star_report(1).zero, 0);
+  EXPECT_GT(scene.geometry.star_report(2).zero, 0);
+  ASSERT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
+  expect_betti_numbers_and_duals(scene, StarKind::galerkin, "solid-torus.mesh");
+  // The diagonal star still serves k = 0 and k = 3 (⋆_0, ⋆_3 positive).
+  EXPECT_EQ(harmonic_forms(scene.geometry, 0).count(), 1);
+  HarmonicOptions relative = with(StarKind::diagonal, BoundaryCondition::dirichlet);
+  EXPECT_EQ(harmonic_forms(scene.geometry, 3, relative).count(), 1);
+  EXPECT_THROW(harmonic_forms(scene.geometry, 1), InputError);
+}
+
+TEST(HarmonicForms, HollowBallMeshGalerkinAbsoluteAndRelative) {
+  const Scene scene(io::read_mesh(path("hollow-ball.mesh")));
+  // CGAL's mesh is not Delaunay in the DEC sense: negative dual volumes.
+  EXPECT_GT(scene.geometry.star_report(1).negative, 0);
+  EXPECT_GT(scene.geometry.star_report(2).negative, 0);
+  ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
+  expect_betti_numbers_and_duals(scene, StarKind::galerkin, "hollow-ball.mesh");
+  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 2); }, {"⋆_2", "negative", "StarKind::galerkin"});
+}
+
+TEST(HarmonicForms, HollowCubeGalerkinAbsoluteAndRelative) {
+  const Scene scene(hollow_cube(3, 1));
+  EXPECT_GT(scene.geometry.star_report(1).zero, 0);  // the cube diagonals
+  EXPECT_GT(scene.geometry.star_report(2).zero, 0);
+  ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
+  expect_betti_numbers_and_duals(scene, StarKind::galerkin, "hollow_cube(3,1)");
+}
+
+TEST(HarmonicForms, BallsHaveOnlyTheConstantsAndTheRelativeVolumeForm) {
+  const Scene box_scene(box(2));
+  ASSERT_EQ(betti(box_scene), (std::vector<int>{1, 0, 0, 0}));
+  expect_betti_numbers_and_duals(box_scene, StarKind::galerkin, "box(2)");
+  const Scene bcc_box(bcc_octahedra({3, 3, 3}, [](int, int, int) { return true; }, 1.0 / 3));
+  for (int k = 0; k <= 3; ++k) ASSERT_TRUE(diagonal_star_positive(bcc_box.geometry, k)) << k;
+  ASSERT_EQ(betti(bcc_box), (std::vector<int>{1, 0, 0, 0}));
+  expect_betti_numbers_and_duals(bcc_box, StarKind::diagonal, "bcc box(3)");
+}
+
+TEST(HarmonicForms, WellCentredSolidTorusDiagonalAbsoluteAndRelative) {
+  const Scene& scene = bcc_solid_torus();
+  for (int k = 0; k <= 3; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
+  ASSERT_EQ(scene.complex.orientation().non_manifold_vertices, 0);
+  ASSERT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
+  expect_betti_numbers_and_duals(scene, StarKind::diagonal, "bcc solid torus");
+  for (int k = 0; k <= 3; ++k) EXPECT_TRUE(harmonic_forms(scene.geometry, k).hodge_laplacian) << k;
+}
+
+TEST(HarmonicForms, CountDoublesForAManyComponentKernel) {
+  // Six disjoint spheres: b0 = b2 = 6 > the 4 pairs asked first.
+  const Mesh sphere = icosphere(1);
+  Mesh six;
+  const Index V = sphere.vertices.rows(), T = sphere.simplices.rows();
+  six.vertices.resize(6 * V, 3);
+  six.simplices.resize(6 * T, 3);
+  for (int c = 0; c < 6; ++c) {
+    six.vertices.middleRows(c * V, V) = sphere.vertices.rowwise() + Eigen::RowVector3d(3.0 * c, 0, 0);
+    six.simplices.middleRows(c * T, T) = sphere.simplices.array() + static_cast<int>(c * V);
+  }
+  const Scene scene(six);
+  HarmonicOptions options;
+  options.dense_max_unknowns = 0;
+  for (int k : {0, 2}) {
+    const HarmonicForms h = harmonic_forms(scene.geometry, k, options);
+    EXPECT_FALSE(h.dense);
+    EXPECT_EQ(h.count(), 6) << k;
+    EXPECT_EQ(h.eigenvalues.size(), 8) << k;  // 4 were all in the kernel, then 8
+    expect_harmonic_basis(scene, h, "six spheres k=" + std::to_string(k));
+  }
+  options.max_forms = 5;
+  expect_solver_error([&] { harmonic_forms(scene.geometry, 0, options); }, {"more than max_forms = 5"});
+}
+
+TEST(HarmonicForms, ScaledMeshGivesTheSameCounts) {
+  // 1e-4 and 1e4 times the twisted torus: the threshold scales with trace(L)/trace(W).
+  for (double factor : {1e-4, 1e4}) {
+    Mesh mesh = twisted_torus(12, 6);
+    mesh.vertices *= factor;
+    const Scene scene(mesh);
+    EXPECT_EQ(harmonic_counts(scene, {}, "twisted torus × " + std::to_string(factor)), (std::vector<int>{1, 2, 1}));
+  }
+}
+
+TEST(HarmonicForms, BadArgumentsAreRefused) {
+  const Scene& scene = twisted();
+  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 3); }, {"degree k = 3", "0..n = 2"});
+  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, -1); }, {"degree k = -1"});
+  HarmonicOptions options;
+  options.kernel_tolerance = 0;
+  EXPECT_THROW(harmonic_forms(scene.geometry, 1, options), InputError);
+  options = {};
+  options.max_forms = 0;
+  EXPECT_THROW(harmonic_forms(scene.geometry, 1, options), InputError);
+  options = {};
+  options.max_forms = 1;  // the torus has two
+  expect_solver_error([&] { harmonic_forms(scene.geometry, 1, options); }, {"more than max_forms = 1"});
+}
+
+// --- the decomposition ------------------------------------------------
+
+TEST(HodgeDecomposition, TwistedTorusOneFormHasAllThreeParts) {
+  const Scene& scene = twisted();
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  const HodgeDecomposition h = hodge_decomposition(scene.geometry, 1, omega);
+  ASSERT_EQ(h.harmonic_basis.count(), 2);
+  EXPECT_GT(h.harmonic_coefficients.cwiseAbs().minCoeff(), 1e-3 * star_norm(scene.geometry, 1, omega));
+  expect_decomposition(scene, 1, omega, h, {true, true, true}, "twisted torus k=1 cg");
+  EXPECT_EQ(h.exact_solve.method, Method::cg);
+  // SPQR's basic solution gives the same parts (the potentials differ by
+  // closed cochains only).
+  HodgeOptions spqr;
+  spqr.solver.method = Method::spqr;
+  const HodgeDecomposition q = hodge_decomposition(scene.geometry, 1, omega, spqr);
+  expect_decomposition(scene, 1, omega, q, {true, true, true}, "twisted torus k=1 spqr");
+  EXPECT_EQ(q.exact_solve.method, Method::spqr);
+  const double size = omega.cwiseAbs().maxCoeff();
+  EXPECT_LT((q.exact - h.exact).cwiseAbs().maxCoeff(), 1e-9 * size);
+  EXPECT_LT((q.coexact - h.coexact).cwiseAbs().maxCoeff(), 1e-9 * size);
+  EXPECT_LT((q.harmonic - h.harmonic).cwiseAbs().maxCoeff(), 1e-9 * size);
+}
+
+TEST(HodgeDecomposition, ZeroAndTwoFormsOnTheTorus) {
+  const Scene& scene = twisted();
+  const PositionMatrix& x = scene.complex.positions();
+  // A function: its mean is harmonic, the rest coexact (⋆⁻¹ d_0ᵀ b).
+  const Eigen::VectorXd f = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
+  expect_decomposition(scene, 0, f, hodge_decomposition(scene.geometry, 0, f), {false, true, true}, "torus k=0");
+  // A 2-form: its total is harmonic, the rest exact.
+  const Eigen::VectorXd w = flux(scene.complex);
+  expect_decomposition(scene, 2, w, hodge_decomposition(scene.geometry, 2, w), {true, false, true}, "torus k=2");
+}
+
+TEST(HodgeDecomposition, ExactInputHasNoOtherPart) {
+  const Scene& scene = twisted();
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd alpha = (x.col(0).array().sin() + x.col(1).array() * x.col(2).array()).matrix();
+  const Eigen::VectorXd omega = SparseMatrix(scene.complex.coboundary(0)) * alpha;
+  const HodgeDecomposition h = hodge_decomposition(scene.geometry, 1, omega);
+  expect_decomposition(scene, 1, omega, h, {true, false, false}, "torus exact input");
+  EXPECT_LT(star_norm(scene.geometry, 1, h.exact - omega) / star_norm(scene.geometry, 1, omega), 1e-10);
+  // The potential is α up to a constant (the kernel of d_0).
+  const Eigen::VectorXd shift = h.potential - alpha;
+  EXPECT_LT((shift.array() - shift.mean()).abs().maxCoeff(), 1e-9 * alpha.cwiseAbs().maxCoeff());
+}
+
+TEST(HodgeDecomposition, HarmonicInputIsReproduced) {
+  const Scene& scene = twisted();
+  const HarmonicForms basis = harmonic_forms(scene.geometry, 1);
+  const Eigen::VectorXd omega = basis.forms * Eigen::Vector2d(1.0, -2.0);
+  const HodgeDecomposition h = hodge_decomposition(scene.geometry, 1, omega);
+  expect_decomposition(scene, 1, omega, h, {false, false, true}, "torus harmonic input");
+  EXPECT_LT(star_norm(scene.geometry, 1, h.harmonic - omega) / star_norm(scene.geometry, 1, omega), 1e-10);
+}
+
+TEST(HodgeDecomposition, SolidTorusAbsoluteAndRelative) {
+  const Scene& scene = bcc_solid_torus();
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  expect_decomposition(scene, 1, omega, hodge_decomposition(scene.geometry, 1, omega), {true, true, true},
+                       "bcc solid torus k=1 natural");
+  HodgeOptions relative;
+  relative.boundary = BoundaryCondition::dirichlet;
+  // Relative 1-forms: H^1(M, ∂M) = 0, so no harmonic part.
+  const Eigen::VectorXd omega_0 = zero_on_boundary(scene.complex, 1, omega);
+  const HodgeDecomposition h1 = hodge_decomposition(scene.geometry, 1, omega_0, relative);
+  expect_decomposition(scene, 1, omega_0, h1, {true, true, false}, "bcc solid torus k=1 dirichlet");
+  for (Index i = 0; i < h1.potential.size(); ++i)
+    if (scene.complex.on_boundary(0)[i]) ASSERT_EQ(h1.potential[i], 0.0);
+  // Relative 2-forms: H^2(M, ∂M) ≅ H_1(M), one harmonic form.
+  const Eigen::VectorXd flux_0 = zero_on_boundary(scene.complex, 2, flux(scene.complex));
+  const HodgeDecomposition h2 = hodge_decomposition(scene.geometry, 2, flux_0, relative);
+  ASSERT_EQ(h2.harmonic_basis.count(), 1);
+  expect_decomposition(scene, 2, flux_0, h2, {true, true, true}, "bcc solid torus k=2 dirichlet");
+  // Absolute 2-forms: H^2(M) = 0.
+  const Eigen::VectorXd w = flux(scene.complex);
+  expect_decomposition(scene, 2, w, hodge_decomposition(scene.geometry, 2, w), {true, true, false},
+                       "bcc solid torus k=2 natural");
+}
+
+TEST(HodgeDecomposition, RefusalsNameTheReason) {
+  const Scene& scene = twisted();
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  HodgeOptions galerkin;
+  galerkin.star = StarKind::galerkin;
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, galerkin); }, {"StarKind::diagonal", "dense"});
+  HodgeOptions cholmod;
+  cholmod.solver.method = Method::cholmod;
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, cholmod); }, {"singular", "cholmod", "cg, spqr"});
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 3, omega); }, {"degree k = 3"});
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 2, omega); }, {"ω has 216 values", "144 2-simplices"});
+  Eigen::VectorXd nan = omega;
+  nan[3] = std::nan("");
+  EXPECT_THROW(hodge_decomposition(scene.geometry, 1, nan), InputError);
+  // Dirichlet takes relative cochains only.
+  const Scene& solid = bcc_solid_torus();
+  HodgeOptions relative;
+  relative.boundary = BoundaryCondition::dirichlet;
+  dec::test::expect_input_error([&] { hodge_decomposition(solid.geometry, 1, circulation(solid.complex), relative); }, {"nonzero on", "boundary 1-simplices"});
+  // A star with zeros on the unknowns (torus_surface's diagonals).
+  const Scene plain(torus_surface(12, 6));
+  dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex)); }, {"⋆_1", "72 entries are zero", "positive diagonal star"});
+}
