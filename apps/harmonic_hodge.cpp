@@ -1,5 +1,249 @@
+// `dec harmonic hodge` (docs/harmonic.md): the Hodge decomposition of a
+// k-form (default a 1-form) into exact + coexact + harmonic parts, each
+// computed on its own (dec::solvers::hodge_decomposition), and the
+// harmonic forms of every degree with natural boundary conditions
+// (absolute cohomology: counts = Betti numbers b_k) and Dirichlet ones
+// (relative cohomology: counts = b_{n−k} by Lefschetz duality on an
+// orientable manifold), each found as the kernel of a Hodge Laplacian.
+//
+// The decomposed form is the de Rham-like sample of a smooth field
+// F = (−y + xz, x + y², z + xy): ω(edge) = F(midpoint)·(x1 − x0) for k = 1,
+// ω(triangle) = F(centroid)·(area vector) for k = 2 in R³.
+
 #include "harmonic.hpp"
+#include "report.hpp"
+
 #include <dec/error.hpp>
+#include <dec/geometry.hpp>
+#include <dec/homotopy.hpp>
+#include <dec/solvers/hodge.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
 namespace dec::cli::harmonic {
-int run_hodge(const Options&) { throw InputError("hodge: not yet"); }
+namespace {
+
+Eigen::Vector3d field(const Eigen::Vector3d& p) {
+  const double x = p[0], y = p[1], z = p[2];
+  return {-y + x * z, x + y * y, z + x * y};
 }
+
+Eigen::Vector3d point(const SimplicialComplex& K, Index v) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int c = 0; c < std::min(3, K.ambient_dimension()); ++c) p[c] = K.positions()(v, c);
+  return p;
+}
+
+Eigen::VectorXd sample_form(const SimplicialComplex& K, int k) {
+  const IndexMatrixView s = K.simplices(k);
+  Eigen::VectorXd omega(s.rows());
+  for (Index i = 0; i < s.rows(); ++i) {
+    if (k == 1) {
+      const Eigen::Vector3d a = point(K, s(i, 0)), b = point(K, s(i, 1));
+      omega[i] = field(0.5 * (a + b)).dot(b - a);
+    } else {
+      const Eigen::Vector3d a = point(K, s(i, 0)), b = point(K, s(i, 1)), c = point(K, s(i, 2));
+      omega[i] = field((a + b + c) / 3).dot(0.5 * (b - a).cross(c - a));
+    }
+  }
+  return omega;
+}
+
+}  // namespace
+
+int run_hodge(const Options& o) {
+  const bool from_file = !o.input.path.empty();
+  std::optional<Mesh> file_mesh;
+  if (from_file) file_mesh = load_mesh(o.input, o.json);
+  const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file ? 0 : 2));
+  const solvers::StarKind star = solvers::star_kind_from_name(o.star);
+  const std::vector<std::string> names = solver_names(o, {"cg", "spqr"});
+  for (const std::string& s : names)
+    if (s != "automatic" && s != "cg" && s != "spqr")
+      throw InputError("hodge: --solver " + s + ": the decomposition's normal equations are singular (consistent): "
+                       "use cg, spqr or automatic");
+  if (o.degree != 1 && o.degree != 2) throw InputError("hodge: --degree must be 1 or 2 (the sampled field F)");
+
+  std::vector<Row> rows;
+  std::vector<Check> checks;
+  nlohmann::json levels_json = nlohmann::json::array();
+  Progress progress("hodge", levels * (static_cast<int>(names.size()) + 1), !o.quiet);
+  for (int level = 0; level < levels; ++level) {
+    const auto start = std::chrono::steady_clock::now();
+    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, "hodge");
+    const SimplicialComplex K = mesh.complex();
+    const int n = K.dimension();
+    if (o.degree > n) throw InputError("hodge: --degree " + std::to_string(o.degree) + " on a " + std::to_string(n) + "-dimensional mesh");
+    if (K.ambient_dimension() > 3 || (o.degree == 2 && K.ambient_dimension() != 3))
+      throw InputError("hodge: the sampled field needs positions in R^3 (or R^2 for 1-forms)");
+    const Geometry G(K);
+    const double build = seconds_since(start);
+
+    // Harmonic forms of every degree, both boundary conditions, against
+    // the exact (integer) Betti numbers.
+    progress.step(mesh.source + ": harmonic forms of every degree");
+    const HomotopyOperator H(K);
+    const std::vector<int>& betti = H.betti_numbers();
+    const bool has_boundary = K.boundary_simplices(n - 1).size() > 0;
+    const bool duality = K.orientation().orientable;
+    nlohmann::json counts = nlohmann::json::array();
+    std::ostringstream natural, dirichlet, natural_expected, dirichlet_expected;
+    bool natural_ok = true, dirichlet_ok = true;
+    double worst_gap = 0;
+    for (int k = 0; k <= n; ++k) {
+      nlohmann::json entry{{"degree", k}, {"betti", betti[k]}};
+      for (const auto bc : {solvers::BoundaryCondition::natural, solvers::BoundaryCondition::dirichlet}) {
+        solvers::HarmonicOptions h;
+        h.boundary = bc;
+        h.star = star;
+        const bool is_natural = bc == solvers::BoundaryCondition::natural;
+        const int expected = is_natural || !has_boundary ? betti[k] : betti[n - k];
+        try {
+          const solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
+          worst_gap = std::max(worst_gap, f.gap);
+          entry[to_string(bc)] = {{"count", f.count()},     {"expected", expected},  {"gap", f.gap},
+                                  {"closed_residual", f.closed_residual}, {"coclosed_residual", f.coclosed_residual},
+                                  {"hodge_laplacian", f.hodge_laplacian}, {"seconds", f.seconds}};
+          (is_natural ? natural : dirichlet) << (k ? "," : "") << f.count();
+          (is_natural ? natural_ok : dirichlet_ok) &= f.count() == expected;
+        } catch (const std::exception& e) {
+          entry[to_string(bc)] = {{"error", e.what()}, {"expected", expected}};
+          (is_natural ? natural : dirichlet) << (k ? "," : "") << "?";
+          (is_natural ? natural_ok : dirichlet_ok) = false;
+          checks.push_back({"level " + std::to_string(level) + ": harmonic " + std::to_string(k) + "-forms (" +
+                                to_string(bc) + ")",
+                            false, e.what()});
+        }
+        (is_natural ? natural_expected : dirichlet_expected) << (k ? "," : "") << expected;
+      }
+      counts.push_back(entry);
+    }
+    checks.push_back({"level " + std::to_string(level) + ": harmonic forms (natural) = Betti numbers", natural_ok,
+                      "(" + natural.str() + ") against (" + natural_expected.str() + ")"});
+    if (duality)
+      checks.push_back({"level " + std::to_string(level) +
+                            (has_boundary ? ": harmonic forms (dirichlet) = relative Betti numbers (Lefschetz: b_{n-k})"
+                                          : ": harmonic forms (dirichlet) = Betti numbers (no boundary: nothing to "
+                                            "vanish on)"),
+                        dirichlet_ok, "(" + dirichlet.str() + ") against (" + dirichlet_expected.str() + ")"});
+
+    // The decomposition, once per solver.
+    const Eigen::VectorXd omega = sample_form(K, o.degree);
+    nlohmann::json decomposition;
+    if (star == solvers::StarKind::galerkin) {
+      Row row;
+      row.problem = "hodge";
+      row.mesh = mesh.source;
+      row.solver = "-";
+      row.level = level;
+      row.status = "skipped";
+      row.note = "the decomposition needs the diagonal star (its coexact part inverts W_k, dense for a mass "
+                 "matrix); the harmonic forms above use the Galerkin star";
+      rows.push_back(row);
+    }
+    for (const std::string& name : star == solvers::StarKind::galerkin ? std::vector<std::string>{} : names) {
+      progress.step(mesh.source + ": decomposition, " + name);
+      Row row;
+      row.problem = "hodge";
+      row.mesh = mesh.source;
+      row.solver = name;
+      row.level = level;
+      row.h = longest_edge(K);
+      row.vertices = K.num_vertices();
+      row.dofs = K.num_simplices(o.degree);
+      row.build_s = build;
+      try {
+        solvers::HodgeOptions options;
+        options.star = star;
+        if (name != "automatic") options.solver.method = solvers::method_from_name(name);
+        const solvers::HodgeDecomposition d = solvers::hodge_decomposition(G, o.degree, omega, options);
+        row.factor_s = d.harmonic_basis.seconds;
+        row.solve_s = d.seconds - d.harmonic_basis.seconds;
+        const double orthogonality = std::max({d.orthogonality_exact_coexact, d.orthogonality_exact_harmonic,
+                                               d.orthogonality_coexact_harmonic});
+        row.error_l2 = row.relative_l2 = d.reconstruction_error;
+        row.error_max = row.relative_max = orthogonality;
+        row.iterations = d.exact_solve.iterations + d.coexact_solve.iterations;
+        row.residual = std::max(d.exact_solve.relative_residual, d.coexact_solve.relative_residual);
+        // ‖part‖²_⋆ / ‖ω‖²_⋆: the parts are ⋆-orthogonal, so the shares sum to 1.
+        const Eigen::VectorXd& w = G.hodge_star(o.degree);
+        const double total = omega.cwiseAbs2().dot(w);
+        const auto share = [&](const Eigen::VectorXd& part) { return total > 0 ? part.cwiseAbs2().dot(w) / total : 0.0; };
+        std::ostringstream note;
+        note << "energy shares exact " << share(d.exact) << ", coexact " << share(d.coexact) << ", harmonic "
+             << share(d.harmonic) << " (" << d.harmonic_basis.count() << " harmonic forms)";
+        row.note = note.str();
+        decomposition = {{"solver", name},
+                         {"reconstruction_error", d.reconstruction_error},
+                         {"orthogonality", {{"exact_coexact", d.orthogonality_exact_coexact},
+                                            {"exact_harmonic", d.orthogonality_exact_harmonic},
+                                            {"coexact_harmonic", d.orthogonality_coexact_harmonic}}},
+                         {"energy_share", {{"exact", share(d.exact)}, {"coexact", share(d.coexact)},
+                                           {"harmonic", share(d.harmonic)}}},
+                         {"harmonic_coefficients", std::vector<double>(d.harmonic_coefficients.data(),
+                                                                       d.harmonic_coefficients.data() +
+                                                                           d.harmonic_coefficients.size())}};
+      } catch (const solvers::SolverError& e) {
+        row.status = "failed";
+        row.note = e.what();
+      } catch (const InputError& e) {
+        row.status = "refused";
+        row.note = e.what();
+      }
+      row.total_s = row.build_s + row.factor_s + row.solve_s;
+      rows.push_back(row);
+    }
+    levels_json.push_back({{"level", level}, {"mesh", mesh.source}, {"harmonic_forms", counts},
+                           {"decomposition", decomposition}});
+  }
+  progress.done();
+
+  bool all_ok = true, any_decomposition = false;
+  double worst_reconstruction = 0, worst_orthogonality = 0;
+  for (const Row& r : rows) {
+    if (r.status == "skipped") continue;
+    any_decomposition = true;
+    all_ok = all_ok && r.status == "ok";
+    if (r.status != "ok") continue;
+    worst_reconstruction = std::max(worst_reconstruction, r.relative_l2);
+    worst_orthogonality = std::max(worst_orthogonality, r.relative_max);
+  }
+  std::ostringstream d;
+  d << "largest reconstruction error " << worst_reconstruction << ", largest |<x,y>|/|w|^2 " << worst_orthogonality;
+  if (any_decomposition)
+    checks.push_back({"decomposition reconstructs the form and its parts are orthogonal (<= 1e-8)",
+                      all_ok && worst_reconstruction <= 1e-8 && worst_orthogonality <= 1e-8, d.str()});
+  bool passed = true;
+  for (const Check& c : checks) passed = passed && c.passed;
+  write_outputs(o, "hodge", rows, "reconstruction error");
+  if (o.json) {
+    nlohmann::json doc{{"schema", schema},   {"command", "harmonic"}, {"problem", "hodge"},
+                       {"mesh", rows.front().mesh}, {"star", o.star}, {"degree", o.degree},
+                       {"runs", rows_json(rows)}, {"levels", levels_json}, {"checks", to_json(checks)},
+                       {"passed", passed}};
+    if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
+    print_json(doc);
+  } else {
+    std::cout << "dec harmonic hodge: " << o.degree
+              << "-form of F = (-y + xz, x + y^2, z + xy) = exact + coexact + harmonic; star " << o.star << "\n";
+    print_rows(rows, "recon_err");
+    for (const auto& l : levels_json) {
+      std::cout << "  level " << l["level"].get<int>() << ", harmonic forms by degree (natural | dirichlet):";
+      for (const auto& c : l["harmonic_forms"]) {
+        const auto count = [](const nlohmann::json& e) {
+          return e.contains("count") ? std::to_string(e["count"].get<long long>()) : std::string("?");
+        };
+        std::cout << "  " << c["degree"].get<int>() << ": " << count(c["natural"]) << " | " << count(c["dirichlet"]);
+      }
+      std::cout << "\n";
+    }
+    print_checks(checks);
+  }
+  return passed ? 0 : 1;
+}
+
+}  // namespace dec::cli::harmonic
