@@ -53,8 +53,8 @@ Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level, const 
 double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.
 std::vector<std::string> solver_names(const Options& options, const std::vector<std::string>& all);
-/// Least-squares slope of log(error) against log(h); nullopt with fewer
-/// than two usable points.
+/// Least-squares slope of log(error) against log(h) over the last three
+/// points (the finest meshes); nullopt with fewer than two usable points.
 std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error);
 
 /// One run of a demo: a CSV row.

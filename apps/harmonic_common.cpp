@@ -108,7 +108,9 @@ std::vector<std::string> solver_names(const Options& o, const std::vector<std::s
 std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int m = 0;
-  for (std::size_t i = 0; i < h.size(); ++i) {
+  // The finest three meshes: the coarsest ones (a box with one unknown)
+  // are not yet in the asymptotic regime.
+  for (std::size_t i = h.size() > 3 ? h.size() - 3 : 0; i < h.size(); ++i) {
     if (!(h[i] > 0) || !(error[i] > 0)) continue;
     const double x = std::log(h[i]), y = std::log(error[i]);
     sx += x, sy += y, sxx += x * x, sxy += x * y, ++m;

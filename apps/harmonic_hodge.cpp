@@ -168,7 +168,12 @@ int run_hodge(const Options& o) {
         row.error_l2 = row.relative_l2 = d.reconstruction_error;
         row.error_max = row.relative_max = orthogonality;
         row.iterations = d.exact_solve.iterations + d.coexact_solve.iterations;
-        row.residual = std::max(d.exact_solve.relative_residual, d.coexact_solve.relative_residual);
+        // A right-hand side at round-off level is not solved (its part is 0):
+        // its report says 0 iterations and residual 1, which is no failure.
+        const auto residual = [](const solvers::SolveReport& r) {
+          return r.iterations == 0 && r.relative_residual == 1 ? 0.0 : r.relative_residual;
+        };
+        row.residual = std::max(residual(d.exact_solve), residual(d.coexact_solve));
         // ‖part‖²_⋆ / ‖ω‖²_⋆: the parts are ⋆-orthogonal, so the shares sum to 1.
         const Eigen::VectorXd& w = G.hodge_star(o.degree);
         const double total = omega.cwiseAbs2().dot(w);

@@ -218,10 +218,34 @@ solvers::SolverOptions solver_options(const std::string& name) {
   if (name == "cg-ic") {
     s.method = solvers::Method::cg;
     s.preconditioner = solvers::Preconditioner::incomplete_cholesky;
-  } else {
+    return s;
+  }
+  try {
     s.method = solvers::method_from_name(name);
+  } catch (const InputError&) {
+    throw InputError("--solver " + name +
+                     ": unknown solver (automatic, cholmod, umfpack, cg, cg-ic, ldlt, spqr, or all for each of them)");
   }
   return s;
+}
+
+// Every top simplex lies on one side of the layers' interface (the plane
+// ζ = ½ of the normalised last axis), vertices on the plane allowed: then
+// the piecewise-linear solution is in the discrete space.
+bool layers_aligned(const SimplicialComplex& K, const Box& box) {
+  const IndexMatrixView top = K.simplices(K.dimension());
+  const int axis = box.axes.back();
+  const double tolerance = 1e-12;
+  for (Index t = 0; t < top.rows(); ++t) {
+    bool below = false, above = false;
+    for (Index i = 0; i < top.cols(); ++i) {
+      const double z = (K.positions()(top(t, i), axis) - box.lower[axis]) / box.extent[axis] - 0.5;
+      below = below || z < -tolerance;
+      above = above || z > tolerance;
+    }
+    if (below && above) return false;
+  }
+  return true;
 }
 
 // Poisson with the manufactured solution on one built-in box, automatic
@@ -302,6 +326,7 @@ int run_poisson(const Options& o, bool laplace) {
   std::vector<Row> rows;
   std::vector<Check> checks;
   std::vector<std::string> warnings;  // printed after the progress line is gone
+  bool aligned = true;                // every mesh aligned with the layers (when layered)
   Progress progress(problem, levels * static_cast<int>(names.size()), !o.quiet);
   std::string solution;
   for (int level = 0; level < levels; ++level) {
@@ -383,6 +408,11 @@ int run_poisson(const Options& o, bool laplace) {
         if (set[v]) constrained.push_back(v);
       g.resize(static_cast<Index>(constrained.size()));
       for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = value[constrained[i]];
+      if (default_laplace && kappa && !layers_aligned(K, box)) {
+        aligned = false;
+        warnings.push_back(mesh.source + ": the layers' interface cuts through elements, so the piecewise-linear "
+                                         "solution is not in the discrete space: its error is a discretisation error");
+      }
       if (default_laplace) {
         // Piecewise linear in the normalised last axis ζ, flux κu' continuous:
         // u = q ζ (ζ ≤ ½), q(½ + (ζ − ½)/c) above, q = 2/(1 + 1/c).
@@ -446,9 +476,13 @@ int run_poisson(const Options& o, bool laplace) {
           const double norm_l2 = std::sqrt(exact->cwiseAbs2().dot(weights)), norm_max = exact->cwiseAbs().maxCoeff();
           row.relative_l2 = norm_l2 > 0 ? row.error_l2 / norm_l2 : row.error_l2;
           row.relative_max = norm_max > 0 ? row.error_max / norm_max : row.error_max;
+        } else if (!laplace) {
+          std::ostringstream note;
+          note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "]";
+          row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
         } else {
-          // No exact solution: the discrete maximum principle (holds when
-          // the stiffness is an M-matrix, e.g. non-negative stars).
+          // No exact solution: the discrete maximum principle (f = 0; holds
+          // when the stiffness is an M-matrix, e.g. non-negative stars).
           const double lo = g.size() ? g.minCoeff() : 0, hi = g.size() ? g.maxCoeff() : 0;
           const double over = std::max(x.maxCoeff() - hi, lo - x.minCoeff());
           std::ostringstream note;
@@ -487,13 +521,16 @@ int run_poisson(const Options& o, bool laplace) {
       per_solver[r.solver].first.push_back(r.h);
       per_solver[r.solver].second.push_back(r.relative_l2);
     }
-  const bool round_off_case = default_laplace && o.jitter == 0 && !galerkin;
+  // Linear (and, on aligned meshes, layered piecewise-linear) solutions are
+  // in the discrete space of both stars; jitter keeps the boundary, so
+  // the linear case stays exact, but moves vertices off the interface.
+  const bool round_off_case = default_laplace && aligned;
   for (const auto& [solver, data] : per_solver) {
     const auto order = fitted_order(data.first, data.second);
     orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
     if (!laplace && data.first.size() >= 3 && order) {
       std::ostringstream d;
-      d << "fitted over " << data.first.size() << " meshes: " << *order;
+      d << "fitted over the finest " << std::min<std::size_t>(3, data.first.size()) << " of " << data.first.size() << " meshes: " << *order;
       checks.push_back({"observed L2 order of " + solver + " is about 2 (>= 1.8)", *order >= 1.8, d.str()});
     }
   }

@@ -171,7 +171,7 @@ int run_spectrum(const Options& o) {
     orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
     if (data.first.size() >= 3 && order) {
       std::ostringstream d;
-      d << "fitted over " << data.first.size() << " meshes: " << *order;
+      d << "fitted over the finest " << std::min<std::size_t>(3, data.first.size()) << " of " << data.first.size() << " meshes: " << *order;
       checks.push_back({"observed order of the eigenvalue error of " + solver + " is about 2 (>= 1.8)", *order >= 1.8,
                         d.str()});
     }

@@ -1,0 +1,599 @@
+// `dec harmonic <poisson|laplace|spectrum|hodge>` as a user runs it
+// (docs/harmonic.md, docs/cli-json.md): the JSON runs and checks, the
+// CSV and SVG outputs, invariance under scaling and translation, the
+// Laplace problem on labelled boundary parts of a file, and bad input
+// as one-line errors. Small meshes only: the whole suite takes seconds.
+
+#include "cli_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace dec::test;
+
+// A successful run's document; with --quiet nothing on stderr.
+json run_json(const std::vector<std::string>& args) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 0) << show(args, r);
+  if (std::find(args.begin(), args.end(), "--quiet") != args.end()) EXPECT_EQ(r.err, "") << show(args, r);
+  if (r.status != 0) return json();
+  try {
+    return json::parse(r.out);
+  } catch (const json::exception& e) {
+    ADD_FAILURE() << "stdout is not JSON: " << e.what() << "\n" << show(args, r);
+    return json();
+  }
+}
+
+bool close(double a, double b, double relative) { return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b)); }
+
+void expect_all_checks_passed(const json& doc) {
+  EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
+  ASSERT_TRUE(at(doc, "/checks").is_array()) << doc.dump(1);
+  EXPECT_FALSE(doc["checks"].empty());
+  for (const json& c : doc["checks"]) EXPECT_EQ(c.value("passed", false), true) << c.dump();
+}
+
+const json* find_check(const json& doc, const std::string& fragment) {
+  if (!at(doc, "/checks").is_array()) return nullptr;
+  for (const json& c : doc["checks"])
+    if (c.value("name", "").find(fragment) != std::string::npos) return &c;
+  return nullptr;
+}
+
+// One CSV record split into fields (RFC 4180 quoting: "a, b" and "").
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
+      else if (c == '"') quoted = false;
+      else fields.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + what.size())) ++n;
+  return n;
+}
+
+// --- 1. Poisson: the runs of the JSON document ---------------------------------
+
+TEST(CliHarmonicPoisson, TwoSolversOnThreeLevelsConvergeAtOrderTwoAndAgree) {
+  const json doc = run_json({"harmonic", "poisson", "--n", "2", "--refine", "2", "--solver", "cholmod,cg", "--json",
+                             "--quiet"});
+  EXPECT_EQ(at(doc, "/command"), "harmonic");
+  EXPECT_EQ(at(doc, "/problem"), "poisson");
+  EXPECT_EQ(at(doc, "/star"), "diagonal");
+  EXPECT_TRUE(at(doc, "/schema").is_string());
+  expect_all_checks_passed(doc);
+  const json runs = at(doc, "/runs");
+  ASSERT_TRUE(runs.is_array());
+  ASSERT_EQ(runs.size(), 6u) << runs.dump(1);
+
+  for (const std::string solver : {"cholmod", "cg"}) {
+    SCOPED_TRACE(solver);
+    std::vector<json> mine;
+    for (const json& r : runs)
+      if (r.value("solver", "") == solver) mine.push_back(r);
+    ASSERT_EQ(mine.size(), 3u);
+    for (int level = 0; level < 3; ++level) {
+      const json& r = mine[level];
+      SCOPED_TRACE("level " + std::to_string(level));
+      EXPECT_EQ(r.value("status", ""), "ok") << r.dump();
+      EXPECT_EQ(r.value("level", -1), level);
+      // The box n = 2·2^level has (n − 1)³ interior vertices, the unknowns.
+      const long long n = 2LL << level;
+      EXPECT_EQ(at(r, "/dofs"), (n - 1) * (n - 1) * (n - 1));
+      EXPECT_EQ(at(r, "/vertices"), (n + 1) * (n + 1) * (n + 1));
+      const json s = r["seconds"];
+      ASSERT_TRUE(s["build"].is_number() && s["factor"].is_number() && s["solve"].is_number() && s["total"].is_number())
+          << r.dump();
+      const double sum = s["build"].get<double>() + s["factor"].get<double>() + s["solve"].get<double>();
+      EXPECT_NEAR(s["total"].get<double>(), sum, 1e-12) << r.dump();
+      EXPECT_GE(s["build"].get<double>(), 0);
+      ASSERT_TRUE(at(r, "/error/relative_l2").is_number()) << r.dump();
+      if (level > 0) {
+        EXPECT_LT(r["error"]["relative_l2"].get<double>(), mine[level - 1]["error"]["relative_l2"].get<double>());
+        EXPECT_LT(r["h"].get<double>(), mine[level - 1]["h"].get<double>());
+      } else {
+        EXPECT_TRUE(at(r, "/order/l2").is_null()) << "no previous level to compare with: " << r.dump();
+      }
+    }
+    ASSERT_TRUE(at(mine[2], "/order/l2").is_number()) << mine[2].dump();
+    const double order = mine[2]["order"]["l2"].get<double>();
+    EXPECT_GE(order, 1.7);
+    EXPECT_LE(order, 2.3);
+  }
+  // Same system, same error: a direct and an iterative solver (CG to its
+  // default tolerance, which is far below the discretisation error).
+  for (std::size_t i = 0; i < runs.size(); i += 2) {
+    ASSERT_EQ(runs[i].value("solver", ""), "cholmod");
+    ASSERT_EQ(runs[i + 1].value("solver", ""), "cg");
+    ASSERT_EQ(runs[i]["level"], runs[i + 1]["level"]);
+    for (const std::string key : {"l2", "max", "relative_l2", "relative_max"})
+      EXPECT_TRUE(close(runs[i]["error"][key].get<double>(), runs[i + 1]["error"][key].get<double>(), 1e-8))
+          << key << ": " << runs[i]["error"].dump() << " vs " << runs[i + 1]["error"].dump();
+  }
+}
+
+// --- 2. --csv and --plot ----------------------------------------------------------
+
+TEST(CliHarmonicPoisson, CsvHasOneRowPerRunAndThePlotOneCurvePerSolver) {
+  const std::string csv = temp_path("poisson.csv"), svg = temp_path("poisson.svg");
+  fs::remove(csv);
+  fs::remove(svg);
+  const json doc = run_json({"harmonic", "poisson", "--n", "2", "--refine", "2", "--solver", "cholmod,cg", "--csv", csv,
+                             "--plot", svg, "--json", "--quiet"});
+  ASSERT_TRUE(at(doc, "/runs").is_array());
+  const json& runs = doc["runs"];
+
+  const std::vector<std::string> lines = lines_of(read_whole(csv));
+  ASSERT_EQ(lines.size(), runs.size() + 1) << read_whole(csv);
+  const std::vector<std::string> header = csv_fields(lines[0]);
+  ASSERT_GE(header.size(), 5u) << lines[0];
+  EXPECT_EQ(std::vector<std::string>(header.begin(), header.begin() + 4),
+            (std::vector<std::string>{"problem", "mesh", "level", "h"}))
+      << lines[0];
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (const std::string name : {"solver", "status", "total_s", "relative_l2", "order_l2"})
+    EXPECT_LT(column(name), header.size()) << "no column " << name << " in " << lines[0];
+  EXPECT_LT(column("h"), column("order_l2"));
+  if (column("relative_l2") >= header.size() || column("solver") >= header.size()) return;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::vector<std::string> f = csv_fields(lines[i + 1]);
+    ASSERT_EQ(f.size(), header.size()) << lines[i + 1];  // the mesh "box(n=2, kuhn)" is quoted
+    EXPECT_EQ(f[0], "poisson");
+    EXPECT_EQ(f[1], runs[i]["mesh"].get<std::string>());
+    EXPECT_EQ(f[2], std::to_string(runs[i]["level"].get<int>()));
+    EXPECT_EQ(f[column("solver")], runs[i]["solver"].get<std::string>());
+    EXPECT_EQ(f[column("status")], "ok");
+    EXPECT_TRUE(close(std::stod(f[column("relative_l2")]), runs[i]["error"]["relative_l2"].get<double>(), 1e-12))
+        << lines[i + 1];
+    // order_l2 empty on the first level, a number after.
+    EXPECT_EQ(f[column("order_l2")].empty(), runs[i]["level"].get<int>() == 0) << lines[i + 1];
+  }
+
+  const std::string plot = read_whole(svg);
+  ASSERT_FALSE(plot.empty()) << svg;
+  EXPECT_TRUE(plot.rfind("<?xml", 0) == 0 || plot.rfind("<svg", 0) == 0) << plot.substr(0, 80);
+  EXPECT_NE(plot.find("</svg>"), std::string::npos);
+  EXPECT_EQ(count(plot, "<polyline"), 2u) << "one curve per solver";
+  EXPECT_NE(plot.find("cholmod"), std::string::npos);
+  EXPECT_NE(plot.find(">cg<"), std::string::npos) << "a legend entry for cg";
+}
+
+// --- 3. scale and translation invariance --------------------------------------
+
+TEST(CliHarmonicPoisson, RelativeErrorsDoNotDependOnScaleOrPosition) {
+  // n = 3: vertex coordinates k/3 and k/6, not binary fractions, so a
+  // translated mesh is really rounded (a dyadic box at 1e8 is exact).
+  const std::vector<std::string> base{"harmonic", "poisson", "--n", "3", "--refine", "1", "--solver", "cholmod",
+                                      "--json", "--quiet"};
+  const auto relative_l2 = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    const json doc = run_json(args);
+    std::vector<double> e;
+    if (at(doc, "/runs").is_array())
+      for (const json& r : doc["runs"]) {
+        EXPECT_EQ(r.value("status", ""), "ok") << r.dump();
+        e.push_back(at(r, "/error/relative_l2").is_number() ? r["error"]["relative_l2"].get<double>() : -1);
+      }
+    return e;
+  };
+  const std::vector<double> plain = relative_l2({});
+  const std::vector<double> scaled = relative_l2({"--scale", "1e-6"});
+  const std::vector<double> moved = relative_l2({"--translate", "1e8"});
+  ASSERT_EQ(plain.size(), 2u);
+  ASSERT_EQ(scaled.size(), plain.size());
+  ASSERT_EQ(moved.size(), plain.size());
+  // Tolerance 1e-6 relative. Scaling by 1e-6 only rounds each coordinate
+  // once (relative 1e-16). At 1e8 a coordinate is representable to half
+  // an ulp, 1.5e-8 / 2 absolute (ulp(1e8) = 2^-26 ≈ 1.5e-8): against the
+  // edges of 1/6 that perturbs the geometry by ~1e-7 relative, and the
+  // relative errors (about 1e-2) move by about as much relatively (8e-8
+  // observed). A solver or a geometry computed on absolute coordinates
+  // (cancellation in circumcentres, |x|² terms) would lose far more.
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_GT(plain[i], 0);
+    EXPECT_TRUE(close(scaled[i], plain[i], 1e-6)) << "level " << i << ": " << scaled[i] << " vs " << plain[i];
+    EXPECT_TRUE(close(moved[i], plain[i], 1e-6)) << "level " << i << ": " << moved[i] << " vs " << plain[i];
+  }
+}
+
+// --- 8. the Galerkin star --------------------------------------------------------
+
+TEST(CliHarmonicPoisson, GalerkinStarConvergesAtOrderTwoWithItsOwnErrors) {
+  const auto runs_of = [](const std::string& star) {
+    const json doc = run_json({"harmonic", "poisson", "--n", "4", "--refine", "2", "--solver", "cholmod", "--star",
+                               star, "--json", "--quiet"});
+    EXPECT_EQ(at(doc, "/star"), star);
+    expect_all_checks_passed(doc);
+    return at(doc, "/runs");
+  };
+  const json galerkin = runs_of("galerkin"), diagonal = runs_of("diagonal");
+  ASSERT_TRUE(galerkin.is_array() && diagonal.is_array());
+  ASSERT_EQ(galerkin.size(), 3u);
+  ASSERT_EQ(diagonal.size(), 3u);
+  for (std::size_t i = 0; i < galerkin.size(); ++i) {
+    EXPECT_EQ(galerkin[i].value("status", ""), "ok") << galerkin[i].dump();
+    // Same stiffness on the Kuhn box (cotan = P1), but the load is M0 f,
+    // not ⋆0 f: the errors differ.
+    const double g = galerkin[i]["error"]["relative_l2"].get<double>(),
+                 d = diagonal[i]["error"]["relative_l2"].get<double>();
+    EXPECT_FALSE(close(g, d, 1e-3)) << "level " << i << ": galerkin " << g << ", diagonal " << d;
+  }
+  ASSERT_TRUE(at(galerkin[2], "/order/l2").is_number());
+  EXPECT_GE(galerkin[2]["order"]["l2"].get<double>(), 1.7);
+  EXPECT_LE(galerkin[2]["order"]["l2"].get<double>(), 2.3);
+}
+
+TEST(CliHarmonicPoisson, GalerkinStarOnTheSmallestBoxesSolvesEveryLevel) {
+  // n = 2 starts with one unknown, before the asymptotic range of the
+  // Galerkin load (per-level orders 1.26, 1.83): every solve is fine and
+  // the last order is about 2. The exit status is not asserted here: the
+  // fitted order over all three levels includes the one-unknown mesh.
+  const std::vector<std::string> args{"harmonic", "poisson", "--n",    "2",      "--refine", "2",
+                                      "--star",   "galerkin", "--json", "--quiet"};
+  const Result r = run(args);
+  ASSERT_TRUE(r.status == 0 || r.status == 1) << show(args, r);
+  const json doc = json::parse(r.out);
+  ASSERT_EQ(at(doc, "/runs").size(), 3u) << r.out;
+  for (const json& run : doc["runs"]) EXPECT_EQ(run.value("status", ""), "ok") << run.dump();
+  ASSERT_TRUE(at(doc, "/runs/2/order/l2").is_number());
+  EXPECT_GE(doc["runs"][2]["order"]["l2"].get<double>(), 1.7);
+  EXPECT_LE(doc["runs"][2]["order"]["l2"].get<double>(), 2.3);
+  EXPECT_EQ(r.status == 0, at(doc, "/passed") == true) << "exit status and \"passed\" agree";
+}
+
+// --- 4. Laplace: reproduction of (piecewise) linear solutions --------------------
+
+TEST(CliHarmonicLaplace, LinearSolutionIsReproducedToRoundOff) {
+  const json doc = run_json({"harmonic", "laplace", "--n", "3", "--refine", "1", "--json", "--quiet"});
+  EXPECT_EQ(at(doc, "/problem"), "laplace");
+  expect_all_checks_passed(doc);
+  ASSERT_EQ(at(doc, "/runs").size(), 2u);
+  for (const json& r : doc["runs"]) {
+    EXPECT_EQ(r.value("status", ""), "ok") << r.dump();
+    ASSERT_TRUE(at(r, "/error/relative_max").is_number()) << r.dump();
+    EXPECT_LE(r["error"]["relative_max"].get<double>(), 1e-10) << r.dump();
+  }
+  EXPECT_NE(find_check(doc, "reproduced to round-off"), nullptr) << doc.dump(1);
+}
+
+TEST(CliHarmonicLaplace, LayeredCoefficientOfContrastMillionIsReproducedToRoundOff) {
+  const json doc = run_json({"harmonic", "laplace", "--coefficient", "layered", "--contrast", "1e6", "--n", "4",
+                             "--solver", "cholmod", "--json", "--quiet"});
+  EXPECT_EQ(at(doc, "/coefficient"), "layered");
+  EXPECT_EQ(at(doc, "/contrast"), 1e6);
+  expect_all_checks_passed(doc);
+  ASSERT_EQ(at(doc, "/runs").size(), 1u);
+  const json& r = doc["runs"][0];
+  EXPECT_EQ(r.value("solver", ""), "cholmod");
+  EXPECT_EQ(r.value("status", ""), "ok") << r.dump();
+  ASSERT_TRUE(at(r, "/error/relative_max").is_number()) << r.dump();
+  EXPECT_LE(r["error"]["relative_max"].get<double>(), 1e-8) << r.dump();
+  const json* check = find_check(doc, "reproduced to round-off");
+  ASSERT_NE(check, nullptr) << doc.dump(1);
+  EXPECT_EQ(check->value("passed", false), true) << check->dump();
+}
+
+// An odd n puts the interface z = ½ inside the elements: the piecewise-
+// linear solution is not in the discrete space, so the run warns and
+// makes no round-off claim, and its error is a discretisation error.
+TEST(CliHarmonicLaplace, LayersNotAlignedWithTheMeshAreWarnedAboutAndNotCheckedAsExact) {
+  const json doc = run_json({"harmonic", "laplace", "--coefficient", "layered", "--n", "3", "--solver", "cholmod",
+                             "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(find_check(doc, "reproduced to round-off"), nullptr) << doc.dump(1);
+  ASSERT_EQ(at(doc, "/warnings").size(), 1u);
+  EXPECT_NE(doc["warnings"][0].get<std::string>().find("interface cuts through elements"), std::string::npos);
+  EXPECT_GT(doc["runs"][0]["error"]["relative_max"].get<double>(), 1e-3) << "not round-off";
+}
+
+// --- 5. Laplace on a file's labelled boundary parts -------------------------------
+
+// The unit cube as 2×2×2 cubes, each split into the 6 Kuhn tetrahedra
+// (positively oriented), with the boundary triangles on z = 0 (label 1,
+// "bottom") and on z = 1 (label 2, "top"). Vertex (i, j, k) is number
+// 1 + i + 3j + 9k.
+struct LabelledCube {
+  std::vector<std::array<double, 3>> vertices;
+  std::vector<std::array<int, 4>> tetrahedra;
+  std::vector<std::array<int, 3>> bottom, top;
+
+  LabelledCube() {
+    const int n = 2;
+    const auto id = [](int i, int j, int k) { return 1 + i + 3 * j + 9 * k; };
+    for (int k = 0; k <= n; ++k)
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) vertices.push_back({i / 2.0, j / 2.0, k / 2.0});
+    const std::array<std::array<int, 3>, 6> orders{{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          for (const auto& order : orders) {
+            std::array<int, 3> p{i, j, k};
+            std::array<int, 4> t{};
+            std::array<std::array<int, 3>, 4> c{};
+            c[0] = p;
+            t[0] = id(p[0], p[1], p[2]);
+            for (int s = 0; s < 3; ++s) {
+              ++p[order[s]];
+              c[s + 1] = p;
+              t[s + 1] = id(p[0], p[1], p[2]);
+            }
+            std::array<std::array<int, 3>, 3> e{};
+            for (int r = 0; r < 3; ++r)
+              for (int a = 0; a < 3; ++a) e[r][a] = c[r + 1][a] - c[0][a];
+            const int det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                            e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                            e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+            if (det < 0) std::swap(t[2], t[3]);
+            tetrahedra.push_back(t);
+          }
+          if (k == 0) {
+            bottom.push_back({id(i, j, 0), id(i + 1, j, 0), id(i + 1, j + 1, 0)});
+            bottom.push_back({id(i, j, 0), id(i, j + 1, 0), id(i + 1, j + 1, 0)});
+          }
+          if (k == n - 1) {
+            top.push_back({id(i, j, n), id(i + 1, j, n), id(i + 1, j + 1, n)});
+            top.push_back({id(i, j, n), id(i, j + 1, n), id(i + 1, j + 1, n)});
+          }
+        }
+  }
+
+  std::string medit() const {
+    std::ostringstream s;
+    s << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << vertices.size() << "\n";
+    for (const auto& v : vertices) s << v[0] << " " << v[1] << " " << v[2] << " 0\n";
+    s << "Triangles\n" << bottom.size() + top.size() << "\n";
+    for (const auto& t : bottom) s << t[0] << " " << t[1] << " " << t[2] << " 1\n";
+    for (const auto& t : top) s << t[0] << " " << t[1] << " " << t[2] << " 2\n";
+    s << "Tetrahedra\n" << tetrahedra.size() << "\n";
+    for (const auto& t : tetrahedra) s << t[0] << " " << t[1] << " " << t[2] << " " << t[3] << " 0\n";
+    s << "End\n";
+    return s.str();
+  }
+
+  std::string gmsh22() const {
+    std::ostringstream s;
+    s << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n3\n2 1 \"bottom\"\n2 2 \"top\"\n3 3 \"solid\"\n"
+         "$EndPhysicalNames\n$Nodes\n"
+      << vertices.size() << "\n";
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      s << i + 1 << " " << vertices[i][0] << " " << vertices[i][1] << " " << vertices[i][2] << "\n";
+    s << "$EndNodes\n$Elements\n" << bottom.size() + top.size() + tetrahedra.size() << "\n";
+    int e = 0;
+    for (const auto& t : bottom) s << ++e << " 2 2 1 1 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    for (const auto& t : top) s << ++e << " 2 2 2 2 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    for (const auto& t : tetrahedra) s << ++e << " 4 2 3 3 " << t[0] << " " << t[1] << " " << t[2] << " " << t[3] << "\n";
+    s << "$EndElements\n";
+    return s.str();
+  }
+};
+
+TEST(CliHarmonicLaplace, LabelledPartsOfAMeditFileCarryTheDirichletData) {
+  const std::string path = write_temp("labelled-cube.mesh", LabelledCube().medit());
+  const json doc = run_json({"harmonic", "laplace", path, "--dirichlet", "label:1=0", "--dirichlet", "label:2=1",
+                             "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(at(doc, "/input/file"), path) << at(doc, "/input").dump();
+  EXPECT_EQ(at(doc, "/input/format"), "medit");
+  ASSERT_EQ(at(doc, "/runs").size(), 1u) << doc.dump(1);
+  const json& r = doc["runs"][0];
+  EXPECT_EQ(r.value("status", ""), "ok") << r.dump();
+  EXPECT_EQ(at(r, "/vertices"), 27);
+  EXPECT_EQ(at(r, "/dofs"), 27 - 18) << "9 vertices at z = 1/2 are free (the sides are natural)";
+  // No exact solution in the document, but the maximum principle: u = z
+  // on this mesh, between the data 0 and 1 and reaching both.
+  const std::string note = r.value("note", "");
+  EXPECT_NE(note.find("u in [0, 1]"), std::string::npos) << note;
+  EXPECT_NE(note.find("data in [0, 1]"), std::string::npos) << note;
+  EXPECT_EQ(note.find("outside the data"), std::string::npos) << note;
+}
+
+TEST(CliHarmonicLaplace, NamedPartsOfAGmshFileCarryTheDirichletData) {
+  const std::string path = write_temp("labelled-cube.msh", LabelledCube().gmsh22());
+  const json doc = run_json({"harmonic", "laplace", path, "--dirichlet", "name:bottom=0", "--dirichlet", "name:top=1",
+                             "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  ASSERT_EQ(at(doc, "/runs").size(), 1u) << doc.dump(1);
+  EXPECT_EQ(at(doc, "/runs/0/status"), "ok");
+  EXPECT_EQ(at(doc, "/runs/0/dofs"), 9);
+  EXPECT_NE(at(doc, "/runs/0/note").get<std::string>().find("u in [0, 1]"), std::string::npos)
+      << at(doc, "/runs/0/note");
+  expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "name:inlet=1"},
+                        {"name:inlet", "label:1 (name:bottom)", "label:2 (name:top)"});
+}
+
+TEST(CliHarmonicLaplace, UnknownOrMissingLabelsAreErrorsListingTheMeshLabels) {
+  const std::string path = write_temp("labelled-cube-2.mesh", LabelledCube().medit());
+  expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "label:7=1"}, {"label:7", "label:1", "label:2"});
+  expect_one_line_error({"harmonic", "laplace", path}, {path, "--dirichlet", "label:1", "label:2"});
+  expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "label:1=abc"}, {"label:1=abc", "'abc'"});
+  expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "inlet"}, {"inlet", "PART=VALUE"});
+  expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "nowhere=1"}, {"nowhere"});
+}
+
+// --- 6. bad input ----------------------------------------------------------------
+
+TEST(CliHarmonicErrors, PoissonOnAClosedSurfaceHasNoBoundary) {
+  const std::string sphere = std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj";
+  // Data given, so the manufactured solution's flatness test does not
+  // come first: the closed surface then has no vertex to put u = g on.
+  expect_one_line_error({"harmonic", "poisson", sphere, "--source", "one", "--boundary-data", "zero"},
+                        {sphere, "no boundary"});
+  // With the manufactured solution the sphere is refused as curved.
+  expect_one_line_error({"harmonic", "poisson", sphere}, {sphere, "flat"});
+}
+
+TEST(CliHarmonicErrors, SourceFilesAreCheckedAgainstTheMesh) {
+  const std::string disk = std::string(DEC_SOURCE_DIR) + "/meshes/disk.off";  // 49 vertices
+  const std::string three = write_temp("three.txt", "1 2 3\n");
+  expect_one_line_error({"harmonic", "poisson", disk, "--source", three}, {three, "3 ", "49 "});
+  const std::string word = write_temp("word.txt", "1 2 abc\n");
+  expect_one_line_error({"harmonic", "poisson", disk, "--source", word}, {word, "'abc'"});
+  expect_one_line_error({"harmonic", "poisson", disk, "--boundary-data", three}, {three, "49 "});
+  expect_one_line_error({"harmonic", "poisson", disk, "--source", three, "--refine", "1"}, {"--refine"});
+  expect_one_line_error({"harmonic", "poisson", disk, "--source", temp_path("no-such-file.txt")},
+                        {temp_path("no-such-file.txt")});
+}
+
+TEST(CliHarmonicErrors, ASourceFileOfOnesIsTheSourceOne) {
+  const std::string disk = std::string(DEC_SOURCE_DIR) + "/meshes/disk.off";
+  std::string ones;
+  for (int i = 0; i < 49; ++i) ones += "1\n";
+  const std::string file = write_temp("ones.txt", ones);
+  const json from_file = run_json({"harmonic", "poisson", disk, "--source", file, "--boundary-data", "zero", "--json",
+                                   "--quiet"});
+  const json one = run_json({"harmonic", "poisson", disk, "--source", "one", "--boundary-data", "zero", "--json",
+                             "--quiet"});
+  ASSERT_EQ(at(from_file, "/runs").size(), 1u);
+  ASSERT_EQ(at(one, "/runs").size(), 1u);
+  EXPECT_EQ(at(from_file, "/runs/0/status"), "ok");
+  EXPECT_TRUE(at(from_file, "/runs/0/error/l2").is_null()) << "no exact solution for data from files";
+  // -lap u = 1, u = 0 on the boundary: u > 0 inside, the same u either way.
+  const std::string note = at(from_file, "/runs/0/note").get<std::string>();
+  EXPECT_EQ(note, at(one, "/runs/0/note").get<std::string>());
+  EXPECT_EQ(note.rfind("u in [0, ", 0), 0u) << note;
+}
+
+TEST(CliHarmonicErrors, UnknownSolverListsTheMethods) {
+  expect_one_line_error({"harmonic", "poisson", "--n", "1", "--refine", "0", "--solver", "nosuch"},
+                        {"nosuch", "cholmod", "umfpack", "cg", "cg-ic", "ldlt", "spqr", "all"});
+  expect_one_line_error({"harmonic", "spectrum", "--n", "1", "--refine", "0", "--solver", "nosuch"},
+                        {"nosuch", "cholmod"});
+}
+
+TEST(CliHarmonicErrors, MoreModesThanVerticesIsAnError) {
+  const std::string ico = temp_path("ico1.obj");
+  ASSERT_EQ(run({"generate", "icosphere", "--level", "1", "-o", ico}).status, 0);
+  expect_one_line_error({"harmonic", "spectrum", ico, "--modes", "100"}, {"--modes 100", "42 vertices"});
+  expect_one_line_error({"harmonic", "spectrum", "--n", "1", "--refine", "0", "--modes", "42"}, {"42 vertices"});
+  // Beyond the option's range (1..400) it is a usage error of CLI11
+  // (docs/cli-json.md: status 100-127), not a "dec: error:".
+  const std::vector<std::string> args{"harmonic", "spectrum", ico, "--modes", "1000"};
+  const Result r = run(args);
+  EXPECT_GE(r.status, 100) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+  EXPECT_NE(r.err.find("--modes"), std::string::npos) << show(args, r);
+}
+
+TEST(CliHarmonicErrors, TransformationsAreChecked) {
+  expect_one_line_error({"harmonic", "poisson", "--n", "1", "--refine", "0", "--stretch", "1,2"},
+                        {"--stretch", "(3)"});
+  expect_one_line_error({"harmonic", "poisson", "--n", "1", "--refine", "0", "--stretch", "1,0,1"},
+                        {"--stretch", "positive"});
+  expect_one_line_error({"harmonic", "poisson", "--n", "1", "--refine", "0", "--scale", "-1"}, {"--scale"});
+  expect_one_line_error({"harmonic", "laplace", "--n", "2", "--contrast", "0", "--coefficient", "layered"},
+                        {"--contrast"});
+}
+
+// --- 7. spectrum of the icosphere ------------------------------------------------
+
+TEST(CliHarmonicSpectrum, IcosphereEigenvaluesApproachLTimesLPlusOne) {
+  const json doc = run_json({"harmonic", "spectrum", "--n", "1", "--refine", "2", "--json", "--quiet"});
+  EXPECT_EQ(at(doc, "/problem"), "spectrum");
+  expect_all_checks_passed(doc);
+  ASSERT_TRUE(at(doc, "/sphere_radius").is_number());
+  EXPECT_NEAR(doc["sphere_radius"].get<double>(), 1.0, 1e-9);
+  int multiplicity_checks = 0;
+  for (const json& c : doc["checks"])
+    if (c.value("name", "").find("multiplicity") != std::string::npos) {
+      ++multiplicity_checks;
+      EXPECT_EQ(c.value("passed", false), true) << c.dump();
+    }
+  EXPECT_EQ(multiplicity_checks, 3) << "one per level";
+
+  ASSERT_EQ(at(doc, "/runs").size(), 3u);
+  const json& finest = doc["runs"][2];
+  EXPECT_EQ(finest.value("status", ""), "ok") << finest.dump();
+  EXPECT_EQ(at(finest, "/vertices"), 642) << "icosphere with 3 subdivisions";
+  ASSERT_TRUE(at(finest, "/error/relative_max").is_number()) << finest.dump();
+  EXPECT_LT(finest["error"]["relative_max"].get<double>(), 0.02);
+  EXPECT_LT(finest["error"]["relative_max"].get<double>(), doc["runs"][0]["error"]["relative_max"].get<double>());
+
+  ASSERT_TRUE(at(doc, "/spectra").is_array());
+  ASSERT_EQ(doc["spectra"].size(), 3u);
+  const json& last = doc["spectra"].back();
+  EXPECT_EQ(at(last, "/level"), 2);
+  EXPECT_EQ(at(last, "/verified"), true);
+  const json& values = last["eigenvalues"];
+  ASSERT_EQ(values.size(), 16u) << "--modes defaults to 16";
+  EXPECT_LT(std::abs(values[0]["value"].get<double>()), 1e-8) << values[0].dump();
+  for (int i = 1; i <= 3; ++i) EXPECT_NEAR(values[i]["value"].get<double>(), 2.0, 0.05 * 2.0) << values[i].dump();
+  for (std::size_t i = 1; i < values.size(); ++i)
+    EXPECT_LE(values[i - 1]["value"].get<double>(), values[i]["value"].get<double>() + 1e-12) << "ascending";
+}
+
+// --- 9. the harmonic section of dec demo; the subcommands' help ------------------
+
+TEST(CliHarmonicDemo, DemoReportsPoissonAtOrderTwo) {
+  const json doc = run_json({"demo", "--json"});
+  ASSERT_TRUE(at(doc, "/harmonic").is_object()) << doc.dump(1);
+  EXPECT_EQ(at(doc, "/harmonic/problem"), "poisson");
+  ASSERT_TRUE(at(doc, "/harmonic/order_l2").is_number());
+  EXPECT_GE(doc["harmonic"]["order_l2"].get<double>(), 1.8);
+  ASSERT_TRUE(at(doc, "/harmonic_checks").is_array());
+  ASSERT_FALSE(doc["harmonic_checks"].empty());
+  for (const json& c : doc["harmonic_checks"]) EXPECT_EQ(c.value("passed", false), true) << c.dump();
+  EXPECT_EQ(at(doc, "/passed"), true);
+}
+
+TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
+      {"poisson", {"--refine", "--solver", "--star", "--csv", "--plot", "--json", "--source", "--boundary-data",
+                   "--coefficient"}},
+      {"laplace", {"--refine", "--solver", "--dirichlet", "--coefficient", "--contrast"}},
+      {"spectrum", {"--refine", "--solver", "--modes"}},
+      {"hodge", {}},
+  };
+  for (const auto& [name, options] : expected) {
+    const std::vector<std::string> args{"harmonic", name, "--help"};
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 0) << show(args, r);
+    EXPECT_NE(r.out.find("harmonic " + name), std::string::npos) << show(args, r);
+    for (const std::string& o : options) EXPECT_NE(r.out.find(o), std::string::npos) << o << "\n" << r.out;
+  }
+  const Result none = run({"harmonic"});
+  EXPECT_NE(none.status, 0) << "a problem is required";
+}
+
+}  // namespace
