@@ -237,8 +237,12 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
   if (!options.title.empty()) svg << "<title>" << xml_escape(options.title) << "</title>\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   if (!options.title.empty()) {
-    svg << "<text x=\"" << px(frame.left + frame.width() / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\""
-        << px(title_size) << "\" font-weight=\"bold\">" << xml_escape(options.title) << "</text>\n";
+    // Centred on the image, and smaller when a bold sans-serif line of it
+    // (about 0.6 em a character) would not fit.
+    const double fit = (width - 16) / (0.6 * static_cast<double>(options.title.size()));
+    svg << "<text x=\"" << px(width / 2.0) << "\" y=\"26\" text-anchor=\"middle\" font-size=\""
+        << px(std::max(9.0, std::min(title_size, fit))) << "\" font-weight=\"bold\">" << xml_escape(options.title)
+        << "</text>\n";
   }
   svg << "<text x=\"" << px(frame.left + frame.width() / 2) << "\" y=\"" << px(frame.bottom + 40)
       << "\" text-anchor=\"middle\" font-size=\"" << px(label_size) << "\">" << xml_escape(options.x_label)
