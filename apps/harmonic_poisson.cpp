@@ -285,6 +285,9 @@ BoxSolve solve_box(int n, CubeSplit split) {
 }  // namespace
 
 Check demo_poisson(int n, CubeSplit split, nlohmann::json& json) {
+  // Below 4 cubes per side (one unknown at n = 2) the error is not yet
+  // O(h²): the order would say nothing.
+  n = std::max(n, 4);
   const BoxSolve coarse = solve_box(n, split), fine = solve_box(2 * n, split);
   const double order = std::log2(coarse.relative_l2 / fine.relative_l2);
   std::ostringstream d;

@@ -577,6 +577,16 @@ TEST(CliHarmonicDemo, DemoReportsPoissonAtOrderTwo) {
   EXPECT_EQ(at(doc, "/passed"), true);
 }
 
+// A tiny demo box still gets a meaningful order: the harmonic section
+// starts at 4 cubes per side.
+TEST(CliHarmonicDemo, SmallDemoBoxStartsThePoissonSectionAtFourCubes) {
+  const json doc = run_json({"demo", "--n", "2", "--json"});
+  EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
+  ASSERT_EQ(at(doc, "/harmonic/runs").size(), 2u);
+  EXPECT_EQ(doc["harmonic"]["runs"][0]["n"], 4);
+  EXPECT_EQ(doc["harmonic"]["runs"][1]["n"], 8);
+}
+
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
       {"poisson", {"--refine", "--solver", "--star", "--csv", "--plot", "--json", "--source", "--boundary-data",
