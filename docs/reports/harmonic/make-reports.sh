@@ -9,19 +9,22 @@
 # Takes about five minutes on two cores.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-dec=${1:-$here/../../../build/apps/dec}
-meshes=$here/../../../meshes
-cd "$here"
+top=$(cd "$here/../../.." && pwd)
+dec=$(realpath "${1:-$top/build/apps/dec}")
+# From the top of the checkout, so that the reports name meshes/... only.
+cd "$top"
+meshes=meshes
+out=docs/reports/harmonic
 
 run() {  # NAME ARGS...: dec harmonic ARGS --csv NAME.csv --plot NAME.svg > NAME.txt
   local name=$1
   shift
   echo "== $name: dec harmonic $*"
   # A case may fail its checks on purpose (the stiff cases): keep going.
-  "$dec" harmonic "$@" --quiet --csv "$name.csv" --plot "$name.svg" > "$name.txt" 2> "$name.stderr" || true
-  cat "$name.txt"
-  [ -s "$name.stderr" ] && cat "$name.stderr"
-  [ -s "$name.stderr" ] || rm -f "$name.stderr"
+  local base=$out/$name
+  "$dec" harmonic "$@" --quiet --csv "$base.csv" --plot "$base.svg" > "$base.txt" 2> "$base.stderr" || true
+  cat "$base.txt"
+  if [ -s "$base.stderr" ]; then cat "$base.stderr"; else rm -f "$base.stderr"; fi
 }
 
 # The default cases.
