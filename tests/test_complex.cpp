@@ -11,6 +11,7 @@
 
 #include "test_support.hpp"
 
+#include <map>
 #include <numeric>
 
 using namespace dec;
@@ -440,4 +441,88 @@ TEST(NonManifoldVertices, ManifoldsHaveNone) {
   Eigen::MatrixXi two(4, 3);
   two << 0, 1, 2, 0, 2, 3, 2, 4, 5, 2, 5, 6;
   EXPECT_EQ(SimplicialComplex(two).orientation().non_manifold_vertices, 1);
+}
+
+// --- face tables against a brute-force enumeration -------------------------------
+
+namespace {
+
+// The k-faces of the top simplices by brute force: a sorted set of sorted
+// vertex tuples, and each top simplex's local faces (lexicographic
+// subsets of its sorted vertices) looked up in it.
+void expect_faces_match_brute_force(const SimplicialComplex& K) {
+  const int n = K.dimension();
+  const IndexMatrixView top = K.simplices(n);
+  for (int k = 1; k < n; ++k) {
+    std::vector<std::vector<int>> subsets;  // local positions
+    std::vector<int> pos(k + 1);
+    std::iota(pos.begin(), pos.end(), 0);
+    while (true) {
+      subsets.push_back(pos);
+      int i = k;
+      while (i >= 0 && pos[i] == n - k + i) --i;
+      if (i < 0) break;
+      ++pos[i];
+      for (int j = i + 1; j <= k; ++j) pos[j] = pos[j - 1] + 1;
+    }
+    std::map<std::vector<int>, Index> all;  // face → id, lexicographic
+    for (Index t = 0; t < top.rows(); ++t)
+      for (const auto& p : subsets) {
+        std::vector<int> face;
+        for (int i : p) face.push_back(top(t, i));
+        all.emplace(face, 0);
+      }
+    const IndexMatrixView faces = K.simplices(k);
+    ASSERT_EQ(faces.rows(), static_cast<Index>(all.size())) << "k=" << k;
+    Index r = 0;
+    for (auto& [face, id] : all) {
+      for (int i = 0; i <= k; ++i) ASSERT_EQ(faces(r, i), face[i]) << "k=" << k << " face " << r;
+      id = r++;
+    }
+    const IndexMatrixView table = K.top_simplex_faces(k);
+    for (Index t = 0; t < top.rows(); ++t)
+      for (std::size_t j = 0; j < subsets.size(); ++j) {
+        std::vector<int> face;
+        for (int i : subsets[j]) face.push_back(top(t, i));
+        ASSERT_EQ(table(t, static_cast<Index>(j)), all.at(face)) << "k=" << k << " top " << t << " local " << j;
+      }
+  }
+}
+
+}  // namespace
+
+TEST(SimplicialComplex, FaceTablesMatchABruteForceEnumeration) {
+  // Small vertex counts (32-bit keys for edges and triangles), and a
+  // 5-dimensional complex on more than 2^16 vertices: 32-bit keys for
+  // edges, 64-bit keys for triangles and tetrahedra, and 4-faces whose
+  // keys (4 × 17 bits) do not fit in a word (the general enumeration).
+  std::mt19937 rng(21);
+  for (int n = 2; n <= 5; ++n) expect_faces_match_brute_force(SimplicialComplex(test::random_simplices(n, 12, 60, rng)));
+  expect_faces_match_brute_force(box(3, CubeSplit::kuhn).complex());
+  // 11000 disjoint 5-simplices (66000 vertices) and 600 sharing faces on
+  // 30 vertices.
+  const Eigen::MatrixXi shared = test::random_simplices(5, 30, 600, rng);
+  Eigen::MatrixXi big(11600, 6);
+  big.topRows(600) = shared;
+  for (Index t = 600; t < big.rows(); ++t)
+    for (int i = 0; i < 6; ++i) big(t, i) = 30 + 6 * static_cast<int>(t - 600) + (5 - i);
+  const SimplicialComplex K(big);
+  ASSERT_GT(K.num_vertices(), 1 << 16);
+  expect_faces_match_brute_force(K);
+}
+
+TEST(SimplicialComplexInput, DuplicatesAreFoundWhateverTheKeyWidth) {
+  // 800 disjoint n-simplices and, last, the first one again in another
+  // vertex order. Their ids after the first pack into 32 bits (n = 2,
+  // 2 × 12 bits) or 64 bits (n = 3), found by sorted keys, or do not
+  // (n = 5, 5 × 13 bits), found in the lexicographic order of all rows.
+  for (const int n : {2, 3, 5}) {
+    Eigen::MatrixXi T(801, n + 1);
+    for (Index t = 0; t < 800; ++t)
+      for (int i = 0; i <= n; ++i) T(t, i) = static_cast<int>(6 * t) + i;
+    for (int i = 0; i <= n; ++i) T(800, i) = n - i;
+    expect_input_error([&] { SimplicialComplex K(T); }, {"simplex 800: duplicate of simplex 0"});
+    T(800, 0) = 4800;  // a new vertex: no duplicate left
+    EXPECT_NO_THROW(SimplicialComplex K(T)) << n;
+  }
 }

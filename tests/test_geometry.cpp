@@ -585,3 +585,160 @@ TEST(Geometry, WeightedStarReproducesTheLayeredSolutionToRoundOff) {
     EXPECT_LE(worst, 1e-8) << to_string(split);
   }
 }
+
+// --- the code paths of the flag sums ---------------------------------------
+//
+// Dual volumes are summed per top simplex by one of three paths:
+// closed-form heights (cotangents, the tetrahedron's circumcenter) for
+// triangles in R^2 and R^3 and tetrahedra in R^3 with positions; the
+// frame recursion with QR frames (positions in other dimensions); the
+// frame recursion with Cholesky frames (edge lengths). Each must match
+// the explicit flag simplices, and the others.
+
+namespace {
+
+// The same complex in R^{N+extra}: its positions [x, 0], rotated by a
+// random orthogonal map unless seed is 0. Forces the QR-frame recursion.
+SimplicialComplex lifted(const SimplicialComplex& K, int extra, unsigned seed) {
+  const int N = K.ambient_dimension();
+  PositionMatrix X = PositionMatrix::Zero(K.num_vertices(), N + extra);
+  X.leftCols(N) = K.positions();
+  if (seed != 0) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g;
+    Eigen::MatrixXd A(N + extra, N + extra);
+    for (Index i = 0; i < A.size(); ++i) A.data()[i] = g(rng);
+    const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(A).householderQ();
+    X = X * Q.transpose();
+  }
+  return SimplicialComplex(K.simplices(K.dimension()), X);
+}
+
+Eigen::VectorXd edge_lengths(const SimplicialComplex& K) {
+  Eigen::VectorXd l(K.num_simplices(1));
+  for (Index e = 0; e < l.size(); ++e)
+    l[e] = (K.positions().row(K.simplices(1)(e, 0)) - K.positions().row(K.simplices(1)(e, 1))).norm();
+  return l;
+}
+
+}  // namespace
+
+TEST(Geometry, EveryFlagSumPathMatchesTheExplicitFlags) {
+  // Perturbed far enough for obtuse angles and negative dual volumes (the
+  // signs of the heights), in 2D, on surfaces in R^3 and in 3D. (Support
+  // volumes are |σ||⋆σ| times a constant whatever the path.)
+  for (const SimplicialComplex& K :
+       {perturbed(box(3, CubeSplit::kuhn), 0.12, 11), perturbed(box(2, CubeSplit::example42), 0.15, 12),
+        perturbed(kuhn_grid(2, 4), 0.08, 13), icosphere(1).complex(), torus_surface(8, 5).complex()}) {
+    const BruteForce b = brute_force(K);
+    const SimplicialComplex L = lifted(K, 4 - K.ambient_dimension(), 14);  // into R^4
+    const Geometry closed_form(K), qr_frames(L), gram_frames(K, edge_lengths(K));
+    const int n = K.dimension();
+    bool negative = false;
+    for (int k = 0; k <= n; ++k) {
+      const double scale = max_abs(b.dual[k]);
+      for (const Geometry* G : {&closed_form, &qr_frames, &gram_frames}) {
+        EXPECT_LT(max_abs(G->dual_volume(k) - b.dual[k]), 1e-13 * scale)
+            << "k=" << k << " n=" << n << " N=" << G->complex().ambient_dimension()
+            << (G->from_positions() ? " positions" : " lengths");
+      }
+      negative = negative || (k < n && b.dual[k].minCoeff() < -1e-3 * scale);
+    }
+    if (K.ambient_dimension() == n) EXPECT_TRUE(negative) << "n=" << n << ": no negative dual volume to check signs on";
+  }
+}
+
+TEST(Geometry, ClosedFormFlagSumsAreExactUnderDyadicTranslationIn2DAndOnSurfaces) {
+  // Only coordinate differences enter: a shift by 2^27 of dyadic
+  // coordinates changes no bit; a shift by 1e8 only what rounding the
+  // input costs.
+  for (const Mesh& m : {kuhn_grid(2, 4), icosphere(1)}) {
+    const SimplicialComplex K = m.complex();
+    const Geometry G(K);
+    Mesh dyadic = m;  // coordinates rounded to multiples of 2^-20 (the grid's already are)
+    dyadic.vertices = (m.vertices.array() * std::ldexp(1.0, 20)).round() * std::ldexp(1.0, -20);
+    const SimplicialComplex D = dyadic.complex();
+    const Geometry GD(D);
+    PositionMatrix X = dyadic.vertices.array() + std::ldexp(1.0, 27);
+    const SimplicialComplex S(dyadic.simplices, X);
+    const Geometry GS(S);
+    for (int k = 0; k <= K.dimension(); ++k) EXPECT_EQ(GS.dual_volume(k), GD.dual_volume(k)) << k;
+    PositionMatrix Y = m.vertices.array() + 1e8;
+    const SimplicialComplex F(m.simplices, Y);
+    const Geometry GF(F);
+    const double h = G.volume(1).minCoeff();
+    for (int k = 0; k <= K.dimension(); ++k)
+      EXPECT_LT(max_abs(GF.hodge_star(k) - G.hodge_star(k)), 8 * 1.5e-8 / h * max_abs(G.hodge_star(k))) << k;
+  }
+}
+
+TEST(Geometry, ClosedFormFlagSumsLeaveSliversToTheQRFrames) {
+  // On needles and slivers the closed-form circumcenter cancels (errors
+  // up to ε·aspect² where the QR frames stay backward stable), so they go
+  // to the frame recursion: the same numbers as the same mesh in R^4
+  // (padded with zeros, so no rounding of its own), which always takes
+  // it. A needle of aspect 1e6 with its long edges at the base vertex (the
+  // worst case for the formula), its mirror image, a flat sliver and a
+  // cap (a vertex nearly on the opposite face), in R^3 and in the plane.
+  const double eps = 1e-6;
+  std::vector<PositionMatrix> shapes(4, PositionMatrix(4, 3));
+  shapes[0] << 1, 0, 0, 0, 0, 0, 0, eps, 0, 0, 0, eps;
+  shapes[1] << 0, 0, 0, 1, 0, 0, 1, eps, 0, 1, 0, eps;
+  shapes[2] << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 1e-4;
+  shapes[3] << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.3, 0.3, 1e-5;
+  Eigen::MatrixXi T(1, 4);
+  T << 0, 1, 2, 3;
+  for (const PositionMatrix& V : shapes) {
+    const SimplicialComplex K(T, V), L = lifted(K, 1, 0);
+    const Geometry G(K), R(L);
+    for (int k = 0; k <= 3; ++k)
+      EXPECT_LT(max_abs(G.dual_volume(k) - R.dual_volume(k)), 1e-14 * max_abs(R.dual_volume(k))) << k;
+  }
+  PositionMatrix P(3, 2);
+  P << 0, 0, 1, 0, 0.5, 1e-5;  // a cap triangle
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const SimplicialComplex C(F, P), D = lifted(C, 2, 0);
+  const Geometry GC(C), GD(D);
+  for (int k = 0; k <= 2; ++k)
+    EXPECT_LT(max_abs(GC.dual_volume(k) - GD.dual_volume(k)), 1e-14 * max_abs(GD.dual_volume(k))) << k;
+}
+
+TEST(Geometry, DegenerateSimplicesAreNamedByEveryStar) {
+  // Flat tetrahedron [0 1 2 4] (its fourth vertex in the plane z = 0) among
+  // good ones: each star refuses it, naming it, as volume(3) does.
+  PositionMatrix V(5, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0;
+  Eigen::MatrixXi T(2, 4);
+  T << 0, 1, 2, 3, 0, 1, 2, 4;
+  const SimplicialComplex K(T, V);
+  for (int k = 0; k <= 3; ++k)
+    test::expect_input_error([&] { Geometry(K).hodge_star(k); }, {"tetrahedron 1 [0 1 2 4]", "zero volume"});
+  // A collinear triangle in 2D, and a zero-length edge of a surface.
+  PositionMatrix P(4, 2);
+  P << 0, 0, 1, 0, 0, 1, 2, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 1, 3;
+  const SimplicialComplex C(F, P);
+  test::expect_input_error([&] { Geometry(C).dual_volume(0); }, {"triangle 1 [0 1 3]", "zero volume"});
+  PositionMatrix S(3, 3);
+  S << 0, 0, 0, 0, 0, 0, 0, 1, 0;
+  Eigen::MatrixXi one(1, 3);
+  one << 0, 1, 2;
+  const SimplicialComplex Z(one, S);
+  test::expect_input_error([&] { Geometry(Z).dual_volume(2); }, {"edge 0 [0 1]", "zero volume"});
+}
+
+TEST(Geometry, DualVolumesNeedNoPerFaceTablesOfOtherDegrees) {
+  // ⋆1 needs |σ^1| and the flag sums; the flag sums compute each face's
+  // volume and circumcenter on the spot, so volume(2) and volume(3) (with
+  // their circumcenter tables) stay unbuilt.
+  const SimplicialComplex K = perturbed(box(2, CubeSplit::kuhn), 0.05, 16);
+  const Geometry G(K);
+  G.hodge_star(1);
+  const auto names = G.computed_quantities();
+  for (const char* built : {"volume(1)", "circumcenter(1)", "dual_volume(0)", "dual_volume(3)", "hodge_star(1)"})
+    EXPECT_NE(std::find(names.begin(), names.end(), built), names.end()) << built;
+  for (const char* unbuilt : {"volume(2)", "volume(3)", "circumcenter(2)", "hodge_star(0)"})
+    EXPECT_EQ(std::find(names.begin(), names.end(), unbuilt), names.end()) << unbuilt;
+}

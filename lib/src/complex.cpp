@@ -1,7 +1,9 @@
 #include <dec/complex.hpp>
 #include <dec/error.hpp>
 
+#include "face_lookup.hpp"
 #include "face_sort.hpp"
+#include "huge_pages.hpp"
 #include "local_faces.hpp"
 #include "union_find.hpp"
 
@@ -20,8 +22,8 @@ using BoolArray = Eigen::Array<bool, Eigen::Dynamic, 1>;
 // `top_faces` stays empty; for k = n the simplices are top_ and
 // `simplices` stays empty (no copy of the input in either case).
 struct SimplicialComplex::FaceTable {
-  std::vector<int> simplices;
-  std::vector<int> top_faces;
+  detail::HugePageVector<int> simplices;
+  detail::HugePageVector<int> top_faces;
   int count = 0;
 };
 
@@ -111,6 +113,7 @@ void SimplicialComplex::init(const SimplexRows& simplices, const Eigen::Ref<cons
       }
   build(simplices, static_cast<Index>(P.rows()), options);
   positions_.resize(num_vertices(), P.cols());
+  detail::advise_huge_pages(positions_.data(), static_cast<std::size_t>(positions_.size()) * sizeof(double));
   for (Index v = 0; v < num_vertices(); ++v) positions_.row(v) = P.row(input_vertex_[v]);
 }
 
@@ -157,8 +160,10 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   const Index nv = num_input_vertices;
   n_ = m - 1;
   num_top_ = T;
+  detail::reserve_huge_pages(top_, static_cast<std::size_t>(T) * m);
   top_.resize(static_cast<std::size_t>(T) * m);
   input_orientation_.resize(T);
+  detail::advise_huge_pages(input_orientation_.data(), static_cast<std::size_t>(T) * sizeof(int));
 
   // Sort each simplex, recording the parity of the sort (its input
   // orientation against the reference order).
@@ -203,8 +208,11 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
     if (vertex_of_input_[r] >= 0) input_vertex_[vertex_of_input_[r]] = static_cast<int>(r);
   for (int& v : top_) v = vertex_of_input_[v];
 
-  // Duplicate top simplices: equal neighbours in lexicographic order.
-  const std::vector<int> order = detail::lexicographic_order(top_, m, used);
+  // Duplicate top simplices: equal neighbours in lexicographic order
+  // (found by sorted keys where the rows pack into a word; the order of
+  // all rows, for the message, only when there is one).
+  const bool may_have_duplicates = !detail::keys_fit(m, used, 64) || detail::has_duplicate_rows(top_, m, used);
+  const std::vector<int> order = may_have_duplicates ? detail::lexicographic_order(top_, m, used) : std::vector<int>();
   for (std::size_t i = 1; i < order.size(); ++i) {
     const int a = order[i - 1], b = order[i];
     if (std::equal(&top_[static_cast<std::size_t>(a) * m], &top_[static_cast<std::size_t>(a + 1) * m],
@@ -264,10 +272,13 @@ const SimplicialComplex::FaceTable& SimplicialComplex::faces(int k) const {
       table.top_faces.resize(num_top_);
       std::iota(table.top_faces.begin(), table.top_faces.end(), 0);
     } else {
-      auto e = detail::enumerate_faces(top_, n_, num_vertices(), *cache_->local, k);
-      table.simplices = std::move(e.simplices);
-      table.top_faces = std::move(e.top_faces);
-      table.count = e.count;
+      if (!detail::enumerate_faces_by_lookup(top_, n_, num_vertices(), *cache_->local, k, table.simplices,
+                                             table.top_faces, table.count)) {
+        auto e = detail::enumerate_faces(top_, n_, num_vertices(), *cache_->local, k);
+        table.simplices.assign(e.simplices.begin(), e.simplices.end());
+        table.top_faces.assign(e.top_faces.begin(), e.top_faces.end());
+        table.count = e.count;
+      }
     }
   });
 }
@@ -355,6 +366,8 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     // first yields sorted rows.
     B.resize(rows, cols);
     B.resizeNonZeros(static_cast<Index>(nnz));
+    detail::advise_huge_pages(B.innerIndexPtr(), static_cast<std::size_t>(nnz) * sizeof(int));
+    detail::advise_huge_pages(B.valuePtr(), static_cast<std::size_t>(nnz) * sizeof(double));
     int* outer = B.outerIndexPtr();
     int* inner = B.innerIndexPtr();
     double* value = B.valuePtr();
@@ -384,7 +397,9 @@ SparseMatrixTransposeView SimplicialComplex::coboundary(int k) const {
 const Eigen::VectorXi& SimplicialComplex::coface_count(int k) const {
   check_degree(k, 0, n_ - 1, "coface_count");
   return lazy(cache_->mutex, cache_->coface_count[k], [&](Eigen::VectorXi& count) {
-    count = Eigen::VectorXi::Zero(num_simplices(k));
+    count.resize(num_simplices(k));
+    detail::advise_huge_pages(count.data(), static_cast<std::size_t>(count.size()) * sizeof(int));
+    count.setZero();
     if (k == n_ - 1) {  // from the top-face table: no ∂ needed
       const IndexMatrixView faces = top_simplex_faces(k);
       for (Index i = 0; i < faces.size(); ++i) ++count[faces.data()[i]];

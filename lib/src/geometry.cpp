@@ -1,6 +1,7 @@
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 
+#include "huge_pages.hpp"
 #include "local_faces.hpp"
 
 #include <Eigen/Cholesky>
@@ -26,8 +27,12 @@ namespace {
 using detail::factorial;
 
 // Householder QR of the N × k column-major block `E` in place; the upper
-// triangle of its first k rows is R (diagonal signs arbitrary).
-void householder_r(double* E, int N, int k) {
+// triangle of its first k rows is R (diagonal signs arbitrary). NC, KC > 0
+// fix N and k at compile time (the hot cases: unrolled, the same
+// operations in the same order, so the same numbers as the general code).
+template <int NC, int KC>
+void householder_r(double* E, int N_, int k_) {
+  const int N = NC > 0 ? NC : N_, k = KC > 0 ? KC : k_;
   for (int j = 0; j < k && j < N; ++j) {
     double norm = 0;
     for (int r = j; r < N; ++r) norm += E[j * N + r] * E[j * N + r];
@@ -49,6 +54,58 @@ void householder_r(double* E, int N, int k) {
   }
 }
 
+// Volume and circumcenter of a k-simplex from its frame R (k × k upper
+// triangular, R(r, j) = R[j·ld + r], only the upper triangle read): writes
+// |σ| = |det R| / k! and the k+1 barycentric coordinates of c(σ); false
+// when the simplex is degenerate (det R zero or not finite).
+template <int KC, int LDC>
+bool simplex_shape(const double* R, int k_, int ld_, double* volume, double* bary) {
+  const int k = KC > 0 ? KC : k_, ld = LDC > 0 ? LDC : ld_;
+  double det = 1, kf = 1;
+  for (int i = 0; i < k; ++i) det *= R[i * ld + i];
+  for (int i = 2; i <= k; ++i) kf *= i;
+  if (det == 0 || !std::isfinite(det)) return false;
+  *volume = std::abs(det) / kf;
+  // Circumcenter x in the frame (vertex 0 at the origin, vertex i at
+  // column i of R): Rᵀx = ½ (|r_i|²), then λ_{1..k} = R⁻¹ x.
+  double x[KC > 0 ? KC : 21];
+  for (int i = 0; i < k; ++i) {
+    double b = 0;
+    for (int r = 0; r <= i; ++r) b += R[i * ld + r] * R[i * ld + r];
+    b *= 0.5;
+    for (int r = 0; r < i; ++r) b -= R[i * ld + r] * x[r];
+    x[i] = b / R[i * ld + i];
+  }
+  for (int i = k - 1; i >= 0; --i) {
+    double v = x[i];
+    for (int c2 = i + 1; c2 < k; ++c2) v -= R[c2 * ld + i] * x[c2];
+    x[i] = v / R[i * ld + i];
+  }
+  double sum = 0;
+  for (int i = 0; i < k; ++i) sum += bary[i + 1] = x[i];
+  bary[0] = 1 - sum;
+  return true;
+}
+
+// Volume and circumcenter from the N × k edge vectors E (column j: vertex
+// j+1 minus vertex 0), overwritten.
+template <int NC, int KC>
+bool shape_from_edges(double* E, int N, int k, double* volume, double* bary) {
+  householder_r<NC, KC>(E, N, k);
+  return simplex_shape<KC, NC>(E, k, N, volume, bary);
+}
+
+using ShapeFunction = bool (*)(double* E, int N, int k, double* volume, double* bary);
+
+ShapeFunction shape_function(int N, int k) {
+  if (N == 3 && k == 1) return &shape_from_edges<3, 1>;
+  if (N == 3 && k == 2) return &shape_from_edges<3, 2>;
+  if (N == 3 && k == 3) return &shape_from_edges<3, 3>;
+  if (N == 2 && k == 1) return &shape_from_edges<2, 1>;
+  if (N == 2 && k == 2) return &shape_from_edges<2, 2>;
+  return &shape_from_edges<0, 0>;
+}
+
 // The frame R (k × k upper triangular, column-major) of a k-face of a top
 // simplex, given by its vertex positions `pos` in the top simplex: from a
 // Householder QR of its edge vectors, or the Cholesky factor of the Gram
@@ -58,8 +115,8 @@ class FrameBuilder {
  public:
   FrameBuilder(const SimplicialComplex& K, const Eigen::VectorXd& lengths, const detail::LocalFaces& local)
       : K_(K), lengths_(lengths), verts_(K.top_simplex_faces(0)),
-        edges_(K.dimension() >= 1 ? K.top_simplex_faces(1) : K.top_simplex_faces(0)), n_(K.dimension()),
-        N_(static_cast<int>(K.positions().cols())), edge_of_((n_ + 1) * (n_ + 1), -1) {
+        edges_(K.dimension() >= 1 && lengths.size() > 0 ? K.top_simplex_faces(1) : K.top_simplex_faces(0)),
+        n_(K.dimension()), N_(static_cast<int>(K.positions().cols())), edge_of_((n_ + 1) * (n_ + 1), -1) {
     for (int a = 0; a <= n_; ++a)
       for (int b = a + 1; b <= n_; ++b) edge_of_[a * (n_ + 1) + b] = local.index(1, (1u << a) | (1u << b));
   }
@@ -70,7 +127,7 @@ class FrameBuilder {
       const int v0 = verts_(t, pos[0]);
       for (int j = 0; j < k; ++j)
         for (int r = 0; r < N_; ++r) E_[j * N_ + r] = X(verts_(t, pos[j + 1]), r) - X(v0, r);
-      householder_r(E_.data(), N_, k);
+      householder_r<0, 0>(E_.data(), N_, k);
       for (int j = 0; j < k; ++j)
         for (int r = 0; r < k; ++r) R[j * k + r] = r <= j ? E_[j * N_ + r] : 0.0;
       return true;
@@ -94,6 +151,12 @@ class FrameBuilder {
     }
     return true;
   }
+  // Volume and circumcenter (k+1 barycentric coordinates) of the k-face
+  // `pos` of top simplex t; false when degenerate.
+  bool shape(Index t, int k, const int* pos, double* volume, double* bary) {
+    R_.resize(static_cast<std::size_t>(k) * k);
+    return build(t, k, pos, R_.data()) && simplex_shape<0, 0>(R_.data(), k, k, volume, bary);
+  }
 
  private:
   const SimplicialComplex& K_;
@@ -101,7 +164,217 @@ class FrameBuilder {
   IndexMatrixView verts_, edges_;
   int n_, N_;
   std::vector<int> edge_of_;
-  std::vector<double> E_;
+  std::vector<double> E_, R_;
+};
+
+// Flag sums of one top simplex in closed form, for the common cases
+// (triangles in R^2 or R^3, tetrahedra in R^3, with positions). The same
+// quantities as the frame-based recursion below, from the edge vectors
+// (coordinate differences: translation-invariant, accurate far from the
+// origin) by the textbook formulas:
+//   h(edge ⊂ triangle) = |e| cot θ / 2 = |e| (u·w) / (2 |u × w|), θ the
+//     angle opposite e between the edges u, w (signed: negative when θ
+//     is obtuse, the circumcenter beyond e);
+//   h(triangle ⊂ tetrahedron) = signed distance from the circumcenter
+//     c = p0 + (|a|² b×c + |b|² c×a + |c|² a×b) / (2 a·(b×c)) to the
+//     triangle's plane, positive towards the opposite vertex;
+//   h(vertex ⊂ edge) = |e| / 2.
+// Equal to the recursion up to round-off (tests compare both with each
+// other and with explicit flag simplices); ~5× cheaper, with no per-face
+// QR. Outputs P[j][c] in local face order (LocalFaces: lexicographic
+// subsets). False, leaving the simplex to the recursion, unless it is
+// well shaped: 6|T| ≥ 10^-2 l_max³, 2|t| ≥ 10^-2 l_max² (a regular
+// tetrahedron has 0.71, a Kuhn one 0.19; then every face and edge is
+// well shaped too). On needles and slivers below that the circumcenter
+// formula cancels (errors up to ε·aspect², where the QR frames stay
+// backward stable); above it, against quad-precision flag sums on random
+// shapes, its errors stay below 1e-13 like those of the recursion.
+constexpr double well_shaped = 1e-2;
+struct Vec3 {
+  double x, y, z;
+};
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Tetrahedron p0..p3 (sorted vertex order). Local edges 01 02 03 12 13 23,
+// triangles 012 013 023 123.
+bool tetrahedron_flags(const Vec3* p, double* P0, double* P1, double* P2) {
+  const Vec3 a = p[1] - p[0], b = p[2] - p[0], c = p[3] - p[0];
+  const Vec3 e12 = p[2] - p[1], e13 = p[3] - p[1], e23 = p[3] - p[2];
+  const double aa = dot(a, a), bb = dot(b, b), cc = dot(c, c);
+  const double l[6] = {std::sqrt(aa), std::sqrt(bb), std::sqrt(cc),
+                       std::sqrt(dot(e12, e12)), std::sqrt(dot(e13, e13)), std::sqrt(dot(e23, e23))};
+  const Vec3 n0 = cross(a, b), n1 = cross(a, c), n2 = cross(b, c), n3 = cross(e12, e13);
+  const double area2[4] = {std::sqrt(dot(n0, n0)), std::sqrt(dot(n1, n1)), std::sqrt(dot(n2, n2)),
+                           std::sqrt(dot(n3, n3))};
+  const double D = dot(a, n2);  // 6 × signed volume
+  const double check = D * l[0] * l[1] * l[2] * l[3] * l[4] * l[5] * area2[0] * area2[1] * area2[2] * area2[3];
+  if (check == 0 || !std::isfinite(check)) return false;
+  const double longest = std::max({l[0], l[1], l[2], l[3], l[4], l[5]});
+  if (!(std::abs(D) >= well_shaped * longest * longest * longest)) return false;
+  // u = 2D (c − p0); heights u·n / (2|D| |n|), signed towards the opposite
+  // vertex (a·n2 = c·n0 = D, b·n1 = −D; for 123, p0 − p1 = −a, a·n3 = D).
+  const Vec3 u = {aa * n2.x - bb * n1.x + cc * n0.x, aa * n2.y - bb * n1.y + cc * n0.y,
+                  aa * n2.z - bb * n1.z + cc * n0.z};
+  const Vec3 u1 = {u.x - 2 * D * a.x, u.y - 2 * D * a.y, u.z - 2 * D * a.z};  // 2D (c − p1)
+  const double r = 1 / (2 * std::abs(D));
+  double inverse_area2[4];
+  for (int i = 0; i < 4; ++i) inverse_area2[i] = 1 / area2[i];
+  P2[0] = dot(u, n0) * r * inverse_area2[0];
+  P2[1] = -dot(u, n1) * r * inverse_area2[1];
+  P2[2] = dot(u, n2) * r * inverse_area2[2];
+  P2[3] = -dot(u1, n3) * r * inverse_area2[3];
+  // h(e ⊂ T) P(T) = |e| (u·w) g_T with g_T = P(T) / (2 |n_T|); u·w the
+  // dot product of T's edges at the vertex opposite e.
+  double g[4];
+  for (int i = 0; i < 4; ++i) g[i] = 0.5 * P2[i] * inverse_area2[i];
+  P1[0] = l[0] * (dot(b, e12) * g[0] + dot(c, e13) * g[1]);    // 01 in 012 (at 2), 013 (at 3)
+  P1[1] = l[1] * (-dot(a, e12) * g[0] + dot(c, e23) * g[2]);   // 02 in 012 (at 1), 023 (at 3)
+  P1[2] = l[2] * (-dot(a, e13) * g[1] - dot(b, e23) * g[2]);   // 03 in 013 (at 1), 023 (at 2)
+  P1[3] = l[3] * (dot(a, b) * g[0] + dot(e13, e23) * g[3]);    // 12 in 012 (at 0), 123 (at 3)
+  P1[4] = l[4] * (dot(a, c) * g[1] - dot(e12, e23) * g[3]);    // 13 in 013 (at 0), 123 (at 2)
+  P1[5] = l[5] * (dot(b, c) * g[2] + dot(e12, e13) * g[3]);    // 23 in 023 (at 0), 123 (at 1)
+  double m[6];
+  for (int e = 0; e < 6; ++e) m[e] = 0.5 * l[e] * P1[e];
+  P0[0] = m[0] + m[1] + m[2];
+  P0[1] = m[0] + m[3] + m[4];
+  P0[2] = m[1] + m[3] + m[5];
+  P0[3] = m[2] + m[4] + m[5];
+  return true;
+}
+
+// Triangle p0..p2 in R^2 (z = 0) or R^3. Local edges 01 02 12.
+bool triangle_flags(const Vec3* p, double* P0, double* P1) {
+  const Vec3 a = p[1] - p[0], b = p[2] - p[0], e12 = p[2] - p[1];
+  const double l[3] = {std::sqrt(dot(a, a)), std::sqrt(dot(b, b)), std::sqrt(dot(e12, e12))};
+  const Vec3 normal = cross(a, b);
+  const double area2 = std::sqrt(dot(normal, normal));
+  const double check = l[0] * l[1] * l[2] * area2;
+  if (check == 0 || !std::isfinite(check)) return false;
+  const double longest = std::max({l[0], l[1], l[2]});
+  if (!(area2 >= well_shaped * longest * longest)) return false;
+  const double g = 0.5 / area2;
+  P1[0] = l[0] * dot(b, e12) * g;   // 01, at 2
+  P1[1] = -l[1] * dot(a, e12) * g;  // 02, at 1
+  P1[2] = l[2] * dot(a, b) * g;     // 12, at 0
+  double m[3];
+  for (int e = 0; e < 3; ++e) m[e] = 0.5 * l[e] * P1[e];
+  P0[0] = m[0] + m[1];
+  P0[1] = m[0] + m[2];
+  P0[2] = m[1] + m[2];
+  return true;
+}
+
+// P[j][c] = Σ over the flags σ^j = c ≺ … ≺ σ^n of top simplex t of the
+// product of their heights (the dual volume inside t times (n−j)!), by
+// dynamic programming from the top down:
+//   P(σ^n) = 1,  P(σ^j) = Σ_{σ^{j+1} ⊃ σ^j} h(σ^j ⊂ σ^{j+1}) P(σ^{j+1}),
+//   h = λ_opp(c(σ^{j+1})) (j+1) |σ^{j+1}| / |σ^j|  (signed height),
+// with the volume and circumcenter of each face of t computed on the spot
+// from the face's own frame, as `Geometry::volume` computes them (so the
+// same numbers, without global per-face tables); or in closed form where
+// there is one and the simplex is well shaped.
+class FlagSums {
+ public:
+  FlagSums(const SimplicialComplex& K, const Eigen::VectorXd& lengths, const detail::LocalFaces& local)
+      : K_(K), local_(local), frames_(K, lengths, local), verts_(K.top_simplex_faces(0)), n_(K.dimension()),
+        N_(static_cast<int>(K.positions().cols())), positions_(lengths.size() == 0), first_(n_ + 1), up_(n_ + 1),
+        opposite_(n_ + 1), P_(n_ + 1), volume_(n_ + 1), bary_(n_ + 1), shape_(n_ + 1) {
+    closed_form_ = positions_ && ((n_ == 3 && N_ == 3) || (n_ == 2 && (N_ == 2 || N_ == 3)));
+    // Cofaces of local j-face c: entries [first[j][c], first[j][c+1]) of
+    // up[j] / opposite[j] (local (j+1)-face, position of the vertex it adds).
+    for (int j = 0; j < n_; ++j) {
+      first_[j].assign(static_cast<std::size_t>(local.count(j)) + 1, 0);
+      for (int c = 0; c < local.count(j + 1); ++c)
+        for (int i = 0; i <= j + 1; ++i) ++first_[j][local.drop(j + 1, c, i) + 1];
+      for (int c = 0; c < local.count(j); ++c) first_[j][c + 1] += first_[j][c];
+      up_[j].resize(static_cast<std::size_t>(first_[j].back()));
+      opposite_[j].resize(up_[j].size());
+      std::vector<int> next(first_[j].begin(), first_[j].end() - 1);
+      for (int c = 0; c < local.count(j + 1); ++c)
+        for (int i = 0; i <= j + 1; ++i) {
+          const int at = next[local.drop(j + 1, c, i)]++;
+          up_[j][at] = c, opposite_[j][at] = i;
+        }
+    }
+    for (int j = 0; j <= n_; ++j) {
+      P_[j].resize(static_cast<std::size_t>(local.count(j)));
+      volume_[j].assign(static_cast<std::size_t>(local.count(j)), 1.0);
+      bary_[j].assign(static_cast<std::size_t>(local.count(j)) * (j + 1), 1.0);
+      shape_[j] = shape_function(N_, j);
+    }
+    coordinates_.resize(static_cast<std::size_t>(N_) * (n_ + 1));
+    E_.resize(static_cast<std::size_t>(N_) * std::max(n_, 1));
+  }
+  // Fills P for top simplex t; false when one of its faces is degenerate.
+  bool compute(Index t) {
+    P_[n_][0] = 1;
+    if (positions_) {
+      const PositionMatrix& X = K_.positions();
+      for (int i = 0; i <= n_; ++i)
+        for (int r = 0; r < N_; ++r) coordinates_[i * N_ + r] = X(verts_(t, i), r);
+    }
+    if (closed_form_) {
+      Vec3 p[4];
+      for (int i = 0; i <= n_; ++i) p[i] = {coordinates_[i * N_], coordinates_[i * N_ + 1], N_ == 3 ? coordinates_[i * N_ + 2] : 0.0};
+      if (n_ == 3 ? tetrahedron_flags(p, P_[0].data(), P_[1].data(), P_[2].data())
+                  : triangle_flags(p, P_[0].data(), P_[1].data()))
+        return true;
+      // Badly shaped or degenerate: the recursion decides (and a caller
+      // names a degenerate face).
+    }
+    if (!shapes(t)) return false;
+    for (int j = n_ - 1; j >= 0; --j)
+      for (int c = 0; c < local_.count(j); ++c) {
+        double sum = 0;
+        for (int e = first_[j][c]; e < first_[j][c + 1]; ++e) {
+          const int g = up_[j][e];
+          sum += bary_[j + 1][static_cast<std::size_t>(g) * (j + 2) + opposite_[j][e]] * (j + 1) * volume_[j + 1][g] /
+                 volume_[j][c] * P_[j + 1][g];
+        }
+        P_[j][c] = sum;
+      }
+    return true;
+  }
+  const std::vector<double>& P(int j) const { return P_[j]; }
+
+ private:
+  // Volume and circumcenter of every face of degree ≥ 1 of t, each from
+  // its own frame; false when one is degenerate. With positions, each
+  // face's edge vectors are differences of t's vertex coordinates.
+  bool shapes(Index t) {
+    for (int j = 1; j <= n_; ++j)
+      for (int c = 0; c < local_.count(j); ++c) {
+        const int* pos = local_.positions(j, c);
+        double* volume = &volume_[j][c];
+        double* bary = &bary_[j][static_cast<std::size_t>(c) * (j + 1)];
+        if (!positions_) {
+          if (!frames_.shape(t, j, pos, volume, bary)) return false;
+          continue;
+        }
+        const double* x0 = &coordinates_[pos[0] * N_];
+        for (int m = 0; m < j; ++m) {
+          const double* x = &coordinates_[pos[m + 1] * N_];
+          for (int r = 0; r < N_; ++r) E_[m * N_ + r] = x[r] - x0[r];
+        }
+        if (!shape_[j](E_.data(), N_, j, volume, bary)) return false;
+      }
+    return true;
+  }
+
+  const SimplicialComplex& K_;
+  const detail::LocalFaces& local_;
+  FrameBuilder frames_;
+  IndexMatrixView verts_;
+  int n_, N_;
+  bool positions_, closed_form_ = false;
+  std::vector<std::vector<int>> first_, up_, opposite_;
+  std::vector<std::vector<double>> P_, volume_, bary_;  // per local face of t
+  std::vector<ShapeFunction> shape_;
+  std::vector<double> coordinates_, E_;
 };
 
 }  // namespace
@@ -142,53 +415,57 @@ const Eigen::VectorXd& Geometry::volume(int k) const {
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
   std::lock_guard<std::mutex> lock(cache_->mutex);
   if (cache_->volume[k]) return *cache_->volume[k];
-  // Volume and circumcenter of each k-simplex from its frame, taken at its
-  // first occurrence in a top simplex.
+  // Volume and circumcenter of each k-simplex from its frame.
   const Index F = K.num_simplices(k);
   auto volume = std::make_shared<Eigen::VectorXd>(F);
   auto bary = std::make_shared<BarycentricMatrix>(F, k + 1);
-  if (k == 0) {
-    volume->setOnes();
-    bary->setOnes();
-  } else {
+  detail::advise_huge_pages(volume->data(), static_cast<std::size_t>(F) * sizeof(double));
+  detail::advise_huge_pages(bary->data(), static_cast<std::size_t>(F) * (k + 1) * sizeof(double));
+  // A zero-volume simplex is reported at its first occurrence in a top
+  // simplex (the order of the top simplices, then of their local faces).
+  auto refuse = [&](int f) {
+    std::ostringstream msg;
+    msg << "geometry: " << K.describe(k, f) << " has zero volume"
+        << (from_positions() ? "" : " (or its edge lengths violate the triangle inequality)");
+    throw InputError(msg.str());
+  };
+  auto first_occurrences = [&](auto&& visit) {
     const IndexMatrixView faces = K.top_simplex_faces(k);
-    FrameBuilder frames(K, lengths_, cache_->local);
     std::vector<char> done(static_cast<std::size_t>(F), 0);
-    std::vector<double> R(static_cast<std::size_t>(k) * k), x(k);
-    const double kf = factorial(k);
     for (Index t = 0; t < K.num_top_simplices(); ++t)
       for (Index c = 0; c < faces.cols(); ++c) {
         const int f = faces(t, c);
         if (done[f]) continue;
         done[f] = 1;
-        const bool ok = frames.build(t, k, cache_->local.positions(k, static_cast<int>(c)), R.data());
-        double det = 1;
-        for (int i = 0; i < k; ++i) det *= R[i * k + i];
-        if (!ok || det == 0 || !std::isfinite(det)) {
-          std::ostringstream msg;
-          msg << "geometry: " << K.describe(k, f) << " has zero volume"
-              << (from_positions() ? "" : " (or its edge lengths violate the triangle inequality)");
-          throw InputError(msg.str());
-        }
-        (*volume)[f] = std::abs(det) / kf;
-        // Circumcenter x in the frame (vertex 0 at the origin, vertex i at
-        // column i of R): Rᵀx = ½ (|r_i|²), then λ_{1..k} = R⁻¹ x.
-        for (int i = 0; i < k; ++i) {
-          double b = 0;
-          for (int r = 0; r <= i; ++r) b += R[i * k + r] * R[i * k + r];
-          b *= 0.5;
-          for (int r = 0; r < i; ++r) b -= R[i * k + r] * x[r];
-          x[i] = b / R[i * k + i];
-        }
-        for (int i = k - 1; i >= 0; --i) {
-          double v = x[i];
-          for (int c2 = i + 1; c2 < k; ++c2) v -= R[c2 * k + i] * x[c2];
-          x[i] = v / R[i * k + i];
-        }
-        double sum = 0;
-        for (int i = 0; i < k; ++i) sum += (*bary)(f, i + 1) = x[i];
-        (*bary)(f, 0) = 1 - sum;
+        visit(t, static_cast<int>(c), f);
       }
+  };
+  FrameBuilder frames(K, lengths_, cache_->local);
+  auto shape_at = [&](Index t, int c, int f) {
+    if (!frames.shape(t, k, cache_->local.positions(k, c), &(*volume)[f], &(*bary)(f, 0))) refuse(f);
+  };
+  if (k == 0) {
+    volume->setOnes();
+    bary->setOnes();
+  } else if (from_positions()) {
+    // Each simplex from its own sorted vertices, in order: the same frame
+    // as at any of its occurrences (whose local positions list the same
+    // vertices ascending).
+    const PositionMatrix& X = K.positions();
+    const IndexMatrixView S = K.simplices(k);
+    const int N = static_cast<int>(X.cols());
+    const ShapeFunction shape = shape_function(N, k);
+    std::vector<double> E(static_cast<std::size_t>(N) * k);
+    bool degenerate = false;
+    for (Index f = 0; f < F && !degenerate; ++f) {
+      const int v0 = S(f, 0);
+      for (int j = 0; j < k; ++j)
+        for (int r = 0; r < N; ++r) E[j * N + r] = X(S(f, j + 1), r) - X(v0, r);
+      degenerate = !shape(E.data(), N, k, &(*volume)[f], &(*bary)(f, 0));
+    }
+    if (degenerate) first_occurrences(shape_at);  // throws, naming the first
+  } else {
+    first_occurrences(shape_at);
   }
   cache_->bary[k] = bary;
   cache_->volume[k] = volume;
@@ -246,50 +523,37 @@ Eigen::VectorXd Geometry::weighted_hodge_star(int k, const Eigen::VectorXd& top_
 std::vector<Eigen::VectorXd> Geometry::accumulate_dual_volumes(const Eigen::VectorXd* top_weights) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
-  // All degrees at once: one pass over the top simplices, each summing its
-  // flags by dynamic programming from the top down:
-  //   P(σ^n) = 1,  P(σ^j) = Σ_{σ^{j+1} ⊃ σ^j} h(σ^j ⊂ σ^{j+1}) P(σ^{j+1}),
-  //   h = λ_opp(c(σ^{j+1})) (j+1) |σ^{j+1}| / |σ^j|  (signed height),
-  // and |⋆σ^j| += P(σ^j) / (n−j)!.
-  std::vector<const Eigen::VectorXd*> vol(n + 1);
-  std::vector<const BarycentricMatrix*> bary(n + 1);
+  // All degrees at once: one pass over the top simplices, each adding its
+  // flag sums (FlagSums), |⋆σ^j| += P(σ^j) / (n−j)!. The volumes and
+  // circumcenters of the top simplex's faces are computed on the spot:
+  // no global per-face tables (on a 10^6-tetrahedron box those cost more
+  // to allocate and look up than recomputing them at every occurrence).
   std::vector<IndexMatrixView> faces;
-  for (int j = 0; j <= n; ++j) {
-    vol[j] = &volume(j);
-    bary[j] = &circumcenter_barycentric(j);
-    faces.push_back(K.top_simplex_faces(j));
-  }
+  for (int j = 0; j <= n; ++j) faces.push_back(K.top_simplex_faces(j));
   const detail::LocalFaces& local = cache_->local;
-  // cofaces[j][c]: (local (j+1)-face, position of the vertex it adds).
-  std::vector<std::vector<std::vector<std::pair<int, int>>>> cofaces(n + 1);
-  for (int j = 0; j < n; ++j) {
-    cofaces[j].resize(static_cast<std::size_t>(local.count(j)));
-    for (int c = 0; c < local.count(j + 1); ++c)
-      for (int i = 0; i <= j + 1; ++i) cofaces[j][local.drop(j + 1, c, i)].emplace_back(c, i);
-  }
   std::vector<Eigen::VectorXd> dual(n + 1);
-  for (int j = 0; j <= n; ++j) dual[j] = Eigen::VectorXd::Zero(K.num_simplices(j));
-  std::vector<std::vector<double>> P(n + 1);
-  for (int j = 0; j <= n; ++j) P[j].resize(static_cast<std::size_t>(local.count(j)));
+  for (int j = 0; j <= n; ++j) {
+    dual[j].resize(K.num_simplices(j));
+    detail::advise_huge_pages(dual[j].data(), static_cast<std::size_t>(dual[j].size()) * sizeof(double));
+    dual[j].setZero();
+  }
   std::vector<double> inverse_factorial(n + 1);
   for (int j = 0; j <= n; ++j) inverse_factorial[j] = 1 / factorial(n - j);
+  FlagSums flags(K, lengths_, local);
   for (Index t = 0; t < K.num_top_simplices(); ++t) {
-    P[n][0] = 1;
-    for (int j = n - 1; j >= 0; --j)
-      for (int c = 0; c < local.count(j); ++c) {
-        const int f = faces[j](t, c);
-        double sum = 0;
-        for (const auto& [up, i] : cofaces[j][c]) {
-          const int g = faces[j + 1](t, up);
-          sum += (*bary[j + 1])(g, i) * (j + 1) * (*vol[j + 1])[g] / (*vol[j])[f] * P[j + 1][up];
-        }
-        P[j][c] = sum;
-      }
+    if (!flags.compute(t)) {
+      // A degenerate face: let volume(j) name it, lowest degree first,
+      // as the table-based computation did.
+      for (int j = 1; j <= n; ++j) volume(j);
+      throw InputError("geometry: " + K.describe(n, t) + " has a degenerate face");
+    }
     // A material weights the part of each dual cell inside t (the flags
     // through t are exactly that part).
     const double w = top_weights ? (*top_weights)[t] : 1.0;
-    for (int j = 0; j <= n; ++j)
-      for (int c = 0; c < local.count(j); ++c) dual[j][faces[j](t, c)] += w * P[j][c] * inverse_factorial[j];
+    for (int j = 0; j <= n; ++j) {
+      const std::vector<double>& P = flags.P(j);
+      for (int c = 0; c < local.count(j); ++c) dual[j][faces[j](t, c)] += w * P[c] * inverse_factorial[j];
+    }
   }
   return dual;
 }
@@ -303,7 +567,12 @@ const Eigen::VectorXd& Geometry::hodge_star(int k) const {
   const Eigen::VectorXd& d = dual_volume(k);
   const Eigen::VectorXd& v = volume(k);
   std::lock_guard<std::mutex> lock(cache_->mutex);
-  if (!cache_->star[k]) cache_->star[k] = std::make_shared<Eigen::VectorXd>(d.cwiseQuotient(v));
+  if (!cache_->star[k]) {
+    auto star = std::make_shared<Eigen::VectorXd>(d.size());
+    detail::advise_huge_pages(star->data(), static_cast<std::size_t>(d.size()) * sizeof(double));
+    *star = d.cwiseQuotient(v);
+    cache_->star[k] = star;
+  }
   return *cache_->star[k];
 }
 
@@ -311,7 +580,7 @@ Eigen::VectorXi Geometry::zero_star_entries(int k) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
   const Eigen::VectorXd& d = dual_volume(k);
-  const Eigen::VectorXd* edge_length = n >= 1 ? &volume(1) : nullptr;  // already built by dual_volume
+  const Eigen::VectorXd* edge_length = n >= 1 ? &volume(1) : nullptr;
   {
     std::lock_guard<std::mutex> lock(cache_->mutex);
     if (!cache_->scale[k]) {
@@ -438,6 +707,8 @@ SparseMatrix edge_laplacian(const SimplicialComplex& K, const Eigen::VectorXd& w
   const Index ne = static_cast<Index>(E.rows());
   SparseMatrix L(nv, nv);
   L.resizeNonZeros(nv + 2 * ne);
+  detail::advise_huge_pages(L.valuePtr(), static_cast<std::size_t>(nv + 2 * ne) * sizeof(double));
+  detail::advise_huge_pages(L.innerIndexPtr(), static_cast<std::size_t>(nv + 2 * ne) * sizeof(int));
   int* outer = L.outerIndexPtr();
   std::fill(outer, outer + nv + 1, 0);
   for (Index e = 0; e < ne; ++e) ++outer[E(e, 0) + 1], ++outer[E(e, 1) + 1];

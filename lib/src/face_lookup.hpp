@@ -1,0 +1,182 @@
+#pragma once
+// Face tables of a pure complex by sorted keys and lookup (the fast path
+// of SimplicialComplex::faces; detail::enumerate_faces in face_sort.hpp
+// stays the general one, for keys that do not fit in a word).
+//
+// Each local k-face of a top simplex ("occurrence") has a first vertex v
+// and a key: its other k vertices packed into one word. Keys are bucketed
+// by v with a counting sort, each bucket (a few dozen keys on a mesh) is
+// sorted and made unique: the distinct faces in lexicographic order of
+// their sorted vertex tuples, bucket by bucket. Then each occurrence finds
+// its face in its bucket (by counting the smaller keys), walking the top
+// simplices in order, so the top-face table is written sequentially.
+// Against sorting (key, occurrence) pairs and scattering the ids: half the
+// sort buffer for edges (32-bit keys) and no random writes. All large
+// buffers are advised as huge pages (huge_pages.hpp): on the machines we
+// measure on, first-touching fresh memory costs more than the sort.
+
+#include "huge_pages.hpp"
+#include "local_faces.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace dec::detail {
+
+/// Bits per vertex id in a packed key: ids in [0, V).
+inline int vertex_bits(std::uint64_t num_vertices) {
+  int b = 1;
+  while (b < 63 && (1ULL << b) < num_vertices) ++b;
+  return b;
+}
+
+/// The distinct keys of bucket v: keys[start .. start + size), sorted;
+/// their ids base + position.
+struct Bucket {
+  std::uint32_t start = 0, size = 0, base = 0;
+};
+
+template <class Key>
+struct SortedBuckets {
+  HugePageVector<Key> keys;
+  std::vector<Bucket> buckets;  // #V
+  std::size_t count = 0;        // distinct keys in all
+  bool duplicates = false;      // some bucket held a key twice
+  int find(int v, Key key) const {
+    const Bucket& b = buckets[static_cast<std::size_t>(v)];
+    const Key* first = keys.data() + b.start;
+    if (b.size > 32) return static_cast<int>(b.base + (std::lower_bound(first, first + b.size, key) - first));
+    // Small buckets (all of them on meshes): count the smaller keys,
+    // without the mispredicted branches of a binary search.
+    std::uint32_t below = 0;
+    for (std::uint32_t i = 0; i < b.size; ++i) below += first[i] < key;
+    return static_cast<int>(b.base + below);
+  }
+};
+
+/// Buckets `rows` keys by first vertex, each bucket sorted and made
+/// unique. `count(add)` calls add(v, m) to count m rows with first vertex
+/// v (in bulk where it can); `each(emit)` calls emit(v, key) for every row.
+template <class Key, class Count, class Each>
+SortedBuckets<Key> sort_buckets(std::size_t rows, int num_vertices, Count count, Each each) {
+  if (rows > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("face enumeration: more than 2^32 face occurrences");
+  SortedBuckets<Key> b;
+  const std::size_t V = static_cast<std::size_t>(num_vertices);
+  // Bucket v's rows go to [start, start + rows of v); `size` counts them,
+  // then serves as the fill cursor.
+  b.buckets.resize(V);
+  count([&](int v, std::uint32_t m) { b.buckets[static_cast<std::size_t>(v)].size += m; });
+  std::uint32_t start = 0;
+  for (Bucket& bucket : b.buckets) bucket.start = start, start += bucket.size, bucket.size = 0;
+  b.keys.resize(rows);
+  each([&](int v, Key key) {
+    Bucket& bucket = b.buckets[static_cast<std::size_t>(v)];
+    b.keys[bucket.start + bucket.size++] = key;
+  });
+  std::size_t next = 0;
+  for (Bucket& bucket : b.buckets) {
+    Key* first = b.keys.data() + bucket.start;
+    Key* last = first + bucket.size;
+    std::sort(first, last);
+    Key* end = std::unique(first, last);
+    b.duplicates = b.duplicates || end != last;
+    bucket.size = static_cast<std::uint32_t>(end - first);
+    bucket.base = static_cast<std::uint32_t>(next);
+    next += bucket.size;
+  }
+  b.count = next;
+  return b;
+}
+
+/// Whether rows of `width` ascending ids in [0, V) pack their ids after
+/// the first into a key of at most `key_bits` bits.
+inline bool keys_fit(int width, int num_vertices, int key_bits) {
+  return (width - 1) * vertex_bits(static_cast<std::uint64_t>(num_vertices)) <= key_bits;
+}
+
+/// Whether two of the rows (#R × width, each ascending, ids in [0, V))
+/// are equal. Needs keys_fit(width, V, 64).
+inline bool has_duplicate_rows(const std::vector<int>& rows, int width, int num_vertices) {
+  const int bits = vertex_bits(static_cast<std::uint64_t>(num_vertices));
+  const std::size_t R = rows.size() / width;
+  auto run = [&](auto zero_key) {
+    using Key = decltype(zero_key);
+    return sort_buckets<Key>(
+               R, num_vertices, [&](auto add) { for (std::size_t r = 0; r < R; ++r) add(rows[r * width], 1); },
+               [&](auto emit) {
+                 for (std::size_t r = 0; r < R; ++r) {
+                   Key key = 0;
+                   for (int i = 1; i < width; ++i) key = static_cast<Key>(key << bits) | static_cast<Key>(rows[r * width + i]);
+                   emit(rows[r * width], key);
+                 }
+               })
+        .duplicates;
+  };
+  return keys_fit(width, num_vertices, 32) ? run(std::uint32_t(0)) : run(std::uint64_t(0));
+}
+
+/// The k-face tables (1 ≤ k < n) of the top simplices `top` (#T rows of
+/// n+1 ascending ids in [0, V)), numbered lexicographically: `simplices`
+/// (#F × (k+1)) and `top_faces` (#T × C(n+1, k+1)). False, leaving both
+/// untouched, when the other k vertices do not pack into 64 bits.
+inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int num_vertices,
+                                      const LocalFaces& local, int k, HugePageVector<int>& simplices,
+                                      HugePageVector<int>& top_faces, int& count) {
+  if (!keys_fit(k + 1, num_vertices, 64)) return false;
+  const int bits = vertex_bits(static_cast<std::uint64_t>(num_vertices));
+  const std::size_t T = top.size() / (n + 1);
+  const int L = local.count(k);
+  const int* pos = local.positions(k, 0);  // L × (k+1), contiguous
+  auto run = [&](auto zero_key) {
+    using Key = decltype(zero_key);
+    auto key = [&](const int* row, const int* p) {
+      Key key = 0;
+      for (int i = 1; i <= k; ++i) key = static_cast<Key>(key << bits) | static_cast<Key>(row[p[i]]);
+      return key;
+    };
+    // Local faces whose first position is p: C(n − p, k) of them.
+    std::vector<std::uint32_t> starting_at(n + 1);
+    for (int p = 0; p + k <= n; ++p) starting_at[p] = static_cast<std::uint32_t>(binomial(n - p, k));
+    const SortedBuckets<Key> b = sort_buckets<Key>(
+        T * L, num_vertices,
+        [&](auto add) {
+          for (std::size_t t = 0; t < T; ++t)
+            for (int p = 0; p + k <= n; ++p) add(top[t * (n + 1) + p], starting_at[p]);
+        },
+        [&](auto emit) {
+          for (std::size_t t = 0; t < T; ++t) {
+            const int* row = &top[t * (n + 1)];
+            for (int j = 0; j < L; ++j) emit(row[pos[j * (k + 1)]], key(row, pos + j * (k + 1)));
+          }
+        });
+    if (b.count > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      throw std::length_error("face enumeration: more than 2^31 faces");
+    count = static_cast<int>(b.count);
+    simplices.resize(b.count * (k + 1));
+    const Key mask = static_cast<Key>((Key(1) << bits) - 1);
+    std::size_t at = 0;
+    for (int v = 0; v < num_vertices; ++v)
+      for (std::uint32_t i = 0; i < b.buckets[v].size; ++i, at += k + 1) {
+        const Key key = b.keys[b.buckets[v].start + i];
+        simplices[at] = v;
+        for (int m = 0; m < k; ++m) simplices[at + k - m] = static_cast<int>((key >> (m * bits)) & mask);
+      }
+    top_faces.resize(T * L);
+    for (std::size_t t = 0; t < T; ++t) {
+      const int* row = &top[t * (n + 1)];
+      for (int j = 0; j < L; ++j) top_faces[t * L + j] = b.find(row[pos[j * (k + 1)]], key(row, pos + j * (k + 1)));
+    }
+  };
+  if (keys_fit(k + 1, num_vertices, 32)) {
+    run(std::uint32_t(0));
+  } else {
+    run(std::uint64_t(0));
+  }
+  return true;
+}
+
+}  // namespace dec::detail
