@@ -180,25 +180,40 @@ Mesh icosphere(int subdivisions) {
   return mesh;
 }
 
+namespace {
+
+void check_torus_radii(const char* name, double R, double r) {
+  if (!(r > 0) || !(r < R) || !std::isfinite(R)) {
+    std::ostringstream msg;
+    msg << name << ": needs radii 0 < r < R (got R = " << R << ", r = " << r << ")";
+    throw InputError(msg.str());
+  }
+}
+
+// Vertex (i, j) at θ = 2π(i + shift(j))/n_major, φ = 2πj/n_minor.
+template <class Shift>
+PositionMatrix torus_positions(int n_major, int n_minor, double R, double r, Shift shift) {
+  PositionMatrix x(static_cast<Index>(n_major) * n_minor, 3);
+  for (int i = 0; i < n_major; ++i)
+    for (int j = 0; j < n_minor; ++j) {
+      const double theta = 2 * pi * (i + shift(j)) / n_major, phi = 2 * pi * j / n_minor;
+      x.row(static_cast<Index>(i) * n_minor + j) << (R + r * std::cos(phi)) * std::cos(theta),
+          (R + r * std::cos(phi)) * std::sin(theta), r * std::sin(phi);
+    }
+  return x;
+}
+
+}  // namespace
+
 Mesh torus_surface(int n_major, int n_minor, double R, double r) {
   if (n_major < 3 || n_minor < 3) {
     std::ostringstream msg;
     msg << "torus_surface: needs n_major ≥ 3 and n_minor ≥ 3 (got " << n_major << ", " << n_minor << ")";
     throw InputError(msg.str());
   }
-  if (!(r > 0) || !(r < R) || !std::isfinite(R)) {
-    std::ostringstream msg;
-    msg << "torus_surface: needs radii 0 < r < R (got R = " << R << ", r = " << r << ")";
-    throw InputError(msg.str());
-  }
+  check_torus_radii("torus_surface", R, r);
   const auto id = [n_minor](int i, int j) { return i * n_minor + j; };
-  PositionMatrix x(static_cast<Index>(n_major) * n_minor, 3);
-  for (int i = 0; i < n_major; ++i)
-    for (int j = 0; j < n_minor; ++j) {
-      const double theta = 2 * pi * i / n_major, phi = 2 * pi * j / n_minor;
-      x.row(id(i, j)) << (R + r * std::cos(phi)) * std::cos(theta), (R + r * std::cos(phi)) * std::sin(theta),
-          r * std::sin(phi);
-    }
+  PositionMatrix x = torus_positions(n_major, n_minor, R, r, [](int) { return 0.0; });
   // ∂θ × ∂φ is the outward normal, so [(i,j), (i+1,j), (i+1,j+1)] (a step
   // in θ, then in φ) is outward.
   std::vector<std::vector<int>> t;
@@ -220,20 +235,10 @@ Mesh torus_surface_staggered(int n_major, int n_minor, double R, double r) {
         << ")";
     throw InputError(msg.str());
   }
-  if (!(r > 0) || !(r < R) || !std::isfinite(R)) {
-    std::ostringstream msg;
-    msg << "torus_surface_staggered: needs radii 0 < r < R (got R = " << R << ", r = " << r << ")";
-    throw InputError(msg.str());
-  }
+  check_torus_radii("torus_surface_staggered", R, r);
   const auto id = [n_minor](int i, int j) { return i * n_minor + j; };
-  PositionMatrix x(static_cast<Index>(n_major) * n_minor, 3);
-  for (int i = 0; i < n_major; ++i)
-    for (int j = 0; j < n_minor; ++j) {
-      // Odd rings are rotated by half a step in θ.
-      const double theta = 2 * pi * (i + 0.5 * (j % 2)) / n_major, phi = 2 * pi * j / n_minor;
-      x.row(id(i, j)) << (R + r * std::cos(phi)) * std::cos(theta), (R + r * std::cos(phi)) * std::sin(theta),
-          r * std::sin(phi);
-    }
+  // Odd rings are rotated by half a step in θ.
+  PositionMatrix x = torus_positions(n_major, n_minor, R, r, [](int j) { return 0.5 * (j % 2); });
   // Between ring j and j+1 each θ step gives one triangle with its base on
   // each ring; every one steps in θ before φ, so all are outward.
   std::vector<std::vector<int>> t;
