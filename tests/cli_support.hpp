@@ -84,6 +84,21 @@ inline std::string show(const std::vector<std::string>& args, const Result& r) {
   return s.str();
 }
 
+/// A successful run's stdout as JSON: expects status 0 and a JSON
+/// document (a failure names the command); null when either is missing.
+inline nlohmann::json json_of(const std::vector<std::string>& args, const Result& r) {
+  EXPECT_EQ(r.status, 0) << show(args, r);
+  if (r.status != 0) return nlohmann::json();
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const nlohmann::json::exception& e) {
+    ADD_FAILURE() << "stdout is not JSON: " << e.what() << "\n" << show(args, r);
+    return nlohmann::json();
+  }
+}
+
+inline nlohmann::json run_json(const std::vector<std::string>& args) { return json_of(args, run(args)); }
+
 // The error contract: exit 1, nothing on stdout, exactly one line on
 // stderr, "dec: error: ..." containing every fragment.
 inline void expect_one_line_error(const std::vector<std::string>& args, const std::vector<std::string>& fragments) {

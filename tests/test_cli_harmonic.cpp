@@ -25,18 +25,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace dec::test;
 
-// A successful run's document; with --quiet nothing on stderr.
-json run_json(const std::vector<std::string>& args) {
+// A successful run's document (cli_support.hpp); with --quiet nothing on stderr.
+json run_quiet_json(const std::vector<std::string>& args) {
   const Result r = run(args);
-  EXPECT_EQ(r.status, 0) << show(args, r);
   if (std::find(args.begin(), args.end(), "--quiet") != args.end()) EXPECT_EQ(r.err, "") << show(args, r);
-  if (r.status != 0) return json();
-  try {
-    return json::parse(r.out);
-  } catch (const json::exception& e) {
-    ADD_FAILURE() << "stdout is not JSON: " << e.what() << "\n" << show(args, r);
-    return json();
-  }
+  return json_of(args, r);
 }
 
 bool close(double a, double b, double relative) { return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b)); }
@@ -93,7 +86,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 // --- 1. Poisson: the runs of the JSON document ---------------------------------
 
 TEST(CliHarmonicPoisson, TwoSolversOnThreeLevelsConvergeAtOrderTwoAndAgree) {
-  const json doc = run_json({"harmonic", "poisson", "--n", "2", "--refine", "2", "--solver", "cholmod,cg", "--json",
+  const json doc = run_quiet_json({"harmonic", "poisson", "--n", "2", "--refine", "2", "--solver", "cholmod,cg", "--json",
                              "--quiet"});
   EXPECT_EQ(at(doc, "/command"), "harmonic");
   EXPECT_EQ(at(doc, "/problem"), "poisson");
@@ -156,7 +149,7 @@ TEST(CliHarmonicPoisson, CsvHasOneRowPerRunAndThePlotOneCurvePerSolver) {
   const std::string csv = temp_path("poisson.csv"), svg = temp_path("poisson.svg");
   fs::remove(csv);
   fs::remove(svg);
-  const json doc = run_json({"harmonic", "poisson", "--n", "2", "--refine", "2", "--solver", "cholmod,cg", "--csv", csv,
+  const json doc = run_quiet_json({"harmonic", "poisson", "--n", "2", "--refine", "2", "--solver", "cholmod,cg", "--csv", csv,
                              "--plot", svg, "--json", "--quiet"});
   ASSERT_TRUE(at(doc, "/runs").is_array());
   const json& runs = doc["runs"];
@@ -208,7 +201,7 @@ TEST(CliHarmonicPoisson, RelativeErrorsDoNotDependOnScaleOrPosition) {
   const auto relative_l2 = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = base;
     args.insert(args.end(), extra.begin(), extra.end());
-    const json doc = run_json(args);
+    const json doc = run_quiet_json(args);
     std::vector<double> e;
     if (at(doc, "/runs").is_array())
       for (const json& r : doc["runs"]) {
@@ -241,7 +234,7 @@ TEST(CliHarmonicPoisson, RelativeErrorsDoNotDependOnScaleOrPosition) {
 
 TEST(CliHarmonicPoisson, GalerkinStarConvergesAtOrderTwoWithItsOwnErrors) {
   const auto runs_of = [](const std::string& star) {
-    const json doc = run_json({"harmonic", "poisson", "--n", "4", "--refine", "2", "--solver", "cholmod", "--star",
+    const json doc = run_quiet_json({"harmonic", "poisson", "--n", "4", "--refine", "2", "--solver", "cholmod", "--star",
                                star, "--json", "--quiet"});
     EXPECT_EQ(at(doc, "/star"), star);
     expect_all_checks_passed(doc);
@@ -285,7 +278,7 @@ TEST(CliHarmonicPoisson, GalerkinStarOnTheSmallestBoxesSolvesEveryLevel) {
 // --- 4. Laplace: reproduction of (piecewise) linear solutions --------------------
 
 TEST(CliHarmonicLaplace, LinearSolutionIsReproducedToRoundOff) {
-  const json doc = run_json({"harmonic", "laplace", "--n", "3", "--refine", "1", "--json", "--quiet"});
+  const json doc = run_quiet_json({"harmonic", "laplace", "--n", "3", "--refine", "1", "--json", "--quiet"});
   EXPECT_EQ(at(doc, "/problem"), "laplace");
   expect_all_checks_passed(doc);
   ASSERT_EQ(at(doc, "/runs").size(), 2u);
@@ -298,7 +291,7 @@ TEST(CliHarmonicLaplace, LinearSolutionIsReproducedToRoundOff) {
 }
 
 TEST(CliHarmonicLaplace, LayeredCoefficientOfContrastMillionIsReproducedToRoundOff) {
-  const json doc = run_json({"harmonic", "laplace", "--coefficient", "layered", "--contrast", "1e6", "--n", "4",
+  const json doc = run_quiet_json({"harmonic", "laplace", "--coefficient", "layered", "--contrast", "1e6", "--n", "4",
                              "--solver", "cholmod", "--json", "--quiet"});
   EXPECT_EQ(at(doc, "/coefficient"), "layered");
   EXPECT_EQ(at(doc, "/contrast"), 1e6);
@@ -318,7 +311,7 @@ TEST(CliHarmonicLaplace, LayeredCoefficientOfContrastMillionIsReproducedToRoundO
 // linear solution is not in the discrete space, so the run warns and
 // makes no round-off claim, and its error is a discretisation error.
 TEST(CliHarmonicLaplace, LayersNotAlignedWithTheMeshAreWarnedAboutAndNotCheckedAsExact) {
-  const json doc = run_json({"harmonic", "laplace", "--coefficient", "layered", "--n", "3", "--solver", "cholmod",
+  const json doc = run_quiet_json({"harmonic", "laplace", "--coefficient", "layered", "--n", "3", "--solver", "cholmod",
                              "--json", "--quiet"});
   expect_all_checks_passed(doc);
   EXPECT_EQ(find_check(doc, "reproduced to round-off"), nullptr) << doc.dump(1);
@@ -411,7 +404,7 @@ struct LabelledCube {
 
 TEST(CliHarmonicLaplace, LabelledPartsOfAMeditFileCarryTheDirichletData) {
   const std::string path = write_temp("labelled-cube.mesh", LabelledCube().medit());
-  const json doc = run_json({"harmonic", "laplace", path, "--dirichlet", "label:1=0", "--dirichlet", "label:2=1",
+  const json doc = run_quiet_json({"harmonic", "laplace", path, "--dirichlet", "label:1=0", "--dirichlet", "label:2=1",
                              "--json", "--quiet"});
   expect_all_checks_passed(doc);
   EXPECT_EQ(at(doc, "/input/file"), path) << at(doc, "/input").dump();
@@ -431,7 +424,7 @@ TEST(CliHarmonicLaplace, LabelledPartsOfAMeditFileCarryTheDirichletData) {
 
 TEST(CliHarmonicLaplace, NamedPartsOfAGmshFileCarryTheDirichletData) {
   const std::string path = write_temp("labelled-cube.msh", LabelledCube().gmsh22());
-  const json doc = run_json({"harmonic", "laplace", path, "--dirichlet", "name:bottom=0", "--dirichlet", "name:top=1",
+  const json doc = run_quiet_json({"harmonic", "laplace", path, "--dirichlet", "name:bottom=0", "--dirichlet", "name:top=1",
                              "--json", "--quiet"});
   expect_all_checks_passed(doc);
   ASSERT_EQ(at(doc, "/runs").size(), 1u) << doc.dump(1);
@@ -481,9 +474,9 @@ TEST(CliHarmonicErrors, ASourceFileOfOnesIsTheSourceOne) {
   std::string ones;
   for (int i = 0; i < 49; ++i) ones += "1\n";
   const std::string file = write_temp("ones.txt", ones);
-  const json from_file = run_json({"harmonic", "poisson", disk, "--source", file, "--boundary-data", "zero", "--json",
+  const json from_file = run_quiet_json({"harmonic", "poisson", disk, "--source", file, "--boundary-data", "zero", "--json",
                                    "--quiet"});
-  const json one = run_json({"harmonic", "poisson", disk, "--source", "one", "--boundary-data", "zero", "--json",
+  const json one = run_quiet_json({"harmonic", "poisson", disk, "--source", "one", "--boundary-data", "zero", "--json",
                              "--quiet"});
   ASSERT_EQ(at(from_file, "/runs").size(), 1u);
   ASSERT_EQ(at(one, "/runs").size(), 1u);
@@ -529,7 +522,7 @@ TEST(CliHarmonicErrors, TransformationsAreChecked) {
 // --- 7. spectrum of the icosphere ------------------------------------------------
 
 TEST(CliHarmonicSpectrum, IcosphereEigenvaluesApproachLTimesLPlusOne) {
-  const json doc = run_json({"harmonic", "spectrum", "--n", "1", "--refine", "2", "--json", "--quiet"});
+  const json doc = run_quiet_json({"harmonic", "spectrum", "--n", "1", "--refine", "2", "--json", "--quiet"});
   EXPECT_EQ(at(doc, "/problem"), "spectrum");
   expect_all_checks_passed(doc);
   ASSERT_TRUE(at(doc, "/sphere_radius").is_number());
@@ -566,7 +559,7 @@ TEST(CliHarmonicSpectrum, IcosphereEigenvaluesApproachLTimesLPlusOne) {
 // --- 9. the harmonic section of dec demo; the subcommands' help ------------------
 
 TEST(CliHarmonicDemo, DemoReportsPoissonAtOrderTwo) {
-  const json doc = run_json({"demo", "--json"});
+  const json doc = run_quiet_json({"demo", "--json"});
   ASSERT_TRUE(at(doc, "/harmonic").is_object()) << doc.dump(1);
   EXPECT_EQ(at(doc, "/harmonic/problem"), "poisson");
   ASSERT_TRUE(at(doc, "/harmonic/order_l2").is_number());
@@ -580,7 +573,7 @@ TEST(CliHarmonicDemo, DemoReportsPoissonAtOrderTwo) {
 // A tiny demo box still gets a meaningful order: the harmonic section
 // starts at 4 cubes per side.
 TEST(CliHarmonicDemo, SmallDemoBoxStartsThePoissonSectionAtFourCubes) {
-  const json doc = run_json({"demo", "--n", "2", "--json"});
+  const json doc = run_quiet_json({"demo", "--n", "2", "--json"});
   EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
   ASSERT_EQ(at(doc, "/harmonic/runs").size(), 2u);
   EXPECT_EQ(doc["harmonic"]["runs"][0]["n"], 4);

@@ -21,12 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace dec::test;
 
-json run_json(const std::vector<std::string>& args) {
-  const Result r = run(args);
-  EXPECT_EQ(r.status, 0) << show(args, r);
-  return r.status == 0 ? json::parse(r.out) : json();
-}
-
 TEST(CliFiles, EveryBadFileOfEveryFormatIsAOneLineErrorNamingIt) {
   const fs::path dir = fs::path(DEC_SOURCE_DIR) / "meshes" / "bad";
   int files = 0;
