@@ -23,7 +23,8 @@ add_library(dec_suitesparse
   src/eigen_backends.cpp
   src/dirichlet.cpp
   src/eigen.cpp
-  src/hodge.cpp)
+  src/hodge.cpp
+  src/maxwell.cpp)
 add_library(dec::suitesparse ALIAS dec_suitesparse)
 set_target_properties(dec_suitesparse PROPERTIES EXPORT_NAME suitesparse POSITION_INDEPENDENT_CODE ON
   VERSION ${dec_VERSION} SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR})

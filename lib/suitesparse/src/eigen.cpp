@@ -68,8 +68,9 @@ class ShiftSolve {
  public:
   using Scalar = double;
 
-  ShiftSolve(const SparseMatrix& K, const SparseMatrix& M, Method method, MatrixKind kind)
-      : K_(K), M_(M), kind_(kind) {
+  ShiftSolve(const SparseMatrix& K, const SparseMatrix& M, Method method, MatrixKind kind,
+             const std::function<void(Eigen::Ref<Eigen::VectorXd>)>& projector)
+      : K_(K), M_(M), kind_(kind), projector_(projector) {
     SolverOptions options;
     options.method = method;
     solver_ = LinearSolver(options);
@@ -109,6 +110,7 @@ class ShiftSolve {
       y = solver_.solve(z - MU_ * (U_.transpose() * z));
       y -= U_ * (MU_.transpose() * y);
     }
+    if (projector_) projector_(y);
     solve_seconds_ += solver_.report().solve_seconds;
   }
 
@@ -119,6 +121,7 @@ class ShiftSolve {
   const SparseMatrix& K_;
   const SparseMatrix& M_;
   MatrixKind kind_;
+  const std::function<void(Eigen::Ref<Eigen::VectorXd>)>& projector_;
   mutable LinearSolver solver_;
   double factored_shift_ = 0;
   Eigen::MatrixXd U_, MU_;
@@ -147,6 +150,7 @@ LanczosRun run_lanczos(ShiftSolve& shift_solve, MassProduct& mass_product, Index
   Eigen::VectorXd start(shift_solve.rows());
   for (Eigen::Index i = 0; i < start.size(); ++i) start[i] = uniform(generator);
   if (deflated.cols() > 0) start -= deflated * (M_deflated.transpose() * start);
+  if (options.projector) options.projector(start);
   lanczos.init(start.data());
   lanczos.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
                   Spectra::SortRule::SmallestAlge);
@@ -279,7 +283,7 @@ EigenResult smallest_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, In
 
   // Spectra's ShiftInvert mode: Lanczos on (K − σM)⁻¹M in the M-inner
   // product; the largest |ν| = 1/|λ − σ| are the λ nearest σ.
-  ShiftSolve shift_solve(K, M, method, kind);
+  ShiftSolve shift_solve(K, M, method, kind, options.projector);
   MassProduct mass_product(M);
   const Eigen::MatrixXd none(n, 0);
   LanczosRun run = run_lanczos(shift_solve, mass_product, count, ncv, sigma, options, none, none);

@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <optional>
 
 namespace dec::solvers {
@@ -51,6 +52,17 @@ struct EigenOptions {
   /// many after each round that found some; the last round finds none.
   /// 0 = no check (about half the solves for count 16 on an icosphere).
   int max_deflation_rounds = 8;
+  /// A constraint on the eigenvectors: an M-orthogonal projector P onto
+  /// the subspace searched, applied in place (x ← Px). When set, the
+  /// start vector and every result of (K − σM)⁻¹ are projected, so the
+  /// Lanczos run sees P(K − σM)⁻¹M on range(P), which is M-self-adjoint
+  /// there; eigenpairs whose vectors are M-orthogonal to range(P) (a
+  /// known null space, e.g. the gradients of a Maxwell cavity) never
+  /// appear. In exact arithmetic (K − σM)⁻¹M keeps range(P) invariant
+  /// when range(P)'s M-orthogonal complement is spanned by eigenvectors;
+  /// projecting every step removes the roundoff that would leak back.
+  /// Empty: no constraint.
+  std::function<void(Eigen::Ref<Eigen::VectorXd>)> projector;
 };
 
 struct EigenResult {

@@ -1,0 +1,295 @@
+// The discrete Maxwell cavity (docs/maxwell.md): on the structured grids,
+// once the zero-⋆1 edges are removed or condensed, DEC is Yee's scheme and
+// reproduces its eigenvalues (4/h²) Σ sin²(k_i h/2) to roundoff, also after
+// relabelling the vertices and permuting the simplices; the inertia count
+// agrees with the modes found; the null space is the gradients plus b_{n−1}
+// harmonic fields (a hollow cube has one); the Galerkin star converges to
+// the exact cavity; the leapfrog conserves its staggered energy, its bound
+// is certified and a step above it grows; and the refusals.
+
+#include <dec/error.hpp>
+#include <dec/examples.hpp>
+#include <dec/generators.hpp>
+#include <dec/geometry.hpp>
+#include <dec/solvers/maxwell.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace dec;
+using namespace dec::solvers;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Scene {
+  explicit Scene(const Mesh& mesh) : complex(mesh.complex()), geometry(complex) {}
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  SimplicialComplex complex;
+  Geometry geometry;
+};
+
+// The `count` smallest Yee eigenvalues of the unit cavity with `cells`
+// cells per side: (m, n, p) ≥ 0, at most one zero in 3D (two polarisations
+// when none is), not both zero in 2D (E in the plane: one per pair).
+std::vector<double> yee_values(int dimension, int cells, std::size_t count, bool continuum = false) {
+  const double h = 1.0 / cells;
+  auto value = [&](int m) {
+    return continuum ? (m * pi) * (m * pi) : 4 / (h * h) * std::pow(std::sin(m * pi * h / 2), 2);
+  };
+  std::vector<double> values;
+  const int top = std::min(cells - 1, 12);
+  if (dimension == 2) {
+    for (int m = 0; m <= top; ++m)
+      for (int n = 0; n <= top; ++n)
+        if (m + n > 0) values.push_back(value(m) + value(n));
+  } else {
+    for (int m = 0; m <= top; ++m)
+      for (int n = 0; n <= top; ++n)
+        for (int p = 0; p <= top; ++p) {
+          const int zeros = (m == 0) + (n == 0) + (p == 0);
+          if (zeros > 1) continue;
+          const double v = value(m) + value(n) + value(p);
+          values.push_back(v);
+          if (zeros == 0) values.push_back(v);
+        }
+  }
+  std::sort(values.begin(), values.end());
+  values.resize(count);
+  return values;
+}
+
+// Random relabelling of the vertices and permutation of the top simplices
+// (and of the vertices inside each), so nothing can key on the grid.
+Mesh shuffled(const Mesh& mesh, unsigned seed) {
+  std::mt19937 generator(seed);
+  const Index V = static_cast<Index>(mesh.vertices.rows());
+  std::vector<int> label(static_cast<std::size_t>(V));
+  std::iota(label.begin(), label.end(), 0);
+  std::shuffle(label.begin(), label.end(), generator);
+  Mesh out = mesh;
+  for (Index v = 0; v < V; ++v) out.vertices.row(label[static_cast<std::size_t>(v)]) = mesh.vertices.row(v);
+  std::vector<int> order(static_cast<std::size_t>(mesh.simplices.rows()));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), generator);
+  for (Index t = 0; t < static_cast<Index>(order.size()); ++t) {
+    std::vector<int> row;
+    for (Index c = 0; c < mesh.simplices.cols(); ++c)
+      row.push_back(label[static_cast<std::size_t>(mesh.simplices(order[static_cast<std::size_t>(t)], c))]);
+    std::shuffle(row.begin(), row.end(), generator);
+    for (Index c = 0; c < mesh.simplices.cols(); ++c) out.simplices(t, c) = row[static_cast<std::size_t>(c)];
+  }
+  return out;
+}
+
+double max_relative_difference(const Eigen::VectorXd& computed, const std::vector<double>& expected) {
+  double worst = 0;
+  for (Eigen::Index i = 0; i < computed.size(); ++i)
+    worst = std::max(worst, std::abs(computed[i] - expected[static_cast<std::size_t>(i)]) / expected[static_cast<std::size_t>(i)]);
+  return worst;
+}
+
+}  // namespace
+
+TEST(MaxwellSystem, SquareGridCondensesEveryDiagonalAndIsYee) {
+  const int cells = 8;
+  Scene scene(kuhn_grid(2, cells));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  // Every interior diagonal has ⋆1 = 0 and lies in two triangles with ⋆2 = 1/area.
+  EXPECT_EQ(system.condensed.size(), cells * cells);
+  EXPECT_EQ(system.removed.size(), 0);
+  EXPECT_EQ(system.pec.size(), 4 * cells);
+  EXPECT_EQ(system.unknowns.size(), 2 * cells * (cells - 1));
+  EXPECT_EQ(system.largest_condensed_block, 1);
+  EXPECT_EQ(system.harmonic_dimension, 0);
+  EXPECT_EQ(system.null_space_dimension(), (cells - 1) * (cells - 1));
+  // The condensed curl annihilates the gradients.
+  EXPECT_LE((system.curl * system.gradient).cwiseAbs().sum(), 1e-12 * cells * cells);
+  const CavityModes modes = cavity_modes(system, 10);
+  const std::vector<double> yee = yee_values(2, cells, 10);
+  EXPECT_LE(max_relative_difference(modes.omega2, yee), 1e-11);
+  EXPECT_TRUE(modes.inertia.passed()) << modes.inertia.note;
+  EXPECT_LE(modes.divergence.maxCoeff(), 1e-10);
+}
+
+TEST(MaxwellSystem, BothBoxSplitsRemoveCubeDiagonalsAndAreYeeAfterShuffling) {
+  const int cells = 5;
+  for (CubeSplit split : {CubeSplit::kuhn, CubeSplit::example42}) {
+    SCOPED_TRACE(to_string(split));
+    const Mesh box_mesh = box(cells, split);
+    Scene scene(box_mesh);
+    const MaxwellSystem system = maxwell_system(scene.geometry);
+    EXPECT_GT(system.removed.size(), 0);    // cube diagonals
+    EXPECT_GT(system.condensed.size(), 0);  // face diagonals
+    // Axis edges off the wall: 3 · cells · (cells−1)².
+    EXPECT_EQ(system.unknowns.size(), 3 * cells * (cells - 1) * (cells - 1));
+    const std::vector<double> yee = yee_values(3, cells, 14);
+    const CavityModes modes = cavity_modes(system, 14);
+    EXPECT_LE(max_relative_difference(modes.omega2, yee), 1e-11);
+    EXPECT_TRUE(modes.inertia.passed()) << modes.inertia.note;
+
+    Scene other(shuffled(box_mesh, 7));
+    const MaxwellSystem shuffled_system = maxwell_system(other.geometry);
+    EXPECT_EQ(shuffled_system.unknowns.size(), system.unknowns.size());
+    const CavityModes shuffled_modes = cavity_modes(shuffled_system, 14);
+    EXPECT_LE(max_relative_difference(shuffled_modes.omega2, yee), 1e-11);
+    EXPECT_TRUE(shuffled_modes.inertia.passed()) << shuffled_modes.inertia.note;
+  }
+}
+
+TEST(MaxwellSystem, HollowCubeHasOneHarmonicField) {
+  Scene scene(hollow_cube(6, 2, CubeSplit::kuhn));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  EXPECT_EQ(system.harmonic_dimension, 1);
+  const CavityModes modes = cavity_modes(system, 6);
+  ASSERT_EQ(modes.harmonic_omega2.size(), 1);
+  EXPECT_LE(std::abs(modes.harmonic_omega2[0]), 1e-8 * modes.omega2[0]);
+  EXPECT_TRUE(modes.inertia.passed()) << modes.inertia.note;
+  EXPECT_EQ(modes.inertia.null_space, system.interior_vertices.size() + 1);
+}
+
+TEST(MaxwellSystem, GalerkinConvergesToTheExactCubeAtSecondOrder) {
+  std::vector<double> errors;
+  const std::vector<double> exact = yee_values(3, 40, 6, true);
+  for (int cells : {3, 6}) {
+    Scene scene(box(cells, CubeSplit::kuhn));
+    MaxwellOptions options;
+    options.star = MaxwellStar::galerkin;
+    const MaxwellSystem system = maxwell_system(scene.geometry, options);
+    EXPECT_EQ(system.condensed.size(), 0);
+    const CavityModes modes = cavity_modes(system, 6);
+    EXPECT_TRUE(modes.inertia.passed()) << modes.inertia.note;
+    errors.push_back(max_relative_difference(modes.omega2, exact));
+  }
+  const double order = std::log2(errors[0] / errors[1]);
+  EXPECT_GT(order, 1.8) << errors[0] << " " << errors[1];
+  EXPECT_LT(errors[1], 0.05);
+}
+
+TEST(MaxwellSystem, UniformPermittivityScalesTheSpectrum) {
+  Scene scene(box(4, CubeSplit::kuhn));
+  MaxwellOptions options;
+  options.permittivity = Eigen::VectorXd::Constant(scene.complex.num_top_simplices(), 4.0);
+  const CavityModes vacuum = cavity_modes(maxwell_system(scene.geometry), 5);
+  const CavityModes filled = cavity_modes(maxwell_system(scene.geometry, options), 5);
+  for (Eigen::Index i = 0; i < 5; ++i) EXPECT_NEAR(filled.omega2[i] * 4, vacuum.omega2[i], 1e-11 * vacuum.omega2[i]);
+}
+
+TEST(MaxwellSystem, InertiaCountsSignsExactly) {
+  Eigen::VectorXd d(5);
+  d << 3, -1, 2, -4, 5;
+  SparseMatrix A(5, 5);
+  for (int i = 0; i < 5; ++i) A.insert(i, i) = d[i];
+  A.insert(0, 1) = 0.5;
+  A.insert(1, 0) = 0.5;
+  const Inertia inertia = symmetric_inertia(A);
+  EXPECT_EQ(inertia.negative, 2);
+  EXPECT_EQ(inertia.positive, 3);
+}
+
+TEST(MaxwellLeapfrog, StaggeredEnergyIsConservedAndTheNaiveOneOscillates) {
+  Scene scene(box(4, CubeSplit::kuhn));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  const StabilityBound bound = stability_bound(system);
+  EXPECT_EQ(bound.certificate, "inertia");
+  // The certified bound is above the true λ_max and not far above it.
+  const Eigen::VectorXd m = system.mass.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd A = Eigen::MatrixXd(m.asDiagonal() * system.stiffness * m.asDiagonal());
+  const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().maxCoeff();
+  EXPECT_GE(bound.upper_bound, lambda_max);
+  EXPECT_LE(bound.upper_bound, lambda_max * (1 + 1e-6));
+  EXPECT_GE(bound.gershgorin, lambda_max);
+
+  MaxwellLeapfrog leapfrog(system, 0.9 * bound.dt_max());
+  // An initial B = curl of a smooth potential: divergence-free E stays so.
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(system.stiffness.rows());
+  std::mt19937 generator(3);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a[i] = uniform(generator);
+  leapfrog.set_state(Eigen::VectorXd::Zero(a.size()), system.curl * a);
+  const double start = leapfrog.step_with_energy();
+  double drift = 0, naive_low = 1e300, naive_high = 0;
+  for (int s = 0; s < 5000; ++s) {
+    drift = std::max(drift, std::abs(leapfrog.step_with_energy() - start) / start);
+    naive_low = std::min(naive_low, leapfrog.naive_energy());
+    naive_high = std::max(naive_high, leapfrog.naive_energy());
+  }
+  EXPECT_LE(drift, 1e-11);
+  EXPECT_GE((naive_high - naive_low) / start, 1e-3);
+  EXPECT_LE(((system.gradient.transpose() * (system.mass * leapfrog.e())).norm()), 1e-9 * (system.mass * leapfrog.e()).norm());
+}
+
+TEST(MaxwellLeapfrog, AStepJustAboveTheBoundGrows) {
+  Scene scene(box(3, CubeSplit::kuhn));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  const StabilityBound bound = stability_bound(system);
+  auto growth = [&](double fraction) {
+    MaxwellLeapfrog leapfrog(system, fraction * bound.dt_max());
+    Eigen::VectorXd a(system.stiffness.rows());
+    std::mt19937 generator(5);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (Eigen::Index i = 0; i < a.size(); ++i) a[i] = uniform(generator);
+    leapfrog.set_state(Eigen::VectorXd::Zero(a.size()), system.curl * a);
+    const double start = leapfrog.naive_energy();
+    leapfrog.step(2000);
+    return leapfrog.naive_energy() / start;
+  };
+  EXPECT_LT(growth(0.99), 10);
+  const double above = growth(1.02);
+  EXPECT_FALSE(above < 1e6) << above;  // grows (possibly to inf)
+}
+
+TEST(MaxwellSystem, GalerkinStabilityBoundIsCertified) {
+  Scene scene(box(3, CubeSplit::kuhn));
+  MaxwellOptions options;
+  options.star = MaxwellStar::galerkin;
+  const MaxwellSystem system = maxwell_system(scene.geometry, options);
+  const StabilityBound bound = stability_bound(system);
+  EXPECT_EQ(bound.certificate, "inertia");
+  const double lambda_max = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(
+                                Eigen::MatrixXd(system.stiffness), Eigen::MatrixXd(system.mass))
+                                .eigenvalues()
+                                .maxCoeff();
+  EXPECT_GE(bound.upper_bound, lambda_max);
+  EXPECT_LE(bound.upper_bound, lambda_max * (1 + 1e-6));
+}
+
+TEST(MaxwellSystem, Refusals) {
+  {
+    Scene closed(icosphere(1));
+    try {
+      maxwell_system(closed.geometry);
+      FAIL() << "a closed surface was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("no boundary"), std::string::npos) << e.what();
+    }
+  }
+  Scene scene(box(3, CubeSplit::kuhn));
+  MaxwellOptions options;
+  options.permittivity = Eigen::VectorXd::Ones(scene.complex.num_top_simplices());
+  options.permittivity[5] = -1;
+  try {
+    maxwell_system(scene.geometry, options);
+    FAIL() << "a negative permittivity was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("permittivity"), std::string::npos) << e.what();
+  }
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  try {
+    cavity_modes(system, 10000);
+    FAIL() << "too many modes were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nonzero modes"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(MaxwellLeapfrog(system, -1), InputError);
+}
