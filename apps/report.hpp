@@ -7,6 +7,7 @@
 // installed where the demo runs.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -132,5 +133,56 @@ class Progress {
   bool terminal_;
   std::size_t shown_width_ = 0;  // of the line on the terminal; 0: none
 };
+
+// --- Heat map ----------------------------------------------------------
+
+/// A scalar field sampled on a regular grid over a rectangle: value(i, j)
+/// at column i (x), row j (y, j = 0 at the bottom); NaN = no data (outside
+/// the mesh), drawn as background.
+struct HeatMap {
+  int columns = 0, rows = 0;
+  std::vector<double> values;  // rows*columns, row-major from the bottom row: values[j*columns + i]
+  double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  // the rectangle, for the axis labels
+};
+
+/// Title, axis labels, the colour bar's label, the image size in pixels
+/// (SVG user units) and the colour range.
+struct HeatMapOptions {
+  std::string title, x_label, y_label, colorbar_label;
+  int width = 640, height = 560;
+  /// Values are mapped to colour linearly from the minimum to the maximum
+  /// of the finite values, or from `lo` and/or `hi` where set (each must be
+  /// finite; lo < hi when both are set); a constant field maps to the
+  /// middle colour.
+  std::optional<double> lo, hi;
+};
+
+/// A complete standalone SVG 1.1 document showing `map` as a heat map in
+/// the viridis colormap (matplotlib's, 256 levels): cell (i, j) is a
+/// rectangle filled with the level of its value, runs of cells of equal
+/// level along a row merged into one <rect> to keep the file small. The
+/// colour range is [lo, hi] (see HeatMapOptions); values outside it get
+/// the end colours (#440154 below, #fde725 above), and so do -inf and
+/// +inf. NaN cells are not drawn: the white background shows through. The
+/// map keeps the aspect ratio of the rectangle (square cells for a square
+/// rectangle and a square grid), as large as fits; the axes are labelled at
+/// the rectangle's bounds and middle, and a vertical colour bar on the
+/// right is labelled with the range's ends and middle. Labels of a range
+/// share one resolution, 4 significant digits of its width ("0", "0.5",
+/// "1"; "-0.981", "0.003", "0.987"; "0", "8.5e-08", "1.7e-07"), so the
+/// ends may be rounded; a constant field's bar has one label, its value
+/// to 6 significant digits. Without a single non-NaN cell the
+/// image says "no data"; the colour bar is left out when the range is not
+/// known (no finite value, and not both of lo and hi set).
+/// All text is XML-escaped; the output is a function of the input only
+/// (locale-independent number formatting).
+/// Throws dec::InputError, naming the problem, if `columns` or `rows` is
+/// not positive, `values` does not have rows*columns entries, a bound of
+/// the rectangle is not finite or x_min >= x_max or y_min >= y_max, the
+/// image is too small to hold the axes (below 200 x 150), lo or hi is not
+/// finite, lo >= hi, or only one of them is set and the finite values lie
+/// wholly on its wrong side (lo above their maximum, hi below their
+/// minimum).
+std::string heatmap_svg(const HeatMap& map, const HeatMapOptions& options);
 
 }  // namespace dec::cli

@@ -488,3 +488,365 @@ TEST(Progress, OffATerminalOneLinePerStep) {
 }
 
 }  // namespace
+
+// --- heatmap_svg -----------------------------------------------------------
+
+namespace {
+
+using dec::cli::HeatMap;
+using dec::cli::heatmap_svg;
+using dec::cli::HeatMapOptions;
+
+constexpr const char* viridis_first = "#440154";
+constexpr const char* viridis_middle = "#21918c";  // level 128
+constexpr const char* viridis_last = "#fde725";
+
+// A columns x rows grid over the unit square with value(i, j).
+template <class Value>
+HeatMap grid(int columns, int rows, Value value) {
+  HeatMap map;
+  map.columns = columns;
+  map.rows = rows;
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < columns; ++i) map.values.push_back(value(i, j));
+  }
+  return map;
+}
+
+HeatMapOptions heat_options() {
+  HeatMapOptions o;
+  o.title = "TM110 |E|";
+  o.x_label = "x [m]";
+  o.y_label = "y [m]";
+  o.colorbar_label = "|E| [V/m]";
+  return o;
+}
+
+// A disc of data in a square, NaN outside.
+HeatMap disc() {
+  HeatMap map = grid(12, 12, [](int i, int j) {
+    const double x = (i + 0.5) / 6 - 1, y = (j + 0.5) / 6 - 1;
+    return x * x + y * y > 1 ? nan : 1 + x * y;
+  });
+  map.x_min = map.y_min = -1;
+  return map;
+}
+
+// The text of the group that starts with `opening` (no nested groups).
+std::string group(const std::string& svg, const std::string& opening) {
+  const std::size_t begin = svg.find(opening);
+  if (begin == std::string::npos) return "";
+  return svg.substr(begin, svg.find("</g>", begin) - begin);
+}
+
+struct Cell {
+  double x, y, width, height;
+  std::string fill;
+};
+
+// The <rect>s of the map's cells, in document order.
+std::vector<Cell> cells_of(const std::string& svg) {
+  const std::string cells = group(svg, "<g class=\"cells\"");
+  EXPECT_FALSE(cells.empty()) << svg;
+  const std::regex rect(
+      R"re(<rect x="([-0-9.]+)" y="([-0-9.]+)" width="([-0-9.]+)" height="([-0-9.]+)" fill="(#[0-9a-f]{6})"/>)re");
+  std::vector<Cell> found;
+  for (auto it = std::sregex_iterator(cells.begin(), cells.end(), rect); it != std::sregex_iterator(); ++it) {
+    found.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4]), (*it)[5]});
+  }
+  EXPECT_EQ(found.size(), count(cells, "<rect")) << "every cell rect parsed";
+  return found;
+}
+
+// The texts of <text> elements in `part`, in document order.
+std::vector<std::string> texts(const std::string& part) {
+  const std::regex text("<text [^>]*>([^<]*)</text>");
+  std::vector<std::string> found;
+  for (auto it = std::sregex_iterator(part.begin(), part.end(), text); it != std::sregex_iterator(); ++it) {
+    found.push_back((*it)[1].str());
+  }
+  return found;
+}
+
+TEST(HeatmapSvg, IsOneWellFormedSvgDocument) {
+  const std::string svg = heatmap_svg(disc(), heat_options());
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_EQ(count(svg, "<svg "), 1u);
+  EXPECT_EQ(count(svg, "</svg>"), 1u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_EQ(count(svg, "<g "), count(svg, "</g>"));
+  EXPECT_EQ(count(svg, "<text "), count(svg, "</text>"));
+  for (const char* label : {">TM110 |E|</text>", ">x [m]</text>", ">y [m]</text>", ">|E| [V/m]</text>"}) {
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
+  EXPECT_EQ(svg.find("no data"), std::string::npos);
+  EXPECT_FALSE(cells_of(svg).empty());
+}
+
+TEST(HeatmapSvg, CheckerboardRectCountAfterRunMerging) {
+  // Single-cell checkerboard: no two neighbours in a row share a colour,
+  // so no run merges: one rect per cell.
+  const std::string single = heatmap_svg(grid(5, 3, [](int i, int j) { return (i + j) % 2 * 1.0; }), heat_options());
+  const std::vector<Cell> singles = cells_of(single);
+  EXPECT_EQ(singles.size(), 15u);
+  // The whole document: the background, the 15 cells, the frame and the
+  // colour bar.
+  EXPECT_EQ(count(single, "<rect "), 1u + 15u + 1u + 1u);
+  for (const Cell& c : singles) EXPECT_TRUE(c.fill == viridis_first || c.fill == viridis_last) << c.fill;
+  // 2x2 blocks on 6x4: each row is 3 runs of 2 cells.
+  const std::string blocks =
+      heatmap_svg(grid(6, 4, [](int i, int j) { return (i / 2 + j / 2) % 2 * 1.0; }), heat_options());
+  const std::vector<Cell> merged = cells_of(blocks);
+  ASSERT_EQ(merged.size(), 12u);
+  // Square frame: a cell is 1/6 of it wide and 1/4 tall; a run of two is
+  // 2/6 wide, 4/3 of its height.
+  for (const Cell& c : merged) EXPECT_NEAR(c.width, c.height * 4 / 3, 0.02);
+  // A constant field: one run a row, the middle colour.
+  const std::vector<Cell> rows = cells_of(heatmap_svg(grid(7, 4, [](int, int) { return 3.5; }), heat_options()));
+  ASSERT_EQ(rows.size(), 4u);
+  for (const Cell& c : rows) EXPECT_EQ(c.fill, viridis_middle);
+}
+
+TEST(HeatmapSvg, CellsTileAFrameWithTheRectanglesAspectRatio) {
+  // Square rectangle, square grid: square cells, rows top to bottom.
+  const std::vector<Cell> square = cells_of(heatmap_svg(grid(4, 4, [](int i, int j) { return i + 4.0 * j; }),
+                                                        heat_options()));
+  ASSERT_EQ(square.size(), 16u);
+  double area = 0;
+  for (const Cell& c : square) {
+    EXPECT_NEAR(c.width, c.height, 0.02);
+    area += c.width * c.height;
+  }
+  EXPECT_NEAR(area, 16 * square[0].width * square[0].height, 0.5);
+  // Row j = 3 (12..15) is at the top and drawn first; (3, 3) is the
+  // maximum, (0, 0) the minimum, at the bottom left.
+  EXPECT_EQ(square[3].fill, viridis_last);
+  EXPECT_EQ(square[12].fill, viridis_first);
+  EXPECT_LT(square[3].y, square[12].y);
+  EXPECT_GT(square[3].x, square[12].x);
+  // A 4 x 1 rectangle on a 8 x 4 grid: the frame is 4 times as wide as
+  // tall, whatever the image's own proportions.
+  HeatMap wide = grid(8, 4, [](int i, int j) { return 1.0 * i + j; });
+  wide.x_min = -2;
+  wide.x_max = 2;
+  wide.y_min = 0;
+  wide.y_max = 1;
+  const Box frame = frame_of(heatmap_svg(wide, heat_options()));
+  EXPECT_NEAR((frame.right - frame.left) / (frame.bottom - frame.top), 4.0, 0.01);
+  for (const Cell& c : cells_of(heatmap_svg(wide, heat_options()))) {
+    EXPECT_GE(c.x, frame.left - 0.01);
+    EXPECT_LE(c.x + c.width, frame.right + 0.01);
+    EXPECT_GE(c.y, frame.top - 0.01);
+    EXPECT_LE(c.y + c.height, frame.bottom + 0.01);
+  }
+  // The axes are labelled at the bounds and the middle.
+  const std::string svg = heatmap_svg(wide, heat_options());
+  EXPECT_NE(svg.find("text-anchor=\"middle\">-2</text>"), std::string::npos);
+  EXPECT_NE(svg.find("text-anchor=\"middle\">0</text>"), std::string::npos);
+  EXPECT_NE(svg.find("text-anchor=\"middle\">2</text>"), std::string::npos);
+  EXPECT_NE(svg.find("text-anchor=\"end\">0.5</text>"), std::string::npos);
+}
+
+TEST(HeatmapSvg, NanCellsAreNotDrawn) {
+  // Both rows 1, NaN, 1, 1: the NaN cell splits the run, and no rect
+  // covers it.
+  const std::string svg = heatmap_svg(grid(4, 2, [](int i, int) { return i == 1 ? nan : 1.0 + i; }), heat_options());
+  const std::vector<Cell> cells = cells_of(svg);
+  ASSERT_EQ(cells.size(), 6u);  // each row: 1 | (NaN) | 3 | 4
+  const Box frame = frame_of(svg);
+  const double nan_centre = frame.left + 1.5 * (frame.right - frame.left) / 4;
+  for (const Cell& c : cells) EXPECT_FALSE(c.x < nan_centre && nan_centre < c.x + c.width) << c.x;
+  EXPECT_EQ(svg.find("no data"), std::string::npos);
+  // NaN cells take no part in the range either.
+  EXPECT_EQ(cells[0].fill, viridis_first);
+  EXPECT_EQ(cells[2].fill, viridis_last);
+}
+
+TEST(HeatmapSvg, AllNanSaysNoData) {
+  const std::string svg = heatmap_svg(grid(3, 2, [](int, int) { return nan; }), heat_options());
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_NE(svg.find(">no data</text>"), std::string::npos);
+  EXPECT_TRUE(cells_of(svg).empty());
+  EXPECT_EQ(svg.find("class=\"colorbar\""), std::string::npos) << "no range to show";
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_EQ(svg.find("inf"), std::string::npos);
+}
+
+TEST(HeatmapSvg, MinimumIsViridisFirstColourAndMaximumTheLast) {
+  const std::string svg = heatmap_svg(grid(5, 1, [](int i, int) { return -1 + 0.5 * i; }), heat_options());
+  const std::vector<Cell> cells = cells_of(svg);
+  ASSERT_EQ(cells.size(), 5u);
+  EXPECT_EQ(cells[0].fill, viridis_first);
+  EXPECT_EQ(cells[2].fill, viridis_middle);
+  EXPECT_EQ(cells[4].fill, viridis_last);
+  std::set<std::string> fills;
+  for (const Cell& c : cells) fills.insert(c.fill);
+  EXPECT_EQ(fills.size(), 5u);
+  // With lo and hi set, values beyond them get the end colours; so do
+  // infinities, and without lo and hi they do not stretch the range.
+  HeatMapOptions clamped = heat_options();
+  clamped.lo = -0.5;
+  clamped.hi = 0.5;
+  const std::vector<Cell> ends = cells_of(heatmap_svg(grid(5, 1, [](int i, int) { return -1 + 0.5 * i; }), clamped));
+  ASSERT_EQ(ends.size(), 3u);  // -1 and -0.5 merge, 0, 0.5 and 1 merge
+  EXPECT_EQ(ends[0].fill, viridis_first);
+  EXPECT_EQ(ends[1].fill, viridis_middle);
+  EXPECT_EQ(ends[2].fill, viridis_last);
+  const std::vector<double> with_inf = {inf, 0, 1, 2, -inf};
+  const std::vector<Cell> infinite =
+      cells_of(heatmap_svg(grid(5, 1, [&](int i, int) { return with_inf[static_cast<std::size_t>(i)]; }),
+                           heat_options()));
+  ASSERT_EQ(infinite.size(), 5u);
+  EXPECT_EQ(infinite[1].fill, viridis_first);
+  EXPECT_EQ(infinite[2].fill, viridis_middle);
+  EXPECT_EQ(infinite[3].fill, viridis_last);
+  EXPECT_EQ(infinite[0].fill, viridis_last);
+  EXPECT_EQ(infinite[4].fill, viridis_first);
+}
+
+TEST(HeatmapSvg, ColourBarLabelsShowTheRange) {
+  const std::string svg = heatmap_svg(grid(3, 2, [](int i, int) { return 0.5 + i; }), heat_options());
+  const std::string bar = group(svg, "<g class=\"colorbar\">");
+  ASSERT_FALSE(bar.empty());
+  // Everything from the bar on: its labels, then the bar's own label.
+  const std::string after = svg.substr(svg.find("<g class=\"colorbar\">"));
+  const std::vector<std::string> labels = texts(after.substr(0, after.find("</svg>")));
+  EXPECT_EQ(labels, (std::vector<std::string>{"0.5", "1.5", "2.5", "|E| [V/m]"}));
+  EXPECT_NE(after.find("fill=\"url(#dec-heatmap-viridis)\""), std::string::npos);
+  EXPECT_NE(svg.find("<stop offset=\"0.0000\" stop-color=\"#440154\"/>"), std::string::npos);
+  EXPECT_NE(svg.find("<stop offset=\"1.0000\" stop-color=\"#fde725\"/>"), std::string::npos);
+  // lo and hi set: the bar shows them, not the data's range.
+  HeatMapOptions fixed = heat_options();
+  fixed.lo = 0;
+  fixed.hi = 10;
+  const std::string fixed_svg = heatmap_svg(grid(3, 2, [](int i, int j) { return 0.5 + i + 0.5 * j; }), fixed);
+  const std::string fixed_after = fixed_svg.substr(fixed_svg.find("<g class=\"colorbar\">"));
+  EXPECT_EQ(texts(fixed_after), (std::vector<std::string>{"0", "5", "10", "|E| [V/m]"}));
+  // One end set: the other from the data.
+  HeatMapOptions from_zero = heat_options();
+  from_zero.lo = 0;
+  const std::string zero_svg = heatmap_svg(grid(2, 1, [](int i, int) { return 2.0 + 2 * i; }), from_zero);
+  const std::string zero_after = zero_svg.substr(zero_svg.find("<g class=\"colorbar\">"));
+  EXPECT_EQ(texts(zero_after), (std::vector<std::string>{"0", "2", "4", "|E| [V/m]"}));
+  // Labels share a resolution: a middle near 0 is "0.003", not "0.003042".
+  const std::string skewed = heatmap_svg(grid(2, 1, [](int i, int) { return i ? 0.9869 : -0.9808; }), heat_options());
+  const std::string skewed_after = skewed.substr(skewed.find("<g class=\"colorbar\">"));
+  EXPECT_EQ(texts(skewed_after), (std::vector<std::string>{"-0.981", "0.003", "0.987", "|E| [V/m]"}));
+  // Tiny values: scientific notation.
+  const std::string tiny = heatmap_svg(grid(2, 1, [](int i, int) { return i * 1.7e-7; }), heat_options());
+  const std::string tiny_after = tiny.substr(tiny.find("<g class=\"colorbar\">"));
+  EXPECT_EQ(texts(tiny_after), (std::vector<std::string>{"0", "8.5e-08", "1.7e-07", "|E| [V/m]"}));
+  // A constant field: its one value.
+  const std::string constant = heatmap_svg(grid(2, 2, [](int, int) { return 42.0; }), heat_options());
+  const std::string constant_after = constant.substr(constant.find("<g class=\"colorbar\">"));
+  EXPECT_EQ(texts(constant_after), (std::vector<std::string>{"42", "|E| [V/m]"}));
+}
+
+TEST(HeatmapSvg, EscapesText) {
+  HeatMapOptions o = heat_options();
+  o.title = "mode \"TE\" <1>";
+  o.colorbar_label = "a & b";
+  o.x_label = std::string("bell\x07");
+  const std::string svg = heatmap_svg(disc(), o);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_NE(svg.find("mode &quot;TE&quot; &lt;1&gt;"), std::string::npos);
+  EXPECT_NE(svg.find(">a &amp; b</text>"), std::string::npos);
+  EXPECT_EQ(svg.find('\x07'), std::string::npos);
+}
+
+TEST(HeatmapSvg, RejectsInvalidInput) {
+  auto throws = [](const HeatMap& map, const HeatMapOptions& o, const std::string& part) {
+    try {
+      heatmap_svg(map, o);
+      ADD_FAILURE() << "no exception; expected one about " << part;
+    } catch (const dec::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  const HeatMap good = grid(3, 2, [](int i, int j) { return 1.0 * i * j; });
+  const HeatMapOptions o = heat_options();
+  EXPECT_NO_THROW(heatmap_svg(good, o));
+  HeatMap bad = good;
+  bad.columns = 0;
+  throws(bad, o, "at least one column");
+  bad = good;
+  bad.rows = -2;
+  throws(bad, o, "at least one column and one row");
+  bad = good;
+  bad.values.pop_back();
+  throws(bad, o, "5 values but its 3x2 grid has 6 cells");
+  bad = good;
+  bad.x_min = bad.x_max;
+  throws(bad, o, "x_min = 1 not below x_max = 1");
+  bad = good;
+  bad.y_min = 2;
+  throws(bad, o, "y_min = 2 not below y_max = 1");
+  bad = good;
+  bad.x_max = inf;
+  throws(bad, o, "x_max = inf is not finite");
+  bad = good;
+  bad.y_min = nan;
+  throws(bad, o, "y_min = nan is not finite");
+  HeatMapOptions small = o;
+  small.width = 199;
+  throws(good, small, "too small");
+  small = o;
+  small.height = 149;
+  throws(good, small, "too small");
+  HeatMapOptions range = o;
+  range.lo = 2;
+  range.hi = 2;
+  throws(good, range, "lo = 2 is not below hi = 2");
+  range.lo = 3;
+  throws(good, range, "lo = 3 is not below hi = 2");
+  range = o;
+  range.lo = nan;
+  throws(good, range, "lo = nan is not finite");
+  range = o;
+  range.hi = -inf;
+  throws(good, range, "hi = -inf is not finite");
+  range = o;
+  range.lo = 2.5;  // all values in [0, 2]
+  throws(good, range, "lo = 2.5 is above the largest value 2");
+  range = o;
+  range.hi = -0.5;
+  throws(good, range, "hi = -0.5 is below the smallest value 0");
+  // The smallest image is fine.
+  HeatMapOptions smallest = o;
+  smallest.width = 200;
+  smallest.height = 150;
+  EXPECT_EQ(xml_problem(heatmap_svg(disc(), smallest)), "");
+}
+
+TEST(HeatmapSvg, IsDeterministicAndLocaleIndependent) {
+  const std::string first = heatmap_svg(disc(), heat_options());
+  EXPECT_EQ(heatmap_svg(disc(), heat_options()), first);
+  struct CommaDecimal : std::numpunct<char> {
+    char do_decimal_point() const override { return ','; }
+    char do_thousands_sep() const override { return '.'; }
+    std::string do_grouping() const override { return "\3"; }
+  };
+  const std::locale previous = std::locale::global(std::locale(std::locale::classic(), new CommaDecimal));
+  const std::string with_comma = heatmap_svg(disc(), heat_options());
+  std::locale::global(previous);
+  EXPECT_EQ(with_comma, first);
+}
+
+TEST(HeatmapSvg, UsesTheRequestedSize) {
+  HeatMapOptions o = heat_options();
+  o.width = 900;
+  o.height = 300;
+  const std::string svg = heatmap_svg(disc(), o);
+  EXPECT_NE(svg.find("width=\"900\" height=\"300\" viewBox=\"0 0 900 300\""), std::string::npos);
+  const Box frame = frame_of(svg);
+  EXPECT_GE(frame.left, 0);
+  EXPECT_GE(frame.top, 0);
+  EXPECT_LE(frame.right, 900);
+  EXPECT_LE(frame.bottom, 300);
+  EXPECT_NEAR(frame.right - frame.left, frame.bottom - frame.top, 0.02) << "the square stays square";
+}
+
+}  // namespace
