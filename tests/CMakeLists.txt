@@ -49,6 +49,8 @@ target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 # The demo applications' reports (apps/report.cpp is not in a library).
 dec_add_test(test_report test_report.cpp ${PROJECT_SOURCE_DIR}/apps/report.cpp)
 target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+dec_add_test(test_maxwell_reference test_maxwell_reference.cpp ${PROJECT_SOURCE_DIR}/apps/maxwell_reference.cpp)
+target_include_directories(test_maxwell_reference PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 
 # The dec program as a subprocess (tests/test_cli.cpp, docs/cli-json.md).
 if(TARGET dec_cli)
