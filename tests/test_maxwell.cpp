@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -292,4 +293,52 @@ TEST(MaxwellSystem, Refusals) {
     EXPECT_NE(std::string(e.what()).find("nonzero modes"), std::string::npos) << e.what();
   }
   EXPECT_THROW(MaxwellLeapfrog(system, -1), InputError);
+}
+
+// What breaks with negative ⋆1 entries: the pencil (S, M) with an
+// indefinite diagonal M has negative eigenvalues, i.e. imaginary
+// frequencies, so the leapfrog would grow at any Δt; the Galerkin mass
+// stays positive definite and the spectrum nonnegative.
+TEST(MaxwellSystem, NegativeStarsGiveImaginaryFrequenciesAndGalerkinDoesNot) {
+  Mesh mesh = box(3, CubeSplit::kuhn);
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  const SimplicialComplex plain = mesh.complex();
+  for (Index v = 0; v < plain.num_vertices(); ++v)
+    if (!plain.on_boundary(0)[v])
+      for (int c = 0; c < 3; ++c) mesh.vertices(plain.input_vertex()[v], c) += 0.3 / 3 / std::sqrt(3.0) * uniform(generator);
+  Scene scene(mesh);
+  const MaxwellSystem diagonal = maxwell_system(scene.geometry);
+  ASSERT_GT(diagonal.negative_mass, 0);
+  EXPECT_NE(diagonal.negative_mass_edge.find("⋆1 = -"), std::string::npos) << diagonal.negative_mass_edge;
+  EXPECT_THROW(cavity_modes(diagonal, 3), InputError);
+  EXPECT_THROW(MaxwellLeapfrog(diagonal, 0.01), InputError);
+  // Dense: with S = LLᵀ (L = Q_r Λ_r^½ from S's eigendecomposition), the
+  // nonzero eigenvalues of M⁻¹S are those of the symmetric LᵀM⁻¹L, so they
+  // are real, and with M indefinite some are negative.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> stiffness{Eigen::MatrixXd(diagonal.stiffness)};
+  const double top = stiffness.eigenvalues().maxCoeff();
+  std::vector<Eigen::Index> range;
+  for (Eigen::Index i = 0; i < stiffness.eigenvalues().size(); ++i)
+    if (stiffness.eigenvalues()[i] > 1e-10 * top) range.push_back(i);
+  Eigen::MatrixXd L(diagonal.stiffness.rows(), static_cast<Eigen::Index>(range.size()));
+  for (std::size_t j = 0; j < range.size(); ++j)
+    L.col(static_cast<Eigen::Index>(j)) = stiffness.eigenvectors().col(range[j]) * std::sqrt(stiffness.eigenvalues()[range[j]]);
+  const Eigen::VectorXd inverse_mass = diagonal.mass.diagonal().cwiseInverse();
+  const Eigen::VectorXd lambda =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(L.transpose() * inverse_mass.asDiagonal() * L).eigenvalues();
+  int negative = 0;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) negative += lambda[i] < -1e-10 * lambda.cwiseAbs().maxCoeff();
+  EXPECT_GT(negative, 0);
+  MaxwellOptions options;
+  options.star = MaxwellStar::galerkin;
+  const MaxwellSystem galerkin = maxwell_system(scene.geometry, options);
+  const double lowest = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(galerkin.stiffness),
+                                                                                Eigen::MatrixXd(galerkin.mass))
+                            .eigenvalues()
+                            .minCoeff();
+  EXPECT_GE(lowest, -1e-9);
+  std::printf("negative star1: %d of %d unknowns; negative eigenvalues of M^-1 S: %d of %d nonzero\n",
+              static_cast<int>(diagonal.negative_mass), static_cast<int>(diagonal.unknowns.size()), negative,
+              static_cast<int>(lambda.size()));
 }

@@ -189,6 +189,13 @@ MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& opt
     for (Index j = 0; j < P; ++j) m[j] = star1[unknowns[static_cast<std::size_t>(j)]];
     system.mass = diagonal_matrix(m);
     system.negative_mass = static_cast<Index>((m.array() < 0).count());
+    for (Index j = 0; j < P && system.negative_mass > 0; ++j)
+      if (m[j] < 0) {
+        std::ostringstream edge;
+        edge << K.describe(1, unknowns[static_cast<std::size_t>(j)]) << ": ⋆1 = " << m[j];
+        system.negative_mass_edge = edge.str();
+        break;
+      }
     system.negative_face_star = static_cast<Index>((w.array() < 0).count());
     if (Z == 0) {
       system.curl = d1_p;
@@ -316,8 +323,9 @@ void check_positive_mass(const MaxwellSystem& system, const char* who) {
   for (Eigen::Index i = 0; i < m.size(); ++i)
     if (!(m[i] > 0)) {
       std::ostringstream message;
-      message << who << system.negative_mass << " of the " << m.size() << " unknown edges have ⋆1(ε) < 0 (edge "
-              << system.unknowns[i] << ": " << m[i]
+      message << who << system.negative_mass << " of the " << m.size() << " unknown edges have a negative ⋆1(ε) ("
+              << (system.negative_mass_edge.empty() ? "edge " + std::to_string(system.unknowns[i])
+                                                    : system.negative_mass_edge)
               << "), so the diagonal mass is not positive definite and the pencil has no guaranteed real "
                  "spectrum (the leapfrog would grow at any Δt): use the Galerkin star";
       throw InputError(message.str());

@@ -90,6 +90,7 @@ struct MaxwellSystem {
   /// and on removed edges, −K_zz⁻¹K_zp e_p on condensed ones).
   SparseMatrix prolongation;
   Index negative_mass = 0;       ///< diagonal star: unknowns with ⋆1 < 0
+  std::string negative_mass_edge;  ///< the first of them, described (vertices, value)
   Index negative_face_star = 0;  ///< diagonal star: curl faces with ⋆2 < 0
   Index largest_condensed_block = 0;
   std::vector<int> betti;        ///< of the complex, exact
