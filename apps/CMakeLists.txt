@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(dec_cli dec.cpp cmd_info.cpp cmd_generate.cpp cmd_demo.cpp cmd_verify.cpp cmd_export.cpp
-  cmd_tetrahedralize.cpp mesh_input.cpp cmd_formats.cpp cmd_harmonic.cpp report.cpp)
+  cmd_tetrahedralize.cpp mesh_input.cpp cmd_formats.cpp cmd_harmonic.cpp cmd_maxwell.cpp report.cpp)
 set_target_properties(dec_cli PROPERTIES OUTPUT_NAME dec)
 target_link_libraries(dec_cli PRIVATE dec::dec CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET dec::cgal)
@@ -11,7 +11,8 @@ if(TARGET dec::assimp)
   target_link_libraries(dec_cli PRIVATE dec::assimp)
 endif()
 if(TARGET dec::suitesparse)
-  target_sources(dec_cli PRIVATE harmonic_common.cpp harmonic_poisson.cpp harmonic_spectrum.cpp harmonic_hodge.cpp)
+  target_sources(dec_cli PRIVATE harmonic_common.cpp harmonic_poisson.cpp harmonic_spectrum.cpp harmonic_hodge.cpp
+    maxwell_common.cpp maxwell_cavity.cpp maxwell_pulse.cpp maxwell_reference.cpp)
   target_link_libraries(dec_cli PRIVATE dec::suitesparse)
 endif()
 target_compile_options(dec_cli PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

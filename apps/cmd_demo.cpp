@@ -10,6 +10,7 @@
 #include <dec/version.hpp>
 #if DEC_WITH_SUITESPARSE
 #include "harmonic.hpp"
+#include "maxwell.hpp"
 #endif
 
 #include <Eigen/LU>
@@ -117,13 +118,21 @@ Run add_demo(CLI::App& app) {
 #if DEC_WITH_SUITESPARSE
     harmonic_checks.push_back(harmonic::demo_poisson(o->n, parse_cube_split(o->split), harmonic_json));
 #endif
+    // The cavity section: the first resonances of this box.
+    nlohmann::json cavity_json;
+    std::vector<Check> cavity_checks;
+#if DEC_WITH_SUITESPARSE
+    cavity_checks = maxwell::demo_cavity(o->n, parse_cube_split(o->split), cavity_json);
+#endif
     bool all = true;
     for (const Check& c : checks) all = all && c.passed;
     for (const Check& c : harmonic_checks) all = all && c.passed;
+    for (const Check& c : cavity_checks) all = all && c.passed;
     if (o->json) {
       print_json({{"schema", schema}, {"command", "demo"}, {"mesh", mesh.source}, {"complex", describe_complex(K)},
                   {"homotopy", homotopy}, {"checks", to_json(checks)}, {"harmonic", harmonic_json},
-                  {"harmonic_checks", to_json(harmonic_checks)}, {"passed", all},
+                  {"harmonic_checks", to_json(harmonic_checks)}, {"cavity", cavity_json},
+                  {"cavity_checks", to_json(cavity_checks)}, {"passed", all},
                   {"seconds", {{"build", build}, {"verify", verify_time}}}});
     } else {
       std::cout << "dec demo: " << mesh.source << ", " << K.num_vertices() << " vertices, "
@@ -132,6 +141,10 @@ Run add_demo(CLI::App& app) {
       if (!harmonic_checks.empty()) {
         std::cout << "harmonic (dec harmonic poisson):\n";
         print_checks(harmonic_checks);
+      }
+      if (!cavity_checks.empty()) {
+        std::cout << "cavity (dec maxwell cavity):\n";
+        print_checks(cavity_checks);
       }
       std::cout << (all ? "all checks passed" : "SOME CHECKS FAILED") << " in " << verify_time << " s\n";
     }

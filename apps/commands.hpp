@@ -33,6 +33,7 @@ Run add_tetrahedralize(CLI::App& app);
 Run add_formats(CLI::App& app);
 /// Without the SuiteSparse component the subcommand exists and says so.
 Run add_harmonic(CLI::App& app);
+Run add_maxwell(CLI::App& app);
 
 /// One verified property: its name, whether it held, and the figures.
 struct Check {

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   const auto tetrahedralize = dec::cli::add_tetrahedralize(app);
   const auto formats = dec::cli::add_formats(app);
   const auto harmonic = dec::cli::add_harmonic(app);
+  const auto maxwell = dec::cli::add_maxwell(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "tetrahedralize") return tetrahedralize();
       if (sub->get_name() == "formats") return formats();
       if (sub->get_name() == "harmonic") return harmonic();
+      if (sub->get_name() == "maxwell") return maxwell();
     }
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";

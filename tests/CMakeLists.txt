@@ -71,6 +71,7 @@ if(TARGET dec_cli)
   # dec harmonic (docs/harmonic.md): only with the solver component.
   if(TARGET dec::suitesparse)
     dec_add_cli_test(test_cli_harmonic)
+    dec_add_cli_test(test_cli_maxwell)
   endif()
   if(TARGET dec::cgal)
     dec_add_cli_test(test_cli_tetrahedralize)

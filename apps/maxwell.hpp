@@ -1,0 +1,71 @@
+#pragma once
+// `dec maxwell <cavity|pulse>`: the electromagnetics demos over the solver
+// component (docs/maxwell.md). `cavity` computes the resonances of a
+// perfectly conducting cavity on a sequence of meshes against the exact
+// (or semi-analytic) values; `pulse` runs the leapfrog at a fraction of its
+// certified stability bound and checks energy conservation and the
+// frequencies of a probe signal. Both report error against run time as the
+// harmonic demos do (table, --json, --csv, --plot).
+
+#include "harmonic.hpp"
+#include "maxwell_reference.hpp"
+
+#include <dec/solvers/maxwell.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dec::cli::maxwell {
+
+struct Options {
+  /// Mesh input, --refine, --n, --split, --solver, --star, --csv, --plot,
+  /// --json, --quiet, --jitter, --seed: as for `dec harmonic`.
+  harmonic::Options base;
+  std::string domain = "cube";  ///< built-in mesh: cube (unit cube) or square (unit square, E in the plane)
+  int modes = 0;                ///< 0: 11 in 3D, 8 in 2D (complete multiplets)
+  std::string material = "none";  ///< none, uniform, slab, sphere
+  double permittivity = 1e4;      ///< ε inside the material region
+  double permeability = 1;        ///< μ everywhere
+  double slab_height = 0.5;       ///< slab: ε for (normalised) last coordinate below this
+  std::string vtu, slice;         ///< the first mode of the finest mesh: VTU and an SVG slice of |E|
+  // pulse
+  std::vector<double> dt_fractions;  ///< of the certified Δt_max; empty: 0.9
+  long long steps = 100000;
+  bool force = false;                ///< run above the bound
+  std::string probe_csv;             ///< write the probe signal
+};
+
+/// The mesh of one level: the file (refined `level` times), or the
+/// built-in cube (box(n·2^level)) or square (kuhn_grid(2, n·2^level)).
+Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level);
+/// Cells per side of the built-in mesh at `level` (0 for a file).
+int grid_cells(const Options& options, bool from_file, int level);
+/// ε per top simplex of the material option (centroids in the bounding
+/// box mapped to the unit cube); empty for "none".
+Eigen::VectorXd permittivity(const Options& options, const SimplicialComplex& complex);
+/// Reference resonances ω², or empty when none is known for this mesh
+/// and material: the unit cube/square (a mesh whose bounding box is the
+/// unit box), divided by ε for a uniform material, the slab-loaded cube.
+std::vector<ExactMode> reference_modes(const Options& options, const SimplicialComplex& complex, std::size_t count,
+                                       std::string& name);
+/// Per top simplex, the constant vector field whose line integrals best
+/// fit (least squares) the edge values of `edges` that are known: the
+/// unknowns and condensed edges from the state, zero on the wall; the
+/// removed edges (cube diagonals, which nothing determines) are left out.
+Eigen::MatrixXd cell_fields(const SimplicialComplex& complex, const solvers::MaxwellSystem& system,
+                            const Eigen::VectorXd& state);
+/// Writes the VTU (|E| and E per cell, the edge cochain) and/or the SVG
+/// slice of |E| (3D: the plane through the middle of the last axis).
+void write_mode_pictures(const Options& options, const Mesh& mesh, const SimplicialComplex& complex,
+                         const solvers::MaxwellSystem& system, const Eigen::VectorXd& state, const std::string& title);
+int default_modes(const Options& options, int dimension);
+
+int run_cavity(const Options& options);
+int run_pulse(const Options& options);
+
+/// The cavity section of `dec demo`: the first modes of box(n) against
+/// the exact and the Yee values. Returns the checks, fills `json`.
+std::vector<Check> demo_cavity(int n, CubeSplit split, nlohmann::json& json);
+
+}  // namespace dec::cli::maxwell

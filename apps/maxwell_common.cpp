@@ -1,0 +1,192 @@
+// What the Maxwell demos share: the mesh sequence, the materials, the
+// reference resonances, and the pictures of a mode (VTU and an SVG slice).
+
+#include "maxwell.hpp"
+#include "report.hpp"
+
+#include <dec/error.hpp>
+#include <dec/generators.hpp>
+#include <dec/io/vtu.hpp>
+#include <dec/refine.hpp>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dec::cli::maxwell {
+namespace {
+
+// Bounding box of the positions: min and extent per coordinate.
+std::pair<Eigen::RowVectorXd, Eigen::RowVectorXd> bounds(const SimplicialComplex& K) {
+  const Eigen::RowVectorXd lo = K.positions().colwise().minCoeff();
+  const Eigen::RowVectorXd hi = K.positions().colwise().maxCoeff();
+  return {lo, hi - lo};
+}
+
+bool unit_box(const SimplicialComplex& K) {
+  const auto [lo, extent] = bounds(K);
+  for (Eigen::Index c = 0; c < lo.size(); ++c)
+    if (std::abs(lo[c]) > 1e-12 || std::abs(extent[c] - 1) > 1e-12) return false;
+  return true;
+}
+
+}  // namespace
+
+int default_modes(const Options& o, int dimension) { return o.modes > 0 ? o.modes : (dimension == 2 ? 8 : 11); }
+
+int grid_cells(const Options& o, bool from_file, int level) {
+  if (from_file) return 0;
+  return (o.base.n > 0 ? o.base.n : 4) << level;
+}
+
+Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level) {
+  if (file_mesh) return harmonic::level_mesh(o.base, file_mesh, level, "cavity");
+  const int cells = grid_cells(o, false, level);
+  if (o.domain == "square") {
+    if (o.base.split != "kuhn")
+      throw InputError("--domain square: the built-in square is the right-triangle (Kuhn) grid; --split ex42 is "
+                       "for the cube");
+    harmonic::Options plain = o.base;
+    plain.input.path.clear();
+    const Mesh grid = kuhn_grid(2, cells);
+    return harmonic::level_mesh(plain, &grid, 0, "cavity");
+  }
+  harmonic::Options plain = o.base;
+  plain.n = cells;
+  return harmonic::level_mesh(plain, nullptr, 0, "cavity");
+}
+
+Eigen::VectorXd permittivity(const Options& o, const SimplicialComplex& K) {
+  if (o.material == "none") return {};
+  if (!(o.permittivity > 0) || !std::isfinite(o.permittivity)) {
+    std::ostringstream message;
+    message << "--permittivity " << o.permittivity << ": a material value must be positive and finite";
+    throw InputError(message.str());
+  }
+  const Index T = K.num_top_simplices();
+  if (o.material == "uniform") return Eigen::VectorXd::Constant(T, o.permittivity);
+  const auto [lo, extent] = bounds(K);
+  const int N = K.ambient_dimension();
+  const IndexMatrixView top = K.simplices(K.dimension());
+  Eigen::VectorXd eps = Eigen::VectorXd::Ones(T);
+  for (Index t = 0; t < T; ++t) {
+    Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(N);
+    for (Index j = 0; j < top.cols(); ++j) c += K.positions().row(top(t, j));
+    c /= static_cast<double>(top.cols());
+    const Eigen::RowVectorXd u = (c - lo).cwiseQuotient(extent);  // in the unit box
+    const bool inside = o.material == "slab" ? u[N - 1] < o.slab_height
+                                             : (u.array() - 0.5).matrix().norm() < 0.25;
+    if (inside) eps[t] = o.permittivity;
+  }
+  return eps;
+}
+
+std::vector<ExactMode> reference_modes(const Options& o, const SimplicialComplex& K, std::size_t count,
+                                       std::string& name) {
+  name.clear();
+  const int n = K.dimension();
+  if (!unit_box(K) || K.ambient_dimension() != n || !(o.permeability > 0)) return {};
+  std::vector<ExactMode> modes;
+  if (o.material == "none" || o.material == "uniform") {
+    modes = cavity_exact_modes(n, count);
+    const double scale = (o.material == "uniform" ? o.permittivity : 1.0) * o.permeability;
+    for (ExactMode& m : modes) m.omega2 /= scale;
+    name = n == 3 ? "exact: unit cube, pi^2 (m^2+n^2+p^2)" : "exact: unit square, pi^2 (m^2+n^2)";
+    if (scale != 1) name += " / (eps mu)";
+  } else if (o.material == "slab" && n == 3) {
+    modes = slab_cavity_modes(o.permittivity, o.slab_height, count);
+    for (ExactMode& m : modes) m.omega2 /= o.permeability;
+    name = "semi-analytic: slab-loaded cube (LSE/LSM modes, transfer matrices)";
+  }
+  return modes;
+}
+
+Eigen::MatrixXd cell_fields(const SimplicialComplex& K, const solvers::MaxwellSystem& system,
+                            const Eigen::VectorXd& state) {
+  const int n = K.dimension();
+  const int N = K.ambient_dimension();
+  const Eigen::VectorXd edges = system.prolongation * state;
+  std::vector<char> known(static_cast<std::size_t>(K.num_simplices(1)), 1);
+  for (Eigen::Index i = 0; i < system.removed.size(); ++i) known[static_cast<std::size_t>(system.removed[i])] = 0;
+  const IndexMatrixView faces = K.top_simplex_faces(1);
+  const IndexMatrixView edge_vertices = K.simplices(1);
+  Eigen::MatrixXd fields(K.num_top_simplices(), N);
+  for (Index t = 0; t < K.num_top_simplices(); ++t) {
+    Eigen::MatrixXd A(faces.cols(), N);
+    Eigen::VectorXd b(faces.cols());
+    Index rows = 0;
+    for (Index j = 0; j < faces.cols(); ++j) {
+      const Index e = faces(t, j);
+      if (!known[static_cast<std::size_t>(e)]) continue;
+      // The reference orientation goes from the lower vertex id to the higher.
+      A.row(rows) = K.positions().row(edge_vertices(e, 1)) - K.positions().row(edge_vertices(e, 0));
+      b[rows++] = edges[e];
+    }
+    fields.row(t) = rows >= n ? Eigen::RowVectorXd(A.topRows(rows).colPivHouseholderQr().solve(b.head(rows)).transpose())
+                              : Eigen::RowVectorXd::Zero(N);
+  }
+  return fields;
+}
+
+void write_mode_pictures(const Options& o, const Mesh& mesh, const SimplicialComplex& K,
+                         const solvers::MaxwellSystem& system, const Eigen::VectorXd& state, const std::string& title) {
+  if (o.vtu.empty() && o.slice.empty()) return;
+  const Eigen::MatrixXd E = cell_fields(K, system, state);
+  const Eigen::VectorXd magnitude = E.rowwise().norm();
+  const double peak = magnitude.maxCoeff() > 0 ? magnitude.maxCoeff() : 1;
+  const int n = K.dimension();
+  if (!o.vtu.empty()) {
+    io::WriteOptions w;
+    w.fields.push_back({"abs_E", n, magnitude / peak});
+    const char* axis[] = {"E_x", "E_y", "E_z"};
+    for (Eigen::Index c = 0; c < E.cols() && c < 3; ++c) w.fields.push_back({axis[c], n, E.col(c) / peak});
+    w.fields.push_back({"E_edges", 1, system.prolongation * state / peak});
+    io::write_vtu(o.vtu, mesh, w);
+  }
+  if (!o.slice.empty()) {
+    // Sample |E| on a grid over the plane x_{last} = middle (3D) or the
+    // whole domain (2D): the cell containing each sample point.
+    const auto [lo, extent] = bounds(K);
+    const int cells = 240;
+    HeatMap map;
+    map.columns = map.rows = cells;
+    map.values.assign(static_cast<std::size_t>(cells * cells), std::numeric_limits<double>::quiet_NaN());
+    map.x_min = lo[0], map.x_max = lo[0] + extent[0], map.y_min = lo[1], map.y_max = lo[1] + extent[1];
+    const double z0 = n == 3 ? lo[2] + 0.5 * extent[2] + 1e-9 * extent[2] : 0;
+    const IndexMatrixView top = K.simplices(n);
+    for (Index t = 0; t < K.num_top_simplices(); ++t) {
+      Eigen::MatrixXd X(n + 1, n);
+      for (int j = 0; j <= n; ++j) X.row(j) = K.positions().row(top(t, j)).head(n);
+      if (n == 3 && (X.col(2).minCoeff() > z0 || X.col(2).maxCoeff() < z0)) continue;
+      Eigen::MatrixXd B(n, n);
+      for (int j = 0; j < n; ++j) B.col(j) = (X.row(j + 1) - X.row(0)).transpose();
+      const Eigen::MatrixXd Binv = B.inverse();
+      const int i0 = std::max(0, static_cast<int>(std::floor((X.col(0).minCoeff() - lo[0]) / extent[0] * cells)));
+      const int i1 = std::min(cells - 1, static_cast<int>(std::ceil((X.col(0).maxCoeff() - lo[0]) / extent[0] * cells)));
+      const int j0 = std::max(0, static_cast<int>(std::floor((X.col(1).minCoeff() - lo[1]) / extent[1] * cells)));
+      const int j1 = std::min(cells - 1, static_cast<int>(std::ceil((X.col(1).maxCoeff() - lo[1]) / extent[1] * cells)));
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          Eigen::VectorXd p(n);
+          p[0] = lo[0] + (i + 0.5) / cells * extent[0];
+          p[1] = lo[1] + (j + 0.5) / cells * extent[1];
+          if (n == 3) p[2] = z0;
+          const Eigen::VectorXd lambda = Binv * (p - X.row(0).transpose());
+          if (lambda.minCoeff() >= -1e-12 && lambda.sum() <= 1 + 1e-12)
+            map.values[static_cast<std::size_t>(j * cells + i)] = magnitude[t] / peak;
+        }
+    }
+    HeatMapOptions options;
+    options.title = title;
+    options.x_label = "x";
+    options.y_label = "y";
+    options.colorbar_label = "|E| / max |E|";
+    options.lo = 0;
+    options.hi = 1;
+    write_text_file(o.slice, heatmap_svg(map, options));
+  }
+}
+
+}  // namespace dec::cli::maxwell

@@ -1,0 +1,293 @@
+// `dec maxwell pulse` (docs/maxwell.md): the leapfrog E ↔ B in a perfectly
+// conducting cavity (dec::solvers::MaxwellLeapfrog), at fractions of the
+// certified bound Δt_max = 2/√λ_max(M⁻¹S). From an initial pulse
+// (B = curl of a Gaussian vector potential, E = 0) it records a probe
+// signal and the energies, then checks:
+//  - the staggered energy is conserved (relative drift), while the naive
+//    one at mixed time levels oscillates;
+//  - the probe's spectral peaks (FFT) sit at the cavity's discrete
+//    frequencies ω_h (the eigenproblem on the same mesh) corrected for the
+//    leapfrog's dispersion, (2/Δt) asin(ω_h Δt/2), within the frequency
+//    resolution 2π/(N Δt);
+//  - a run above the bound is refused unless forced, and a forced one is
+//    stopped when its energy grows.
+
+#include "maxwell.hpp"
+#include "report.hpp"
+
+#include <dec/error.hpp>
+#include <dec/geometry.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+namespace dec::cli::maxwell {
+namespace {
+
+using harmonic::Row;
+
+// B = C a with a the edge integrals of A(x) = d exp(−|x − x0|²/w²), x0 off
+// every symmetry plane of the box, so every mode is excited.
+Eigen::VectorXd initial_potential(const SimplicialComplex& K, const solvers::MaxwellSystem& system) {
+  const int N = K.ambient_dimension();
+  const Eigen::RowVectorXd lo = K.positions().colwise().minCoeff();
+  const Eigen::RowVectorXd extent = K.positions().colwise().maxCoeff() - lo;
+  const double centre[] = {0.31, 0.42, 0.37}, direction[] = {1.0, 0.7, 0.4};
+  Eigen::RowVectorXd x0(N), d(N);
+  for (int c = 0; c < N; ++c) x0[c] = lo[c] + centre[c % 3] * extent[c], d[c] = direction[c % 3];
+  const double w = 0.2 * extent.maxCoeff();
+  const IndexMatrixView edges = K.simplices(1);
+  Eigen::VectorXd a(system.unknowns.size());
+  for (Eigen::Index j = 0; j < a.size(); ++j) {
+    const Index e = system.unknowns[j];
+    const Eigen::RowVectorXd p = K.positions().row(edges(e, 0)), q = K.positions().row(edges(e, 1));
+    const Eigen::RowVectorXd mid = 0.5 * (p + q);
+    a[j] = std::exp(-(mid - x0).squaredNorm() / (w * w)) * d.dot(q - p);
+  }
+  return a;
+}
+
+}  // namespace
+
+int run_pulse(const Options& o) {
+  const harmonic::Options& b = o.base;
+  const bool from_file = !b.input.path.empty();
+  std::optional<Mesh> file_mesh;
+  if (from_file) file_mesh = load_mesh(b.input, b.json);
+  const int levels = 1 + (b.refine >= 0 ? b.refine : 0);
+  const solvers::MaxwellStar star = b.star == "galerkin" ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
+  const std::vector<double> fractions = o.dt_fractions.empty() ? std::vector<double>{0.9} : o.dt_fractions;
+  for (double f : fractions)
+    if (!(f > 0) || !std::isfinite(f)) {
+      std::ostringstream message;
+      message << "--dt-fraction " << f << ": the time step must be a positive fraction of the stability bound";
+      throw InputError(message.str());
+    }
+  if (o.steps < 64) throw InputError("--steps " + std::to_string(o.steps) + ": at least 64 steps are needed for a spectrum");
+
+  std::vector<Row> rows;
+  std::vector<Check> checks;
+  nlohmann::json runs = nlohmann::json::array();
+  nlohmann::json bounds = nlohmann::json::array();
+  Progress progress("pulse", levels * static_cast<int>(fractions.size()), !b.quiet);
+  std::string reference_name;
+  bool stopped = false;
+  for (int level = 0; level < levels && !stopped; ++level) {
+    const auto start = std::chrono::steady_clock::now();
+    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level);
+    const SimplicialComplex K = mesh.complex();
+    const Geometry G(K);
+    solvers::MaxwellOptions options;
+    options.star = star;
+    options.permittivity = permittivity(o, K);
+    solvers::MaxwellSystem system;
+    try {
+      system = solvers::maxwell_system(G, options);
+    } catch (const InputError& e) {
+      throw InputError(mesh.source + ": " + e.what());
+    }
+    if (system.negative_mass > 0 && star == solvers::MaxwellStar::diagonal)
+      throw InputError(mesh.source + ": " + std::to_string(system.negative_mass) + " of the " +
+                       std::to_string(system.unknowns.size()) + " unknown edges have a negative ⋆1 (" +
+                       system.negative_mass_edge + "): M⁻¹S can then have negative eigenvalues (imaginary frequencies) and the "
+                       "leapfrog then grows at any time step; use --star galerkin");
+    const solvers::StabilityBound bound = solvers::stability_bound(system);
+    bounds.push_back({{"level", level},
+                      {"mesh", mesh.source},
+                      {"ritz_value", bound.ritz_value},
+                      {"residual", bound.residual},
+                      {"lambda_max_upper_bound", bound.upper_bound},
+                      {"gershgorin", bound.gershgorin},
+                      {"certificate", bound.certificate},
+                      {"dt_max", bound.dt_max()}});
+    // The discrete frequencies the leapfrog should show, from the
+    // eigenproblem on the same mesh.
+    const int count = default_modes(o, K.dimension());
+    solvers::CavityOptions cavity_options;
+    const solvers::CavityModes modes = solvers::cavity_modes(system, count, cavity_options);
+    const std::vector<ExactMode> reference = reference_modes(o, K, static_cast<std::size_t>(count), reference_name);
+    const double build = seconds_since(start);
+    const Eigen::VectorXd a = initial_potential(K, system);
+    // A generic probe: a fixed random linear functional of e.
+    std::mt19937 generator(b.seed);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    Eigen::VectorXd probe(system.unknowns.size());
+    for (Eigen::Index i = 0; i < probe.size(); ++i) probe[i] = uniform(generator);
+
+    for (double fraction : fractions) {
+      const double dt = fraction * bound.dt_max();
+      progress.step(mesh.source + ", dt = " + std::to_string(fraction) + " dt_max");
+      if (fraction >= 1 && !o.force) {
+        std::ostringstream message;
+        message << "--dt-fraction " << fraction << ": dt = " << dt << " is above the certified stability bound dt_max = "
+                << bound.dt_max() << " (lambda_max <= " << bound.upper_bound << ", certified by " << bound.certificate
+                << "), so the leapfrog would grow; pass --force to run it anyway";
+        throw InputError(message.str());
+      }
+      if (fraction >= 1)
+        std::cerr << "dec maxwell pulse: warning: dt = " << fraction << " dt_max is above the stability bound (--force)\n";
+      Row row;
+      row.problem = "pulse";
+      row.mesh = mesh.source;
+      std::ostringstream solver;
+      solver << "leapfrog@" << fraction;
+      row.solver = solver.str();
+      row.level = level;
+      row.h = harmonic::longest_edge(K);
+      row.vertices = K.num_vertices();
+      row.dofs = system.unknowns.size();
+      row.build_s = build;
+      row.factor_s = bound.seconds;
+
+      const auto run_start = std::chrono::steady_clock::now();
+      solvers::MaxwellLeapfrog leapfrog(system, dt);
+      leapfrog.set_state(Eigen::VectorXd::Zero(system.unknowns.size()), system.curl * a);
+      std::vector<double> signal;
+      signal.reserve(static_cast<std::size_t>(o.steps));
+      const double naive0 = leapfrog.naive_energy();
+      const double staggered0 = leapfrog.step_with_energy();
+      signal.push_back(probe.dot(leapfrog.e()));
+      double drift = 0, naive_lo = naive0, naive_hi = naive0;
+      long long taken = 1;
+      std::string failure;
+      constexpr int check_every = 20;  // energy checks: a growing run stops early
+      while (taken < o.steps) {
+        const long long chunk = std::min<long long>(check_every, o.steps - taken);
+        for (long long s = 0; s + 1 < chunk; ++s) {
+          leapfrog.step(1);
+          signal.push_back(probe.dot(leapfrog.e()));
+        }
+        const double staggered = leapfrog.step_with_energy();
+        signal.push_back(probe.dot(leapfrog.e()));
+        taken += chunk;
+        const double naive = leapfrog.naive_energy();
+        if (!std::isfinite(naive) || naive > 1e6 * naive0) {
+          std::ostringstream message;
+          message << "the energy grew by a factor " << naive / naive0 << " in " << taken << " steps: dt = " << fraction
+                  << " dt_max is unstable (the bound is dt_max = " << bound.dt_max() << "); stopped";
+          failure = message.str();
+          break;
+        }
+        drift = std::max(drift, std::abs(staggered - staggered0) / staggered0);
+        naive_lo = std::min(naive_lo, naive), naive_hi = std::max(naive_hi, naive);
+      }
+      row.solve_s = seconds_since(run_start);
+      row.total_s = row.build_s + row.factor_s + row.solve_s;
+      row.iterations = static_cast<int>(std::min<long long>(taken, std::numeric_limits<int>::max()));
+      nlohmann::json run{{"level", level},         {"mesh", mesh.source},      {"dt_fraction", fraction},
+                         {"dt", dt},               {"steps", taken},           {"seconds", row.solve_s},
+                         {"steps_per_second", taken / std::max(row.solve_s, 1e-12)}};
+      if (!failure.empty()) {
+        row.status = "unstable";
+        row.note = failure;
+        run["status"] = "unstable";
+        run["message"] = failure;
+        rows.push_back(row);
+        runs.push_back(run);
+        std::ostringstream name;
+      name << "level " << level << ", dt = " << fraction << " dt_max: the run stays bounded";
+      checks.push_back({name.str(), false, failure});
+        std::cerr << "dec maxwell pulse: " << failure << "\n";
+        stopped = true;
+        break;
+      }
+      run["status"] = "ok";
+      run["staggered_energy_drift"] = drift;
+      run["naive_energy_oscillation"] = (naive_hi - naive_lo) / staggered0;
+      std::ostringstream name;
+      name << "level " << level << ", dt = " << fraction << " dt_max";
+      std::ostringstream energy;
+      energy << "relative drift " << drift << "; the naive energy at mixed time levels varies by "
+             << (naive_hi - naive_lo) / staggered0;
+      checks.push_back({name.str() + ": staggered energy conserved over " + std::to_string(taken) +
+                            " steps (relative drift <= 1e-10)",
+                        drift <= 1e-10, energy.str()});
+
+      // Frequencies: each distinct discrete ω_h, dispersion-corrected,
+      // against the nearest peak of the probe spectrum.
+      const double top = std::sqrt(modes.omega2.maxCoeff());
+      const ProbeSpectrum spectrum =
+          probe_spectrum(signal, dt, 1e-4, std::min(1.5 * top, 0.999 * 2 / dt));
+      nlohmann::json matched = nlohmann::json::array();
+      int found = 0, distinct = 0;
+      double worst_mismatch = 0, worst_exact = 0;
+      for (Index i = 0; i < count; ++i) {
+        if (i > 0 && modes.omega2[i] <= modes.omega2[i - 1] * (1 + 1e-6)) continue;
+        ++distinct;
+        const double omega_h = std::sqrt(modes.omega2[i]);
+        const double predicted = leapfrog_frequency(omega_h, dt);
+        const std::optional<SpectralPeak> peak = nearest_peak(spectrum, predicted);
+        nlohmann::json m{{"omega_h", omega_h}, {"leapfrog_predicted", predicted}};
+        if (peak) {
+          const double mismatch = std::abs(peak->omega - predicted);
+          m["peak"] = peak->omega;
+          m["mismatch"] = mismatch;
+          if (mismatch <= spectrum.resolution) ++found;
+          worst_mismatch = std::max(worst_mismatch, mismatch);
+          if (!reference.empty()) {
+            const double exact = std::sqrt(reference[static_cast<std::size_t>(i)].omega2);
+            m["exact"] = exact;
+            worst_exact = std::max(worst_exact, std::abs(peak->omega - exact) / exact);
+          }
+        }
+        matched.push_back(m);
+      }
+      run["resolution"] = spectrum.resolution;
+      run["frequencies"] = matched;
+      run["max_mismatch"] = worst_mismatch;
+      std::ostringstream d;
+      d << found << " of " << distinct << " within the resolution " << spectrum.resolution << " (largest mismatch "
+        << worst_mismatch << ")";
+      checks.push_back({name.str() + ": probe peaks at the dispersion-corrected cavity frequencies", found == distinct,
+                        d.str()});
+      if (!reference.empty()) {
+        row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst_exact;
+        run["max_relative_error_vs_exact"] = worst_exact;
+      }
+      std::ostringstream note;
+      note << "dt = " << fraction << " dt_max, energy drift " << drift;
+      row.note = note.str();
+      rows.push_back(row);
+      runs.push_back(run);
+      if (!o.probe_csv.empty() && level == levels - 1 && fraction == fractions.back()) {
+        CsvTable table({"step", "time", "probe"});
+        for (std::size_t s = 0; s < signal.size(); ++s)
+          table.add_row({std::to_string(s + 1), csv_number((s + 1) * dt), csv_number(signal[s])});
+        write_text_file(o.probe_csv, table.str());
+      }
+      if (level == levels - 1 && fraction == fractions.back()) {
+        std::ostringstream title;
+        title << "|E| after " << taken << " leapfrog steps (" << mesh.source << ")";
+        write_mode_pictures(o, mesh, K, system, leapfrog.e(), title.str());
+      }
+    }
+  }
+  progress.done();
+  bool passed = true;
+  for (const Check& c : checks) passed = passed && c.passed;
+  harmonic::write_outputs(b, "pulse", rows, "max relative frequency error");
+  if (b.json) {
+    nlohmann::json doc{{"schema", schema},         {"command", "maxwell"},       {"problem", "pulse"},
+                       {"mesh", rows.front().mesh}, {"star", b.star},             {"material", o.material},
+                       {"stability", bounds},       {"runs", harmonic::rows_json(rows)}, {"leapfrog", runs},
+                       {"reference", reference_name.empty() ? nlohmann::json() : nlohmann::json(reference_name)},
+                       {"checks", to_json(checks)}, {"passed", passed}};
+    if (file_mesh) doc["input"] = describe_input(b.input, *file_mesh);
+    print_json(doc);
+  } else {
+    std::cout << "dec maxwell pulse: leapfrog b -= dt C e, e += dt M^-1 C^T star2 b; star " << b.star << "\n";
+    for (const auto& s : bounds)
+      std::cout << "  level " << s["level"].get<int>() << ": lambda_max <= " << s["lambda_max_upper_bound"].get<double>()
+                << " (Ritz " << s["ritz_value"].get<double>() << " + residual " << s["residual"].get<double>()
+                << ", certified by " << s["certificate"].get<std::string>() << "), dt_max = " << s["dt_max"].get<double>()
+                << "\n";
+    harmonic::print_rows(rows, "freq_err");
+    print_checks(checks);
+  }
+  return passed ? 0 : 1;
+}
+
+}  // namespace dec::cli::maxwell

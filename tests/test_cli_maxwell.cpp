@@ -1,0 +1,222 @@
+// `dec maxwell <cavity|pulse>` as a user runs it (docs/maxwell.md,
+// docs/cli-json.md): the cavity's checks (Yee exactness on the structured
+// grids, inertia, multiplicities, order), the stiff cases (Galerkin on a
+// jittered box, the dielectric slab against its semi-analytic modes, the
+// hollow ball's harmonic field), the leapfrog's energy and frequencies,
+// the refusal of a step above the bound and the stop of a forced one, the
+// CSV/SVG/VTU outputs, the demo's cavity section and bad input as one-line
+// errors. Small meshes only.
+
+#include "cli_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using nlohmann::json;
+using namespace dec::test;
+
+constexpr double pi2 = 9.869604401089358;
+
+json run_quiet_json(const std::vector<std::string>& args) {
+  const Result r = run(args);
+  EXPECT_EQ(r.err, "") << show(args, r);
+  return json_of(args, r);
+}
+
+void expect_all_checks_passed(const json& doc) {
+  EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
+  ASSERT_TRUE(at(doc, "/checks").is_array());
+  EXPECT_FALSE(doc["checks"].empty());
+  for (const json& c : doc["checks"]) EXPECT_EQ(c.value("passed", false), true) << c.dump();
+}
+
+int count_checks(const json& doc, const std::string& fragment) {
+  int n = 0;
+  for (const json& c : doc["checks"])
+    if (c.value("name", "").find(fragment) != std::string::npos) ++n;
+  return n;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(CliMaxwellCavity, CubeIsYeeExactConvergesAtOrderTwoWithTheRightMultiplicities) {
+  const json doc = run_quiet_json({"maxwell", "cavity", "--n", "3", "--refine", "2", "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(count_checks(doc, "Yee"), 3);
+  EXPECT_EQ(count_checks(doc, "inertia"), 3);
+  EXPECT_EQ(count_checks(doc, "multiplicity"), 1);
+  EXPECT_EQ(count_checks(doc, "order"), 1);
+  ASSERT_EQ(at(doc, "/spectra").size(), 3u);
+  const json& finest = doc["spectra"][2];
+  ASSERT_EQ(at(finest, "/modes").size(), 11u);
+  // 2π² ×3, 3π² ×2, 5π² ×6 against the exact values; the Yee values sit below them.
+  const double expected[] = {2, 2, 2, 3, 3, 5, 5, 5, 5, 5, 5};
+  for (int i = 0; i < 11; ++i) {
+    const json& m = finest["modes"][i];
+    EXPECT_NEAR(m["exact"].get<double>(), expected[i] * pi2, 1e-9 * pi2) << m.dump();
+    EXPECT_LT(m["omega2"].get<double>(), m["exact"].get<double>()) << m.dump();
+    EXPECT_LT(m["relative_error"].get<double>(), 0.02) << m.dump();
+    EXPECT_NEAR(m["omega2"].get<double>(), m["yee"].get<double>(), 1e-10 * m["yee"].get<double>());
+  }
+  EXPECT_EQ(at(finest, "/inertia/passed"), true);
+  EXPECT_GT(at(finest, "/removed_edges").get<int>(), 0);
+  EXPECT_GT(at(finest, "/condensed_edges").get<int>(), 0);
+}
+
+TEST(CliMaxwellCavity, SquareWithEInThePlaneIsYeeExact) {
+  const json doc = run_quiet_json({"maxwell", "cavity", "--domain", "square", "--n", "4", "--refine", "2", "--json",
+                                   "--quiet"});
+  expect_all_checks_passed(doc);
+  const json& modes = doc["spectra"].back()["modes"];
+  ASSERT_EQ(modes.size(), 8u) << "π² ×2, 2π², 4π² ×2, 5π² ×2, 8π²";
+  const double expected[] = {1, 1, 2, 4, 4, 5, 5, 8};
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(modes[i]["exact"].get<double>(), expected[i] * pi2, 1e-9 * pi2);
+}
+
+TEST(CliMaxwellCavity, SolversAgreeAndTheOutputsAreWritten) {
+  const std::string csv = temp_path("cavity.csv"), plot = temp_path("cavity.svg"), vtu = temp_path("mode.vtu"),
+                    slice = temp_path("mode-slice.svg");
+  const json doc = run_quiet_json({"maxwell", "cavity", "--n", "3", "--refine", "1", "--solver", "all", "--csv", csv,
+                                   "--plot", plot, "--vtu", vtu, "--slice", slice, "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  ASSERT_EQ(at(doc, "/runs").size(), 6u) << "2 levels × cholmod, umfpack, ldlt";
+  const json& spectra = doc["spectra"];
+  for (std::size_t s = 0; s < spectra.size(); ++s)
+    for (std::size_t i = 0; i < 11; ++i) {
+      const double reference = spectra[s - s % 3]["modes"][i]["omega2"].get<double>();
+      EXPECT_NEAR(spectra[s]["modes"][i]["omega2"].get<double>(), reference, 1e-9 * reference);
+    }
+  const std::string table = read_file(csv);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7) << table;
+  EXPECT_NE(read_file(plot).find("<svg"), std::string::npos);
+  const std::string mode = read_file(vtu);
+  EXPECT_NE(mode.find("abs_E"), std::string::npos);
+  EXPECT_NE(mode.find("E_z"), std::string::npos);
+  const std::string picture = read_file(slice);
+  EXPECT_NE(picture.find("<svg"), std::string::npos);
+  EXPECT_NE(picture.find("|E|"), std::string::npos);
+}
+
+TEST(CliMaxwellCavity, NegativeStarsBreakTheDiagonalStarAndGalerkinConverges) {
+  expect_one_line_error({"maxwell", "cavity", "--n", "4", "--refine", "0", "--jitter", "0.3", "--quiet"},
+                        {"jittered 0.3", "negative ⋆1", "not positive definite", "--star galerkin"});
+  const json doc = run_quiet_json({"maxwell", "cavity", "--n", "3", "--refine", "2", "--jitter", "0.3", "--star",
+                                   "galerkin", "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(at(doc, "/spectra/2/condensed_edges"), 0);
+}
+
+TEST(CliMaxwellCavity, DielectricSlabOfContrast1e4MatchesItsSemiAnalyticModes) {
+  const json doc = run_quiet_json({"maxwell", "cavity", "--material", "slab", "--permittivity", "1e4", "--n", "4",
+                                   "--refine", "1", "--json", "--quiet"});
+  EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
+  EXPECT_NE(at(doc, "/reference").get<std::string>().find("slab"), std::string::npos);
+  const json& runs = doc["runs"];
+  ASSERT_EQ(runs.size(), 2u);
+  const double coarse = runs[0]["error"]["relative_max"].get<double>(), fine = runs[1]["error"]["relative_max"].get<double>();
+  EXPECT_LT(fine, 0.06);
+  EXPECT_GT(coarse / fine, 3.0) << "second order: about 4";
+  // The lowest modes live in the dielectric: ω² about 1e-4 of the empty cube's.
+  EXPECT_LT(doc["spectra"][1]["modes"][0]["omega2"].get<double>(), 2 * pi2 * 1e-3);
+}
+
+TEST(CliMaxwellCavity, HollowBallHasOneHarmonicFieldKeptOutOfTheSpectrum) {
+  const std::string ball = std::string(DEC_SOURCE_DIR) + "/meshes/hollow-ball-lloyd.mesh";
+  const json doc = run_quiet_json({"maxwell", "cavity", ball, "--modes", "6", "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  const json& s = doc["spectra"][0];
+  EXPECT_EQ(at(s, "/harmonic_fields"), 1);
+  EXPECT_EQ(at(s, "/inertia/null_space").get<int>(), at(s, "/null_space").get<int>());
+  EXPECT_GT(s["modes"][0]["omega2"].get<double>(), 1.0) << "no zero mode reported";
+}
+
+TEST(CliMaxwellPulse, EnergyIsConservedAndTheProbeShowsTheDispersionCorrectedFrequencies) {
+  const std::string probe = temp_path("probe.csv");
+  const json doc = run_quiet_json({"maxwell", "pulse", "--n", "3", "--steps", "20000", "--dt-fraction", "0.9,0.3",
+                                   "--probe-csv", probe, "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(at(doc, "/stability/0/certificate"), "inertia");
+  const double bound = doc["stability"][0]["lambda_max_upper_bound"].get<double>();
+  const double ritz = doc["stability"][0]["ritz_value"].get<double>();
+  EXPECT_GE(bound, ritz);
+  EXPECT_LE(bound, ritz * (1 + 1e-6));
+  ASSERT_EQ(at(doc, "/leapfrog").size(), 2u);
+  for (const json& run : doc["leapfrog"]) {
+    EXPECT_LE(run["staggered_energy_drift"].get<double>(), 1e-10) << run.dump();
+    EXPECT_GT(run["naive_energy_oscillation"].get<double>(), 1e-3) << run.dump();
+    for (const json& f : run["frequencies"])
+      EXPECT_LE(f["mismatch"].get<double>(), run["resolution"].get<double>()) << f.dump();
+  }
+  // The smaller step is closer to the continuum: the dispersion shift shrinks.
+  const json& f_big = doc["leapfrog"][0]["frequencies"][0];
+  const json& f_small = doc["leapfrog"][1]["frequencies"][0];
+  EXPECT_GT(f_big["leapfrog_predicted"].get<double>() - f_big["omega_h"].get<double>(),
+            f_small["leapfrog_predicted"].get<double>() - f_small["omega_h"].get<double>());
+  const std::string signal = read_file(probe);
+  EXPECT_EQ(std::count(signal.begin(), signal.end(), '\n'), 20001) << "header and one row per step";
+}
+
+TEST(CliMaxwellPulse, AStepAboveTheBoundIsRefusedOrStopped) {
+  expect_one_line_error({"maxwell", "pulse", "--n", "3", "--dt-fraction", "1.01", "--quiet"},
+                        {"--dt-fraction 1.01", "dt_max", "--force"});
+  const std::vector<std::string> args{"maxwell", "pulse", "--n", "3", "--dt-fraction", "1.01", "--force", "--json",
+                                      "--quiet"};
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 1) << show(args, r);
+  EXPECT_NE(r.err.find("grew"), std::string::npos) << show(args, r);
+  const json doc = json::parse(r.out);
+  EXPECT_EQ(at(doc, "/passed"), false);
+  EXPECT_EQ(at(doc, "/leapfrog/0/status"), "unstable");
+  EXPECT_LT(at(doc, "/leapfrog/0/steps").get<long long>(), 100000) << "stopped early";
+}
+
+TEST(CliMaxwellErrors, BadInputIsAOneLineError) {
+  const std::string sphere = std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj";
+  expect_one_line_error({"maxwell", "cavity", sphere}, {"no boundary", "wall"});
+  expect_one_line_error({"maxwell", "cavity", "--material", "uniform", "--permittivity", "-2"},
+                        {"--permittivity -2", "positive"});
+  expect_one_line_error({"maxwell", "cavity", "--permeability", "0"}, {"--permeability 0", "positive"});
+  expect_one_line_error({"maxwell", "cavity", "--n", "2", "--refine", "0", "--modes", "40"},
+                        {"--modes 40", "nonzero cavity modes"});
+  expect_one_line_error({"maxwell", "pulse", "--n", "2", "--dt-fraction", "0"}, {"--dt-fraction 0"});
+  expect_one_line_error({"maxwell", "cavity", "--domain", "square", "--split", "ex42"}, {"--split ex42"});
+}
+
+TEST(CliMaxwellDemo, DemoHasACavitySection) {
+  const json doc = run_quiet_json({"demo", "--json"});
+  EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
+  EXPECT_EQ(at(doc, "/cavity/problem"), "cavity");
+  ASSERT_EQ(at(doc, "/cavity/modes").size(), 11u);
+  ASSERT_EQ(at(doc, "/cavity_checks").size(), 2u);
+  for (const json& c : doc["cavity_checks"]) EXPECT_EQ(c.value("passed", false), true) << c.dump();
+}
+
+TEST(CliMaxwellHelp, EverySubcommandHasHelpWithItsOptions) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
+      {"cavity", {"--modes", "--refine", "--solver", "--star", "--material", "--permittivity", "--vtu", "--slice"}},
+      {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv"}},
+  };
+  for (const auto& [name, options] : expected) {
+    const std::vector<std::string> args{"maxwell", name, "--help"};
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 0) << show(args, r);
+    for (const std::string& o : options) EXPECT_NE(r.out.find(o), std::string::npos) << o << "\n" << r.out;
+  }
+}
