@@ -214,14 +214,22 @@ int run_cavity(const Options& o) {
                                 {"harmonic_fields", system.harmonic_dimension},
                                 {"modes", values},
                                 {"max_divergence", r.divergence.maxCoeff()},
-                                {"deflation_verified", r.eigen.verified}};
+                                {"deflation_verified", r.eigen.verified},
+                                {"lanczos", {{"operator_applications", r.eigen.operator_applications},
+                                             {"restarts", r.eigen.iterations},
+                                             {"deflation_rounds", r.eigen.deflation_rounds},
+                                             {"factor_seconds", r.eigen.factor_seconds},
+                                             {"solve_seconds", r.eigen.solve_seconds},
+                                             {"total_seconds", r.eigen.total_seconds},
+                                             {"projector_seconds", r.projector_seconds}}}};
         std::ostringstream note;
         if (s == 0) {
           const auto& in = r.inertia;
           spectrum["inertia"] = {{"done", in.done},           {"shift", in.shift},
                                  {"negative_pivots", in.negative}, {"null_space", in.null_space},
                                  {"counted_below", in.counted_below()}, {"computed_below", in.computed_below},
-                                 {"passed", in.passed()},     {"note", in.note}};
+                                 {"passed", in.passed()},     {"note", in.note},
+                                 {"seconds", in.seconds},     {"nnz_factor", in.nnz_factor}};
           std::ostringstream d;
           if (in.done)
             d << in.negative << " negative pivots of LDL^T(K - sigma M), sigma = " << in.shift << ", less the null space "

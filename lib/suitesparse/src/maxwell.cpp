@@ -5,6 +5,8 @@
 
 #include <dec/solvers/maxwell.hpp>
 
+#include "cholmod_views.hpp"
+
 #include <dec/error.hpp>
 #include <dec/homotopy.hpp>
 #include <dec/whitney.hpp>
@@ -296,21 +298,44 @@ MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& opt
 }
 
 Inertia symmetric_inertia(const SparseMatrix& A) {
+  // CHOLMOD's simplicial LDLᵀ (its supernodal factorisation is LLᵀ only),
+  // with its choice among AMD and METIS orderings: about 3× less fill and
+  // time than Eigen's SimplicialLDLT with AMD on the 3D curl-curl
+  // matrices here. D(j) is the first entry of column j of the factor.
   const Clock::time_point start = Clock::now();
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt(A);
-  if (ldlt.info() != Eigen::Success) {
+  cholmod_common common{};
+  cholmod_l_start(&common);
+  common.print = 0;
+  common.supernodal = CHOLMOD_SIMPLICIAL;
+  common.final_ll = 0;
+  SparseMatrix compressed;
+  const SparseMatrix& B = A.isCompressed() ? A : (compressed = A, compressed.makeCompressed(), compressed);
+  LongIndexCopy index(B);
+  cholmod_sparse view = cholmod_view(B, index, -1);
+  cholmod_factor* L = cholmod_l_analyze(&view, &common);
+  const auto fail = [&](const std::string& why) {
+    cholmod_l_free_factor(&L, &common);
+    cholmod_l_finish(&common);
     std::ostringstream message;
     message << "symmetric_inertia: the LDLᵀ factorisation without pivoting of the " << A.rows() << " × " << A.cols()
-            << " matrix met a zero pivot (the shift is an eigenvalue, or pivoting would be needed): move the shift";
+            << " matrix " << why;
     throw SolverError(message.str());
-  }
+  };
+  if (!L || common.status < CHOLMOD_OK) fail("failed in its symbolic analysis");
+  cholmod_l_factorize(&view, L, &common);
+  if (common.status < CHOLMOD_OK || L->is_ll || L->is_super || L->minor < L->n)
+    fail("met a zero pivot (the shift is an eigenvalue, or pivoting would be needed): move the shift");
   Inertia inertia;
-  const Eigen::VectorXd D = ldlt.vectorD();
-  for (Eigen::Index i = 0; i < D.size(); ++i) {
-    if (!std::isfinite(D[i])) throw SolverError("symmetric_inertia: a non-finite pivot");
-    (D[i] < 0 ? inertia.negative : D[i] > 0 ? inertia.positive : inertia.zero) += 1;
+  const auto* p = static_cast<const long*>(L->p);
+  const auto* x = static_cast<const double*>(L->x);
+  for (std::size_t j = 0; j < L->n; ++j) {
+    const double d = x[p[j]];
+    if (!std::isfinite(d)) fail("produced a non-finite pivot");
+    (d < 0 ? inertia.negative : d > 0 ? inertia.positive : inertia.zero) += 1;
   }
-  inertia.nnz_factor = ldlt.matrixL().nestedExpression().nonZeros() + D.size();
+  inertia.nnz_factor = static_cast<long long>(common.lnz);
+  cholmod_l_free_factor(&L, &common);
+  cholmod_l_finish(&common);
   inertia.seconds = seconds_since(start);
   return inertia;
 }

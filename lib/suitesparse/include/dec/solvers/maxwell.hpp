@@ -110,7 +110,7 @@ struct MaxwellSystem {
 MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& options = {});
 
 /// Sylvester inertia of a symmetric matrix from an LDLᵀ factorisation
-/// without pivoting (Eigen SimplicialLDLT, AMD ordering): A = P LDLᵀ Pᵀ
+/// without pivoting (CHOLMOD simplicial, AMD or METIS ordering): A = P LDLᵀ Pᵀ
 /// with L unit triangular is a congruence, so A and D have the same
 /// numbers of negative, zero and positive eigenvalues.
 struct Inertia {
