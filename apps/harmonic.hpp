@@ -76,8 +76,9 @@ struct Row {
 /// Orders against the previous level of the same solver.
 void fill_orders(std::vector<Row>& rows);
 /// CSV, plot, JSON rows: the outputs every problem writes.
+/// `command` names the program's subcommand in the plot title ("harmonic", "maxwell").
 void write_outputs(const Options& options, const std::string& problem, const std::vector<Row>& rows,
-                   const std::string& error_name);
+                   const std::string& error_name, const std::string& command = "harmonic");
 nlohmann::json rows_json(const std::vector<Row>& rows);
 void print_rows(const std::vector<Row>& rows, const std::string& error_name);
 

@@ -188,7 +188,7 @@ void print_rows(const std::vector<Row>& rows, const std::string& error_name) {
 }
 
 void write_outputs(const Options& o, const std::string& problem, const std::vector<Row>& rows,
-                   const std::string& error_name) {
+                   const std::string& error_name, const std::string& command) {
   if (!o.csv.empty()) {
     CsvTable table({"problem", "mesh", "level", "h", "vertices", "dofs", "solver", "status", "build_s", "factor_s",
                     "solve_s", "total_s", "error_l2", "error_max", "relative_l2", "relative_max", "order_l2",
@@ -212,7 +212,7 @@ void write_outputs(const Options& o, const std::string& problem, const std::vect
       series[it->second].y.push_back(r.relative_l2);
     }
     const std::string mesh = rows.empty() ? "" : rows.front().mesh;
-    write_text_file(o.plot, loglog_svg(series, {"dec harmonic " + problem + ": " + error_name + " against run time (" +
+    write_text_file(o.plot, loglog_svg(series, {"dec " + command + " " + problem + ": " + error_name + " against run time (" +
                                                     mesh + " and refinements)",
                                                 "total run time (s): build + factor + solve",
                                                 error_name + " (relative)"}));

@@ -300,7 +300,7 @@ int run_cavity(const Options& o) {
   }
   bool passed = true;
   for (const Check& c : checks) passed = passed && c.passed;
-  harmonic::write_outputs(b, "cavity", rows, "max relative eigenvalue error");
+  harmonic::write_outputs(b, "cavity", rows, "max relative eigenvalue error", "maxwell");
   if (b.json) {
     nlohmann::json doc{{"schema", schema},
                        {"command", "maxwell"},

@@ -18,8 +18,11 @@
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <iomanip>
+#include <limits>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -117,6 +120,8 @@ int run_pulse(const Options& o) {
     Eigen::VectorXd probe(system.unknowns.size());
     for (Eigen::Index i = 0; i < probe.size(); ++i) probe[i] = uniform(generator);
 
+    std::vector<double> steps_used, time_errors;  // for the order in Δt
+    double smallest_shift = std::numeric_limits<double>::infinity(), largest_mismatch = 0;
     for (double fraction : fractions) {
       const double dt = fraction * bound.dt_max();
       progress.step(mesh.source + ", dt = " + std::to_string(fraction) + " dt_max");
@@ -132,9 +137,8 @@ int run_pulse(const Options& o) {
       Row row;
       row.problem = "pulse";
       row.mesh = mesh.source;
-      std::ostringstream solver;
-      solver << "leapfrog@" << fraction;
-      row.solver = solver.str();
+      // One curve over the time steps in the plot: the same name for every Δt.
+      row.solver = star == solvers::MaxwellStar::diagonal ? "leapfrog" : "leapfrog-galerkin";
       row.level = level;
       row.h = harmonic::longest_edge(K);
       row.vertices = K.num_vertices();
@@ -206,27 +210,42 @@ int run_pulse(const Options& o) {
                             " steps (relative drift <= 1e-10)",
                         drift <= 1e-10, energy.str()});
 
-      // Frequencies: each distinct discrete ω_h, dispersion-corrected,
-      // against the nearest peak of the probe spectrum.
+      // Frequencies: the discrete ω_h, dispersion-corrected, in groups of
+      // those closer than 2.5 resolutions (a Hann-windowed FFT does not
+      // separate them), each against the nearest peak of the probe
+      // spectrum: it must lie within the group's range widened by the
+      // resolution. Single-mode groups also give the time stepping's error.
       const double top = std::sqrt(modes.omega2.maxCoeff());
       const ProbeSpectrum spectrum =
           probe_spectrum(signal, dt, 1e-4, std::min(1.5 * top, 0.999 * 2 / dt));
       nlohmann::json matched = nlohmann::json::array();
-      int found = 0, distinct = 0;
-      double worst_mismatch = 0, worst_exact = 0;
-      for (Index i = 0; i < count; ++i) {
-        if (i > 0 && modes.omega2[i] <= modes.omega2[i - 1] * (1 + 1e-6)) continue;
-        ++distinct;
-        const double omega_h = std::sqrt(modes.omega2[i]);
-        const double predicted = leapfrog_frequency(omega_h, dt);
+      int found = 0, groups = 0;
+      double worst_mismatch = 0, worst_exact = 0, worst_time = 0;
+      for (Index i = 0; i < count;) {
+        Index j = i + 1;
+        while (j < count && leapfrog_frequency(std::sqrt(modes.omega2[j]), dt) -
+                                    leapfrog_frequency(std::sqrt(modes.omega2[j - 1]), dt) <
+                                2.5 * spectrum.resolution)
+          ++j;
+        ++groups;
+        const double low = leapfrog_frequency(std::sqrt(modes.omega2[i]), dt);
+        const double high = leapfrog_frequency(std::sqrt(modes.omega2[j - 1]), dt);
+        const double omega_h = std::sqrt(0.5 * (modes.omega2[i] + modes.omega2[j - 1]));
+        const double predicted = 0.5 * (low + high);
         const std::optional<SpectralPeak> peak = nearest_peak(spectrum, predicted);
-        nlohmann::json m{{"omega_h", omega_h}, {"leapfrog_predicted", predicted}};
+        nlohmann::json m{{"modes", j - i}, {"omega_h", omega_h}, {"leapfrog_predicted", predicted},
+                         {"leapfrog_predicted_range", {low, high}}};
         if (peak) {
-          const double mismatch = std::abs(peak->omega - predicted);
+          const double mismatch = std::max({0.0, low - peak->omega, peak->omega - high});
           m["peak"] = peak->omega;
           m["mismatch"] = mismatch;
           if (mismatch <= spectrum.resolution) ++found;
           worst_mismatch = std::max(worst_mismatch, mismatch);
+          if (high - low <= 1e-6 * low) {  // one frequency (a single mode or an exact multiplet)
+            worst_time = std::max(worst_time, std::abs(peak->omega - omega_h) / omega_h);
+            largest_mismatch = std::max(largest_mismatch, mismatch / omega_h);
+            smallest_shift = std::min(smallest_shift, (predicted - omega_h) / omega_h);
+          }
           if (!reference.empty()) {
             const double exact = std::sqrt(reference[static_cast<std::size_t>(i)].omega2);
             m["exact"] = exact;
@@ -234,17 +253,25 @@ int run_pulse(const Options& o) {
           }
         }
         matched.push_back(m);
+        i = j;
       }
       run["resolution"] = spectrum.resolution;
       run["frequencies"] = matched;
       run["max_mismatch"] = worst_mismatch;
       std::ostringstream d;
-      d << found << " of " << distinct << " within the resolution " << spectrum.resolution << " (largest mismatch "
+      d << found << " of " << groups << " groups of modes (closer than 2.5 resolutions) within the resolution " << spectrum.resolution << " (largest mismatch "
         << worst_mismatch << ")";
-      checks.push_back({name.str() + ": probe peaks at the dispersion-corrected cavity frequencies", found == distinct,
+      checks.push_back({name.str() + ": probe peaks at the dispersion-corrected cavity frequencies", found == groups,
                         d.str()});
+      // relative_l2: the time stepping's own error, the peaks against the
+      // mesh's ω_h (dispersion, O(Δt²)); relative_max: against the exact
+      // cavity, the mesh's error included.
+      row.error_l2 = row.relative_l2 = worst_time;
+      steps_used.push_back(dt);
+      time_errors.push_back(worst_time);
+      run["max_relative_error_vs_omega_h"] = worst_time;
       if (!reference.empty()) {
-        row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst_exact;
+        row.error_max = row.relative_max = worst_exact;
         run["max_relative_error_vs_exact"] = worst_exact;
       }
       std::ostringstream note;
@@ -264,11 +291,34 @@ int run_pulse(const Options& o) {
         write_mode_pictures(o, mesh, K, system, leapfrog.e(), title.str());
       }
     }
+    // The leapfrog's dispersion (2/Δt) asin(ωΔt/2) − ω ≈ ω³Δt²/24: second order in Δt.
+    // Only where the dispersion is well above how well the peaks are
+    // located (at low frequencies, ω³Δt²/24 drowns in the peak error).
+    if (!stopped && steps_used.size() >= 2 && !(smallest_shift >= 10 * largest_mismatch)) {
+      std::ostringstream d;
+      d << "not checked: the smallest predicted dispersion shift " << smallest_shift
+        << " (relative) is below 10 times the largest peak mismatch " << largest_mismatch;
+      bounds.back()["order_in_dt"] = d.str();
+    } else if (!stopped && steps_used.size() >= 2) {
+      // fitted_order fits the last three points: the smallest steps last.
+      std::vector<std::size_t> order_of(steps_used.size());
+      std::iota(order_of.begin(), order_of.end(), 0);
+      std::sort(order_of.begin(), order_of.end(), [&](std::size_t a, std::size_t c) { return steps_used[a] > steps_used[c]; });
+      std::vector<double> h, e;
+      for (std::size_t i : order_of)
+        if (time_errors[i] > 0) h.push_back(steps_used[i]), e.push_back(time_errors[i]);
+      const auto order = harmonic::fitted_order(h, e);
+      std::ostringstream d;
+      if (order) d << "fitted over the " << std::min<std::size_t>(3, h.size()) << " smallest steps: " << *order;
+      else d << "not enough steps with a measurable error";
+      checks.push_back({"level " + std::to_string(level) + ": the frequency error from time stepping is second order in "
+                        "dt (1.8 to 2.2)", order && *order >= 1.8 && *order <= 2.2, d.str()});
+    }
   }
   progress.done();
   bool passed = true;
   for (const Check& c : checks) passed = passed && c.passed;
-  harmonic::write_outputs(b, "pulse", rows, "max relative frequency error");
+  harmonic::write_outputs(b, "pulse", rows, "max relative frequency error from time stepping", "maxwell");
   if (b.json) {
     nlohmann::json doc{{"schema", schema},         {"command", "maxwell"},       {"problem", "pulse"},
                        {"mesh", rows.front().mesh}, {"star", b.star},             {"material", o.material},
@@ -284,7 +334,7 @@ int run_pulse(const Options& o) {
                 << " (Ritz " << s["ritz_value"].get<double>() << " + residual " << s["residual"].get<double>()
                 << ", certified by " << s["certificate"].get<std::string>() << "), dt_max = " << s["dt_max"].get<double>()
                 << "\n";
-    harmonic::print_rows(rows, "freq_err");
+    harmonic::print_rows(rows, "dt_err");
     print_checks(checks);
   }
   return passed ? 0 : 1;
