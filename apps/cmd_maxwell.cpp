@@ -73,7 +73,7 @@ Run add_maxwell(CLI::App& app) {
       sub->add_option("--dt-fraction", o->dt_fractions, "Time steps as fractions of the certified bound dt_max, comma "
                                                         "separated (default 0.9; one curve point each)")
           ->delimiter(',');
-      sub->add_option("--steps", o->steps, "Leapfrog steps per run (default 100000)")->check(CLI::Range(1LL, 100000000LL));
+      sub->add_option("--steps", o->steps, "Leapfrog steps at the largest --dt-fraction (default 100000); the other fractions run for the same simulated time")->check(CLI::Range(1LL, 100000000LL));
       sub->add_flag("--force", o->force, "Run a time step at or above the stability bound (it is stopped when it grows)");
       sub->add_option("--probe-csv", o->probe_csv, "Write the probe signal (step, time, value) as CSV");
     }

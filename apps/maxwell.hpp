@@ -31,7 +31,7 @@ struct Options {
   std::string vtu, slice;         ///< the first mode of the finest mesh: VTU and an SVG slice of |E|
   // pulse
   std::vector<double> dt_fractions;  ///< of the certified Δt_max; empty: 0.9
-  long long steps = 100000;
+  long long steps = 100000;        ///< at the largest fraction; the others run as long in time
   bool force = false;                ///< run above the bound
   std::string probe_csv;             ///< write the probe signal
 };

@@ -69,6 +69,7 @@ int run_pulse(const Options& o) {
       message << "--dt-fraction " << f << ": the time step must be a positive fraction of the stability bound";
       throw InputError(message.str());
     }
+  const double largest_fraction = *std::max_element(fractions.begin(), fractions.end());
   if (o.steps < 64) throw InputError("--steps " + std::to_string(o.steps) + ": at least 64 steps are needed for a spectrum");
 
   std::vector<Row> rows;
@@ -150,7 +151,11 @@ int run_pulse(const Options& o) {
       solvers::MaxwellLeapfrog leapfrog(system, dt);
       leapfrog.set_state(Eigen::VectorXd::Zero(system.unknowns.size()), system.curl * a);
       std::vector<double> signal;
-      signal.reserve(static_cast<std::size_t>(o.steps));
+      // Every Δt runs for the same simulated time, --steps steps of the
+      // largest: the same frequency resolution, and a smaller step costs more.
+      const long long steps = std::max<long long>(
+          64, std::llround(static_cast<double>(o.steps) * largest_fraction / fraction));
+      signal.reserve(static_cast<std::size_t>(steps));
       const double naive0 = leapfrog.naive_energy();
       const double staggered0 = leapfrog.step_with_energy();
       signal.push_back(probe.dot(leapfrog.e()));
@@ -158,8 +163,8 @@ int run_pulse(const Options& o) {
       long long taken = 1;
       std::string failure;
       constexpr int check_every = 20;  // energy checks: a growing run stops early
-      while (taken < o.steps) {
-        const long long chunk = std::min<long long>(check_every, o.steps - taken);
+      while (taken < steps) {
+        const long long chunk = std::min<long long>(check_every, steps - taken);
         for (long long s = 0; s + 1 < chunk; ++s) {
           leapfrog.step(1);
           signal.push_back(probe.dot(leapfrog.e()));

@@ -170,7 +170,10 @@ TEST(CliMaxwellPulse, EnergyIsConservedAndTheProbeShowsTheDispersionCorrectedFre
   EXPECT_GT(f_big["leapfrog_predicted"].get<double>() - f_big["omega_h"].get<double>(),
             f_small["leapfrog_predicted"].get<double>() - f_small["omega_h"].get<double>());
   const std::string signal = read_file(probe);
-  EXPECT_EQ(std::count(signal.begin(), signal.end(), '\n'), 20001) << "header and one row per step";
+  // Both steps run for the same simulated time: 20000 · 0.9/0.3 steps at 0.3 dt_max.
+  EXPECT_EQ(at(doc, "/leapfrog/0/steps"), 20000);
+  EXPECT_EQ(at(doc, "/leapfrog/1/steps"), 60000);
+  EXPECT_EQ(std::count(signal.begin(), signal.end(), '\n'), 60001) << "header and one row per step of the last run";
 }
 
 TEST(CliMaxwellPulse, AStepAboveTheBoundIsRefusedOrStopped) {
