@@ -75,6 +75,9 @@ Run add_maxwell(CLI::App& app) {
           ->delimiter(',');
       sub->add_option("--steps", o->steps, "Leapfrog steps at the largest --dt-fraction (default 100000); the other fractions run for the same simulated time")->check(CLI::Range(1LL, 100000000LL));
       sub->add_flag("--force", o->force, "Run a time step at or above the stability bound (it is stopped when it grows)");
+      sub->add_option("--excitation", o->excitation, "pulse: initial B = curl of a Gaussian vector potential, E = 0; "
+                                                     "current: a Gaussian current pulse on one edge, fields 0")
+          ->check(CLI::IsMember({"pulse", "current"}));
       sub->add_option("--probe-csv", o->probe_csv, "Write the probe signal (step, time, value) as CSV");
     }
   }

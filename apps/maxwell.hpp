@@ -33,6 +33,7 @@ struct Options {
   std::vector<double> dt_fractions;  ///< of the certified Δt_max; empty: 0.9
   long long steps = 100000;        ///< at the largest fraction; the others run as long in time
   bool force = false;                ///< run above the bound
+  std::string excitation = "pulse";  ///< pulse (initial B = curl of a Gaussian potential) or current (a source on one edge)
   std::string probe_csv;             ///< write the probe signal
 };
 

@@ -53,6 +53,28 @@ Eigen::VectorXd initial_potential(const SimplicialComplex& K, const solvers::Max
   return a;
 }
 
+// The current source's edge: the unknown edge whose midpoint is nearest
+// the pulse's centre (off every symmetry plane).
+Eigen::VectorXd current_source(const SimplicialComplex& K, const solvers::MaxwellSystem& system) {
+  const int N = K.ambient_dimension();
+  const Eigen::RowVectorXd lo = K.positions().colwise().minCoeff();
+  const Eigen::RowVectorXd extent = K.positions().colwise().maxCoeff() - lo;
+  const double centre[] = {0.31, 0.42, 0.37};
+  Eigen::RowVectorXd x0(N);
+  for (int c = 0; c < N; ++c) x0[c] = lo[c] + centre[c % 3] * extent[c];
+  const IndexMatrixView edges = K.simplices(1);
+  Eigen::Index best = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < system.unknowns.size(); ++j) {
+    const Index e = system.unknowns[j];
+    const double d = (0.5 * (K.positions().row(edges(e, 0)) + K.positions().row(edges(e, 1))) - x0).squaredNorm();
+    if (d < nearest) nearest = d, best = j;
+  }
+  Eigen::VectorXd j = Eigen::VectorXd::Zero(system.unknowns.size());
+  j[best] = 1;
+  return j;
+}
+
 }  // namespace
 
 int run_pulse(const Options& o) {
@@ -120,6 +142,7 @@ int run_pulse(const Options& o) {
     std::uniform_real_distribution<double> uniform(-1, 1);
     Eigen::VectorXd probe(system.unknowns.size());
     for (Eigen::Index i = 0; i < probe.size(); ++i) probe[i] = uniform(generator);
+    const Eigen::VectorXd source = current_source(K, system);
 
     std::vector<double> steps_used, time_errors;  // for the order in Δt
     double smallest_shift = std::numeric_limits<double>::infinity(), largest_mismatch = 0;
@@ -149,45 +172,65 @@ int run_pulse(const Options& o) {
 
       const auto run_start = std::chrono::steady_clock::now();
       solvers::MaxwellLeapfrog leapfrog(system, dt);
-      leapfrog.set_state(Eigen::VectorXd::Zero(system.unknowns.size()), system.curl * a);
+      const bool current = o.excitation == "current";
+      if (!current) leapfrog.set_state(Eigen::VectorXd::Zero(system.unknowns.size()), system.curl * a);
       std::vector<double> signal;
       // Every Δt runs for the same simulated time, --steps steps of the
       // largest: the same frequency resolution, and a smaller step costs more.
       const long long steps = std::max<long long>(
           64, std::llround(static_cast<double>(o.steps) * largest_fraction / fraction));
       signal.reserve(static_cast<std::size_t>(steps));
-      const double naive0 = leapfrog.naive_energy();
-      const double staggered0 = leapfrog.step_with_energy();
-      signal.push_back(probe.dot(leapfrog.e()));
-      double drift = 0, naive_lo = naive0, naive_hi = naive0;
-      long long taken = 1;
+      // The current source: a Gaussian pulse J(t) = exp(−((t − 4τ)/τ)²) on
+      // one edge, τ = 3/ω of the highest mode asked for (its spectrum is
+      // still e^{−9/4} there), off after 8τ; the energy is conserved from then on.
+      const double tau = 3 / std::sqrt(modes.omega2.maxCoeff()), source_off = current ? 8 * tau : 0;
+      auto advance = [&](bool with_energy) {
+        const double staggered = with_energy ? leapfrog.step_with_energy() : (leapfrog.step(1), 0.0);
+        const double t = (static_cast<double>(leapfrog.steps_taken()) - 0.5) * dt;
+        if (t < source_off) leapfrog.inject_current(std::exp(-std::pow((t - 4 * tau) / tau, 2)) * source);
+        signal.push_back(probe.dot(leapfrog.e()));
+        return staggered;
+      };
+      double reference_naive = current ? 0 : leapfrog.naive_energy();
+      double staggered0 = 0, drift = 0, naive_lo = std::numeric_limits<double>::infinity(), naive_hi = 0;
+      bool conserving = false;  // past the source
+      long long taken = 0;
       std::string failure;
       constexpr int check_every = 20;  // energy checks: a growing run stops early
       while (taken < steps) {
         const long long chunk = std::min<long long>(check_every, steps - taken);
-        for (long long s = 0; s + 1 < chunk; ++s) {
-          leapfrog.step(1);
-          signal.push_back(probe.dot(leapfrog.e()));
-        }
-        const double staggered = leapfrog.step_with_energy();
-        signal.push_back(probe.dot(leapfrog.e()));
+        for (long long s = 0; s + 1 < chunk; ++s) advance(false);
+        const double staggered = advance(true);
         taken += chunk;
         const double naive = leapfrog.naive_energy();
-        if (!std::isfinite(naive) || naive > 1e6 * naive0) {
+        if (!std::isfinite(naive) || (reference_naive > 0 && naive > 1e6 * reference_naive)) {
           std::ostringstream message;
-          message << "the energy grew by a factor " << naive / naive0 << " in " << taken << " steps: dt = " << fraction
-                  << " dt_max is unstable (the bound is dt_max = " << bound.dt_max() << "); stopped";
+          message << "the energy grew by a factor " << naive / reference_naive << " in " << taken << " steps: dt = "
+                  << fraction << " dt_max is unstable (the bound is dt_max = " << bound.dt_max() << "); stopped";
           failure = message.str();
           break;
         }
-        drift = std::max(drift, std::abs(staggered - staggered0) / staggered0);
-        naive_lo = std::min(naive_lo, naive), naive_hi = std::max(naive_hi, naive);
+        if (!conserving && taken * dt > source_off) {
+          conserving = true;
+          staggered0 = staggered;
+          if (current) reference_naive = naive;
+        }
+        if (conserving) {
+          drift = std::max(drift, std::abs(staggered - staggered0) / staggered0);
+          naive_lo = std::min(naive_lo, naive), naive_hi = std::max(naive_hi, naive);
+        }
+      }
+      if (!conserving && failure.empty()) {
+        std::ostringstream message;
+        message << "--steps " << o.steps << ": the run (" << steps << " steps of " << dt
+                << ") ends before the current source does (after 8 tau = " << source_off << "); run longer";
+        throw InputError(message.str());
       }
       row.solve_s = seconds_since(run_start);
       row.total_s = row.build_s + row.factor_s + row.solve_s;
       row.iterations = static_cast<int>(std::min<long long>(taken, std::numeric_limits<int>::max()));
       nlohmann::json run{{"level", level},         {"mesh", mesh.source},      {"dt_fraction", fraction},
-                         {"dt", dt},               {"steps", taken},           {"seconds", row.solve_s},
+                         {"dt", dt},               {"steps", taken},           {"excitation", o.excitation},           {"seconds", row.solve_s},
                          {"steps_per_second", taken / std::max(row.solve_s, 1e-12)}};
       if (!failure.empty()) {
         row.status = "unstable";

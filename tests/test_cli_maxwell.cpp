@@ -176,6 +176,16 @@ TEST(CliMaxwellPulse, EnergyIsConservedAndTheProbeShowsTheDispersionCorrectedFre
   EXPECT_EQ(std::count(signal.begin(), signal.end(), '\n'), 60001) << "header and one row per step of the last run";
 }
 
+TEST(CliMaxwellPulse, ACurrentSourceExcitesTheSameFrequencies) {
+  const json doc = run_quiet_json({"maxwell", "pulse", "--n", "3", "--excitation", "current", "--steps", "20000",
+                                   "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(at(doc, "/leapfrog/0/excitation"), "current");
+  EXPECT_LE(at(doc, "/leapfrog/0/staggered_energy_drift").get<double>(), 1e-10);
+  expect_one_line_error({"maxwell", "pulse", "--n", "3", "--excitation", "current", "--steps", "64"},
+                        {"--steps 64", "current source"});
+}
+
 TEST(CliMaxwellPulse, AStepAboveTheBoundIsRefusedOrStopped) {
   expect_one_line_error({"maxwell", "pulse", "--n", "3", "--dt-fraction", "1.01", "--quiet"},
                         {"--dt-fraction 1.01", "dt_max", "--force"});
@@ -214,7 +224,7 @@ TEST(CliMaxwellDemo, DemoHasACavitySection) {
 TEST(CliMaxwellHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
       {"cavity", {"--modes", "--refine", "--solver", "--star", "--material", "--permittivity", "--vtu", "--slice"}},
-      {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv"}},
+      {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv", "--excitation"}},
   };
   for (const auto& [name, options] : expected) {
     const std::vector<std::string> args{"maxwell", name, "--help"};

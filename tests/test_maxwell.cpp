@@ -342,3 +342,27 @@ TEST(MaxwellSystem, NegativeStarsGiveImaginaryFrequenciesAndGalerkinDoesNot) {
               static_cast<int>(diagonal.negative_mass), static_cast<int>(diagonal.unknowns.size()), negative,
               static_cast<int>(lambda.size()));
 }
+
+// A current source: the discrete Gauss law. Gᵀ M e changes only by the
+// injected charge, Gᵀ M e^n = −Δt Σ Gᵀ j (the curl term is divergence-free,
+// C G = 0), to roundoff.
+TEST(MaxwellLeapfrog, ACurrentSourceChangesTheChargeByExactlyWhatItInjects) {
+  Scene scene(box(3, CubeSplit::kuhn));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  const StabilityBound bound = stability_bound(system);
+  MaxwellLeapfrog leapfrog(system, 0.5 * bound.dt_max());
+  Eigen::VectorXd j = Eigen::VectorXd::Zero(system.stiffness.rows());
+  j[j.size() / 2] = 1;
+  Eigen::VectorXd injected = Eigen::VectorXd::Zero(system.gradient.cols());
+  for (int s = 0; s < 400; ++s) {
+    const double t = (s + 0.5) * leapfrog.dt();
+    const double amplitude = std::exp(-std::pow((t - 3) / 0.8, 2));
+    leapfrog.step(1);
+    leapfrog.inject_current(amplitude * j);
+    injected -= leapfrog.dt() * (system.gradient.transpose() * (amplitude * j));
+  }
+  const Eigen::VectorXd charge = system.gradient.transpose() * (system.mass * leapfrog.e());
+  EXPECT_GT(injected.cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LE((charge - injected).cwiseAbs().maxCoeff(), 1e-12 * injected.cwiseAbs().maxCoeff());
+  EXPECT_GT(leapfrog.naive_energy(), 0) << "the source radiated";
+}
