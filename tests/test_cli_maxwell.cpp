@@ -177,7 +177,7 @@ TEST(CliMaxwellPulse, EnergyIsConservedAndTheProbeShowsTheDispersionCorrectedFre
 }
 
 TEST(CliMaxwellPulse, ACurrentSourceExcitesTheSameFrequencies) {
-  const json doc = run_quiet_json({"maxwell", "pulse", "--n", "3", "--excitation", "current", "--steps", "20000",
+  const json doc = run_quiet_json({"maxwell", "pulse", "--n", "4", "--excitation", "current", "--steps", "20000",
                                    "--json", "--quiet"});
   expect_all_checks_passed(doc);
   EXPECT_EQ(at(doc, "/leapfrog/0/excitation"), "current");
