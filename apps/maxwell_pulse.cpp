@@ -184,6 +184,12 @@ int run_pulse(const Options& o) {
       // one edge, τ = 3/ω of the highest mode asked for (its spectrum is
       // still e^{−9/4} there), off after 8τ; the energy is conserved from then on.
       const double tau = 3 / std::sqrt(modes.omega2.maxCoeff()), source_off = current ? 8 * tau : 0;
+      if (static_cast<double>(steps) * dt <= source_off) {
+        std::ostringstream message;
+        message << "--steps " << o.steps << ": the run (" << steps << " steps of " << dt
+                << ") ends before the current source does (after 8 tau = " << source_off << "); run longer";
+        throw InputError(message.str());
+      }
       auto advance = [&](bool with_energy) {
         const double staggered = with_energy ? leapfrog.step_with_energy() : (leapfrog.step(1), 0.0);
         const double t = (static_cast<double>(leapfrog.steps_taken()) - 0.5) * dt;
@@ -219,12 +225,6 @@ int run_pulse(const Options& o) {
           drift = std::max(drift, std::abs(staggered - staggered0) / staggered0);
           naive_lo = std::min(naive_lo, naive), naive_hi = std::max(naive_hi, naive);
         }
-      }
-      if (!conserving && failure.empty()) {
-        std::ostringstream message;
-        message << "--steps " << o.steps << ": the run (" << steps << " steps of " << dt
-                << ") ends before the current source does (after 8 tau = " << source_off << "); run longer";
-        throw InputError(message.str());
       }
       row.solve_s = seconds_since(run_start);
       row.total_s = row.build_s + row.factor_s + row.solve_s;

@@ -183,7 +183,7 @@ TEST(CliMaxwellPulse, ACurrentSourceExcitesTheSameFrequencies) {
   EXPECT_EQ(at(doc, "/leapfrog/0/excitation"), "current");
   EXPECT_LE(at(doc, "/leapfrog/0/staggered_energy_drift").get<double>(), 1e-10);
   // On box(12) the source lasts 8τ ≈ 80 steps of 0.9 dt_max.
-  expect_one_line_error({"maxwell", "pulse", "--n", "12", "--excitation", "current", "--steps", "64"},
+  expect_one_line_error({"maxwell", "pulse", "--n", "12", "--excitation", "current", "--steps", "64", "--quiet"},
                         {"--steps 64", "current source"});
 }
 
