@@ -350,9 +350,9 @@ int run_cavity(const Options& o) {
 namespace dec::cli::maxwell {
 
 std::vector<Check> demo_cavity(int n, CubeSplit split, nlohmann::json& json) {
-  // Below 4 cells per side the 11 modes are not all resolved (box(2) has
-  // 6 unknowns).
-  n = std::max(n, 4);
+  // On fewer than 8 cells per side the 5π² sextet is not yet resolved to
+  // 5% (16% on 4 cells, 4.3% on 8).
+  n = std::max(n, 8);
   const auto start = std::chrono::steady_clock::now();
   const Mesh mesh = box(n, split);
   const SimplicialComplex K = mesh.complex();
@@ -379,10 +379,8 @@ std::vector<Check> demo_cavity(int n, CubeSplit split, nlohmann::json& json) {
     << " s): largest relative error against pi^2 (m^2+n^2+p^2) " << worst << "; " << r.inertia.counted_below()
     << " modes below sigma = " << r.inertia.shift << " by inertia, " << r.inertia.computed_below << " computed";
   y << "largest relative difference " << worst_yee;
-  // On n = 4, (4/h²) sin²(πh/2) is 5% below π²: the bound leaves room for
-  // the coarsest box and fails on a wrong spectrum.
-  return {{"cavity: the first 11 resonances of the box are within 10% of the exact ones, no mode missed (inertia)",
-           worst <= 0.1 && r.inertia.passed(), d.str()},
+  return {{"cavity: the first 11 resonances of the box are within 5% of the exact ones, no mode missed (inertia)",
+           worst <= 0.05 && r.inertia.passed(), d.str()},
           {"cavity: the condensed DEC system reproduces the Yee values to roundoff (<= 1e-10)", worst_yee <= 1e-10,
            y.str()}};
 }

@@ -220,6 +220,10 @@ TEST(CliMaxwellDemo, DemoHasACavitySection) {
   ASSERT_EQ(at(doc, "/cavity/modes").size(), 11u);
   ASSERT_EQ(at(doc, "/cavity_checks").size(), 2u);
   for (const json& c : doc["cavity_checks"]) EXPECT_EQ(c.value("passed", false), true) << c.dump();
+  // A small demo box: the cavity section starts at 8 cells per side.
+  const json small = run_quiet_json({"demo", "--n", "2", "--split", "kuhn", "--json"});
+  EXPECT_EQ(at(small, "/passed"), true) << small.dump(1);
+  EXPECT_EQ(at(small, "/cavity/mesh"), "box(n=8, kuhn)");
 }
 
 TEST(CliMaxwellHelp, EverySubcommandHasHelpWithItsOptions) {
