@@ -78,6 +78,9 @@ Run add_maxwell(CLI::App& app) {
       sub->add_option("--excitation", o->excitation, "pulse: initial B = curl of a Gaussian vector potential, E = 0; "
                                                      "current: a Gaussian current pulse on one edge, fields 0")
           ->check(CLI::IsMember({"pulse", "current"}));
+      sub->add_option("--threads", o->threads, "Threads of the leapfrog step (diagonal star; bit-identical results; "
+                                               "pays on large meshes only)")
+          ->check(CLI::Range(1, 256));
       sub->add_option("--probe-csv", o->probe_csv, "Write the probe signal (step, time, value) as CSV");
     }
   }

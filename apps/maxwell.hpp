@@ -35,6 +35,7 @@ struct Options {
   bool force = false;                ///< run above the bound
   std::string excitation = "pulse";  ///< pulse (initial B = curl of a Gaussian potential) or current (a source on one edge)
   std::string probe_csv;             ///< write the probe signal
+  int threads = 1;                   ///< MaxwellLeapfrog::set_threads
 };
 
 /// The mesh of one level: the file (refined `level` times), or the

@@ -172,6 +172,7 @@ int run_pulse(const Options& o) {
 
       const auto run_start = std::chrono::steady_clock::now();
       solvers::MaxwellLeapfrog leapfrog(system, dt);
+      leapfrog.set_threads(o.threads);
       const bool current = o.excitation == "current";
       if (!current) leapfrog.set_state(Eigen::VectorXd::Zero(system.unknowns.size()), system.curl * a);
       std::vector<double> signal;

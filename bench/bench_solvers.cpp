@@ -15,6 +15,8 @@
 
 #include <dec/generators.hpp>
 #include <dec/geometry.hpp>
+#include "bench_support.hpp"
+
 #include <dec/solvers/dirichlet.hpp>
 
 #include <dlfcn.h>
@@ -50,25 +52,7 @@ long current_rss_bytes() {
   return resident * sysconf(_SC_PAGESIZE);
 }
 
-// The BLAS/LAPACK libraries mapped into this process, and OpenBLAS's
-// own configuration string when it is the one loaded.
-std::string blas_in_use() {
-  std::set<std::string> libraries;
-  std::ifstream maps("/proc/self/maps");
-  std::string line;
-  while (std::getline(maps, line)) {
-    const auto slash = line.find('/');
-    if (slash == std::string::npos) continue;
-    const std::string path = line.substr(slash);
-    if (path.find("blas") != std::string::npos || path.find("lapack") != std::string::npos) libraries.insert(path);
-  }
-  std::string out;
-  for (const std::string& l : libraries) out += "  mapped: " + l + "\n";
-  using Config = char* (*)();
-  if (auto config = reinterpret_cast<Config>(dlsym(RTLD_DEFAULT, "openblas_get_config")))
-    out += std::string("  openblas_get_config(): ") + config() + "\n";
-  return out;
-}
+using dec::bench::blas_in_use;
 
 struct Problem {
   SparseMatrix K;

@@ -187,6 +187,15 @@ TEST(CliMaxwellPulse, ACurrentSourceExcitesTheSameFrequencies) {
                         {"--steps 64", "current source"});
 }
 
+TEST(CliMaxwellPulse, TwoThreadsGiveTheSameRun) {
+  const std::vector<std::string> args{"maxwell", "pulse", "--n", "3", "--steps", "5000", "--json", "--quiet"};
+  std::vector<std::string> threaded = args;
+  threaded.insert(threaded.end(), {"--threads", "2"});
+  const json one = run_quiet_json(args), two = run_quiet_json(threaded);
+  EXPECT_EQ(at(one, "/leapfrog/0/frequencies"), at(two, "/leapfrog/0/frequencies"));
+  EXPECT_EQ(at(one, "/leapfrog/0/staggered_energy_drift"), at(two, "/leapfrog/0/staggered_energy_drift"));
+}
+
 TEST(CliMaxwellPulse, AStepAboveTheBoundIsRefusedOrStopped) {
   expect_one_line_error({"maxwell", "pulse", "--n", "3", "--dt-fraction", "1.01", "--quiet"},
                         {"--dt-fraction 1.01", "dt_max", "--force"});
@@ -229,7 +238,7 @@ TEST(CliMaxwellDemo, DemoHasACavitySection) {
 TEST(CliMaxwellHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
       {"cavity", {"--modes", "--refine", "--solver", "--star", "--material", "--permittivity", "--vtu", "--slice"}},
-      {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv", "--excitation"}},
+      {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv", "--excitation", "--threads"}},
   };
   for (const auto& [name, options] : expected) {
     const std::vector<std::string> args{"maxwell", name, "--help"};

@@ -366,3 +366,34 @@ TEST(MaxwellLeapfrog, ACurrentSourceChangesTheChargeByExactlyWhatItInjects) {
   EXPECT_LE((charge - injected).cwiseAbs().maxCoeff(), 1e-12 * injected.cwiseAbs().maxCoeff());
   EXPECT_GT(leapfrog.naive_energy(), 0) << "the source radiated";
 }
+
+// Twelve modes of the cube end inside the 6π² sextet: the inertia shift
+// still goes into a gap, after computing more eigenvalues.
+TEST(MaxwellSystem, InertiaShiftGoesPastAMultipletCutByTheModeCount) {
+  Scene scene(box(6, CubeSplit::kuhn));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  const CavityModes modes = cavity_modes(system, 12);
+  EXPECT_TRUE(modes.inertia.passed()) << modes.inertia.note;
+  EXPECT_GE(modes.inertia.computed_below, 17) << "past the six copies of 6π²";
+  EXPECT_EQ(modes.omega2.size(), 12);
+}
+
+TEST(MaxwellLeapfrog, ThreadsGiveTheSameStepsBitForBit) {
+  Scene scene(box(5, CubeSplit::kuhn));
+  const MaxwellSystem system = maxwell_system(scene.geometry);
+  const double dt = 0.5 * stability_bound(system).dt_max();
+  Eigen::VectorXd a(system.stiffness.rows());
+  std::mt19937 generator(9);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a[i] = uniform(generator);
+  MaxwellLeapfrog one(system, dt), three(system, dt);
+  three.set_threads(3);
+  EXPECT_EQ(three.threads(), 3);
+  for (MaxwellLeapfrog* l : {&one, &three}) {
+    l->set_state(Eigen::VectorXd::Zero(a.size()), system.curl * a);
+    l->step(50);
+  }
+  EXPECT_EQ((one.e() - three.e()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((one.b() - three.b()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_THROW(one.set_threads(0), InputError);
+}

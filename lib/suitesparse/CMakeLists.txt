@@ -31,7 +31,8 @@ set_target_properties(dec_suitesparse PROPERTIES EXPORT_NAME suitesparse POSITIO
 target_include_directories(dec_suitesparse PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dec_suitesparse PUBLIC dec::dec PRIVATE SuiteSparse::SuiteSparse
+find_package(Threads REQUIRED)  # MaxwellLeapfrog::set_threads
+target_link_libraries(dec_suitesparse PUBLIC dec::dec PRIVATE Threads::Threads SuiteSparse::SuiteSparse
   $<BUILD_INTERFACE:Spectra::Spectra>)  # header-only: nothing to export
 target_compile_options(dec_suitesparse PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 install(TARGETS dec_suitesparse EXPORT decTargets

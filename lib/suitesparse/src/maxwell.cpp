@@ -26,6 +26,7 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <thread>
 
 namespace dec::solvers {
 namespace {
@@ -397,11 +398,25 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
     };
   // Past the reported modes a few more, to see where the last multiplet
   // ends (the inertia shift goes into the next gap).
+  // The inertia shift needs a gap after the last reported multiplet: if
+  // the computed values end inside one (12 modes of the cube cut the 6π²
+  // sextet), compute more, up to 3 times.
   const Index searched = n - gradients;  // dimension of range(P)
-  const Index extra = std::min<Index>(4, nonzero_modes - 1 - count);
-  const Index requested = count + h + extra;
-  if (eigen.ncv == 0) eigen.ncv = std::min<Index>(searched, std::max<Index>(2 * requested + 1, 20));
-  result.eigen = smallest_eigenpairs(system.stiffness, M, requested, eigen);
+  const Index most = nonzero_modes - 1 - count;
+  Index extra = std::min<Index>(4, most);
+  const bool fixed_ncv = eigen.ncv != 0;
+  Index gap = -1;  // index into the nonzero values of the first one past the gap
+  for (int attempt = 0;; ++attempt) {
+    const Index requested = count + h + extra;
+    if (!fixed_ncv) eigen.ncv = std::min<Index>(searched, std::max<Index>(2 * requested + 1, 20));
+    result.eigen = smallest_eigenpairs(system.stiffness, M, requested, eigen);
+    const Eigen::VectorXd& v = result.eigen.eigenvalues;
+    gap = -1;
+    for (Index j = count; j < count + extra && gap < 0; ++j)
+      if (v[h + j] > v[h + j - 1] * (1 + 1e-6)) gap = j;
+    if (gap >= 0 || !options.inertia_check || extra >= most || attempt == 2) break;
+    extra = std::min<Index>(most, extra + 8);
+  }
   const Eigen::VectorXd& values = result.eigen.eigenvalues;
 
   // The first h are the harmonic fields: ≈ 0 next to the first resonance.
@@ -438,25 +453,25 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
     check.note = note.str();
   } else {
     const Eigen::VectorXd nonzero = values.segment(h, count + extra);
-    Index j = count;
-    while (j < nonzero.size() && !(nonzero[j] > nonzero[j - 1] * (1 + 1e-6))) ++j;
-    if (j < nonzero.size()) {
-      check.shift = 0.5 * (nonzero[j - 1] + nonzero[j]);
-    } else {
-      check.shift = nonzero[j - 1] * (1 + 1e-6);
-      check.note = "the last multiplet may continue past the computed eigenvalues";
-    }
-    check.computed_below = j;
-    const Inertia inertia = symmetric_inertia(system.stiffness - check.shift * M);
-    check.done = true;
-    check.negative = inertia.negative;
-    check.seconds = inertia.seconds;
-    check.nnz_factor = inertia.nnz_factor;
-    if (!check.passed()) {
+    if (gap < 0) {
       std::ostringstream note;
-      note << "the inertia counts " << check.counted_below() << " nonzero eigenvalues below σ = " << check.shift
-           << " but " << check.computed_below << " were computed";
+      note << "not done: the eigenvalue " << nonzero[count - 1] << " continues past all " << nonzero.size()
+           << " computed ones, so no shift separates the reported modes from the next";
       check.note = note.str();
+    } else {
+      check.shift = 0.5 * (nonzero[gap - 1] + nonzero[gap]);
+      check.computed_below = gap;
+      const Inertia inertia = symmetric_inertia(system.stiffness - check.shift * M);
+      check.done = true;
+      check.negative = inertia.negative;
+      check.seconds = inertia.seconds;
+      check.nnz_factor = inertia.nnz_factor;
+      if (!check.passed()) {
+        std::ostringstream note;
+        note << "the inertia counts " << check.counted_below() << " nonzero eigenvalues below σ = " << check.shift
+             << " but " << check.computed_below << " were computed";
+        check.note = note.str();
+      }
     }
   }
   result.total_seconds = seconds_since(start);
@@ -563,15 +578,28 @@ struct Csr {
   }
   Csr() = default;
   Index rows() const { return static_cast<Index>(start.size()) - 1; }
-  // y ← y + sign · A x
-  void multiply_add(const double* x, double* y, double sign) const {
-    const Index m = rows();
-    for (Index i = 0; i < m; ++i) {
+  // y ← y + sign · A x on rows [begin, end)
+  void multiply_add(const double* x, double* y, double sign, Index begin, Index end) const {
+    for (Index i = begin; i < end; ++i) {
       double sum = 0;
       for (int k = start[static_cast<std::size_t>(i)]; k < start[static_cast<std::size_t>(i) + 1]; ++k)
         sum += value[static_cast<std::size_t>(k)] * x[column[static_cast<std::size_t>(k)]];
       y[i] += sign * sum;
     }
+  }
+  void multiply_add(const double* x, double* y, double sign) const { multiply_add(x, y, sign, 0, rows()); }
+  // Row ranges of about equal entries, one per thread.
+  std::vector<Index> split(int parts) const {
+    std::vector<Index> bounds{0};
+    const double total = static_cast<double>(value.size());
+    Index row = 0;
+    for (int p = 1; p < parts; ++p) {
+      const double target = total * p / parts;
+      while (row < rows() && start[static_cast<std::size_t>(row)] < target) ++row;
+      bounds.push_back(row);
+    }
+    bounds.push_back(rows());
+    return bounds;
   }
   double bytes() const {
     return static_cast<double>(value.size()) * (sizeof(double) + sizeof(int)) +
@@ -588,6 +616,19 @@ struct MaxwellLeapfrog::Impl {
   Eigen::VectorXd inverse_mass;  // diagonal mass
   SparseMatrix curl, curl_adjoint;  // C and Cᵀ ⋆2 (Galerkin)
   LinearSolver mass_solver;
+  int threads = 1;
+  std::vector<Index> curl_rows, adjoint_rows;  // row ranges per thread
+
+  // One half step, y ← y + sign·A x, split over the threads by rows: each
+  // row's sum is the same as with one thread, so the results are too.
+  void multiply_add(const Csr& A, const std::vector<Index>& ranges, const double* x, double* y, double sign) const {
+    if (threads == 1) return A.multiply_add(x, y, sign);
+    std::vector<std::thread> workers;
+    for (int t = 1; t < threads; ++t)
+      workers.emplace_back([&, t] { A.multiply_add(x, y, sign, ranges[static_cast<std::size_t>(t)], ranges[static_cast<std::size_t>(t) + 1]); });
+    A.multiply_add(x, y, sign, ranges[0], ranges[1]);
+    for (std::thread& w : workers) w.join();
+  }
 };
 
 MaxwellLeapfrog::MaxwellLeapfrog(const MaxwellSystem& system, double dt) : impl_(std::make_unique<Impl>()), dt_(dt) {
@@ -604,7 +645,11 @@ MaxwellLeapfrog::MaxwellLeapfrog(const MaxwellSystem& system, double dt) : impl_
   if (impl.diagonal) {
     impl.inverse_mass = system.mass.diagonal().cwiseInverse();
     impl.dt_curl = Csr(dt * system.curl);
-    impl.dt_curl_adjoint = Csr(SparseMatrix((dt * impl.inverse_mass).asDiagonal() * adjoint));
+    // A named vector: Eigen 3.4's diagonal × sparse product keeps the
+    // diagonal by value in each column's iterator, so an expression there
+    // is re-evaluated per column (109 s instead of 0.4 s on box(55)).
+    const Eigen::VectorXd scale = dt * impl.inverse_mass;
+    impl.dt_curl_adjoint = Csr(SparseMatrix(scale.asDiagonal() * adjoint));
   } else {
     impl.curl = system.curl;
     impl.curl_adjoint = adjoint;
@@ -636,8 +681,8 @@ void MaxwellLeapfrog::step(Index count) {
   Impl& impl = *impl_;
   for (Index s = 0; s < count; ++s) {
     if (impl.diagonal) {
-      impl.dt_curl.multiply_add(e_.data(), b_.data(), -1);
-      impl.dt_curl_adjoint.multiply_add(b_.data(), e_.data(), 1);
+      impl.multiply_add(impl.dt_curl, impl.curl_rows, e_.data(), b_.data(), -1);
+      impl.multiply_add(impl.dt_curl_adjoint, impl.adjoint_rows, b_.data(), e_.data(), 1);
     } else {
       b_.noalias() -= dt_ * (impl.curl * e_);
       e_ += dt_ * impl.mass_solver.solve(impl.curl_adjoint * b_);
@@ -645,6 +690,22 @@ void MaxwellLeapfrog::step(Index count) {
   }
   steps_ += count;
 }
+
+void MaxwellLeapfrog::set_threads(int threads) {
+  if (threads < 1 || threads > 256) {
+    std::ostringstream message;
+    message << "MaxwellLeapfrog::set_threads: " << threads << " threads (1 to 256)";
+    throw InputError(message.str());
+  }
+  Impl& impl = *impl_;
+  impl.threads = impl.diagonal ? threads : 1;
+  if (impl.diagonal) {
+    impl.curl_rows = impl.dt_curl.split(impl.threads);
+    impl.adjoint_rows = impl.dt_curl_adjoint.split(impl.threads);
+  }
+}
+
+int MaxwellLeapfrog::threads() const { return impl_->threads; }
 
 double MaxwellLeapfrog::step_with_energy() {
   const Eigen::VectorXd previous = e_;

@@ -229,6 +229,13 @@ class MaxwellLeapfrog {
   const Eigen::VectorXd& b() const { return b_; }
   /// `count` steps.
   void step(Index count = 1);
+  /// Split each half step's rows over this many threads (diagonal mass
+  /// only; the Galerkin step stays on one): the same results bit for bit,
+  /// since every row is summed as before. Threads are started per half
+  /// step (tens of µs), so this pays only on large meshes. Default 1.
+  /// @throws InputError outside 1..256.
+  void set_threads(int threads);
+  int threads() const;
   /// One step that also returns the staggered energy W^{n+½} of that step.
   double step_with_energy();
   /// ½ e^nᵀMe^n + ½ b^{n−½}ᵀ⋆2b^{n−½} of the current state.
