@@ -113,6 +113,17 @@ TEST(MaxwellSystem, SquareGridCondensesEveryDiagonalAndIsYee) {
   EXPECT_EQ(system.unknowns.size(), 2 * cells * (cells - 1));
   EXPECT_EQ(system.largest_condensed_block, 1);
   EXPECT_EQ(system.harmonic_dimension, 0);
+  // The diagonal of the corner cell at (1, 0) joins two wall vertices,
+  // (1 − h, 0) and (1, h), but lies in no boundary edge: it is not on the
+  // wall (condensed, as every diagonal).
+  // kuhn_grid numbers the point (i, j) of the grid i·(cells + 1) + j.
+  const int a = scene.complex.vertex_of_input()[(cells - 1) * (cells + 1)];
+  const int b = scene.complex.vertex_of_input()[cells * (cells + 1) + 1];
+  const Index corner = scene.complex.find_simplex({a, b});
+  ASSERT_GE(corner, 0);
+  EXPECT_TRUE(scene.complex.on_boundary(0)[a] && scene.complex.on_boundary(0)[b]);
+  EXPECT_FALSE(scene.complex.on_boundary(1)[corner]);
+  EXPECT_TRUE(std::find(system.condensed.begin(), system.condensed.end(), corner) != system.condensed.end());
   EXPECT_EQ(system.null_space_dimension(), (cells - 1) * (cells - 1));
   // The condensed curl annihilates the gradients.
   EXPECT_LE((system.curl * system.gradient).cwiseAbs().sum(), 1e-12 * cells * cells);
