@@ -75,6 +75,11 @@ struct Row {
 
 /// Orders against the previous level of the same solver.
 void fill_orders(std::vector<Row>& rows);
+/// The order fitted per solver over its finest three meshes (fitted_order
+/// of the ok rows' h and relative_l2): solver → order or null. With
+/// `checks`, each solver with at least three meshes adds the check
+/// "<check_name><solver> is about 2 (>= 1.8)".
+nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks);
 /// CSV, plot, JSON rows: the outputs every problem writes.
 /// `command` names the program's subcommand in the plot title ("harmonic", "maxwell").
 void write_outputs(const Options& options, const std::string& problem, const std::vector<Row>& rows,

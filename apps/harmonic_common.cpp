@@ -26,6 +26,26 @@ double longest_edge(const SimplicialComplex& K) {
   return h;
 }
 
+nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks) {
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> per_solver;
+  for (const Row& r : rows)
+    if (r.status == "ok" && r.relative_l2 >= 0) {
+      per_solver[r.solver].first.push_back(r.h);
+      per_solver[r.solver].second.push_back(r.relative_l2);
+    }
+  nlohmann::json orders = nlohmann::json::object();
+  for (const auto& [solver, data] : per_solver) {
+    const auto order = fitted_order(data.first, data.second);
+    orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
+    if (checks && data.first.size() >= 3 && order) {
+      std::ostringstream d;
+      d << "fitted over the finest 3 of " << data.first.size() << " meshes: " << *order;
+      checks->push_back({check_name + solver + " is about 2 (>= 1.8)", *order >= 1.8, d.str()});
+    }
+  }
+  return orders;
+}
+
 namespace {
 
 // Interior vertices moved uniformly within a cube of half-width

@@ -517,26 +517,11 @@ int run_poisson(const Options& o, bool laplace) {
   std::ostringstream residual;
   residual << "largest relative residual " << worst_residual;
   checks.push_back({"every solve succeeded with relative residual <= 1e-8", all_ok && worst_residual <= 1e-8, residual.str()});
-  nlohmann::json orders = nlohmann::json::object();
-  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> per_solver;
-  for (const Row& r : rows)
-    if (r.status == "ok" && r.relative_l2 >= 0) {
-      per_solver[r.solver].first.push_back(r.h);
-      per_solver[r.solver].second.push_back(r.relative_l2);
-    }
   // Linear (and, on aligned meshes, layered piecewise-linear) solutions are
   // in the discrete space of both stars; jitter keeps the boundary, so
   // the linear case stays exact, but moves vertices off the interface.
   const bool round_off_case = default_laplace && aligned;
-  for (const auto& [solver, data] : per_solver) {
-    const auto order = fitted_order(data.first, data.second);
-    orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
-    if (!laplace && data.first.size() >= 3 && order) {
-      std::ostringstream d;
-      d << "fitted over the finest " << std::min<std::size_t>(3, data.first.size()) << " of " << data.first.size() << " meshes: " << *order;
-      checks.push_back({"observed L2 order of " + solver + " is about 2 (>= 1.8)", *order >= 1.8, d.str()});
-    }
-  }
+  const nlohmann::json orders = fitted_orders(rows, "observed L2 order of ", laplace ? nullptr : &checks);
   if (default_laplace) {
     double worst = 0;
     for (const Row& r : rows)

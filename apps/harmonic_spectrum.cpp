@@ -155,27 +155,10 @@ int run_spectrum(const Options& o) {
   }
   progress.done();
   fill_orders(rows);
-  nlohmann::json orders = nlohmann::json::object();
-  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> per_solver;
   bool all_ok = true;
-  for (const Row& r : rows) {
-    all_ok = all_ok && r.status == "ok";
-    if (r.status == "ok" && r.relative_l2 > 0) {
-      per_solver[r.solver].first.push_back(r.h);
-      per_solver[r.solver].second.push_back(r.relative_l2);
-    }
-  }
+  for (const Row& r : rows) all_ok = all_ok && r.status == "ok";
   checks.push_back({"every eigensolve converged", all_ok, std::to_string(rows.size()) + " runs"});
-  for (const auto& [solver, data] : per_solver) {
-    const auto order = fitted_order(data.first, data.second);
-    orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
-    if (data.first.size() >= 3 && order) {
-      std::ostringstream d;
-      d << "fitted over the finest " << std::min<std::size_t>(3, data.first.size()) << " of " << data.first.size() << " meshes: " << *order;
-      checks.push_back({"observed order of the eigenvalue error of " + solver + " is about 2 (>= 1.8)", *order >= 1.8,
-                        d.str()});
-    }
-  }
+  const nlohmann::json orders = fitted_orders(rows, "observed order of the eigenvalue error of ", &checks);
   bool passed = true;
   for (const Check& c : checks) passed = passed && c.passed;
   write_outputs(o, "spectrum", rows, "max eigenvalue error");

@@ -46,6 +46,12 @@ int grid_cells(const Options& options, bool from_file, int level);
 /// ε per top simplex of the material option (centroids in the bounding
 /// box mapped to the unit cube); empty for "none".
 Eigen::VectorXd permittivity(const Options& options, const SimplicialComplex& complex);
+/// The cavity of one mesh with the options' star and materials (both
+/// validated). Library input errors get the mesh's name in front; the
+/// diagonal star with negative ⋆1 entries is refused naming the first one,
+/// `consequence` saying what would go wrong.
+solvers::MaxwellSystem cavity_system(const Options& options, const Mesh& mesh, const Geometry& geometry,
+                                     const std::string& consequence);
 /// Reference resonances ω², or empty when none is known for this mesh
 /// and material: the unit cube/square (a mesh whose bounding box is the
 /// unit box), divided by ε for a uniform material, the slab-loaded cube.

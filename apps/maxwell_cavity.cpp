@@ -101,15 +101,9 @@ int run_cavity(const Options& o) {
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(b.input, b.json);
   const int levels = 1 + (b.refine >= 0 ? b.refine : (from_file ? 0 : 2));
-  const solvers::MaxwellStar star = b.star == "galerkin" ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
   const std::vector<std::string> names = harmonic::solver_names(b, {"cholmod", "umfpack", "ldlt"});
   std::vector<solvers::Method> methods;
   for (const std::string& s : names) methods.push_back(solvers::method_from_name(s));
-  if (!(o.permeability > 0) || !std::isfinite(o.permeability)) {
-    std::ostringstream message;
-    message << "--permeability " << o.permeability << ": a material value must be positive and finite";
-    throw InputError(message.str());
-  }
 
   std::vector<Row> rows;
   std::vector<Check> checks;
@@ -123,21 +117,9 @@ int run_cavity(const Options& o) {
     const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level);
     const SimplicialComplex K = mesh.complex();
     const Geometry G(K);
-    solvers::MaxwellOptions options;
-    options.star = star;
-    options.permittivity = permittivity(o, K);
-    if (o.permeability != 1) options.permeability = Eigen::VectorXd::Constant(K.num_top_simplices(), o.permeability);
-    solvers::MaxwellSystem system;
-    try {
-      system = solvers::maxwell_system(G, options);
-    } catch (const InputError& e) {
-      throw InputError(mesh.source + ": " + e.what());
-    }
-    if (system.negative_mass > 0 && star == solvers::MaxwellStar::diagonal)
-      throw InputError(mesh.source + ": " + std::to_string(system.negative_mass) + " of the " +
-                       std::to_string(system.unknowns.size()) + " unknown edges have a negative ⋆1 (" +
-                       system.negative_mass_edge + "), so the diagonal star's mass matrix is not positive definite "
-                       "and the cavity has no guaranteed real spectrum: use --star galerkin");
+    const solvers::MaxwellSystem system = cavity_system(
+        o, mesh, G, ", so the diagonal star's mass matrix is not positive definite and the cavity has no guaranteed "
+                    "real spectrum");
     const double build = seconds_since(start);
     count = default_modes(o, K.dimension());
     const Index nonzero = system.unknowns.size() - system.null_space_dimension();
@@ -152,7 +134,7 @@ int run_cavity(const Options& o) {
     const std::vector<ExactMode> reference = reference_modes(o, K, static_cast<std::size_t>(count), reference_name);
     // The structured grids are Yee's scheme: exact to roundoff against its values.
     const int cells = grid_cells(o, from_file, level);
-    yee_applies = cells > 0 && star == solvers::MaxwellStar::diagonal && b.jitter == 0 &&
+    yee_applies = cells > 0 && system.diagonal_mass() && b.jitter == 0 &&
                   (o.material == "none" || o.material == "uniform");
     std::vector<ExactMode> yee;
     if (yee_applies) {
@@ -277,27 +259,10 @@ int run_cavity(const Options& o) {
   }
   progress.done();
   harmonic::fill_orders(rows);
-  nlohmann::json orders = nlohmann::json::object();
-  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> per_solver;
   bool all_ok = true;
-  for (const Row& r : rows) {
-    all_ok = all_ok && r.status == "ok";
-    if (r.status == "ok" && r.relative_l2 > 0) {
-      per_solver[r.solver].first.push_back(r.h);
-      per_solver[r.solver].second.push_back(r.relative_l2);
-    }
-  }
+  for (const Row& r : rows) all_ok = all_ok && r.status == "ok";
   checks.insert(checks.begin(), Check{"every eigensolve converged", all_ok, std::to_string(rows.size()) + " runs"});
-  for (const auto& [solver, data] : per_solver) {
-    const auto order = harmonic::fitted_order(data.first, data.second);
-    orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
-    if (data.first.size() >= 3 && order) {
-      std::ostringstream d;
-      d << "fitted over the finest 3 of " << data.first.size() << " meshes: " << *order;
-      checks.push_back({"observed order of the eigenvalue error of " + solver + " is about 2 (>= 1.8)", *order >= 1.8,
-                        d.str()});
-    }
-  }
+  const nlohmann::json orders = harmonic::fitted_orders(rows, "observed order of the eigenvalue error of ", &checks);
   bool passed = true;
   for (const Check& c : checks) passed = passed && c.passed;
   harmonic::write_outputs(b, "cavity", rows, "max relative eigenvalue error", "maxwell");

@@ -83,6 +83,31 @@ Eigen::VectorXd permittivity(const Options& o, const SimplicialComplex& K) {
   return eps;
 }
 
+solvers::MaxwellSystem cavity_system(const Options& o, const Mesh& mesh, const Geometry& geometry,
+                                     const std::string& consequence) {
+  const SimplicialComplex& K = geometry.complex();
+  if (!(o.permeability > 0) || !std::isfinite(o.permeability)) {
+    std::ostringstream message;
+    message << "--permeability " << o.permeability << ": a material value must be positive and finite";
+    throw InputError(message.str());
+  }
+  solvers::MaxwellOptions options;
+  options.star = o.base.star == "galerkin" ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
+  options.permittivity = permittivity(o, K);
+  if (o.permeability != 1) options.permeability = Eigen::VectorXd::Constant(K.num_top_simplices(), o.permeability);
+  solvers::MaxwellSystem system;
+  try {
+    system = solvers::maxwell_system(geometry, options);
+  } catch (const InputError& e) {
+    throw InputError(mesh.source + ": " + e.what());
+  }
+  if (system.negative_mass > 0 && system.diagonal_mass())
+    throw InputError(mesh.source + ": " + std::to_string(system.negative_mass) + " of the " +
+                     std::to_string(system.unknowns.size()) + " unknown edges have a negative ⋆1 (" +
+                     system.negative_mass_edge + ")" + consequence + "; use --star galerkin");
+  return system;
+}
+
 std::vector<ExactMode> reference_modes(const Options& o, const SimplicialComplex& K, std::size_t count,
                                        std::string& name) {
   name.clear();

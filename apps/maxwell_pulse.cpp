@@ -83,7 +83,6 @@ int run_pulse(const Options& o) {
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(b.input, b.json);
   const int levels = 1 + (b.refine >= 0 ? b.refine : 0);
-  const solvers::MaxwellStar star = b.star == "galerkin" ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
   const std::vector<double> fractions = o.dt_fractions.empty() ? std::vector<double>{0.9} : o.dt_fractions;
   for (double f : fractions)
     if (!(f > 0) || !std::isfinite(f)) {
@@ -106,20 +105,9 @@ int run_pulse(const Options& o) {
     const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level);
     const SimplicialComplex K = mesh.complex();
     const Geometry G(K);
-    solvers::MaxwellOptions options;
-    options.star = star;
-    options.permittivity = permittivity(o, K);
-    solvers::MaxwellSystem system;
-    try {
-      system = solvers::maxwell_system(G, options);
-    } catch (const InputError& e) {
-      throw InputError(mesh.source + ": " + e.what());
-    }
-    if (system.negative_mass > 0 && star == solvers::MaxwellStar::diagonal)
-      throw InputError(mesh.source + ": " + std::to_string(system.negative_mass) + " of the " +
-                       std::to_string(system.unknowns.size()) + " unknown edges have a negative ⋆1 (" +
-                       system.negative_mass_edge + "): M⁻¹S can then have negative eigenvalues (imaginary frequencies) and the "
-                       "leapfrog then grows at any time step; use --star galerkin");
+    const solvers::MaxwellSystem system = cavity_system(
+        o, mesh, G, ": M⁻¹S can then have negative eigenvalues (imaginary frequencies) and the leapfrog then grows "
+                    "at any time step");
     const solvers::StabilityBound bound = solvers::stability_bound(system);
     bounds.push_back({{"level", level},
                       {"mesh", mesh.source},
@@ -162,7 +150,7 @@ int run_pulse(const Options& o) {
       row.problem = "pulse";
       row.mesh = mesh.source;
       // One curve over the time steps in the plot: the same name for every Δt.
-      row.solver = star == solvers::MaxwellStar::diagonal ? "leapfrog" : "leapfrog-galerkin";
+      row.solver = system.diagonal_mass() ? "leapfrog" : "leapfrog-galerkin";
       row.level = level;
       row.h = harmonic::longest_edge(K);
       row.vertices = K.num_vertices();

@@ -47,16 +47,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-// A mesh with its complex and geometry (the geometry refers to the complex:
-// never moved).
-struct Scene {
-  explicit Scene(const Mesh& mesh) : complex(mesh.complex()), geometry(complex) {}
-  Scene(const Scene&) = delete;
-  Scene& operator=(const Scene&) = delete;
-  int dimension() const { return complex.dimension(); }
-  SimplicialComplex complex;
-  Geometry geometry;
-};
+using dec::test::Scene;
 
 // The torus of examples.hpp with ring j turned by j/2 steps about the z axis
 // and split along the other diagonal: near-equilateral triangles, every

@@ -13,6 +13,8 @@
 #include <dec/geometry.hpp>
 #include <dec/solvers/maxwell.hpp>
 
+#include "test_support.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
@@ -32,13 +34,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-struct Scene {
-  explicit Scene(const Mesh& mesh) : complex(mesh.complex()), geometry(complex) {}
-  Scene(const Scene&) = delete;
-  Scene& operator=(const Scene&) = delete;
-  SimplicialComplex complex;
-  Geometry geometry;
-};
+using dec::test::Scene;
 
 // The `count` smallest Yee eigenvalues of the unit cavity with `cells`
 // cells per side: (m, n, p) ≥ 0, at most one zero in 3D (two polarisations

@@ -3,6 +3,7 @@
 
 #include <dec/complex.hpp>
 #include <dec/error.hpp>
+#include <dec/geometry.hpp>
 #include <dec/mesh.hpp>
 
 #include "file_support.hpp"
@@ -20,6 +21,17 @@
 #include <vector>
 
 namespace dec::test {
+
+/// A mesh with its complex and geometry (the geometry refers to the
+/// complex: never moved or copied).
+struct Scene {
+  explicit Scene(const Mesh& mesh) : complex(mesh.complex()), geometry(complex) {}
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  int dimension() const { return complex.dimension(); }
+  SimplicialComplex complex;
+  Geometry geometry;
+};
 
 /// Runs `f`, expects an InputError whose message contains every fragment.
 inline void expect_input_error(const std::function<void()>& f, const std::vector<std::string>& fragments) {
