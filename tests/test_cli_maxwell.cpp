@@ -187,6 +187,16 @@ TEST(CliMaxwellPulse, ACurrentSourceExcitesTheSameFrequencies) {
                         {"--steps 64", "current source"});
 }
 
+// μ scales ⋆2(1/μ), so λ_max by 1/μ and the bound by √μ.
+TEST(CliMaxwellPulse, PermeabilityEntersTheStabilityBound) {
+  const json vacuum = run_quiet_json({"maxwell", "pulse", "--n", "3", "--steps", "2000", "--json", "--quiet"});
+  const json mu4 = run_quiet_json({"maxwell", "pulse", "--n", "3", "--steps", "2000", "--permeability", "4", "--json",
+                                   "--quiet"});
+  expect_all_checks_passed(mu4);
+  const double dt1 = at(vacuum, "/stability/0/dt_max").get<double>(), dt4 = at(mu4, "/stability/0/dt_max").get<double>();
+  EXPECT_NEAR(dt4, 2 * dt1, 1e-9 * dt1);
+}
+
 TEST(CliMaxwellPulse, TwoThreadsGiveTheSameRun) {
   const std::vector<std::string> args{"maxwell", "pulse", "--n", "3", "--steps", "5000", "--json", "--quiet"};
   std::vector<std::string> threaded = args;
