@@ -181,6 +181,24 @@ std::string marker(int shape, double x, double y) {
 
 bool drawable(double v) { return std::isfinite(v) && v > 0; }
 
+// The start of a standalone SVG document: the header, the title element,
+// a white background and the title line, centred on the image and smaller
+// when a bold sans-serif line of it (about 0.6 em a character) would not fit.
+void open_svg(std::ostringstream& svg, int width, int height, const std::string& title) {
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"sans-serif\">\n";
+  if (title.empty()) {
+    svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    return;
+  }
+  svg << "<title>" << xml_escape(title) << "</title>\n";
+  svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+  const double fit = (width - 16) / (0.6 * static_cast<double>(utf8_length(title)));
+  svg << "<text x=\"" << px(width / 2.0) << "\" y=\"26\" text-anchor=\"middle\" font-size=\""
+      << px(std::max(9.0, std::min(title_size, fit))) << "\" font-weight=\"bold\">" << xml_escape(title)
+      << "</text>\n";
+}
 }  // namespace
 
 std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions& options) {
@@ -231,20 +249,7 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
   const Frame frame{78, options.title.empty() ? 16.0 : 40.0, width - 16 - legend_width, height - 62};
 
   std::ostringstream svg = classic_stream();
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << options.width << "\" height=\""
-      << options.height << "\" viewBox=\"0 0 " << options.width << " " << options.height
-      << "\" font-family=\"sans-serif\">\n";
-  if (!options.title.empty()) svg << "<title>" << xml_escape(options.title) << "</title>\n";
-  svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  if (!options.title.empty()) {
-    // Centred on the image, and smaller when a bold sans-serif line of it
-    // (about 0.6 em a character) would not fit.
-    const double fit = (width - 16) / (0.6 * static_cast<double>(options.title.size()));
-    svg << "<text x=\"" << px(width / 2.0) << "\" y=\"26\" text-anchor=\"middle\" font-size=\""
-        << px(std::max(9.0, std::min(title_size, fit))) << "\" font-weight=\"bold\">" << xml_escape(options.title)
-        << "</text>\n";
-  }
+  open_svg(svg, options.width, options.height, options.title);
   svg << "<text x=\"" << px(frame.left + frame.width() / 2) << "\" y=\"" << px(frame.bottom + 40)
       << "\" text-anchor=\"middle\" font-size=\"" << px(label_size) << "\">" << xml_escape(options.x_label)
       << "</text>\n";
@@ -771,18 +776,7 @@ std::string heatmap_svg(const HeatMap& map, const HeatMapOptions& options) {
                     snap(left + (area_width + map_width) / 2), snap(top + (area_height + map_height) / 2)};
 
   std::ostringstream svg = classic_stream();
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << options.width << "\" height=\""
-      << options.height << "\" viewBox=\"0 0 " << options.width << " " << options.height
-      << "\" font-family=\"sans-serif\">\n";
-  if (!options.title.empty()) svg << "<title>" << xml_escape(options.title) << "</title>\n";
-  svg << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  if (!options.title.empty()) {
-    const double fit = (width - 16) / (0.6 * static_cast<double>(utf8_length(options.title)));
-    svg << "<text x=\"" << px(width / 2.0) << "\" y=\"26\" text-anchor=\"middle\" font-size=\""
-        << px(std::max(9.0, std::min(title_size, fit))) << "\" font-weight=\"bold\">" << xml_escape(options.title)
-        << "</text>\n";
-  }
+  open_svg(svg, options.width, options.height, options.title);
 
   // --- The cells: one <rect> per run of equal level along a row, edges
   // computed from the grid lines so that neighbours meet without a gap;
