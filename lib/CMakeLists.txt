@@ -14,6 +14,8 @@ add_library(dec
   src/homotopy.cpp
   src/geometry.cpp
   src/whitney.cpp
+  src/intrinsic.cpp
+  src/inner_product.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp
   src/io/merge.cpp

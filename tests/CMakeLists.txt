@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Real public meshes (scans, CAD parts) that the corpus tests run over when
+# the folder exists; they are not shipped with the project.
+set(DEC_REAL_MESHES "${PROJECT_SOURCE_DIR}/../shared/meshes/real" CACHE PATH
+    "Folder of real surface meshes (.obj) for the corpus tests; skipped when absent")
+
 # dec_add_test(NAME SOURCES... [LABELS l...] [LINK targets...])
 # Every suite is labelled; the default test command runs all but "slow".
 # LINK adds libraries beyond dec::dec (a component's suite links it).
@@ -8,7 +13,8 @@ function(dec_add_test name)
   cmake_parse_arguments(T "" "" "LABELS;LINK" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE dec::dec ${T_LINK} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE DEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE DEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             DEC_REAL_MESHES="${DEC_REAL_MESHES}")
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
@@ -25,6 +31,7 @@ dec_add_test(test_refine test_refine.cpp)
 dec_add_test(test_de_rham test_de_rham.cpp)
 dec_add_test(test_homotopy test_homotopy.cpp)
 dec_add_test(test_whitney test_whitney.cpp)
+dec_add_test(test_intrinsic test_intrinsic.cpp)
 dec_add_test(test_geometry test_geometry.cpp)
 dec_add_test(test_merge test_merge.cpp)
 dec_add_test(test_surface_io test_surface_io.cpp)

@@ -1,0 +1,110 @@
+#pragma once
+/// @file inner_product.hpp
+/// The inner product a job computes with, chosen once per mesh so that it
+/// is positive definite on every mesh users bring (docs/inner-products.md).
+///
+/// On k-cochains the library offers two inner products ⟨α, β⟩ = αᵀ W_k β:
+/// - the diagonal circumcentric Hodge star W_k = ⋆_k (DEC paper §4–§5),
+///   an inner product only where every entry is positive — it is not on
+///   obtuse, non-Delaunay meshes, which is most of what users bring;
+/// - the Whitney (Galerkin) mass matrix W_k = M_k, always symmetric
+///   positive definite, sparse but not diagonal.
+/// On a triangle surface there is a third way: compute on the surface's
+/// intrinsic Delaunay triangulation (intrinsic.hpp), the same surface
+/// triangulated so that its interior cotan weights are nonnegative and its
+/// interior vertices' dual areas positive, and keep the diagonal stars.
+///
+/// `InnerProduct::automatic` decides per mesh, in this order:
+/// 1. the diagonal stars of the input, when every degree the job needs has
+///    only positive entries;
+/// 2. on a triangle surface, the intrinsic Delaunay triangulation, with the
+///    diagonal star in each needed degree where it is positive there and
+///    the Whitney mass where it is not (boundary edges opposite an obtuse
+///    angle, refused flips);
+/// 3. otherwise, per needed degree, the diagonal star where positive and the
+///    Whitney mass where not.
+/// The choice made is reported (`Discretization::summary()`), never hidden.
+
+#include <dec/complex.hpp>
+#include <dec/geometry.hpp>
+#include <dec/intrinsic.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dec {
+
+enum class InnerProduct {
+  automatic,  ///< the first of diagonal, intrinsic, galerkin that is positive (file comment)
+  diagonal,   ///< the circumcentric diagonal star ⋆_k of the input
+  intrinsic,  ///< the diagonal star of the intrinsic Delaunay triangulation (surfaces only)
+  galerkin,   ///< the Whitney mass matrix M_k of the input
+};
+
+/// "automatic", "diagonal", "intrinsic", "galerkin".
+const char* to_string(InnerProduct kind);
+/// The inverse of to_string. @throws InputError listing the names.
+InnerProduct inner_product_from_name(const std::string& name);
+
+/// A complex with its metric and, per degree, the inner product to use: the
+/// input itself, or its intrinsic Delaunay triangulation.
+class Discretization {
+ public:
+  /// @param[in] input    the mesh's complex (copied: the discretization does not refer to it)
+  /// @param[in] kind     the inner product asked for
+  /// @param[in] degrees  the degrees whose inner product the job needs positive definite
+  /// @throws InputError for InnerProduct::intrinsic on a complex that is not a
+  ///         triangle surface with positions, and whatever Geometry throws
+  ///         (a zero-area simplex, naming it).
+  Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> degrees);
+  Discretization(Discretization&&) noexcept;
+  ~Discretization();
+  Discretization(const Discretization&) = delete;
+  Discretization& operator=(const Discretization&) = delete;
+
+  /// The complex to compute on: the input's, or the intrinsic triangulation
+  /// (the same vertices, numbering and positions; other edges).
+  const SimplicialComplex& complex() const;
+  const Geometry& geometry() const;
+  /// The intrinsic triangulation in use, or null.
+  const IntrinsicTriangulation* intrinsic() const { return intrinsic_.get(); }
+  /// The kind asked for.
+  InnerProduct requested() const { return requested_; }
+  /// Whether degree k uses the Whitney mass (else the diagonal star of
+  /// `geometry()`). Degrees outside the `degrees` given use the diagonal star.
+  bool galerkin(int k) const;
+  /// W_k: ⋆_k as a diagonal matrix, or M_k.
+  SparseMatrix mass_matrix(int k) const;
+  /// An input k-cochain on `complex()` (identity unless intrinsic; then
+  /// IntrinsicTriangulation::transfer).
+  Eigen::VectorXd transfer(int k, const Eigen::VectorXd& input_cochain) const;
+  /// One line, e.g. "intrinsic Delaunay (812 flips, 0 refused): ⋆0 diagonal,
+  /// ⋆1 diagonal; the input's diagonal stars have 1 zero or negative entry in ⋆0 and 269 in ⋆1".
+  std::string summary() const;
+  /// "diagonal", "intrinsic", "galerkin" or e.g. "intrinsic+galerkin(1)":
+  /// the short name of what is used.
+  std::string name() const;
+  /// Nonpositive entries of the input's diagonal star ⋆_k (the reason for
+  /// the choice), for the needed degrees.
+  Index input_nonpositive(int k) const;
+
+ private:
+  SimplicialComplex input_;
+  std::unique_ptr<Geometry> input_geometry_;
+  std::unique_ptr<IntrinsicTriangulation> intrinsic_;
+  InnerProduct requested_;
+  std::vector<int> degrees_;
+  std::vector<char> galerkin_;          // per degree 0..n
+  std::vector<Index> input_nonpositive_;  // per degree 0..n, −1 where not looked at
+};
+
+/// Entries of the diagonal star ⋆_k that are zero (Geometry::zero_star_entries)
+/// or negative, with the first such simplex.
+struct NonPositiveEntries {
+  Index count = 0;
+  Index example = -1;
+};
+NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k);
+
+}  // namespace dec

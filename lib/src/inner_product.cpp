@@ -1,0 +1,143 @@
+// The inner product chosen per mesh (inner_product.hpp).
+
+#include <dec/inner_product.hpp>
+
+#include <dec/error.hpp>
+#include <dec/whitney.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace dec {
+
+const char* to_string(InnerProduct kind) {
+  switch (kind) {
+    case InnerProduct::automatic: return "automatic";
+    case InnerProduct::diagonal: return "diagonal";
+    case InnerProduct::intrinsic: return "intrinsic";
+    case InnerProduct::galerkin: return "galerkin";
+  }
+  return "?";
+}
+
+InnerProduct inner_product_from_name(const std::string& name) {
+  for (InnerProduct k : {InnerProduct::automatic, InnerProduct::diagonal, InnerProduct::intrinsic, InnerProduct::galerkin})
+    if (name == to_string(k)) return k;
+  throw InputError("unknown inner product \"" + name + "\" (inner products: automatic, diagonal, intrinsic, galerkin)");
+}
+
+NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k) {
+  const Eigen::VectorXd& star = geometry.hodge_star(k);
+  const Eigen::VectorXi zero = geometry.zero_star_entries(k);
+  NonPositiveEntries found;
+  found.count = zero.size();
+  if (zero.size()) found.example = zero[0];
+  for (Index i = 0; i < star.size(); ++i) {
+    if (!(star[i] < 0)) continue;
+    // Entries classified zero may be slightly negative: count them once.
+    if (std::binary_search(zero.data(), zero.data() + zero.size(), i)) continue;
+    ++found.count;
+    if (found.example < 0 || i < found.example) found.example = i;
+  }
+  return found;
+}
+
+Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> degrees)
+    : input_(input), requested_(kind), degrees_(std::move(degrees)) {
+  const int n = input_.dimension();
+  for (int k : degrees_)
+    if (k < 0 || k > n)
+      throw InputError("Discretization: degree " + std::to_string(k) + " is outside 0.." + std::to_string(n));
+  galerkin_.assign(static_cast<std::size_t>(n + 1), 0);
+  input_nonpositive_.assign(static_cast<std::size_t>(n + 1), -1);
+  const bool surface = n == 2 && input_.has_positions();
+  if (kind == InnerProduct::intrinsic && !surface)
+    throw InputError("the intrinsic Delaunay inner product needs a triangle surface with positions, not a " +
+                     std::to_string(n) + "-complex" + (input_.has_positions() ? "" : " without positions") +
+                     " (use automatic, diagonal or galerkin)");
+  input_geometry_ = std::make_unique<Geometry>(input_);
+  if (kind == InnerProduct::galerkin) {
+    for (int k : degrees_) galerkin_[k] = 1;
+    return;
+  }
+  if (kind == InnerProduct::diagonal) return;
+  bool positive = kind == InnerProduct::automatic;
+  if (kind == InnerProduct::automatic)
+    for (int k : degrees_) {
+      input_nonpositive_[k] = nonpositive_star_entries(*input_geometry_, k).count;
+      positive = positive && input_nonpositive_[k] == 0;
+    }
+  if (positive) return;  // the input's diagonal stars will do
+  if (surface) intrinsic_ = std::make_unique<IntrinsicTriangulation>(input_);
+  for (int k : degrees_)
+    galerkin_[k] = nonpositive_star_entries(geometry(), k).count > 0 && kind == InnerProduct::automatic;
+}
+
+Discretization::Discretization(Discretization&&) noexcept = default;
+Discretization::~Discretization() = default;
+
+const SimplicialComplex& Discretization::complex() const { return intrinsic_ ? intrinsic_->complex() : input_; }
+const Geometry& Discretization::geometry() const { return intrinsic_ ? intrinsic_->geometry() : *input_geometry_; }
+
+bool Discretization::galerkin(int k) const {
+  return k >= 0 && k < static_cast<int>(galerkin_.size()) && galerkin_[static_cast<std::size_t>(k)];
+}
+
+SparseMatrix Discretization::mass_matrix(int k) const {
+  if (galerkin(k)) return whitney_mass_matrix(geometry(), k);
+  return geometry().hodge_star_matrix(k);
+}
+
+Eigen::VectorXd Discretization::transfer(int k, const Eigen::VectorXd& input_cochain) const {
+  if (intrinsic_) return intrinsic_->transfer(k, input_cochain);
+  if (k < 0 || k > input_.dimension() || input_cochain.size() != input_.num_simplices(k)) {
+    std::ostringstream message;
+    message << "Discretization::transfer: a " << k << "-cochain needs " << (k >= 0 && k <= input_.dimension() ? input_.num_simplices(k) : 0)
+            << " values, not " << input_cochain.size();
+    throw InputError(message.str());
+  }
+  return input_cochain;
+}
+
+Index Discretization::input_nonpositive(int k) const {
+  return k >= 0 && k < static_cast<int>(input_nonpositive_.size()) ? input_nonpositive_[static_cast<std::size_t>(k)] : -1;
+}
+
+std::string Discretization::name() const {
+  std::ostringstream out;
+  out << (intrinsic_ ? "intrinsic" : "diagonal");
+  std::vector<int> mass;
+  for (int k : degrees_)
+    if (galerkin(k)) mass.push_back(k);
+  if (!mass.empty()) {
+    if (!intrinsic_ && mass.size() == degrees_.size()) return "galerkin";
+    out << "+galerkin(";
+    for (std::size_t i = 0; i < mass.size(); ++i) out << (i ? "," : "") << mass[i];
+    out << ")";
+  }
+  return out.str();
+}
+
+std::string Discretization::summary() const {
+  std::ostringstream out;
+  if (intrinsic_) {
+    const IntrinsicDelaunayReport& r = intrinsic_->report();
+    out << "intrinsic Delaunay triangulation (" << r.flips << " flips, " << r.refused_flips << " refused as not simplicial)";
+  } else {
+    out << "the input's circumcentric dual";
+  }
+  out << ":";
+  for (std::size_t i = 0; i < degrees_.size(); ++i) {
+    const int k = degrees_[i];
+    out << (i ? "," : "") << " W" << k << " = " << (galerkin(k) ? "Whitney mass M" : "diagonal star ⋆") << k;
+  }
+  bool any = false;
+  for (int k : degrees_)
+    if (input_nonpositive(k) > 0) {
+      out << (any ? ", " : "; the input's diagonal stars have ") << input_nonpositive(k) << " zero or negative entries in ⋆" << k;
+      any = true;
+    }
+  return out.str();
+}
+
+}  // namespace dec
