@@ -10,6 +10,7 @@
 
 #include "test_support.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -265,6 +266,65 @@ TEST(IntrinsicDelaunay, EverySurfaceBecomesDelaunayWithItsMetricAndCochainsKept)
                 file.c_str(), r.input_non_delaunay, static_cast<int>(K.num_simplices(1)), r.flips, r.refused_flips,
                 r.boundary_splits, r.negative_boundary_edges, static_cast<int>(nonpositive_vertices), r.seconds);
   }
+}
+
+}  // namespace
+}  // namespace dec
+
+namespace dec {
+namespace {
+
+// The inner product chosen per mesh (inner_product.hpp).
+TEST(Discretization, KeepsTheInputsDiagonalStarsWhereTheyArePositive) {
+  const SimplicialComplex K = io::read_mesh(std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj").complex();
+  const Discretization D(K, InnerProduct::automatic, {0, 1});
+  EXPECT_EQ(D.intrinsic(), nullptr);
+  EXPECT_FALSE(D.galerkin(0));
+  EXPECT_FALSE(D.galerkin(1));
+  EXPECT_EQ(D.name(), "diagonal");
+  EXPECT_EQ(D.complex().num_simplices(1), K.num_simplices(1));
+}
+
+TEST(Discretization, ZeroWeightsOfCocircularQuadsAreFineInAStiffnessButNotInAMass) {
+  // The torus grid's isosceles trapezoids are cocircular: their diagonals
+  // have ⋆1 = 0 whichever diagonal is used.
+  const SimplicialComplex K = io::read_mesh(std::string(DEC_SOURCE_DIR) + "/meshes/torus.ply").complex();
+  const Discretization stiffness(K, InnerProduct::automatic, {0}, {1});
+  EXPECT_EQ(stiffness.intrinsic(), nullptr);
+  EXPECT_EQ(stiffness.name(), "diagonal");
+  const Discretization mass(K, InnerProduct::automatic, {1});
+  EXPECT_GT(mass.input_failures(1), 0);
+  EXPECT_TRUE(mass.galerkin(1));
+  const Eigen::SimplicialLLT<SparseMatrix> llt(mass.mass_matrix(1));
+  EXPECT_EQ(llt.info(), Eigen::Success);
+}
+
+TEST(Discretization, UsesTheIntrinsicDelaunayTriangulationOnARealScan) {
+  const std::string file = std::string(DEC_REAL_MESHES) + "/alligator.obj";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not here: not applicable";
+  const SimplicialComplex K = io::read_mesh(file).complex();
+  const Discretization D(K, InnerProduct::automatic, {0, 1});
+  ASSERT_NE(D.intrinsic(), nullptr);
+  EXPECT_GT(D.input_failures(1), 0);  // the input's obtuse boundary triangles
+  EXPECT_FALSE(D.galerkin(0));
+  EXPECT_FALSE(D.galerkin(1));
+  EXPECT_GT(D.geometry().hodge_star(0).minCoeff(), 0);
+  EXPECT_GT(D.geometry().hodge_star(1).minCoeff(), 0);
+  EXPECT_NE(D.summary().find("intrinsic Delaunay"), std::string::npos);
+  // A 1-cochain moves with the triangulation's transfer.
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(K.num_simplices(1));
+  EXPECT_EQ(D.transfer(1, ones), D.intrinsic()->transfer(1, ones));
+}
+
+TEST(Discretization, FallsBackToTheWhitneyMassOnTetrahedraWithNegativeStars) {
+  const SimplicialComplex K = io::read_mesh(std::string(DEC_SOURCE_DIR) + "/meshes/ball.mesh").complex();
+  const Discretization D(K, InnerProduct::automatic, {1});
+  EXPECT_EQ(D.intrinsic(), nullptr);
+  ASSERT_GT(D.input_failures(1), 0);
+  EXPECT_TRUE(D.galerkin(1));
+  EXPECT_EQ(D.name(), "galerkin");
+  test::expect_input_error([&] { Discretization(K, InnerProduct::intrinsic, {1}); }, {"triangle surface"});
+  test::expect_input_error([] { inner_product_from_name("voronoi"); }, {"automatic, diagonal, intrinsic, galerkin"});
 }
 
 }  // namespace

@@ -26,12 +26,14 @@ InnerProduct inner_product_from_name(const std::string& name) {
   throw InputError("unknown inner product \"" + name + "\" (inner products: automatic, diagonal, intrinsic, galerkin)");
 }
 
-NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k) {
+NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k, bool zero_allowed) {
   const Eigen::VectorXd& star = geometry.hodge_star(k);
   const Eigen::VectorXi zero = geometry.zero_star_entries(k);
   NonPositiveEntries found;
-  found.count = zero.size();
-  if (zero.size()) found.example = zero[0];
+  if (!zero_allowed) {
+    found.count = zero.size();
+    if (zero.size()) found.example = zero[0];
+  }
   for (Index i = 0; i < star.size(); ++i) {
     if (!(star[i] < 0)) continue;
     // Entries classified zero may be slightly negative: count them once.
@@ -42,35 +44,45 @@ NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k) {
   return found;
 }
 
-Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> degrees)
-    : input_(input), requested_(kind), degrees_(std::move(degrees)) {
+Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> definite,
+                               std::vector<int> semidefinite)
+    : input_(input), requested_(kind) {
   const int n = input_.dimension();
-  for (int k : degrees_)
-    if (k < 0 || k > n)
-      throw InputError("Discretization: degree " + std::to_string(k) + " is outside 0.." + std::to_string(n));
+  definite_.assign(static_cast<std::size_t>(n + 1), 0);
+  for (const std::vector<int>* list : {&definite, &semidefinite})
+    for (int k : *list) {
+      if (k < 0 || k > n)
+        throw InputError("Discretization: degree " + std::to_string(k) + " is outside 0.." + std::to_string(n));
+      if (std::find(degrees_.begin(), degrees_.end(), k) != degrees_.end()) continue;
+      degrees_.push_back(k);
+      definite_[static_cast<std::size_t>(k)] = list == &definite;
+    }
   galerkin_.assign(static_cast<std::size_t>(n + 1), 0);
-  input_nonpositive_.assign(static_cast<std::size_t>(n + 1), -1);
+  input_failures_.assign(static_cast<std::size_t>(n + 1), -1);
   const bool surface = n == 2 && input_.has_positions();
   if (kind == InnerProduct::intrinsic && !surface)
     throw InputError("the intrinsic Delaunay inner product needs a triangle surface with positions, not a " +
                      std::to_string(n) + "-complex" + (input_.has_positions() ? "" : " without positions") +
                      " (use automatic, diagonal or galerkin)");
   input_geometry_ = std::make_unique<Geometry>(input_);
+  auto failures = [&](const Geometry& G, int k) {
+    return nonpositive_star_entries(G, k, !definite_[static_cast<std::size_t>(k)]).count;
+  };
   if (kind == InnerProduct::galerkin) {
-    for (int k : degrees_) galerkin_[k] = 1;
+    for (int k : degrees_) galerkin_[static_cast<std::size_t>(k)] = 1;
     return;
   }
   if (kind == InnerProduct::diagonal) return;
-  bool positive = kind == InnerProduct::automatic;
+  bool fine = kind == InnerProduct::automatic;
   if (kind == InnerProduct::automatic)
     for (int k : degrees_) {
-      input_nonpositive_[k] = nonpositive_star_entries(*input_geometry_, k).count;
-      positive = positive && input_nonpositive_[k] == 0;
+      input_failures_[static_cast<std::size_t>(k)] = failures(*input_geometry_, k);
+      fine = fine && input_failures_[static_cast<std::size_t>(k)] == 0;
     }
-  if (positive) return;  // the input's diagonal stars will do
+  if (fine) return;  // the input's diagonal stars will do
   if (surface) intrinsic_ = std::make_unique<IntrinsicTriangulation>(input_);
-  for (int k : degrees_)
-    galerkin_[k] = nonpositive_star_entries(geometry(), k).count > 0 && kind == InnerProduct::automatic;
+  if (kind == InnerProduct::automatic)
+    for (int k : degrees_) galerkin_[static_cast<std::size_t>(k)] = failures(geometry(), k) > 0;
 }
 
 Discretization::Discretization(Discretization&&) noexcept = default;
@@ -99,8 +111,8 @@ Eigen::VectorXd Discretization::transfer(int k, const Eigen::VectorXd& input_coc
   return input_cochain;
 }
 
-Index Discretization::input_nonpositive(int k) const {
-  return k >= 0 && k < static_cast<int>(input_nonpositive_.size()) ? input_nonpositive_[static_cast<std::size_t>(k)] : -1;
+Index Discretization::input_failures(int k) const {
+  return k >= 0 && k < static_cast<int>(input_failures_.size()) ? input_failures_[static_cast<std::size_t>(k)] : -1;
 }
 
 std::string Discretization::name() const {
@@ -122,7 +134,8 @@ std::string Discretization::summary() const {
   std::ostringstream out;
   if (intrinsic_) {
     const IntrinsicDelaunayReport& r = intrinsic_->report();
-    out << "intrinsic Delaunay triangulation (" << r.flips << " flips, " << r.refused_flips << " refused as not simplicial)";
+    out << "intrinsic Delaunay triangulation (" << r.flips << " flips, " << r.refused_flips
+        << " refused as not simplicial, " << r.boundary_splits << " boundary splits)";
   } else {
     out << "the input's circumcentric dual";
   }
@@ -133,8 +146,9 @@ std::string Discretization::summary() const {
   }
   bool any = false;
   for (int k : degrees_)
-    if (input_nonpositive(k) > 0) {
-      out << (any ? ", " : "; the input's diagonal stars have ") << input_nonpositive(k) << " zero or negative entries in ⋆" << k;
+    if (input_failures(k) > 0) {
+      out << (any ? ", " : "; the input's diagonal stars fail in ") << input_failures(k) << " entries of ⋆" << k
+          << (definite_[static_cast<std::size_t>(k)] ? " (zero or negative)" : " (negative)");
       any = true;
     }
   return out.str();

@@ -14,15 +14,20 @@
 /// triangulated so that its interior cotan weights are nonnegative and its
 /// interior vertices' dual areas positive, and keep the diagonal stars.
 ///
+/// A job says which degrees it needs and how: a *definite* degree is used
+/// as a mass (inverted, or the metric of an eigenproblem), so W_k must be
+/// positive definite; a *semidefinite* degree only enters a stiffness
+/// d_{k−1}ᵀ W_k d_{k−1}, for which W_k ≥ 0 will do (a zero cotan weight on
+/// the diagonal of a cocircular quad is harmless there).
+///
 /// `InnerProduct::automatic` decides per mesh, in this order:
-/// 1. the diagonal stars of the input, when every degree the job needs has
-///    only positive entries;
+/// 1. the diagonal stars of the input, when they meet every requirement;
 /// 2. on a triangle surface, the intrinsic Delaunay triangulation, with the
-///    diagonal star in each needed degree where it is positive there and
-///    the Whitney mass where it is not (boundary edges opposite an obtuse
-///    angle, refused flips);
-/// 3. otherwise, per needed degree, the diagonal star where positive and the
-///    Whitney mass where not.
+///    diagonal star in each degree where it meets its requirement there and
+///    the Whitney mass where it does not (cocircular zeros in a definite
+///    degree, refused flips);
+/// 3. otherwise, per degree, the diagonal star where it meets its
+///    requirement and the Whitney mass where not.
 /// The choice made is reported (`Discretization::summary()`), never hidden.
 
 #include <dec/complex.hpp>
@@ -51,13 +56,15 @@ InnerProduct inner_product_from_name(const std::string& name);
 /// input itself, or its intrinsic Delaunay triangulation.
 class Discretization {
  public:
-  /// @param[in] input    the mesh's complex (copied: the discretization does not refer to it)
-  /// @param[in] kind     the inner product asked for
-  /// @param[in] degrees  the degrees whose inner product the job needs positive definite
+  /// @param[in] input         the mesh's complex (copied: the discretization does not refer to it)
+  /// @param[in] kind          the inner product asked for
+  /// @param[in] definite      degrees whose W_k must be positive definite
+  /// @param[in] semidefinite  degrees whose W_k need only be ≥ 0 (stiffness only)
   /// @throws InputError for InnerProduct::intrinsic on a complex that is not a
   ///         triangle surface with positions, and whatever Geometry throws
   ///         (a zero-area simplex, naming it).
-  Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> degrees);
+  Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> definite,
+                 std::vector<int> semidefinite = {});
   Discretization(Discretization&&) noexcept;
   ~Discretization();
   Discretization(const Discretization&) = delete;
@@ -79,32 +86,35 @@ class Discretization {
   /// An input k-cochain on `complex()` (identity unless intrinsic; then
   /// IntrinsicTriangulation::transfer).
   Eigen::VectorXd transfer(int k, const Eigen::VectorXd& input_cochain) const;
-  /// One line, e.g. "intrinsic Delaunay (812 flips, 0 refused): ⋆0 diagonal,
-  /// ⋆1 diagonal; the input's diagonal stars have 1 zero or negative entry in ⋆0 and 269 in ⋆1".
+  /// One line, e.g. "intrinsic Delaunay triangulation (812 flips, 0 refused,
+  /// 5 boundary splits): W0 = diagonal star ⋆0, W1 = diagonal star ⋆1; the
+  /// input's diagonal stars fail in 1 entry of ⋆0, 269 of ⋆1".
   std::string summary() const;
   /// "diagonal", "intrinsic", "galerkin" or e.g. "intrinsic+galerkin(1)":
   /// the short name of what is used.
   std::string name() const;
-  /// Nonpositive entries of the input's diagonal star ⋆_k (the reason for
-  /// the choice), for the needed degrees.
-  Index input_nonpositive(int k) const;
+  /// Entries of the input's diagonal star ⋆_k that fail degree k's
+  /// requirement (the reason for the choice); −1 where not looked at.
+  Index input_failures(int k) const;
 
  private:
   SimplicialComplex input_;
   std::unique_ptr<Geometry> input_geometry_;
   std::unique_ptr<IntrinsicTriangulation> intrinsic_;
   InnerProduct requested_;
-  std::vector<int> degrees_;
+  std::vector<int> degrees_;            // definite, then semidefinite
+  std::vector<char> definite_;          // per degree 0..n
   std::vector<char> galerkin_;          // per degree 0..n
-  std::vector<Index> input_nonpositive_;  // per degree 0..n, −1 where not looked at
+  std::vector<Index> input_failures_;   // per degree 0..n, −1 where not looked at
 };
 
 /// Entries of the diagonal star ⋆_k that are zero (Geometry::zero_star_entries)
-/// or negative, with the first such simplex.
+/// or negative — or, with `zero_allowed`, negative only — with the first such
+/// simplex.
 struct NonPositiveEntries {
   Index count = 0;
   Index example = -1;
 };
-NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k);
+NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k, bool zero_allowed = false);
 
 }  // namespace dec
