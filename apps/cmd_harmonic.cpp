@@ -46,8 +46,11 @@ Run add_harmonic(CLI::App& app) {
                     "Solvers, comma separated: automatic, cholmod, umfpack, cg, cg-ic, ldlt, spqr, or all "
                     "(one curve each in the plot)")
         ->delimiter(',');
-    sub->add_option("--star", o->star, "diagonal (circumcentric) or galerkin (Whitney mass matrices)")
-        ->check(CLI::IsMember({"diagonal", "galerkin"}));
+    harmonic::add_star_option(sub, o->star,
+                    {InnerProduct::automatic, InnerProduct::diagonal, InnerProduct::intrinsic, InnerProduct::galerkin},
+                    "Inner product: automatic (default: the first positive of diagonal, intrinsic, galerkin), "
+                    "diagonal (circumcentric stars), intrinsic (the intrinsic Delaunay triangulation of a surface), "
+                    "galerkin (Whitney mass matrices); docs/inner-products.md");
     sub->add_option("--csv", o->csv, "Write one CSV row per run to this file");
     sub->add_option("--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
     sub->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
@@ -76,7 +79,8 @@ Run add_harmonic(CLI::App& app) {
       sub->add_option("--dirichlet", o->dirichlet,
                       "PART=VALUE, repeatable: PART is xmin..zmax, boundary, label:N or name:NAME (the last "
                       "part listed wins where parts meet)");
-    if (name == "spectrum") sub->add_option("--modes", o->modes, "Eigenvalues to compute")->check(CLI::Range(1, 400));
+    if (name == "spectrum") sub->add_option("--modes", o->modes, "Eigenvalues to compute, the b0 zero ones (one per component) "
+                                                                   "included (default 16, or b0 + 15)")->check(CLI::Range(1, 400));
     if (name == "hodge") sub->add_option("--degree", o->degree, "Degree of the decomposed form")->check(CLI::Range(0, 3));
   }
   return [cmd, o] {

@@ -44,8 +44,9 @@ Run add_maxwell(CLI::App& app) {
     sub->add_option("--domain", o->domain, "Built-in mesh: cube (unit cube) or square (unit square, E in the plane)")
         ->check(CLI::IsMember({"cube", "square"}));
     sub->add_option("--split", b.split, "Built-in cube: kuhn or ex42")->check(CLI::IsMember({"kuhn", "ex42"}));
-    sub->add_option("--star", b.star, "diagonal (circumcentric, condensed) or galerkin (Whitney/Nedelec mass matrices)")
-        ->check(CLI::IsMember({"diagonal", "galerkin"}));
+    harmonic::add_star_option(sub, b.star, {InnerProduct::automatic, InnerProduct::diagonal, InnerProduct::galerkin},
+                              "automatic (default: diagonal unless a star1 or star2 entry is negative, then galerkin), "
+                              "diagonal (circumcentric, condensed) or galerkin (Whitney/Nedelec mass matrices)");
     sub->add_option("--modes", o->modes, "Resonances to compute (default 11 in 3D, 8 in 2D: complete multiplets)")
         ->check(CLI::Range(1, 400));
     sub->add_option("--material", o->material, "none, uniform, slab (eps below --slab-height of the last axis) or "

@@ -9,6 +9,7 @@
 #include "mesh_input.hpp"
 
 #include <dec/generators.hpp>
+#include <dec/inner_product.hpp>
 #include <dec/mesh.hpp>
 
 #include <limits>
@@ -24,7 +25,8 @@ struct Options {
   int n = 0;        // built-in box: cubes per side of the coarsest mesh (0 = default)
   std::string split = "kuhn";
   std::vector<std::string> solvers;  // method names, or "all"; empty = automatic
-  std::string star = "diagonal";     // diagonal (circumcentric ⋆) or galerkin (Whitney mass matrices)
+  // The inner product (inner_product.hpp): automatic picks a positive one per mesh.
+  InnerProduct star = InnerProduct::automatic;
   bool json = false, quiet = false;
   std::string csv, plot;
   // Mesh transformations, applied to every level (stiff and extreme cases).
@@ -40,7 +42,7 @@ struct Options {
   std::string coefficient = "none";    // none or layered
   double contrast = 1e6;
   // spectrum
-  int modes = 16;
+  int modes = 0;  // 0: 16, or b0 + 15 on a mesh of more components
   // hodge
   int degree = 1;
 };
@@ -49,6 +51,10 @@ struct Options {
 
 /// One mesh of the sequence: level 0 is the mesh as read or generated.
 Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level, const std::string& problem);
+/// "--star NAME" parsed straight into the kind (CLI11 transform); `allowed`
+/// lists the names a command takes.
+CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vector<InnerProduct>& allowed,
+                             const std::string& help);
 /// Longest edge of a complex (the h of the error tables).
 double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.

@@ -115,6 +115,13 @@ Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level, const std::s
   return mesh;
 }
 
+CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vector<InnerProduct>& allowed,
+                             const std::string& help) {
+  std::map<std::string, InnerProduct> names;
+  for (InnerProduct kind : allowed) names[to_string(kind)] = kind;
+  return app->add_option("--star", star, help)->transform(CLI::CheckedTransformer(names));
+}
+
 std::vector<std::string> solver_names(const Options& o, const std::vector<std::string>& all) {
   std::vector<std::string> names;
   for (const std::string& s : o.solvers) {

@@ -60,7 +60,7 @@ int run_hodge(const Options& o) {
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(o.input, o.json);
   const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file ? 0 : 2));
-  const solvers::StarKind star = solvers::star_kind_from_name(o.star);
+  const solvers::StarKind star = o.star == InnerProduct::galerkin ? solvers::StarKind::galerkin : solvers::StarKind::diagonal;
   const std::vector<std::string> names = solver_names(o, {"cg", "spqr"});
   for (const std::string& s : names)
     if (s != "automatic" && s != "cg" && s != "spqr")
@@ -227,14 +227,14 @@ int run_hodge(const Options& o) {
   write_outputs(o, "hodge", rows, "reconstruction error");
   if (o.json) {
     nlohmann::json doc{{"schema", schema},   {"command", "harmonic"}, {"problem", "hodge"},
-                       {"mesh", rows.front().mesh}, {"star", o.star}, {"degree", o.degree},
+                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"degree", o.degree},
                        {"runs", rows_json(rows)}, {"levels", levels_json}, {"checks", to_json(checks)},
                        {"passed", passed}};
     if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
     print_json(doc);
   } else {
     std::cout << "dec harmonic hodge: " << o.degree
-              << "-form of F = (-y + xz, x + y^2, z + xy) = exact + coexact + harmonic; star " << o.star << "\n";
+              << "-form of F = (-y + xz, x + y^2, z + xy) = exact + coexact + harmonic; star " << to_string(o.star) << "\n";
     print_rows(rows, "recon_err");
     for (const auto& l : levels_json) {
       std::cout << "  level " << l["level"].get<int>() << ", harmonic forms by degree (natural | dirichlet):";

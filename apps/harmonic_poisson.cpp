@@ -16,7 +16,11 @@
 // star ⋆1^κ (Geometry::weighted_hodge_star).
 //
 // --star galerkin replaces ⋆1 by the Whitney mass matrix M1 (then
-// d0ᵀ M1 d0 is the P1 stiffness) and ⋆0 f by M0 f.
+// d0ᵀ M1 d0 is the P1 stiffness) and ⋆0 f by M0 f; --star automatic (the
+// default) keeps the diagonal stars where they are positive, and on a
+// surface whose stars are not uses its intrinsic Delaunay triangulation
+// (inner_product.hpp). On a curved surface, where the manufactured solution
+// does not apply, the default problem is −∇²u = 1 with u = 0 on the boundary.
 
 #include "harmonic.hpp"
 #include "report.hpp"
@@ -24,6 +28,7 @@
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 #include <dec/solvers/dirichlet.hpp>
+#include <dec/inner_product.hpp>
 #include <dec/whitney.hpp>
 
 #include <algorithm>
@@ -312,8 +317,6 @@ int run_poisson(const Options& o, bool laplace) {
   const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file || laplace ? 0 : 3));
   const bool files = o.source != "manufactured" || o.boundary_data != "manufactured";
   if (files && levels > 1) throw InputError("--source/--boundary-data files hold values of the mesh as read: not with --refine");
-  if (o.star != "diagonal" && o.star != "galerkin") throw InputError("--star must be diagonal or galerkin");
-  const bool galerkin = o.star == "galerkin";
   const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "cg", "cg-ic", "ldlt", "spqr"});
   for (const std::string& s : names) solver_options(s);  // unknown names fail before any work
   const bool default_laplace = laplace && o.dirichlet.empty() && !from_file;
@@ -332,14 +335,30 @@ int run_poisson(const Options& o, bool laplace) {
   bool aligned = true;                // every mesh aligned with the layers (when layered)
   Progress progress(problem, levels * static_cast<int>(names.size()), !o.quiet);
   std::string solution;
+  nlohmann::json inner_products = nlohmann::json::array();
+  bool curved_run = false;
+  double max_principle_low = 0;  // min u / max u over the curved default's solves (−∇²u = 1, u = 0 on ∂)
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
     const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, problem);
-    const SimplicialComplex K = mesh.complex();
-    const int n = K.dimension();
+    const SimplicialComplex input = mesh.complex();
+    const int n = input.dimension();
     if (n < 1) throw InputError(mesh.source + ": a " + problem + " problem needs edges");
+    // The inner product (inner_product.hpp): ⋆0 is a mass, ⋆1 only a
+    // stiffness weight. K is the complex solved on: the input's, or its
+    // intrinsic Delaunay triangulation (the input's vertices first, then
+    // boundary split vertices), with the same positions.
+    const Discretization D(input, o.star, {0}, {1});
+    const SimplicialComplex& K = D.complex();
+    const Geometry& G = D.geometry();
+    const bool galerkin0 = D.galerkin(0), galerkin1 = D.galerkin(1);
     const Box box(K.positions());
-    const Geometry G(K);
+    // A curved surface has no manufactured solution here: by default it
+    // solves −∇²u = 1 with u = 0 on the boundary instead (no exact solution;
+    // the discrete maximum principle u ≥ 0 is checked).
+    const bool curved_default = !laplace && !files && box.axes.size() != static_cast<std::size_t>(n);
+    const std::string source = curved_default ? "one" : o.source, boundary_data = curved_default ? "zero" : o.boundary_data;
+    const bool value_files = source != "manufactured" || boundary_data != "manufactured";
 
     // Material: κ = 1 below the middle of the box in its last axis,
     // `contrast` above (layers aligned with the built-in boxes' planes).
@@ -356,61 +375,90 @@ int run_poisson(const Options& o, bool laplace) {
     }
     const SparseMatrix d0 = K.coboundary(0);
     SparseMatrix A;
-    if (galerkin) A = kappa ? SparseMatrix(d0.transpose() * whitney_mass_matrix(G, 1, *kappa) * d0) : p1_stiffness(G);
+    if (galerkin1) A = kappa ? SparseMatrix(d0.transpose() * whitney_mass_matrix(G, 1, *kappa) * d0) : p1_stiffness(G);
     else if (kappa) A = d0.transpose() * G.weighted_hodge_star(1, *kappa).asDiagonal() * d0;
     else A = G.weak_laplacian(0);
+    if (!galerkin0) {
+      const NonPositiveEntries bad = nonpositive_star_entries(G, 0);
+      if (bad.count > 0) {
+        std::ostringstream message;
+        message << mesh.source << ": the diagonal star ⋆0 (--star " << to_string(o.star) << ") has " << bad.count
+                << " zero or negative entries, e.g. " << G.hodge_star(0)[bad.example] << " at "
+                << K.describe(0, bad.example) << ", so ⋆0 f is no load of a mass: use --star automatic (or intrinsic, galerkin)";
+        throw InputError(message.str());
+      }
+    }
 
     // Boundary vertices, data, load, and the exact solution when known.
     std::vector<Index> constrained;
     Eigen::VectorXd g, b = Eigen::VectorXd::Zero(K.num_vertices());
     std::optional<Eigen::VectorXd> exact;
     if (!laplace) {
-      if (box.axes.size() != static_cast<std::size_t>(n) && !files)
+      if (box.axes.size() != static_cast<std::size_t>(n) && !value_files)
         throw InputError(mesh.source + ": the manufactured solution needs a flat mesh (a " + std::to_string(n) +
                          "-dimensional mesh spanning " + std::to_string(box.axes.size()) +
                          " axes is curved): give --source FILE and --boundary-data FILE");
-      if (n != 2 && n != 3 && !files) throw InputError(mesh.source + ": the manufactured solution is for 2D and 3D meshes");
+      if (n != 2 && n != 3 && !value_files) throw InputError(mesh.source + ": the manufactured solution is for 2D and 3D meshes");
       const auto& on_boundary = K.on_boundary(0);
       for (Index v = 0; v < K.num_vertices(); ++v)
         if (on_boundary[v]) constrained.push_back(v);
       if (constrained.empty())
         throw InputError(mesh.source + ": the mesh has no boundary, and poisson puts Dirichlet data u = g on every "
                                        "boundary vertex (a closed surface has none)");
+      // Every component needs a boundary vertex, or its problem is singular
+      // (and −∇²u = f has no solution there unless f has mean 0).
+      const Components parts = K.vertex_components();
+      std::vector<char> held(static_cast<std::size_t>(parts.count), 0);
+      for (Index v : constrained) held[static_cast<std::size_t>(parts.label[v])] = 1;
+      Index closed = 0, example = -1;
+      for (Index v = 0; v < K.num_vertices(); ++v)
+        if (!held[static_cast<std::size_t>(parts.label[v])] && example < 0) example = v;
+      for (char h : held) closed += !h;
+      if (closed > 0)
+        throw InputError(mesh.source + ": " + std::to_string(closed) + " of its " + std::to_string(parts.count) +
+                         " connected components have no boundary (e.g. the one of vertex " +
+                         std::to_string(input.input_vertex()[example] + mesh.index_base) +
+                         " of the file), where u = g on the boundary fixes nothing: poisson needs every component "
+                         "to have a boundary");
       const Manufactured m{box, n};
       Eigen::VectorXd f(K.num_vertices()), u(K.num_vertices());
-      if (o.source == "manufactured" || o.boundary_data == "manufactured")
+      if (source == "manufactured" || boundary_data == "manufactured")
         for (Index v = 0; v < K.num_vertices(); ++v) f[v] = m.f(K.positions(), v), u[v] = m.u(K.positions(), v);
       const auto per_vertex = [&](const std::string& spec, const std::string& what) {
         if (spec == "zero") return Eigen::VectorXd(Eigen::VectorXd::Zero(K.num_vertices()));
         if (spec == "one") return Eigen::VectorXd(Eigen::VectorXd::Ones(K.num_vertices()));
         const Eigen::VectorXd rowsv = read_values(spec, mesh, what);
-        Eigen::VectorXd out(K.num_vertices());
-        for (Index v = 0; v < K.num_vertices(); ++v) out[v] = rowsv[K.input_vertex()[v]];
-        return out;
+        Eigen::VectorXd out(input.num_vertices());
+        for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rowsv[input.input_vertex()[v]];
+        return D.transfer(0, out);  // split vertices interpolate
       };
-      if (o.source != "manufactured") f = per_vertex(o.source, "source");
-      if (o.boundary_data != "manufactured") u = per_vertex(o.boundary_data, "boundary data");
-      b = galerkin ? Eigen::VectorXd(whitney_mass_matrix(G, 0) * f) : Eigen::VectorXd(G.hodge_star(0).cwiseProduct(f));
+      if (source != "manufactured") f = per_vertex(source, "source");
+      if (boundary_data != "manufactured") u = per_vertex(boundary_data, "boundary data");
+      b = galerkin0 ? Eigen::VectorXd(whitney_mass_matrix(G, 0) * f) : Eigen::VectorXd(G.hodge_star(0).cwiseProduct(f));
       g.resize(static_cast<Index>(constrained.size()));
       for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = u[constrained[i]];
-      if (!files) exact = u;
-      solution = files ? "source " + o.source + ", boundary data " + o.boundary_data
+      if (!value_files) exact = u;
+      solution = curved_default ? std::string("f = 1, u = 0 on the boundary (the manufactured solution needs a flat "
+                                              "mesh): no exact solution; u >= 0 by the maximum principle")
+               : value_files ? "source " + source + ", boundary data " + boundary_data
                        : (n == 3 ? "u = e^x sin(pi y) (z - z^2)" : "u = e^x sin(pi y)") +
                              std::string(" on the bounding box mapped to the unit box");
     } else {
       std::vector<std::string> specs = o.dirichlet;
       if (default_laplace) specs = {"zmin=0", "zmax=1"};
       if (default_laplace && n != 3) specs = {"xmin=0", "xmax=1"};
-      std::vector<double> value(static_cast<std::size_t>(K.num_vertices()), 0);
-      std::vector<char> set(static_cast<std::size_t>(K.num_vertices()), 0);
+      // Parts are found on the input; a split vertex between two vertices of
+      // a part belongs to it, its value interpolated along the edge.
+      Eigen::VectorXd value = Eigen::VectorXd::Zero(input.num_vertices()), set = value;
       for (const std::string& s : specs) {
-        const Part part = parse_part(s, mesh, K, box);
+        const Part part = parse_part(s, mesh, input, box);
         for (Index v : part.vertices) value[v] = part.value, set[v] = 1;  // the last part listed wins
       }
+      const Eigen::VectorXd value_K = D.transfer(0, value), set_K = D.transfer(0, set);
       for (Index v = 0; v < K.num_vertices(); ++v)
-        if (set[v]) constrained.push_back(v);
+        if (set_K[v] >= 1 - 1e-12) constrained.push_back(v);
       g.resize(static_cast<Index>(constrained.size()));
-      for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = value[constrained[i]];
+      for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = value_K[constrained[i]];
       if (default_laplace && kappa && !layers_aligned(K, box)) {
         aligned = false;
         warnings.push_back(mesh.source + ": the layers' interface cuts through elements, so the piecewise-linear "
@@ -430,12 +478,14 @@ int run_poisson(const Options& o, bool laplace) {
       solution = default_laplace ? std::string(kappa ? "piecewise linear across the layers" : "u linear")
                                  : "harmonic with the given Dirichlet parts, zero flux elsewhere";
     }
+    curved_run = curved_run || curved_default;
     const double build = seconds_since(start);
     const Eigen::VectorXd weights = lumped_volumes(G);
     // What the circumcentric ⋆1 looks like here (the diagonal star's
     // behaviour depends on it; the Galerkin star does not).
     std::string star_note;
-    if (!galerkin) {
+    inner_products.push_back({{"level", level}, {"inner_product", D.name()}, {"summary", D.summary()}});
+    if (!galerkin1) {
       const StarReport s1 = G.star_report(1);
       if (s1.negative > 0 || s1.zero > 0)
         star_note = "star1: " + std::to_string(s1.negative) + " negative, " + std::to_string(s1.zero) + " zero of " +
@@ -444,7 +494,7 @@ int run_poisson(const Options& o, bool laplace) {
         warnings.push_back(mesh.source + ": star1 has " + std::to_string(s1.negative) + " negative entries of " +
                            std::to_string(K.num_simplices(1)) +
                            " (not Delaunay): d0^T star1 d0 may be indefinite, and its error is not controlled on "
-                           "such meshes; --star galerkin is the safe alternative (docs/harmonic.md)");
+                           "such meshes; --star automatic or galerkin is the safe alternative (docs/harmonic.md)");
     }
     const double h = longest_edge(K);
 
@@ -483,6 +533,7 @@ int run_poisson(const Options& o, bool laplace) {
           std::ostringstream note;
           note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "]";
           row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
+          if (curved_default) max_principle_low = std::min(max_principle_low, x.minCoeff() / std::max(x.maxCoeff(), 1e-300));
         } else {
           // No exact solution: the discrete maximum principle (f = 0; holds
           // when the stiffness is an M-matrix, e.g. non-negative stars).
@@ -521,6 +572,12 @@ int run_poisson(const Options& o, bool laplace) {
   // in the discrete space of both stars; jitter keeps the boundary, so
   // the linear case stays exact, but moves vertices off the interface.
   const bool round_off_case = default_laplace && aligned;
+  if (curved_run) {
+    std::ostringstream d;
+    d << "min u / max u = " << max_principle_low;
+    checks.push_back({"the solution of -lap u = 1, u = 0 on the boundary is >= 0 (maximum principle, to 1e-12)",
+                      max_principle_low >= -1e-12, d.str()});
+  }
   const nlohmann::json orders = fitted_orders(rows, "observed L2 order of ", laplace ? nullptr : &checks);
   if (default_laplace) {
     double worst = 0;
@@ -539,7 +596,8 @@ int run_poisson(const Options& o, bool laplace) {
   write_outputs(o, problem, rows, "L2 error");
   if (o.json) {
     nlohmann::json doc{{"schema", schema},       {"command", "harmonic"}, {"problem", problem},
-                       {"mesh", rows.front().mesh}, {"star", o.star},        {"coefficient", o.coefficient},
+                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"coefficient", o.coefficient},
+                       {"inner_products", inner_products},
                        {"solution", solution},   {"runs", rows_json(rows)}, {"order_l2", orders},
                        {"checks", to_json(checks)}, {"passed", passed},
                        {"warnings", warnings}};
@@ -548,9 +606,11 @@ int run_poisson(const Options& o, bool laplace) {
     print_json(doc);
   } else {
     std::cout << "dec harmonic " << problem << ": " << (laplace ? "div(k grad u) = 0" : "-lap u = f") << ", "
-              << solution << "; star " << o.star;
+              << solution << "; star " << to_string(o.star);
     if (o.coefficient == "layered") std::cout << ", layered coefficient, contrast " << o.contrast;
     std::cout << "\n";
+    if (!inner_products.empty())
+      std::cout << "  inner product: " << inner_products.back()["summary"].get<std::string>() << "\n";
     print_rows(rows, "rel_L2");
     for (const auto& [solver, order] : orders.items())
       if (!order.is_null() && !laplace) std::cout << "  fitted L2 order, " << solver << ": " << order.get<double>() << "\n";

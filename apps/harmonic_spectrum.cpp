@@ -13,9 +13,11 @@
 #include <dec/geometry.hpp>
 #include <dec/refine.hpp>
 #include <dec/solvers/eigen.hpp>
+#include <dec/inner_product.hpp>
 #include <dec/whitney.hpp>
 
 #include <cmath>
+#include <limits>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -46,7 +48,6 @@ int run_spectrum(const Options& o) {
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(o.input, o.json);
   const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file ? 0 : 3));
-  const bool galerkin = o.star == "galerkin";
   const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "ldlt"});
   std::vector<solvers::Method> methods;
   for (const std::string& s : names) methods.push_back(solvers::method_from_name(s));
@@ -56,6 +57,7 @@ int run_spectrum(const Options& o) {
   nlohmann::json spectra = nlohmann::json::array();
   Progress progress("spectrum", levels * static_cast<int>(names.size()), !o.quiet);
   double radius = 0;
+  int modes_used = o.modes;
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
     Mesh mesh;
@@ -74,29 +76,54 @@ int run_spectrum(const Options& o) {
     }
     const SimplicialComplex K = mesh.complex();
     if (K.dimension() < 1) throw InputError(mesh.source + ": a spectrum needs edges");
-    if (o.modes >= K.num_vertices())
-      throw InputError("--modes " + std::to_string(o.modes) + ": " + mesh.source + " has only " +
+    // The kernel is the constants of each component: b0 eigenvalues 0,
+    // exactly b0 (no tolerance), then the spectrum proper.
+    const Index b0 = K.vertex_components().count;
+    const int modes = o.modes > 0 ? o.modes : static_cast<int>(std::max<Index>(16, b0 + 15));
+    if (modes <= b0)
+      throw InputError("--modes " + std::to_string(modes) + ": " + mesh.source + " has " + std::to_string(b0) +
+                       " connected components, so its first " + std::to_string(b0) +
+                       " eigenvalues are 0 (the constants of each): ask for more than " + std::to_string(b0));
+    if (modes >= K.num_vertices())
+      throw InputError("--modes " + std::to_string(modes) + ": " + mesh.source + " has only " +
                        std::to_string(K.num_vertices()) + " vertices, so fewer eigenvalues");
+    modes_used = modes;
     radius = sphere_radius(K);
-    const Geometry G(K);
-    const SparseMatrix stiffness = galerkin ? p1_stiffness(G) : G.weak_laplacian(0);
-    const SparseMatrix mass = galerkin ? whitney_mass_matrix(G, 0) : G.hodge_star_matrix(0);
+    // d0ᵀ W1 d0 u = λ W0 u: W0 a mass (positive definite), W1 a stiffness
+    // weight (nonnegative will do); on triangles d0ᵀ M1 d0 is the P1
+    // stiffness, the cotan Laplacian, whatever the signs of ⋆1.
+    const Discretization D(K, o.star, {0}, {1});
+    if (!D.galerkin(0)) {
+      const NonPositiveEntries bad = nonpositive_star_entries(D.geometry(), 0);
+      if (bad.count > 0) {
+        std::ostringstream message;
+        message << mesh.source << ": the diagonal star ⋆0 (--star " << to_string(o.star) << ") has " << bad.count
+                << " zero or negative entries, e.g. " << D.geometry().hodge_star(0)[bad.example] << " at "
+                << D.complex().describe(0, bad.example)
+                << ", so it is no mass matrix: use --star automatic (or intrinsic, galerkin)";
+        throw InputError(message.str());
+      }
+    }
+    const SimplicialComplex& C = D.complex();
+    const SparseMatrix d0 = C.coboundary(0);
+    const SparseMatrix stiffness = SparseMatrix(d0.transpose()) * D.mass_matrix(1) * d0;
+    const SparseMatrix mass = D.mass_matrix(0);
     const double build = seconds_since(start);
     const double h = longest_edge(K);
     for (std::size_t s = 0; s < names.size(); ++s) {
-      progress.step(mesh.source + " (" + std::to_string(K.num_vertices()) + " vertices), " + names[s]);
+      progress.step(mesh.source + " (" + std::to_string(C.num_vertices()) + " vertices), " + names[s]);
       Row row;
       row.problem = "spectrum";
       row.mesh = mesh.source;
       row.solver = names[s];
       row.level = level;
       row.h = h;
-      row.vertices = row.dofs = K.num_vertices();
+      row.vertices = row.dofs = C.num_vertices();
       row.build_s = build;
       try {
         solvers::EigenOptions e;
         e.method = methods[s];
-        const solvers::EigenResult r = solvers::smallest_eigenpairs(stiffness, mass, o.modes, e);
+        const solvers::EigenResult r = solvers::smallest_eigenpairs(stiffness, mass, modes, e);
         row.factor_s = r.factor_seconds;
         row.solve_s = r.total_seconds - r.factor_seconds;
         row.iterations = static_cast<int>(r.operator_applications);
@@ -120,12 +147,29 @@ int run_spectrum(const Options& o) {
           }
           values.push_back(v);
         }
-        if (radius > 0 && o.modes > 1) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
+        if (radius > 0 && modes > 1) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
+        // The kernel: the first b0 values against the first one above them.
+        const double kernel = r.eigenvalues.head(b0).cwiseAbs().maxCoeff(), above = r.eigenvalues[b0];
+        const double gap = above > 0 ? kernel / above : std::numeric_limits<double>::infinity();
         std::ostringstream note;
         note << (r.verified ? "deflation check passed" : "deflation check NOT passed") << ", "
              << r.deflation_rounds << " rounds";
         row.note = note.str();
-        spectra.push_back({{"level", level}, {"solver", row.solver}, {"eigenvalues", values}, {"verified", r.verified}});
+        spectra.push_back({{"level", level},
+                           {"solver", row.solver},
+                           {"eigenvalues", values},
+                           {"verified", r.verified},
+                           {"inner_product", D.name()},
+                           {"inner_product_summary", D.summary()},
+                           {"betti0", b0},
+                           {"kernel_gap", gap}});
+        if (s == 0) {
+          std::ostringstream kd;
+          kd << "b0 = " << b0 << " (components): max |lambda| over the kernel " << kernel << ", first above " << above
+             << ", ratio " << gap;
+          checks.push_back({"level " + std::to_string(level) + ": exactly b0 zero eigenvalues, then a gap (ratio <= 1e-8)",
+                            gap <= 1e-8, kd.str()});
+        }
 
         // Multiplicities: each computed value to the nearest exact degree.
         if (radius > 0 && s == 0) {
@@ -135,7 +179,7 @@ int run_spectrum(const Options& o) {
             ++found[static_cast<int>(std::lround(l))];
           }
           int complete = -1;  // the largest l whose 2l+1 copies are all among the modes
-          while ((complete + 2) * (complete + 2) <= o.modes) ++complete;
+          while ((complete + 2) * (complete + 2) <= modes) ++complete;
           bool match = true;
           std::ostringstream d;
           for (int l = 0; l <= complete; ++l) {
@@ -164,16 +208,19 @@ int run_spectrum(const Options& o) {
   write_outputs(o, "spectrum", rows, "max eigenvalue error");
   if (o.json) {
     nlohmann::json doc{{"schema", schema},  {"command", "harmonic"}, {"problem", "spectrum"},
-                       {"mesh", rows.front().mesh}, {"star", o.star}, {"modes", o.modes},
+                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"modes", modes_used},
                        {"sphere_radius", radius > 0 ? nlohmann::json(radius) : nlohmann::json()},
                        {"runs", rows_json(rows)}, {"spectra", spectra}, {"order", orders},
                        {"checks", to_json(checks)}, {"passed", passed}};
     if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
     print_json(doc);
   } else {
-    std::cout << "dec harmonic spectrum: d0^T star1 d0 u = lambda star0 u, " << o.modes << " smallest; star " << o.star;
+    std::cout << "dec harmonic spectrum: d0^T W1 d0 u = lambda W0 u, " << modes_used << " smallest; star "
+              << to_string(o.star);
     if (radius > 0) std::cout << "; sphere of radius " << radius << ": exact l(l+1)/r^2";
     std::cout << "\n";
+    if (!spectra.empty())
+      std::cout << "  inner product: " << spectra.back()["inner_product_summary"].get<std::string>() << "\n";
     print_rows(rows, "rel_err");
     if (!spectra.empty()) {
       const nlohmann::json& last = spectra.back();

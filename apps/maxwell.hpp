@@ -46,6 +46,14 @@ int grid_cells(const Options& options, bool from_file, int level);
 /// ε per top simplex of the material option (centroids in the bounding
 /// box mapped to the unit cube); empty for "none".
 Eigen::VectorXd permittivity(const Options& options, const SimplicialComplex& complex);
+/// Entries of ⋆1 on unknown (non-wall) edges and ⋆2 on interior faces
+/// that are negative (not classified zero): the count and the first, e.g.
+/// "⋆2 = -0.012 on simplex 17 [3 5 8]".
+struct NegativeStar {
+  Index count = 0;
+  std::string example;
+};
+NegativeStar negative_cavity_star(const Geometry& geometry);
 /// The cavity of one mesh with the options' star and materials (both
 /// validated). Library input errors get the mesh's name in front; the
 /// diagonal star with negative ⋆1 entries is refused naming the first one,

@@ -192,6 +192,7 @@ int run_cavity(const Options& o) {
                                 {"removed_edges", system.removed.size()},
                                 {"wall_edges", system.pec.size()},
                                 {"negative_star1", system.negative_mass},
+                                {"inner_product", system.diagonal_mass() ? "diagonal" : "galerkin"},
                                 {"null_space", system.null_space_dimension()},
                                 {"harmonic_fields", system.harmonic_dimension},
                                 {"modes", values},
@@ -271,7 +272,7 @@ int run_cavity(const Options& o) {
                        {"command", "maxwell"},
                        {"problem", "cavity"},
                        {"mesh", rows.front().mesh},
-                       {"star", b.star},
+                       {"star", to_string(b.star)},
                        {"modes", count},
                        {"material", o.material},
                        {"reference", reference_name.empty() ? nlohmann::json() : nlohmann::json(reference_name)},
@@ -285,7 +286,7 @@ int run_cavity(const Options& o) {
     print_json(doc);
   } else {
     std::cout << "dec maxwell cavity: d1^T star2 d1 e = omega^2 star1 e, " << count << " smallest nonzero; star "
-              << b.star;
+              << to_string(b.star);
     if (o.material != "none") std::cout << "; material " << o.material << " eps = " << o.permittivity;
     if (!reference_name.empty()) std::cout << "; " << reference_name;
     std::cout << "\n";

@@ -4,6 +4,8 @@
 #include "maxwell.hpp"
 #include "report.hpp"
 
+#include <algorithm>
+
 #include <dec/error.hpp>
 #include <dec/generators.hpp>
 #include <dec/io/vtu.hpp>
@@ -83,6 +85,25 @@ Eigen::VectorXd permittivity(const Options& o, const SimplicialComplex& K) {
   return eps;
 }
 
+NegativeStar negative_cavity_star(const Geometry& geometry) {
+  const SimplicialComplex& K = geometry.complex();
+  NegativeStar found;
+  for (int k : {1, 2}) {
+    const Eigen::VectorXd& star = geometry.hodge_star(k);
+    const auto& on_wall = K.on_boundary(k);
+    const Eigen::VectorXi zero = geometry.zero_star_entries(k);
+    for (Index i = 0; i < star.size(); ++i) {
+      if (on_wall[i] || !(star[i] < 0) || std::binary_search(zero.data(), zero.data() + zero.size(), i)) continue;
+      if (found.count++ == 0) {
+        std::ostringstream example;
+        example << "negative ⋆" << k << " = " << star[i] << " on " << K.describe(k, i);
+        found.example = example.str();
+      }
+    }
+  }
+  return found;
+}
+
 solvers::MaxwellSystem cavity_system(const Options& o, const Mesh& mesh, const Geometry& geometry,
                                      const std::string& consequence) {
   const SimplicialComplex& K = geometry.complex();
@@ -92,7 +113,17 @@ solvers::MaxwellSystem cavity_system(const Options& o, const Mesh& mesh, const G
     throw InputError(message.str());
   }
   solvers::MaxwellOptions options;
-  options.star = o.base.star == "galerkin" ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
+  // automatic: the diagonal stars unless one of them is negative where the
+  // cavity uses it (⋆1 on an unknown edge is its mass, ⋆2 on an interior
+  // face its curl-curl weight), then the Whitney/Nédélec mass matrices.
+  const NegativeStar negative = negative_cavity_star(geometry);
+  const bool galerkin = o.base.star == InnerProduct::galerkin ||
+                        (o.base.star == InnerProduct::automatic && negative.count > 0);
+  options.star = galerkin ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
+  if (!galerkin && negative.count > 0)
+    throw InputError(mesh.source + ": " + std::to_string(negative.count) + " entries of the diagonal stars are " +
+                     "negative where the cavity uses them (the first: " + negative.example + ")" + consequence +
+                     "; use --star galerkin (or automatic, which does so)");
   options.permittivity = permittivity(o, K);
   if (o.permeability != 1) options.permeability = Eigen::VectorXd::Constant(K.num_top_simplices(), o.permeability);
   solvers::MaxwellSystem system;

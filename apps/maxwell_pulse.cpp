@@ -116,7 +116,8 @@ int run_pulse(const Options& o) {
                       {"lambda_max_upper_bound", bound.upper_bound},
                       {"gershgorin", bound.gershgorin},
                       {"certificate", bound.certificate},
-                      {"dt_max", bound.dt_max()}});
+                      {"dt_max", bound.dt_max()},
+                      {"inner_product", system.diagonal_mass() ? "diagonal" : "galerkin"}});
     // The discrete frequencies the leapfrog should show, from the
     // eigenproblem on the same mesh.
     const int count = default_modes(o, K.dimension());
@@ -358,14 +359,14 @@ int run_pulse(const Options& o) {
   harmonic::write_outputs(b, "pulse", rows, "max relative frequency error from time stepping", "maxwell");
   if (b.json) {
     nlohmann::json doc{{"schema", schema},         {"command", "maxwell"},       {"problem", "pulse"},
-                       {"mesh", rows.front().mesh}, {"star", b.star},             {"material", o.material},
+                       {"mesh", rows.front().mesh}, {"star", to_string(b.star)},             {"material", o.material},
                        {"stability", bounds},       {"runs", harmonic::rows_json(rows)}, {"leapfrog", runs},
                        {"reference", reference_name.empty() ? nlohmann::json() : nlohmann::json(reference_name)},
                        {"checks", to_json(checks)}, {"passed", passed}};
     if (file_mesh) doc["input"] = describe_input(b.input, *file_mesh);
     print_json(doc);
   } else {
-    std::cout << "dec maxwell pulse: leapfrog b -= dt C e, e += dt M^-1 C^T star2 b; star " << b.star << "\n";
+    std::cout << "dec maxwell pulse: leapfrog b -= dt C e, e += dt M^-1 C^T star2 b; star " << to_string(b.star) << "\n";
     for (const auto& s : bounds)
       std::cout << "  level " << s["level"].get<int>() << ": lambda_max <= " << s["lambda_max_upper_bound"].get<double>()
                 << " (Ritz " << s["ritz_value"].get<double>() << " + residual " << s["residual"].get<double>()

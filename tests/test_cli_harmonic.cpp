@@ -90,7 +90,10 @@ TEST(CliHarmonicPoisson, TwoSolversOnThreeLevelsConvergeAtOrderTwoAndAgree) {
                              "--quiet"});
   EXPECT_EQ(at(doc, "/command"), "harmonic");
   EXPECT_EQ(at(doc, "/problem"), "poisson");
-  EXPECT_EQ(at(doc, "/star"), "diagonal");
+  EXPECT_EQ(at(doc, "/star"), "automatic");
+  // The Kuhn boxes' stars are positive (⋆1 ≥ 0 suffices for the stiffness):
+  // automatic keeps them.
+  EXPECT_EQ(at(doc, "/inner_products/0/inner_product"), "diagonal");
   EXPECT_TRUE(at(doc, "/schema").is_string());
   expect_all_checks_passed(doc);
   const json runs = at(doc, "/runs");
@@ -453,8 +456,9 @@ TEST(CliHarmonicErrors, PoissonOnAClosedSurfaceHasNoBoundary) {
   // come first: the closed surface then has no vertex to put u = g on.
   expect_one_line_error({"harmonic", "poisson", sphere, "--source", "one", "--boundary-data", "zero"},
                         {sphere, "no boundary"});
-  // With the manufactured solution the sphere is refused as curved.
-  expect_one_line_error({"harmonic", "poisson", sphere}, {sphere, "flat"});
+  // By default a curved surface solves −∇²u = 1, u = 0 on the boundary,
+  // which the closed sphere has not either.
+  expect_one_line_error({"harmonic", "poisson", sphere}, {sphere, "no boundary"});
 }
 
 TEST(CliHarmonicErrors, SourceFilesAreCheckedAgainstTheMesh) {

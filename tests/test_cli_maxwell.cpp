@@ -115,12 +115,21 @@ TEST(CliMaxwellCavity, SolversAgreeAndTheOutputsAreWritten) {
 }
 
 TEST(CliMaxwellCavity, NegativeStarsBreakTheDiagonalStarAndGalerkinConverges) {
-  expect_one_line_error({"maxwell", "cavity", "--n", "4", "--refine", "0", "--jitter", "0.3", "--quiet"},
+  expect_one_line_error({"maxwell", "cavity", "--n", "4", "--refine", "0", "--jitter", "0.3", "--star", "diagonal", "--quiet"},
                         {"jittered 0.3", "negative ⋆1", "not positive definite", "--star galerkin"});
   const json doc = run_quiet_json({"maxwell", "cavity", "--n", "3", "--refine", "2", "--jitter", "0.3", "--star",
                                    "galerkin", "--json", "--quiet"});
   expect_all_checks_passed(doc);
   EXPECT_EQ(at(doc, "/spectra/2/condensed_edges"), 0);
+  // The default (automatic) sees the negative ⋆1 and takes the Whitney mass.
+  const json automatic = run_quiet_json({"maxwell", "cavity", "--n", "3", "--refine", "1", "--jitter", "0.3", "--json",
+                                         "--quiet"});
+  expect_all_checks_passed(automatic);
+  EXPECT_EQ(at(automatic, "/star"), "automatic");
+  EXPECT_EQ(at(automatic, "/spectra/1/inner_product"), "galerkin");
+  // ... and keeps the diagonal star where it is nonnegative.
+  const json box = run_quiet_json({"maxwell", "cavity", "--n", "4", "--refine", "0", "--json", "--quiet"});
+  EXPECT_EQ(at(box, "/spectra/0/inner_product"), "diagonal");
 }
 
 TEST(CliMaxwellCavity, DielectricSlabOfContrast1e4MatchesItsSemiAnalyticModes) {
