@@ -49,6 +49,7 @@ if(TARGET dec::suitesparse)
   dec_add_test(test_eigen test_eigen.cpp LINK dec::suitesparse)
   dec_add_test(test_hodge test_hodge.cpp LINK dec::suitesparse)
   dec_add_test(test_maxwell test_maxwell.cpp LINK dec::suitesparse)
+  dec_add_test(test_intrinsic_spectrum test_intrinsic_spectrum.cpp LINK dec::suitesparse)
 endif()
 # White-box test of an internal piece of the library.
 dec_add_test(test_face_sort test_face_sort.cpp)
