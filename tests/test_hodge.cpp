@@ -525,6 +525,91 @@ TEST(HarmonicForms, BadArgumentsAreRefused) {
   expect_solver_error([&] { harmonic_forms(scene.geometry, 1, options); }, {"more than max_forms = 1"});
 }
 
+// --- size 0 and 1: a single simplex -------------------------------------
+
+// One equilateral triangle and one regular tetrahedron: every restricted
+// cochain space has 1 (k = n) or 0 (k < n, dirichlet: every lower simplex
+// is on the boundary) unknowns; natural spaces have 3, 3, 1 and 4, 6, 4, 1.
+Mesh single_simplex(int n) {
+  Mesh mesh;
+  if (n == 2) {
+    mesh.vertices.resize(3, 3);
+    mesh.vertices << 0, 0, 0, 1, 0, 0, 0.5, std::sqrt(3.0) / 2, 0;
+    mesh.simplices.resize(1, 3);
+    mesh.simplices << 0, 1, 2;
+  } else {
+    mesh.vertices.resize(4, 3);
+    mesh.vertices << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
+    mesh.simplices.resize(1, 4);
+    mesh.simplices << 0, 1, 2, 3;
+  }
+  mesh.source = n == 2 ? "triangle" : "tetrahedron";
+  return mesh;
+}
+
+// A single simplex is contractible and its boundary is a sphere: natural
+// counts 1, 0, …, 0; relative H^k(Δ, ∂Δ) = H̃^k(S^n) is 0, …, 0, 1. Run on
+// empty restricted spaces (dirichlet, k < n), which used to read and write
+// past Eigen's index arrays (ASan), and on one-unknown spaces.
+TEST(HarmonicForms, SingleSimplexEveryDegreeBothBoundaryConditions) {
+  for (int n : {2, 3}) {
+    const Scene scene(single_simplex(n));
+    for (int k = 0; k <= n; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << n << " " << k;
+    for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+      for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
+        for (int k = 0; k <= n; ++k) {
+          const bool natural = boundary == BoundaryCondition::natural;
+          const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) + " n=" +
+                                    std::to_string(n) + " k=" + std::to_string(k);
+          const HarmonicForms h = harmonic_forms(scene.geometry, k, with(star, boundary));
+          const Index unknowns = natural ? scene.complex.num_simplices(k) : (k == n ? 1 : 0);
+          EXPECT_EQ(h.unknowns, unknowns) << label;
+          EXPECT_EQ(h.count(), natural ? (k == 0) : (k == n)) << label;
+          expect_harmonic_basis(scene, h, label);
+        }
+  }
+}
+
+// The decomposition on the same spaces: ω of a single simplex (natural) or
+// the one relative value on the top simplex (dirichlet; every lower
+// relative cochain is 0, an empty vector of unknowns).
+TEST(HodgeDecomposition, SingleSimplexEveryDegreeBothBoundaryConditions) {
+  for (int n : {2, 3}) {
+    const Scene scene(single_simplex(n));
+    for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+      for (int k = 0; k <= n; ++k) {
+        const bool natural = boundary == BoundaryCondition::natural;
+        const std::string label = std::string(natural ? "natural" : "dirichlet") + " n=" + std::to_string(n) +
+                                  " k=" + std::to_string(k);
+        Eigen::VectorXd omega(scene.complex.num_simplices(k));
+        for (Index i = 0; i < omega.size(); ++i) omega[i] = 1.0 + 0.5 * i - 0.25 * i * i;
+        if (!natural) omega = zero_on_boundary(scene.complex, k, omega);
+        HodgeOptions options;
+        options.boundary = boundary;
+        const HodgeDecomposition h = hodge_decomposition(scene.geometry, k, omega, options);
+        const double size = omega.cwiseAbs().maxCoeff();
+        EXPECT_LT((omega - h.exact - h.coexact - h.harmonic).cwiseAbs().maxCoeff(), 1e-12 * size + 1e-300) << label;
+        EXPECT_LT(h.reconstruction_error, 1e-12) << label;
+        EXPECT_EQ(h.potential.size(), k > 0 ? scene.complex.num_simplices(k - 1) : 0) << label;
+        EXPECT_EQ(h.copotential.size(), k < n ? scene.complex.num_simplices(k + 1) : 0) << label;
+        if (k > 0)
+          EXPECT_LT((SparseMatrix(scene.complex.coboundary(k - 1)) * h.potential - h.exact).cwiseAbs().maxCoeff(),
+                    1e-12 * size + 1e-300)
+              << label;
+        // Natural: only constants (k = 0) are harmonic, so a nonconstant ω
+        // has a coexact part there, and every k > 0 cochain of a simplex is
+        // exact or coexact. Dirichlet: the top value is harmonic (H^n(Δ, ∂Δ)
+        // = Q), everything below is 0.
+        const double harmonic = h.harmonic.cwiseAbs().maxCoeff();
+        if (natural && k > 0) EXPECT_LT(harmonic, 1e-12 * size) << label;
+        if (!natural) {
+          EXPECT_EQ(h.harmonic_basis.count(), k == n ? 1 : 0) << label;
+          EXPECT_LT((h.harmonic - omega).cwiseAbs().maxCoeff(), 1e-12 * size + 1e-300) << label;
+        }
+      }
+  }
+}
+
 // --- the decomposition ------------------------------------------------
 
 TEST(HodgeDecomposition, TwistedTorusOneFormHasAllThreeParts) {

@@ -21,14 +21,26 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// Every sparse matrix this file builds goes through setFromTriplets: Eigen
+// 3.4's reserve(sizes) and makeCompressed() index m_outerIndex[outerSize − 1]
+// and [1], past the one-entry allocation of a matrix with no columns (ASan:
+// heap-buffer-overflow), and restricted cochain spaces are empty whenever
+// every simplex of a degree is on the boundary (a single triangle or
+// tetrahedron with dirichlet). setFromTriplets touches no storage when
+// there are no triplets.
+SparseMatrix from_triplets(Index rows, Index columns, const std::vector<Eigen::Triplet<double>>& triplets) {
+  SparseMatrix A(rows, columns);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  return A;
+}
+
 // The rows `rows` of the identity of size `columns`: S x picks x[rows], Sᵀ y
 // extends y by zero.
 SparseMatrix selection_matrix(const std::vector<Index>& rows, Index columns) {
-  SparseMatrix S(static_cast<Index>(rows.size()), columns);
-  S.reserve(Eigen::VectorXi::Constant(columns, 1));
-  for (std::size_t r = 0; r < rows.size(); ++r) S.insert(static_cast<Index>(r), rows[r]) = 1.0;
-  S.makeCompressed();
-  return S;
+  std::vector<Eigen::Triplet<double>> ones;
+  ones.reserve(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) ones.emplace_back(static_cast<Index>(r), rows[r], 1.0);
+  return from_triplets(static_cast<Index>(rows.size()), columns, ones);
 }
 
 // The k-cochains a boundary condition admits, as the rows of a selection
@@ -71,11 +83,10 @@ SparseMatrix symmetric_part(const SparseMatrix& A) { return 0.5 * (A + SparseMat
 // diag(values) (not SparseMatrix(values.asDiagonal()): Eigen 3.4's
 // assignDiagonal writes through a null pointer for size 0).
 SparseMatrix diagonal_matrix(const Eigen::VectorXd& values) {
-  SparseMatrix D(values.size(), values.size());
-  D.reserve(Eigen::VectorXi::Constant(values.size(), 1));
-  for (Index i = 0; i < values.size(); ++i) D.insert(i, i) = values[i];
-  D.makeCompressed();
-  return D;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(values.size()));
+  for (Index i = 0; i < values.size(); ++i) entries.emplace_back(i, i, values[i]);
+  return from_triplets(values.size(), values.size(), entries);
 }
 
 // W_j = ⋆_j or M_j on its space.
@@ -325,7 +336,7 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
       }
     }
     const SparseMatrix Wd = op.W * op.d_lower;
-    L += Wd * D.asDiagonal() * SparseMatrix(Wd.transpose());
+    L += Wd * diagonal_matrix(D) * SparseMatrix(Wd.transpose());
   }
   L = symmetric_part(L);
   const double W_trace = op.W.diagonal().sum();
@@ -442,7 +453,7 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   Eigen::VectorXd exact = Eigen::VectorXd::Zero(size), coexact = Eigen::VectorXd::Zero(size);
 
   if (k > 0) {  // d_{k−1}ᵀ ⋆_k d_{k−1} a = d_{k−1}ᵀ ⋆_k ω
-    const SparseMatrix Wd = w.asDiagonal() * op.d_lower;
+    const SparseMatrix Wd = diagonal_matrix(w) * op.d_lower;
     const SparseMatrix A = SparseMatrix(op.d_lower.transpose()) * Wd;
     const double terms = (SparseMatrix(Wd.transpose()).cwiseAbs() * omega_r.cwiseAbs()).norm();
     const Eigen::VectorXd a = solve_normal_equations(A, Wd.transpose() * omega_r, terms, options.solver, who,
@@ -452,7 +463,7 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   }
   if (k < n) {  // d_k ⋆_k⁻¹ d_kᵀ b = d_k ω
     const Eigen::VectorXd w_inverse = w.cwiseInverse();
-    const SparseMatrix dW = op.d_upper * w_inverse.asDiagonal();
+    const SparseMatrix dW = op.d_upper * diagonal_matrix(w_inverse);
     const SparseMatrix A = dW * SparseMatrix(op.d_upper.transpose());
     const double terms = (op.d_upper.cwiseAbs() * omega_r.cwiseAbs()).norm();
     const Eigen::VectorXd b = solve_normal_equations(A, op.d_upper * omega_r, terms, options.solver, who,
