@@ -1,10 +1,13 @@
 // Harmonic forms and the Hodge decomposition (docs/solvers.md, "Harmonic
-// forms and the Hodge decomposition"): the number of harmonic k-forms
-// against the Betti numbers computed exactly by HomotopyOperator
-// (absolute, natural) and their Lefschetz duals b_{n−k} (relative,
-// dirichlet), on surfaces and volumes, with both stars; the forms closed,
-// co-closed and W-orthonormal; decompositions that reconstruct, are
-// orthogonal and reproduce exact and harmonic inputs; the refusals.
+// forms and the Hodge decomposition"): the number of harmonic k-forms is
+// the exact Betti number (HomotopyOperator for natural, the cone
+// M ∪ cone(∂M) for dirichlet), checked here against known values and the
+// Lefschetz duals b_{n−k}, on surfaces and volumes, with both stars; the
+// forms closed, co-closed, W-orthonormal and separated by a clear gap; a
+// sliver that broke the old tolerance count, now reported as unreliable at
+// the sliver; decompositions, with the diagonal star and with the Whitney
+// mass matrix (mixed form), that reconstruct, are orthogonal and reproduce
+// exact and harmonic inputs; empty and one-unknown spaces; the refusals.
 //
 // Which star where (Geometry::star_report, asserted below):
 // - torus_surface: ⋆_1 is zero on every diagonal edge (each grid cell is an
@@ -35,8 +38,11 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
+#include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -132,6 +138,29 @@ std::function<bool(int, int, int)> ring(int n, int wall) {
   return [=](int i, int j, int) { return !(i >= wall && i < n - wall && j >= wall && j < n - wall); };
 }
 
+// A Möbius band: `segments` quads around a circle of radius 1, each cut
+// into two triangles, the last glued to the first with its two sides
+// swapped. Not orientable: H^k(M, ∂M) over Q is 0 in every degree
+// (H_1(M, ∂M) = Z/2), where Lefschetz duality would claim (b_2, b_1, b_0).
+Mesh moebius_band(int segments) {
+  Mesh mesh;
+  mesh.vertices.resize(2 * segments, 3);
+  for (int i = 0; i < segments; ++i)
+    for (int j = 0; j < 2; ++j) {
+      const double theta = 2 * pi * i / segments, across = 0.3 * (j - 0.5);
+      mesh.vertices.row(2 * i + j) << (1 + across * std::cos(theta / 2)) * std::cos(theta),
+          (1 + across * std::cos(theta / 2)) * std::sin(theta), across * std::sin(theta / 2);
+    }
+  auto vertex = [&](int i, int j) { return i == segments ? 1 - j : 2 * i + j; };
+  mesh.simplices.resize(2 * segments, 3);
+  for (int i = 0; i < segments; ++i) {
+    mesh.simplices.row(2 * i) << vertex(i, 0), vertex(i + 1, 0), vertex(i, 1);
+    mesh.simplices.row(2 * i + 1) << vertex(i + 1, 0), vertex(i + 1, 1), vertex(i, 1);
+  }
+  mesh.source = "moebius_band";
+  return mesh;
+}
+
 const Scene& twisted() {
   static const Scene scene(twisted_torus(12, 6));
   return scene;
@@ -162,6 +191,7 @@ void expect_harmonic_basis(const Scene& scene, const HarmonicForms& h, const std
   const int k = h.degree, n = complex.dimension();
   const Eigen::MatrixXd& H = h.forms;
   ASSERT_EQ(H.rows(), complex.num_simplices(k)) << label;
+  EXPECT_EQ(h.betti, h.count()) << label;
   if (h.count() == 0) return;
   const SparseMatrix W = inner_product(scene.geometry, k, h.star);
   const Eigen::MatrixXd gram = H.transpose() * (W * H);
@@ -183,6 +213,11 @@ void expect_harmonic_basis(const Scene& scene, const HarmonicForms& h, const std
   EXPECT_LT(h.coclosed_residual, 1e-10) << label;
   EXPECT_LT(h.gap, 1e-6) << label;
   EXPECT_TRUE(h.verified) << label;
+  EXPECT_TRUE(h.reliable) << label << ": " << h.diagnostic;
+  EXPECT_EQ(h.gap_simplex, -1) << label;
+  EXPECT_TRUE(h.diagnostic.empty()) << label;
+  EXPECT_EQ(h.betti, h.count()) << label;
+  EXPECT_NE(h.star, StarKind::automatic) << label;
 }
 
 // b_k for every k, checking each basis; prints the measurements.
@@ -254,18 +289,26 @@ double star_norm(const Geometry& geometry, int k, const Eigen::VectorXd& x) {
   return std::sqrt(x.dot(geometry.hodge_star(k).cwiseProduct(x)));
 }
 
+double w_norm(const SparseMatrix& W, const Eigen::VectorXd& x) { return std::sqrt(x.dot(W * x)); }
+
 // Checks a decomposition against its definition, with the operators
-// re-derived here: the parts reconstruct ω, are ⋆-orthogonal, exact =
-// d potential, coexact = ⋆⁻¹ dᵀ copotential, and are of the stated sizes
-// relative to ω (0 = at noise level, 1 = must be a real part).
+// re-derived here, in the inner product W of the star it used
+// (harmonic_basis.star): the parts reconstruct ω, are W-orthogonal,
+// exact = d potential, W coexact = dᵀ copotential (coexact = W⁻¹ dᵀ b
+// without inverting W; interior rows for dirichlet), and are of the stated
+// sizes relative to ω (0 = at noise level, 1 = must be a real part).
 void expect_decomposition(const Scene& scene, int k, const Eigen::VectorXd& omega, const HodgeDecomposition& h,
                           std::array<bool, 3> nonzero, const std::string& label) {
   const SimplicialComplex& complex = scene.complex;
-  const Geometry& geometry = scene.geometry;
   const int n = complex.dimension();
-  const double size = star_norm(geometry, k, omega);
+  const StarKind star = h.harmonic_basis.star;
+  ASSERT_NE(star, StarKind::automatic) << label;
+  const bool dirichlet = h.harmonic_basis.boundary == BoundaryCondition::dirichlet;
+  const SparseMatrix W = inner_product(scene.geometry, k, star);
+  // ⟨·,·⟩_W of relative cochains: boundary values are 0, so the full W serves.
+  const double size = w_norm(W, omega);
   EXPECT_LT(h.reconstruction_error, 1e-10) << label;
-  EXPECT_LT(star_norm(geometry, k, omega - h.exact - h.coexact - h.harmonic) / size, 1e-10) << label;
+  EXPECT_LT(w_norm(W, omega - h.exact - h.coexact - h.harmonic) / size, 1e-10) << label;
   EXPECT_LT(h.orthogonality_exact_coexact, 1e-8) << label;
   EXPECT_LT(h.orthogonality_exact_harmonic, 1e-8) << label;
   EXPECT_LT(h.orthogonality_coexact_harmonic, 1e-8) << label;
@@ -273,19 +316,17 @@ void expect_decomposition(const Scene& scene, int k, const Eigen::VectorXd& omeg
   const char* names[3] = {"exact", "coexact", "harmonic"};
   std::array<double, 3> fraction{};
   for (int p = 0; p < 3; ++p) {
-    fraction[p] = star_norm(geometry, k, *parts[p]) / size;
+    fraction[p] = w_norm(W, *parts[p]) / size;
     if (nonzero[p])
       EXPECT_GT(fraction[p], 1e-3) << label << " " << names[p];
     else
       EXPECT_LT(fraction[p], 1e-9) << label << " " << names[p];
   }
   // Cosines of the parts that are really there.
-  const Eigen::VectorXd& star = geometry.hodge_star(k);
   for (int p = 0; p < 3; ++p)
     for (int q = p + 1; q < 3; ++q)
       if (nonzero[p] && nonzero[q])
-        EXPECT_LT(std::abs(parts[p]->dot(star.cwiseProduct(*parts[q]))) / (fraction[p] * fraction[q] * size * size),
-                  1e-8)
+        EXPECT_LT(std::abs(parts[p]->dot(W * *parts[q])) / (fraction[p] * fraction[q] * size * size), 1e-8)
             << label << " cos(" << names[p] << ", " << names[q] << ")";
   if (k > 0) {
     ASSERT_EQ(h.potential.size(), complex.num_simplices(k - 1));
@@ -297,20 +338,31 @@ void expect_decomposition(const Scene& scene, int k, const Eigen::VectorXd& omeg
   }
   if (k < n) {
     ASSERT_EQ(h.copotential.size(), complex.num_simplices(k + 1));
-    Eigen::VectorXd coexact =
-        (SparseMatrix(complex.coboundary(k)).transpose() * h.copotential).cwiseQuotient(geometry.hodge_star(k));
-    if (h.harmonic_basis.boundary == BoundaryCondition::dirichlet)  // relative: ⋆⁻¹ d_kᵀ b on interior rows
-      coexact = zero_on_boundary(complex, k, coexact);
-    EXPECT_LT((coexact - h.coexact).cwiseAbs().maxCoeff(), 1e-12 * omega.cwiseAbs().maxCoeff() + 1e-300) << label;
+    // W coexact = d_kᵀ b; both sides' terms bound the round-off.
+    Eigen::VectorXd load = SparseMatrix(complex.coboundary(k)).transpose() * h.copotential, Wc = W * h.coexact;
+    Eigen::VectorXd terms = SparseMatrix(complex.coboundary(k)).cwiseAbs().transpose() * h.copotential.cwiseAbs() +
+                            W.cwiseAbs() * h.coexact.cwiseAbs();
+    if (dirichlet) {  // relative: W⁻¹ d_kᵀ b on interior rows, W restricted to them
+      load = zero_on_boundary(complex, k, load);
+      Wc = zero_on_boundary(complex, k, Wc);
+      terms = zero_on_boundary(complex, k, terms);
+      for (Index i = 0; i < h.coexact.size(); ++i)
+        if (complex.on_boundary(k)[i]) ASSERT_EQ(h.coexact[i], 0.0) << label << " boundary row " << i;
+    }
+    if (star == StarKind::diagonal)
+      EXPECT_LT((Wc - load).cwiseAbs().maxCoeff(), 1e-12 * terms.maxCoeff() + 1e-300) << label;
+    else  // to the accuracy of the Cholesky solve with M_k (ε·κ(M_k))
+      EXPECT_LT((Wc - load).cwiseAbs().maxCoeff(), 1e-9 * terms.maxCoeff() + 1e-300) << label;
   } else {
     EXPECT_EQ(h.copotential.size(), 0);
   }
-  std::printf("[ hodge    ] %-36s |e|=%.3f |c|=%.3f |h|=%.3f recon=%.1e orth=%.1e,%.1e,%.1e "
-              "%s %d+%d it, res %.1e,%.1e %.3f s\n",
-              label.c_str(), fraction[0], fraction[1], fraction[2], h.reconstruction_error,
-              h.orthogonality_exact_coexact, h.orthogonality_exact_harmonic, h.orthogonality_coexact_harmonic,
-              to_string(h.exact_solve.method), h.exact_solve.iterations, h.coexact_solve.iterations,
-              h.exact_solve.relative_residual, h.coexact_solve.relative_residual, h.seconds);
+  std::printf(
+      "[ hodge    ] %-36s %s |e|=%.3f |c|=%.3f |h|=%.3f recon=%.1e orth=%.1e,%.1e,%.1e "
+      "%s %d+%d it, res %.1e,%.1e %.3f s\n",
+      label.c_str(), to_string(star), fraction[0], fraction[1], fraction[2], h.reconstruction_error,
+      h.orthogonality_exact_coexact, h.orthogonality_exact_harmonic, h.orthogonality_coexact_harmonic,
+      to_string(h.exact_solve.method), h.exact_solve.iterations, h.coexact_solve.iterations,
+      h.exact_solve.relative_residual, h.coexact_solve.relative_residual, h.seconds);
 }
 
 // Runs `call`, expects a SolverError whose message contains every fragment.
@@ -342,9 +394,68 @@ void expect_betti_numbers_and_duals(const Scene& scene, StarKind star, const std
 TEST(HodgeNames, RoundTripAndUnknownNamesListTheNames) {
   for (BoundaryCondition b : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
     EXPECT_EQ(boundary_condition_from_name(to_string(b)), b);
-  for (StarKind s : {StarKind::diagonal, StarKind::galerkin}) EXPECT_EQ(star_kind_from_name(to_string(s)), s);
+  for (StarKind s : {StarKind::diagonal, StarKind::galerkin, StarKind::automatic})
+    EXPECT_EQ(star_kind_from_name(to_string(s)), s);
+  EXPECT_STREQ(to_string(StarKind::automatic), "automatic");
   dec::test::expect_input_error([] { boundary_condition_from_name("neumann"); }, {"neumann", "natural", "dirichlet"});
-  dec::test::expect_input_error([] { star_kind_from_name("lumped"); }, {"lumped", "diagonal", "galerkin"});
+  dec::test::expect_input_error([] { star_kind_from_name("lumped"); }, {"lumped", "diagonal", "galerkin", "automatic"});
+}
+
+// --- exact Betti numbers, absolute and relative --------------------------
+
+// relative_betti_numbers against known values and, for orientable
+// manifolds, against Lefschetz duality b_{n−k} computed independently from
+// the absolute numbers; without boundary both agree.
+TEST(BettiNumbers, RelativeNumbersAreLefschetzDualsOnOrientableManifolds) {
+  const std::vector<std::pair<std::string, Mesh>> meshes = {
+      {"torus_surface(12,6)", torus_surface(12, 6)},
+      {"disk.off", io::read_mesh(path("disk.off"))},
+      {"solid-torus.mesh", io::read_mesh(path("solid-torus.mesh"))},
+      {"hollow_cube(3,1)", hollow_cube(3, 1)},
+      {"box(2)", box(2)}};
+  const std::vector<std::vector<int>> absolute = {{1, 2, 1}, {1, 0, 0}, {1, 1, 0, 0}, {1, 0, 1, 0}, {1, 0, 0, 0}};
+  const std::vector<std::vector<int>> relative = {{1, 2, 1}, {0, 0, 1}, {0, 0, 1, 1}, {0, 1, 0, 1}, {0, 0, 0, 1}};
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const SimplicialComplex complex = meshes[m].second.complex();
+    ASSERT_TRUE(complex.orientation().orientable) << meshes[m].first;
+    EXPECT_EQ(absolute_betti_numbers(complex), absolute[m]) << meshes[m].first;
+    EXPECT_EQ(relative_betti_numbers(complex), relative[m]) << meshes[m].first;
+    EXPECT_EQ(betti_numbers(complex, BoundaryCondition::natural), absolute[m]) << meshes[m].first;
+    EXPECT_EQ(betti_numbers(complex, BoundaryCondition::dirichlet), relative[m]) << meshes[m].first;
+    if (complex.boundary_complex().has_value())
+      EXPECT_EQ(relative_betti_numbers(complex), reversed(absolute[m])) << meshes[m].first << " (Lefschetz)";
+  }
+}
+
+// The cone construction assumes no orientability: on a Möbius band the
+// relative numbers are all 0 over Q (H_1(M, ∂M) = Z/2), not the (0, 1, 1)
+// duality would give, and the dirichlet harmonic forms follow them.
+TEST(BettiNumbers, MoebiusBandRelativeNumbersVanishOverTheRationals) {
+  const Scene scene(moebius_band(12));
+  ASSERT_FALSE(scene.complex.orientation().orientable);
+  EXPECT_EQ(absolute_betti_numbers(scene.complex), (std::vector<int>{1, 1, 0}));
+  EXPECT_EQ(relative_betti_numbers(scene.complex), (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "moebius band"),
+            (std::vector<int>{1, 1, 0}));
+  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::dirichlet), "moebius band"),
+            (std::vector<int>{0, 0, 0}));
+}
+
+// A complex of one simplex and of two disjoint ones: relative H^0 counts the
+// components without boundary, so b_0 of the cone loses 1 only once.
+TEST(BettiNumbers, ClosedComponentsKeepTheirRelativeZeroForms) {
+  Mesh two = torus_surface(6, 4);      // a closed component …
+  const Mesh disk = regular_plane(2);  // … and a disk
+  const Index V = two.vertices.rows(), T = two.simplices.rows();
+  two.vertices.conservativeResize(V + disk.vertices.rows(), 3);
+  two.vertices.bottomRows(disk.vertices.rows()).setZero();
+  two.vertices.bottomRows(disk.vertices.rows()).leftCols(disk.vertices.cols()) = disk.vertices;
+  two.vertices.bottomRows(disk.vertices.rows()).col(2).array() += 5;
+  two.simplices.conservativeResize(T + disk.simplices.rows(), 3);
+  two.simplices.bottomRows(disk.simplices.rows()) = disk.simplices.array() + static_cast<int>(V);
+  const SimplicialComplex complex = two.complex();
+  EXPECT_EQ(absolute_betti_numbers(complex), (std::vector<int>{2, 2, 1}));
+  EXPECT_EQ(relative_betti_numbers(complex), (std::vector<int>{1, 2, 2}));
 }
 
 // --- counts against the Betti numbers ----------------------------------
@@ -377,22 +488,42 @@ TEST(HarmonicForms, TorusSurfaceDiagonalStarRefusesDegreeOneOnly) {
   EXPECT_EQ(scene.geometry.star_report(1).zero, 72);
   EXPECT_TRUE(diagonal_star_positive(scene.geometry, 0));
   EXPECT_TRUE(diagonal_star_positive(scene.geometry, 2));
-  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 1); }, {"harmonic_forms(1)", "⋆_1", "72 entries are zero", "StarKind::galerkin"});
+  const HarmonicOptions diagonal = with(StarKind::diagonal, BoundaryCondition::natural);
+  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 1, diagonal); },
+                                {"harmonic_forms(1)", "⋆_1", "72 entries are zero", "StarKind::galerkin"});
   // k = 0 and k = 2 need ⋆_1 only as a weight (E, resp. D): a stand-in is
   // used, the kernel is unchanged, and L is not the Hodge Laplacian.
   for (int k : {0, 2}) {
-    const HarmonicForms h = harmonic_forms(scene.geometry, k);
+    const HarmonicForms h = harmonic_forms(scene.geometry, k, diagonal);
     EXPECT_EQ(h.count(), 1) << k;
     EXPECT_FALSE(h.hodge_laplacian) << k;
     expect_harmonic_basis(scene, h, "torus_surface diagonal k=" + std::to_string(k));
+  }
+  // The automatic kind (the default) takes M_1 where ⋆_1 fails, ⋆_0 and ⋆_2
+  // where they are positive.
+  EXPECT_EQ(HarmonicOptions().star, StarKind::automatic);
+  const std::array<StarKind, 3> used{StarKind::diagonal, StarKind::galerkin, StarKind::diagonal};
+  for (int k = 0; k <= 2; ++k) {
+    EXPECT_EQ(resolve_star(scene.geometry, k, StarKind::automatic, BoundaryCondition::natural), used[k]) << k;
+    const HarmonicForms h = harmonic_forms(scene.geometry, k);
+    EXPECT_EQ(h.star, used[k]) << k;
+    EXPECT_EQ(h.count(), k == 1 ? 2 : 1) << k;
+    expect_harmonic_basis(scene, h, "torus_surface automatic k=" + std::to_string(k));
   }
 }
 
 TEST(HarmonicForms, TwistedTorusDiagonalCountsAreBettiNumbers) {
   const Scene& scene = twisted();
   for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
-  EXPECT_EQ(harmonic_counts(scene, {}, "twisted_torus(12,6)"), (std::vector<int>{1, 2, 1}));
-  for (int k = 0; k <= 2; ++k) EXPECT_TRUE(harmonic_forms(scene.geometry, k).hodge_laplacian) << k;
+  const HarmonicOptions diagonal = with(StarKind::diagonal, BoundaryCondition::natural);
+  EXPECT_EQ(harmonic_counts(scene, diagonal, "twisted_torus(12,6)"), (std::vector<int>{1, 2, 1}));
+  // No boundary: relative = absolute.
+  EXPECT_EQ(harmonic_counts(scene, with(StarKind::diagonal, BoundaryCondition::dirichlet), "twisted_torus(12,6)"),
+            (std::vector<int>{1, 2, 1}));
+  for (int k = 0; k <= 2; ++k) {
+    EXPECT_TRUE(harmonic_forms(scene.geometry, k, diagonal).hodge_laplacian) << k;
+    EXPECT_EQ(harmonic_forms(scene.geometry, k).star, StarKind::diagonal) << "automatic, k = " << k;
+  }
   EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "twisted_torus(12,6)"),
             (std::vector<int>{1, 2, 1}));
 }
@@ -432,10 +563,11 @@ TEST(HarmonicForms, SolidTorusMeshGalerkinAbsoluteAndRelative) {
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
   expect_betti_numbers_and_duals(scene, StarKind::galerkin, "solid-torus.mesh");
   // The diagonal star still serves k = 0 and k = 3 (⋆_0, ⋆_3 positive).
-  EXPECT_EQ(harmonic_forms(scene.geometry, 0).count(), 1);
+  const HarmonicOptions diagonal = with(StarKind::diagonal, BoundaryCondition::natural);
+  EXPECT_EQ(harmonic_forms(scene.geometry, 0, diagonal).count(), 1);
   HarmonicOptions relative = with(StarKind::diagonal, BoundaryCondition::dirichlet);
   EXPECT_EQ(harmonic_forms(scene.geometry, 3, relative).count(), 1);
-  EXPECT_THROW(harmonic_forms(scene.geometry, 1), InputError);
+  EXPECT_THROW(harmonic_forms(scene.geometry, 1, diagonal), InputError);
 }
 
 TEST(HarmonicForms, HollowBallMeshGalerkinAbsoluteAndRelative) {
@@ -445,7 +577,13 @@ TEST(HarmonicForms, HollowBallMeshGalerkinAbsoluteAndRelative) {
   EXPECT_GT(scene.geometry.star_report(2).negative, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
   expect_betti_numbers_and_duals(scene, StarKind::galerkin, "hollow-ball.mesh");
-  dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 2); }, {"⋆_2", "negative", "StarKind::galerkin"});
+  dec::test::expect_input_error(
+      [&] { harmonic_forms(scene.geometry, 2, with(StarKind::diagonal, BoundaryCondition::natural)); },
+      {"⋆_2", "negative", "StarKind::galerkin"});
+  // Automatic: ⋆_0 and ⋆_3 are positive, ⋆_1 and ⋆_2 are not.
+  const std::array<StarKind, 4> used{StarKind::diagonal, StarKind::galerkin, StarKind::galerkin, StarKind::diagonal};
+  for (int k = 0; k <= 3; ++k)
+    EXPECT_EQ(resolve_star(scene.geometry, k, StarKind::automatic, BoundaryCondition::natural), used[k]) << k;
 }
 
 TEST(HarmonicForms, HollowCubeGalerkinAbsoluteAndRelative) {
@@ -475,8 +613,135 @@ TEST(HarmonicForms, WellCentredSolidTorusDiagonalAbsoluteAndRelative) {
   for (int k = 0; k <= 3; ++k) EXPECT_TRUE(harmonic_forms(scene.geometry, k).hodge_laplacian) << k;
 }
 
-TEST(HarmonicForms, CountDoublesForAManyComponentKernel) {
-  // Six disjoint spheres: b0 = b2 = 6 > the 4 pairs asked first.
+TEST(HarmonicForms, WellCentredHollowBoxDiagonalAbsoluteAndRelative) {
+  // BCC tetrahedra of a 6³ block minus its central 2³: a cavity, b = (1, 0, 1, 0).
+  const Scene scene(bcc_octahedra(
+      {6, 6, 6}, [](int i, int j, int k) { return !(i >= 2 && i < 4 && j >= 2 && j < 4 && k >= 2 && k < 4); },
+      1.0 / 6));
+  for (int k = 0; k <= 3; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
+  ASSERT_EQ(scene.complex.orientation().non_manifold_vertices, 0);
+  ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
+  expect_betti_numbers_and_duals(scene, StarKind::diagonal, "bcc hollow box");
+}
+
+// --- a sliver ------------------------------------------------------------
+
+// solid_torus(3, 1) (genus 1, 144 tetrahedra) with its corner vertex (0,0,0),
+// which only the tetrahedron [000,001,010,100] contains, moved to within
+// τ·height of the opposite face: that one tetrahedron's ⋆_3 = M_3 = 1/|T|
+// is 1/τ times the others'. It breaks the diagonal star near it (⋆_0..⋆_2
+// get negative entries) and the Whitney mass matrices M_1, M_2 in round-off.
+struct Sliver {
+  explicit Sliver(double tau) : scene(mesh(tau)) {
+    const Index corner = scene.complex.vertex_of_input()[corner_row];
+    for (Index t = 0; t < scene.complex.num_top_simplices(); ++t)
+      for (int c = 0; c < 4; ++c)
+        if (scene.complex.simplices(3)(t, c) == corner) tetrahedra.push_back(t);
+  }
+  Mesh mesh(double tau) {
+    Mesh m = solid_torus(3, 1);
+    for (Index v = 0; v < m.vertices.rows(); ++v)
+      if (m.vertices.row(v).norm() == 0) corner_row = v;
+    // Towards the centroid (h/3)(1,1,1) of the opposite face, h = 1/3.
+    m.vertices.row(corner_row) = (1 - tau) * Eigen::RowVector3d::Constant(1.0 / 9);
+    return m;
+  }
+  // A k-simplex all of whose vertices are the sliver's.
+  bool face_of_sliver(int k, Index id) const {
+    const auto sliver = scene.complex.simplices(3).row(tetrahedra.at(0));
+    const auto simplex = scene.complex.simplices(k).row(id);
+    for (int i = 0; i <= k; ++i)
+      if ((sliver.array() != simplex(i)).all()) return false;
+    return true;
+  }
+  Index corner_row = -1;
+  Scene scene;
+  std::vector<Index> tetrahedra;  // those containing the moved vertex
+};
+
+TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable) {
+  const Sliver sliver(1e-12);
+  const Scene& scene = sliver.scene;
+  ASSERT_EQ(sliver.tetrahedra.size(), 1u);
+  const Eigen::VectorXd& star3 = scene.geometry.hodge_star(3);
+  std::vector<double> sorted(star3.data(), star3.data() + star3.size());
+  std::sort(sorted.begin(), sorted.end());
+  const double ratio = star3[sliver.tetrahedra[0]] / sorted[sorted.size() / 2];
+  std::printf("[ sliver   ] ⋆_3 of the sliver / median = %.3e\n", ratio);
+  EXPECT_GT(ratio, 0.5e12);
+  EXPECT_LT(ratio, 2e12);
+  // The topology does not see the metric.
+  EXPECT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
+  EXPECT_EQ(relative_betti_numbers(scene.complex), (std::vector<int>{0, 0, 1, 1}));
+
+  // k = 3: the counts are b_3 = 0 and dim H^3(M, ∂M) = 1, where the old
+  // rule (λ ≤ 1e-8·trace(L)/trace(W), a scale the sliver sets) would have
+  // counted more: the first eigenvalue above the kernel lies below it.
+  for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet}) {
+    const HarmonicForms h = harmonic_forms(scene.geometry, 3, with(StarKind::automatic, boundary));
+    const std::string label = std::string("sliver k=3 ") + to_string(boundary);
+    EXPECT_EQ(h.star, StarKind::diagonal) << label;  // ⋆_3 = 1/|T| > 0
+    EXPECT_EQ(h.count(), boundary == BoundaryCondition::natural ? 0 : 1) << label;
+    ASSERT_EQ(h.eigenvalues.size(), h.count() + 1) << label;
+    EXPECT_LE(h.eigenvalues[h.count()], 1e-8 * h.scale) << label << ": the old count would have been right";
+    std::printf("[ sliver   ] %-22s b=%d λ_{b+1}/scale=%.1e gap=%.1e reliable=%d %s\n", label.c_str(), h.betti,
+                h.eigenvalues[h.count()] / h.scale, h.gap, h.reliable, h.dense ? "dense" : "lanczos");
+    if (boundary == BoundaryCondition::dirichlet) expect_harmonic_basis(scene, h, label);  // dense: still separated
+  }
+
+  // k = 0: ⋆_0 has negative entries, so automatic takes M_0; the P1
+  // stiffness on the sliver's vertex is ~10²⁴ times its mass against the
+  // median, the round-off floor of every eigenvalue is that large, and the
+  // one harmonic form (the constants) is not separated: reported, with the
+  // moved vertex.
+  for (Index dense : {Index(200), Index(0)}) {
+    HarmonicOptions options;
+    options.dense_max_unknowns = dense;
+    const HarmonicForms h = harmonic_forms(scene.geometry, 0, options);
+    const std::string label = std::string("sliver k=0 ") + (dense ? "dense" : "lanczos");
+    EXPECT_EQ(h.star, StarKind::galerkin) << label;
+    EXPECT_EQ(h.count(), 1) << label;
+    ASSERT_EQ(h.eigenvalues.size(), 2) << label;
+    EXPECT_LE(h.eigenvalues[1], 1e-8 * h.scale) << label << ": the old count would have been right";
+    EXPECT_FALSE(h.reliable) << label;
+    EXPECT_GT(h.gap, 1e-8) << label;
+    ASSERT_GE(h.gap_simplex, 0) << label;
+    EXPECT_TRUE(sliver.face_of_sliver(0, h.gap_simplex)) << label << ": " << h.diagnostic;
+    EXPECT_NE(h.diagnostic.find(scene.complex.describe(0, h.gap_simplex)), std::string::npos) << h.diagnostic;
+    EXPECT_NE(h.diagnostic.find("unreliable"), std::string::npos) << h.diagnostic;
+    std::printf("[ sliver   ] %-22s gap=%.1e: %s\n", label.c_str(), h.gap, h.diagnostic.c_str());
+  }
+  // With Lanczos the dirichlet 3-form is not separated either (its shift
+  // follows the sliver's scale): named, the sliver itself.
+  HarmonicOptions lanczos = with(StarKind::automatic, BoundaryCondition::dirichlet);
+  lanczos.dense_max_unknowns = 0;
+  const HarmonicForms h3 = harmonic_forms(scene.geometry, 3, lanczos);
+  EXPECT_EQ(h3.count(), 1);
+  EXPECT_FALSE(h3.dense);
+  EXPECT_FALSE(h3.reliable);
+  EXPECT_EQ(h3.gap_simplex, sliver.tetrahedra[0]) << h3.diagnostic;
+
+  // k = 1, 2: M_2 loses positive definiteness in round-off on the sliver;
+  // refused before any solve, naming one of its faces.
+  for (int k : {1, 2}) {
+    try {
+      harmonic_forms(scene.geometry, k);
+      ADD_FAILURE() << "k = " << k << ": expected a SolverError";
+    } catch (const SolverError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("M_2"), std::string::npos) << what;
+      EXPECT_NE(what.find("non-positive diagonal"), std::string::npos) << what;
+      bool named = false;
+      for (Index f = 0; f < scene.complex.num_simplices(2); ++f)
+        named = named ||
+                (sliver.face_of_sliver(2, f) && what.find(scene.complex.describe(2, f) + ":") != std::string::npos);
+      EXPECT_TRUE(named) << what;
+    }
+  }
+}
+
+TEST(HarmonicForms, ManyComponentKernelAsksForBettiPlusOnePairs) {
+  // Six disjoint spheres: b0 = b2 = 6, so 7 pairs by Lanczos.
   const Mesh sphere = icosphere(1);
   Mesh six;
   const Index V = sphere.vertices.rows(), T = sphere.simplices.rows();
@@ -493,15 +758,16 @@ TEST(HarmonicForms, CountDoublesForAManyComponentKernel) {
     const HarmonicForms h = harmonic_forms(scene.geometry, k, options);
     EXPECT_FALSE(h.dense);
     EXPECT_EQ(h.count(), 6) << k;
-    EXPECT_EQ(h.eigenvalues.size(), 8) << k;  // 4 were all in the kernel, then 8
+    EXPECT_EQ(h.eigenvalues.size(), 7) << k;  // b + 1
     expect_harmonic_basis(scene, h, "six spheres k=" + std::to_string(k));
   }
   options.max_forms = 5;
-  expect_solver_error([&] { harmonic_forms(scene.geometry, 0, options); }, {"more than max_forms = 5"});
+  expect_solver_error([&] { harmonic_forms(scene.geometry, 0, options); },
+                      {"6 harmonic 0-forms", "more than max_forms = 5"});
 }
 
 TEST(HarmonicForms, ScaledMeshGivesTheSameCounts) {
-  // 1e-4 and 1e4 times the twisted torus: the threshold scales with trace(L)/trace(W).
+  // 1e-4 and 1e4 times the twisted torus: the gap is a ratio of eigenvalues.
   for (double factor : {1e-4, 1e4}) {
     Mesh mesh = twisted_torus(12, 6);
     mesh.vertices *= factor;
@@ -559,8 +825,8 @@ TEST(HarmonicForms, SingleSimplexEveryDegreeBothBoundaryConditions) {
       for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
         for (int k = 0; k <= n; ++k) {
           const bool natural = boundary == BoundaryCondition::natural;
-          const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) + " n=" +
-                                    std::to_string(n) + " k=" + std::to_string(k);
+          const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) +
+                                    " n=" + std::to_string(n) + " k=" + std::to_string(k);
           const HarmonicForms h = harmonic_forms(scene.geometry, k, with(star, boundary));
           const Index unknowns = natural ? scene.complex.num_simplices(k) : (k == n ? 1 : 0);
           EXPECT_EQ(h.unknowns, unknowns) << label;
@@ -577,34 +843,38 @@ TEST(HodgeDecomposition, SingleSimplexEveryDegreeBothBoundaryConditions) {
   for (int n : {2, 3}) {
     const Scene scene(single_simplex(n));
     for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
-      for (int k = 0; k <= n; ++k) {
-        const bool natural = boundary == BoundaryCondition::natural;
-        const std::string label = std::string(natural ? "natural" : "dirichlet") + " n=" + std::to_string(n) +
-                                  " k=" + std::to_string(k);
-        Eigen::VectorXd omega(scene.complex.num_simplices(k));
-        for (Index i = 0; i < omega.size(); ++i) omega[i] = 1.0 + 0.5 * i - 0.25 * i * i;
-        if (!natural) omega = zero_on_boundary(scene.complex, k, omega);
-        HodgeOptions options;
-        options.boundary = boundary;
-        const HodgeDecomposition h = hodge_decomposition(scene.geometry, k, omega, options);
-        const double size = omega.cwiseAbs().maxCoeff();
-        EXPECT_LT((omega - h.exact - h.coexact - h.harmonic).cwiseAbs().maxCoeff(), 1e-12 * size + 1e-300) << label;
-        EXPECT_LT(h.reconstruction_error, 1e-12) << label;
-        EXPECT_EQ(h.potential.size(), k > 0 ? scene.complex.num_simplices(k - 1) : 0) << label;
-        EXPECT_EQ(h.copotential.size(), k < n ? scene.complex.num_simplices(k + 1) : 0) << label;
-        if (k > 0)
-          EXPECT_LT((SparseMatrix(scene.complex.coboundary(k - 1)) * h.potential - h.exact).cwiseAbs().maxCoeff(),
-                    1e-12 * size + 1e-300)
-              << label;
-        // Natural: only constants (k = 0) are harmonic, so a nonconstant ω
-        // has a coexact part there, and every k > 0 cochain of a simplex is
-        // exact or coexact. Dirichlet: the top value is harmonic (H^n(Δ, ∂Δ)
-        // = Q), everything below is 0.
-        const double harmonic = h.harmonic.cwiseAbs().maxCoeff();
-        if (natural && k > 0) EXPECT_LT(harmonic, 1e-12 * size) << label;
-        if (!natural) {
-          EXPECT_EQ(h.harmonic_basis.count(), k == n ? 1 : 0) << label;
-          EXPECT_LT((h.harmonic - omega).cwiseAbs().maxCoeff(), 1e-12 * size + 1e-300) << label;
+      for (StarKind star : {StarKind::diagonal}) {
+        for (int k = 0; k <= n; ++k) {
+          const bool natural = boundary == BoundaryCondition::natural;
+          const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) +
+                                    " n=" + std::to_string(n) + " k=" + std::to_string(k);
+          Eigen::VectorXd omega(scene.complex.num_simplices(k));
+          for (Index i = 0; i < omega.size(); ++i) omega[i] = 1.0 + 0.5 * i - 0.25 * i * i;
+          if (!natural) omega = zero_on_boundary(scene.complex, k, omega);
+          HodgeOptions options;
+          options.boundary = boundary;
+          options.star = star;
+          const HodgeDecomposition h = hodge_decomposition(scene.geometry, k, omega, options);
+          EXPECT_EQ(h.harmonic_basis.star, star) << label;
+          const double size = omega.cwiseAbs().maxCoeff();
+          EXPECT_LT((omega - h.exact - h.coexact - h.harmonic).cwiseAbs().maxCoeff(), 1e-12 * size + 1e-300) << label;
+          EXPECT_LT(h.reconstruction_error, 1e-12) << label;
+          EXPECT_EQ(h.potential.size(), k > 0 ? scene.complex.num_simplices(k - 1) : 0) << label;
+          EXPECT_EQ(h.copotential.size(), k < n ? scene.complex.num_simplices(k + 1) : 0) << label;
+          if (k > 0)
+            EXPECT_LT((SparseMatrix(scene.complex.coboundary(k - 1)) * h.potential - h.exact).cwiseAbs().maxCoeff(),
+                      1e-12 * size + 1e-300)
+                << label;
+          // Natural: only constants (k = 0) are harmonic, so a nonconstant ω
+          // has a coexact part there, and every k > 0 cochain of a simplex is
+          // exact or coexact. Dirichlet: the top value is harmonic (H^n(Δ, ∂Δ)
+          // = Q), everything below is 0.
+          const double harmonic = h.harmonic.cwiseAbs().maxCoeff();
+          if (natural && k > 0) EXPECT_LT(harmonic, 1e-12 * size) << label;
+          if (!natural) {
+            EXPECT_EQ(h.harmonic_basis.count(), k == n ? 1 : 0) << label;
+            EXPECT_LT((h.harmonic - omega).cwiseAbs().maxCoeff(), 1e-12 * size + 1e-300) << label;
+          }
         }
       }
   }
@@ -695,7 +965,8 @@ TEST(HodgeDecomposition, RefusalsNameTheReason) {
   const Eigen::VectorXd omega = circulation(scene.complex);
   HodgeOptions galerkin;
   galerkin.star = StarKind::galerkin;
-  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, galerkin); }, {"StarKind::diagonal", "dense"});
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, galerkin); },
+                                {"diagonal W_k", "dense"});
   HodgeOptions cholmod;
   cholmod.solver.method = Method::cholmod;
   dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, cholmod); }, {"singular", "cholmod", "cg, spqr"});
@@ -709,7 +980,13 @@ TEST(HodgeDecomposition, RefusalsNameTheReason) {
   HodgeOptions relative;
   relative.boundary = BoundaryCondition::dirichlet;
   dec::test::expect_input_error([&] { hodge_decomposition(solid.geometry, 1, circulation(solid.complex), relative); }, {"nonzero on", "boundary 1-simplices"});
-  // A star with zeros on the unknowns (torus_surface's diagonals).
+  // An explicitly diagonal star with zeros on the unknowns (torus_surface's
+  // diagonals); automatic takes M_1 there instead.
   const Scene plain(torus_surface(12, 6));
-  dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex)); }, {"⋆_1", "72 entries are zero", "positive diagonal star"});
+  HodgeOptions diagonal;
+  diagonal.star = StarKind::diagonal;
+  dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex), diagonal); },
+                                {"⋆_1", "72 entries are zero", "positive diagonal star", "StarKind::galerkin"});
+  dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex)); },
+                                {"diagonal W_k", "automatic chose it"});
 }

@@ -4,6 +4,7 @@
 #include <dec/solvers/hodge.hpp>
 
 #include <dec/error.hpp>
+#include <dec/homotopy.hpp>
 #include <dec/whitney.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -183,13 +185,43 @@ double mean_absolute(const Eigen::VectorXd& values) {
   return mean > 0 ? mean : 1;
 }
 
-[[noreturn]] void throw_too_many(const std::string& who, int max_forms, double threshold, Index unknowns) {
+[[noreturn]] void throw_too_many(const std::string& who, int k, BoundaryCondition boundary, int betti, int max_forms) {
   std::ostringstream message;
-  message << who << "more than max_forms = " << max_forms << " eigenvalues of L u = λ W u lie below kernel_tolerance · "
-          << "scale = " << threshold << " (" << unknowns << " unknowns): raise HarmonicOptions::max_forms if the "
-          << "complex really has that many (e.g. components), else check the mesh and the star";
+  message << who << "the complex has " << betti << " harmonic " << k << "-forms ("
+          << (boundary == BoundaryCondition::natural ? "b_" + std::to_string(k)
+                                                     : "dim H^" + std::to_string(k) + "(M, ∂M)")
+          << ", exact), more than max_forms = " << max_forms << ": raise HarmonicOptions::max_forms to compute "
+          << "them (b + 1 eigenpairs; e.g. many components)";
   throw SolverError(message.str());
 }
+
+// A Whitney mass matrix is positive definite in exact arithmetic, but its
+// entries on a degenerate simplex come from Gram determinants of
+// barycentric gradients ~1/height that cancel catastrophically: a
+// non-positive diagonal entry proves it lost definiteness to round-off.
+// Checked on the unknowns before any factorisation, to name the simplex.
+void require_positive_mass_diagonal(const Geometry& geometry, int j, const SparseMatrix& M, const CochainSpace& space,
+                                    const std::string& who) {
+  const Eigen::VectorXd diagonal = M.diagonal();
+  Index bad = 0, example = -1;
+  for (Index i = 0; i < diagonal.size(); ++i)
+    if (!(diagonal[i] > 0) && bad++ == 0) example = i;
+  if (bad == 0) return;
+  std::ostringstream message;
+  message << who << "the Whitney mass matrix M_" << j << " has " << bad << " non-positive diagonal entries on its "
+          << space.size() << " unknowns, e.g. " << diagonal[example] << " at "
+          << geometry.complex().describe(j, space.ids()[static_cast<std::size_t>(example)])
+          << ": positive definiteness lost to round-off on a nearly degenerate top simplex around it; repair that "
+          << "element (or use StarKind::diagonal where ⋆_" << j << " is positive)";
+  throw SolverError(message.str());
+}
+
+// Automatic CG means CG to at most 1e-12 (HodgeOptions::solver).
+double cg_tolerance(const SolverOptions& options) {
+  return options.method == Method::automatic ? std::min(options.cg_tolerance, 1e-12) : options.cg_tolerance;
+}
+
+constexpr double residual_limit = 1e-8;  // of ‖t‖₂, for every singular consistent solve here
 
 // One of the two singular, consistent normal equations A x = rhs (A = BᵀWB
 // symmetric positive semidefinite, rhs in its range). `terms` = ‖t‖₂, t the
@@ -212,11 +244,8 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
   const SparseMatrix A_used = symmetric_part(S * A * SparseMatrix(S.transpose()));
   const Eigen::VectorXd rhs_used = S * rhs;
 
-  double tolerance = options.cg_tolerance;
-  if (options.method == Method::automatic) {
-    options.method = Method::cg;
-    tolerance = std::min(tolerance, 1e-12);
-  }
+  const double tolerance = cg_tolerance(options);
+  if (options.method == Method::automatic) options.method = Method::cg;
   options.constant_kernel_tolerance = 0;  // the kernel is expected: closed cochains
   const double rhs_norm = rhs_used.norm(), floor = tolerance * terms;
   report = SolveReport();
@@ -238,7 +267,6 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
                       to_string(options.method) + "): " + e.what());
   }
   report = solver.report();
-  constexpr double residual_limit = 1e-8;
   const double residual = report.relative_residual * rhs_norm / terms;
   if (!(residual <= residual_limit)) {
     std::ostringstream message;
@@ -251,30 +279,47 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
   return x;
 }
 
-}  // namespace
+// Where an unreliable basis goes wrong (HarmonicForms::gap_simplex), from
+// the b + 1 computed pairs (λ_j, u_j) of L u = λ W u, b ≥ 1 (`values`
+// ascending, `vectors` the matching columns). Every computed eigenvalue
+// carries round-off of about ε‖W^{-½} L W^{-½}‖ ≥ ε·max_σ L_σσ/W_σσ (the
+// Rayleigh quotient of the unit cochain on σ; a backward-stable solve,
+// Parlett, The Symmetric Eigenvalue Problem, ch. 15). If that floor is
+// within kernel_tolerance of λ_{b+1}, no solve in double precision can
+// separate the kernel: blame the stiffest unknown, which sets the floor (a
+// sliver's star entries make it 10¹² times the median). Otherwise the
+// floor allows the gap, and λ_{b+1} is really that small next to the
+// kernel's values: a non-harmonic vector nearly in the kernel: blame the
+// k-simplex of largest W-weighted magnitude W_σσ v_σ² of its eigenvector v.
+struct GapLocation {
+  Index local = -1;        // in the space's numbering
+  bool round_off = false;  // blamed on the stiffest unknown (else on λ_{b+1}'s eigenvector)
+  double measure = 0;      // L_σσ/W_σσ over its median, or the share of ‖v‖²_W at σ
+};
 
-const char* to_string(BoundaryCondition boundary) {
-  return boundary == BoundaryCondition::natural ? "natural" : "dirichlet";
+GapLocation locate_gap(const SparseMatrix& L, const SparseMatrix& W, const Eigen::VectorXd& values,
+                       const Eigen::MatrixXd& vectors, Index b, double tolerance) {
+  const Eigen::VectorXd w = W.diagonal();
+  const Eigen::VectorXd stiffness = L.diagonal().cwiseQuotient(w);
+  GapLocation found;
+  const double stiffest = stiffness.maxCoeff(&found.local);
+  const double floor = std::numeric_limits<double>::epsilon() * stiffest;
+  found.round_off = !(values[b] > 0) || floor >= tolerance * values[b];
+  if (found.round_off) {
+    std::vector<double> sorted(stiffness.data(), stiffness.data() + stiffness.size());
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    found.measure = median > 0 ? stiffest / median : std::numeric_limits<double>::infinity();
+    return found;
+  }
+  const Eigen::VectorXd weight = vectors.col(b).cwiseAbs2().cwiseProduct(w);
+  const double total = weight.sum();
+  weight.maxCoeff(&found.local);
+  found.measure = total > 0 ? weight[found.local] / total : 0;
+  return found;
 }
 
-const char* to_string(StarKind star) { return star == StarKind::diagonal ? "diagonal" : "galerkin"; }
-
-BoundaryCondition boundary_condition_from_name(const std::string& name) {
-  for (BoundaryCondition b : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
-    if (name == to_string(b)) return b;
-  throw InputError("unknown boundary condition \"" + name + "\" (boundary conditions: natural, dirichlet)");
-}
-
-StarKind star_kind_from_name(const std::string& name) {
-  for (StarKind s : {StarKind::diagonal, StarKind::galerkin})
-    if (name == to_string(s)) return s;
-  throw InputError("unknown star kind \"" + name + "\" (star kinds: diagonal, galerkin)");
-}
-
-HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOptions& options) {
-  const Clock::time_point start = Clock::now();
-  const std::string who = "harmonic_forms(" + std::to_string(k) + "): ";
-  check_degree(geometry, k, who);
+void check_options(const HarmonicOptions& options, const std::string& who) {
   if (!(options.kernel_tolerance > 0 && options.kernel_tolerance < 1) || options.max_forms < 1 ||
       options.dense_max_unknowns < 0) {
     std::ostringstream message;
@@ -282,19 +327,41 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
             << options.max_forms << " ≥ 1 and dense_max_unknowns = " << options.dense_max_unknowns << " ≥ 0";
     throw InputError(message.str());
   }
+}
+
+StarKind resolve_on(const Geometry& geometry, int k, StarKind star, const CochainSpace& space) {
+  if (star != StarKind::automatic) return star;
+  return non_positive_entries(geometry, k, space).none() ? StarKind::diagonal : StarKind::galerkin;
+}
+
+// harmonic_forms on operators built for the resolved star `star`
+// (hodge_decomposition shares them).
+HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
+                                const Operators& op, const std::string& who) {
+  const Clock::time_point start = Clock::now();
   const SimplicialComplex& complex = geometry.complex();
   const int n = complex.dimension();
-  const bool diagonal = options.star == StarKind::diagonal;
+  const bool diagonal = star == StarKind::diagonal;
   HarmonicForms result;
   result.degree = k;
   result.boundary = options.boundary;
-  result.star = options.star;
-  const Operators op = build_operators(geometry, k, options.boundary, options.star);
+  result.star = star;
   const Index unknowns = op.space.size();
   result.unknowns = unknowns;
   if (diagonal)
     require_positive_star(geometry, k, op.space, who,
-                          "use StarKind::galerkin (the Whitney mass matrix, always positive definite)");
+                          "use StarKind::galerkin or automatic (the Whitney mass matrix, positive definite)");
+  else
+    require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
+  // The count is topology, exact: never a threshold on the spectrum.
+  const int b = betti_numbers(complex, options.boundary)[static_cast<std::size_t>(k)];
+  result.betti = b;
+  if (b > options.max_forms) throw_too_many(who, k, options.boundary, b, options.max_forms);
+  if (b > unknowns) {  // ℋ^k is a subspace of the unknowns: a broken invariant, not bad input
+    std::ostringstream message;
+    message << who << "the Betti number " << b << " exceeds the " << unknowns << " unknowns (internal error)";
+    throw SolverError(message.str());
+  }
   if (unknowns == 0) {
     result.forms = Eigen::MatrixXd(op.space.full_size(), 0);
     result.dense = result.verified = true;
@@ -309,13 +376,14 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   if (k < n) {
     SparseMatrix E;
     if (!diagonal) {
-      E = inner_product_matrix(geometry, k + 1, options.star, op.upper);
+      E = inner_product_matrix(geometry, k + 1, star, op.upper);
+      require_positive_mass_diagonal(geometry, k + 1, E, op.upper, who);
     } else {
-      const Eigen::VectorXd star = op.upper.restrict(geometry.hodge_star(k + 1));
+      const Eigen::VectorXd star_upper = op.upper.restrict(geometry.hodge_star(k + 1));
       if (non_positive_entries(geometry, k + 1, op.upper).none()) {
-        E = diagonal_matrix(star);
+        E = diagonal_matrix(star_upper);
       } else {  // ⋆_{k+1} with zeros would let d_k h ≠ 0 into the kernel
-        E = diagonal_matrix(Eigen::VectorXd::Constant(star.size(), mean_absolute(star)));
+        E = diagonal_matrix(Eigen::VectorXd::Constant(star_upper.size(), mean_absolute(star_upper)));
         result.hodge_laplacian = false;
       }
     }
@@ -324,14 +392,15 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   if (k > 0) {
     Eigen::VectorXd D;
     if (!diagonal) {
-      const Eigen::VectorXd mass_diagonal = whitney_mass_matrix(geometry, k - 1).diagonal();
-      D = op.lower.restrict(mass_diagonal).col(0).cwiseInverse();
+      const SparseMatrix lower_mass = inner_product_matrix(geometry, k - 1, star, op.lower);
+      require_positive_mass_diagonal(geometry, k - 1, lower_mass, op.lower, who);
+      D = lower_mass.diagonal().cwiseInverse();
     } else {
-      const Eigen::VectorXd star = op.lower.restrict(geometry.hodge_star(k - 1));
+      const Eigen::VectorXd star_lower = op.lower.restrict(geometry.hodge_star(k - 1));
       if (non_positive_entries(geometry, k - 1, op.lower).none()) {
-        D = star.cwiseInverse();
+        D = star_lower.cwiseInverse();
       } else {
-        D = Eigen::VectorXd::Constant(star.size(), 1 / mean_absolute(star));
+        D = Eigen::VectorXd::Constant(star_lower.size(), 1 / mean_absolute(star_lower));
         result.hodge_laplacian = false;
       }
     }
@@ -341,30 +410,20 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   L = symmetric_part(L);
   const double W_trace = op.W.diagonal().sum();
   result.scale = W_trace > 0 ? L.diagonal().sum() / W_trace : 0;
-  const double threshold = options.kernel_tolerance * result.scale;
-  auto kernel_size = [&](const Eigen::VectorXd& ascending) {
-    Index b = 0;
-    while (b < ascending.size() && ascending[b] <= threshold) ++b;
-    return b;
-  };
 
-  // The smallest eigenpairs: 4, then twice as many while all lie in the
-  // kernel (at most max_forms + 1), by Lanczos or densely.
-  Eigen::MatrixXd kernel;
-  Index count = std::min<Index>(4, options.max_forms + 1);
-  for (;;) {
-    if (unknowns <= options.dense_max_unknowns || 2 * count + 1 > unknowns) {
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(L),
-                                                                           Eigen::MatrixXd(op.W)};
-      if (dense.info() != Eigen::Success)
-        throw SolverError(who + "the dense generalized eigensolver failed (W_k not positive definite?)");
-      const Index b = kernel_size(dense.eigenvalues());
-      if (b > options.max_forms) throw_too_many(who, options.max_forms, threshold, unknowns);
-      result.eigenvalues = dense.eigenvalues().head(std::min(unknowns, std::max(count, b + 1)));
-      kernel = dense.eigenvectors().leftCols(b);
-      result.dense = result.verified = true;
-      break;
-    }
+  // The b + 1 smallest eigenpairs (b when every unknown is harmonic), by
+  // Lanczos or densely.
+  const Index count = std::min<Index>(unknowns, b + 1);
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  if (unknowns <= options.dense_max_unknowns || 2 * count + 1 > unknowns) {
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(L), Eigen::MatrixXd(op.W)};
+    if (dense.info() != Eigen::Success)
+      throw SolverError(who + "the dense generalized eigensolver failed (W_k not positive definite to round-off?)");
+    values = dense.eigenvalues().head(count);
+    vectors = dense.eigenvectors().leftCols(count);
+    result.dense = result.verified = true;
+  } else {
     const EigenResult pairs = smallest_eigenpairs(L, op.W, count, options.eigen);
     if (options.eigen.max_deflation_rounds > 0 && !pairs.verified) {
       std::ostringstream message;
@@ -372,20 +431,34 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
               << pairs.deflation_rounds << " rounds (count " << count << "): raise eigen.max_deflation_rounds";
       throw SolverError(message.str());
     }
-    const Index b = kernel_size(pairs.eigenvalues);
-    if (b < count) {
-      result.eigenvalues = pairs.eigenvalues;
-      kernel = pairs.eigenvectors.leftCols(b);
-      result.verified = pairs.verified;
-      break;
-    }
-    if (count > options.max_forms) throw_too_many(who, options.max_forms, threshold, unknowns);
-    count = std::min<Index>(2 * count, options.max_forms + 1);
+    values = pairs.eigenvalues;
+    vectors = pairs.eigenvectors;
+    result.verified = pairs.verified;
   }
-
-  const Index b = static_cast<Index>(kernel.cols());
-  if (b > 0 && result.eigenvalues.size() > b)
-    result.gap = result.eigenvalues.head(b).cwiseAbs().maxCoeff() / result.eigenvalues[b];
+  result.eigenvalues = values;
+  const Eigen::MatrixXd kernel = vectors.leftCols(b);
+  if (b > 0 && count > b) {
+    const double largest = values.head(b).cwiseAbs().maxCoeff();
+    result.gap = values[b] > 0 ? largest / values[b] : std::numeric_limits<double>::infinity();
+  }
+  result.reliable = result.gap <= options.kernel_tolerance;
+  if (!result.reliable) {
+    const GapLocation where = locate_gap(L, op.W, values, vectors, b, options.kernel_tolerance);
+    result.gap_simplex = op.space.ids()[static_cast<std::size_t>(where.local)];
+    std::ostringstream message;
+    message << who << "the basis is unreliable: the " << b << " harmonic " << k << "-form(s) (an exact count) are "
+            << "not separated from the rest of the spectrum, gap = max|λ_kernel|/λ_{b+1} = " << result.gap
+            << " > kernel_tolerance = " << options.kernel_tolerance << "; ";
+    if (where.round_off)
+      message << "λ_{b+1} is within that tolerance of the round-off floor set by the stiffest unknown, "
+              << complex.describe(k, result.gap_simplex) << " (L_σσ/W_σσ = " << where.measure
+              << " × the median): repair the degenerate simplices around it";
+    else
+      message << "a non-harmonic eigenvector nearly in the kernel has its largest W-weighted magnitude at "
+              << complex.describe(k, result.gap_simplex) << " (" << 100 * where.measure
+              << " % of it): check the simplices around it (a near-zero weight, a bottleneck)";
+    result.diagnostic = message.str();
+  }
   result.forms = op.space.extend(kernel);
   // Closed: d_k h against |d_k| |h|; co-closed: d_{k−1}ᵀ (W h) against
   // |d_{k−1}ᵀ| |W| |h|, the terms of both products.
@@ -404,11 +477,85 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   return result;
 }
 
+}  // namespace
+
+const char* to_string(BoundaryCondition boundary) {
+  return boundary == BoundaryCondition::natural ? "natural" : "dirichlet";
+}
+
+const char* to_string(StarKind star) {
+  switch (star) {
+    case StarKind::diagonal: return "diagonal";
+    case StarKind::galerkin: return "galerkin";
+    case StarKind::automatic: return "automatic";
+  }
+  return "?";
+}
+
+BoundaryCondition boundary_condition_from_name(const std::string& name) {
+  for (BoundaryCondition b : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+    if (name == to_string(b)) return b;
+  throw InputError("unknown boundary condition \"" + name + "\" (boundary conditions: natural, dirichlet)");
+}
+
+StarKind star_kind_from_name(const std::string& name) {
+  for (StarKind s : {StarKind::diagonal, StarKind::galerkin, StarKind::automatic})
+    if (name == to_string(s)) return s;
+  throw InputError("unknown star kind \"" + name + "\" (star kinds: diagonal, galerkin, automatic)");
+}
+
+StarKind resolve_star(const Geometry& geometry, int k, StarKind star, BoundaryCondition boundary) {
+  check_degree(geometry, k, "resolve_star(" + std::to_string(k) + "): ");
+  if (star != StarKind::automatic) return star;
+  return resolve_on(geometry, k, star, CochainSpace(geometry.complex(), k, boundary));
+}
+
+std::vector<int> absolute_betti_numbers(const SimplicialComplex& complex) {
+  return HomotopyOperator(complex).betti_numbers();
+}
+
+std::vector<int> relative_betti_numbers(const SimplicialComplex& complex) {
+  const int n = complex.dimension();
+  if (n == 0) return absolute_betti_numbers(complex);
+  const Eigen::VectorXi facets = complex.boundary_simplices(n - 1);
+  if (facets.size() == 0) return absolute_betti_numbers(complex);
+  // M ∪ cone(∂M): the top simplices of M, then facet ∪ {apex}; purely
+  // combinatorial (no positions, no geometry).
+  const IndexMatrixView top = complex.simplices(n), faces = complex.simplices(n - 1);
+  const Index apex = complex.num_vertices(), T = top.rows();
+  IndexMatrix coned(T + facets.size(), n + 1);
+  coned.topRows(T) = top;
+  for (Index f = 0; f < facets.size(); ++f) {
+    coned.block(T + f, 0, 1, n) = faces.row(facets[f]);
+    coned(T + f, n) = apex;
+  }
+  std::vector<int> betti = absolute_betti_numbers(SimplicialComplex(coned, apex + 1));
+  betti[0] -= 1;  // reduced: the cone point joins every bounded component into one
+  return betti;
+}
+
+std::vector<int> betti_numbers(const SimplicialComplex& complex, BoundaryCondition boundary) {
+  return boundary == BoundaryCondition::natural ? absolute_betti_numbers(complex) : relative_betti_numbers(complex);
+}
+
+HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOptions& options) {
+  const std::string who = "harmonic_forms(" + std::to_string(k) + "): ";
+  check_degree(geometry, k, who);
+  check_options(options, who);
+  const Clock::time_point start = Clock::now();
+  const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(geometry.complex(), k, options.boundary));
+  const Operators op = build_operators(geometry, k, options.boundary, star);
+  HarmonicForms result = harmonic_forms_on(geometry, k, options, star, op, who);
+  result.seconds = seconds_since(start);
+  return result;
+}
+
 HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
                                        const HodgeOptions& options) {
   const Clock::time_point start = Clock::now();
   const std::string who = "hodge_decomposition(" + std::to_string(k) + "): ";
   check_degree(geometry, k, who);
+  check_options(options, who);
   const SimplicialComplex& complex = geometry.complex();
   const int n = complex.dimension();
   if (omega.size() != complex.num_simplices(k)) {
@@ -418,17 +565,22 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
     throw InputError(message.str());
   }
   if (!omega.allFinite()) throw InputError(who + "ω has a non-finite value");
-  if (options.star != StarKind::diagonal)
-    throw InputError(who + "needs StarKind::diagonal: the coexact part ⋆_k⁻¹ d_kᵀ b needs W_k⁻¹, which is dense "
-                           "for the Galerkin mass matrix (harmonic_forms takes StarKind::galerkin)");
   const Method method = options.solver.method;
   if (method != Method::automatic && method != Method::cg && method != Method::spqr)
     throw InputError(who + "the normal equations of the potentials are singular (their kernels are the closed "
                            "cochains), so " + to_string(method) + " cannot solve them: use cg, spqr or automatic");
-  const Operators op = build_operators(geometry, k, options.boundary, options.star);
-  require_positive_star(geometry, k, op.space, who,
-                        "the decomposition needs a positive diagonal star (a well-centred or Delaunay mesh); "
-                        "harmonic_forms alone works with StarKind::galerkin");
+  const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(complex, k, options.boundary));
+  const bool diagonal = star == StarKind::diagonal;
+  if (!diagonal)
+    throw InputError(who + "needs a diagonal W_k = ⋆_k: the coexact part W_k⁻¹ d_kᵀ b needs W_k⁻¹, which is dense "
+                           "for the Galerkin mass matrix" +
+                     (options.star == StarKind::automatic ? " (automatic chose it: ⋆_k is not positive here)" : "") +
+                     "; harmonic_forms takes StarKind::galerkin");
+  const Operators op = build_operators(geometry, k, options.boundary, star);
+  if (diagonal)
+    require_positive_star(geometry, k, op.space, who,
+                          "the diagonal decomposition needs a positive diagonal star (a well-centred or Delaunay "
+                          "mesh); use StarKind::galerkin or automatic (the Whitney mass matrix) otherwise");
   if (options.boundary == BoundaryCondition::dirichlet) {
     const auto& on_boundary = complex.on_boundary(k);
     Index nonzero = 0, example = -1;
@@ -446,23 +598,23 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   }
 
   HodgeDecomposition result;
-  result.harmonic_basis = harmonic_forms(geometry, k, options);
-  const Eigen::VectorXd w = op.W.diagonal();  // ⋆_k on the unknowns
+  result.harmonic_basis = harmonic_forms_on(geometry, k, options, star, op, who);
+  const SparseMatrix& W = op.W;  // W_k on the unknowns: ⋆_k or M_k
   const Eigen::VectorXd omega_r = op.space.restrict(omega);
   const Index size = op.space.size();
   Eigen::VectorXd exact = Eigen::VectorXd::Zero(size), coexact = Eigen::VectorXd::Zero(size);
 
-  if (k > 0) {  // d_{k−1}ᵀ ⋆_k d_{k−1} a = d_{k−1}ᵀ ⋆_k ω
-    const SparseMatrix Wd = diagonal_matrix(w) * op.d_lower;
-    const SparseMatrix A = SparseMatrix(op.d_lower.transpose()) * Wd;
-    const double terms = (SparseMatrix(Wd.transpose()).cwiseAbs() * omega_r.cwiseAbs()).norm();
-    const Eigen::VectorXd a = solve_normal_equations(A, Wd.transpose() * omega_r, terms, options.solver, who,
+  if (k > 0) {  // d_{k−1}ᵀ W_k d_{k−1} a = d_{k−1}ᵀ W_k ω, the same for both kinds
+    const SparseMatrix Wd = W * op.d_lower, d_lower_transpose = SparseMatrix(op.d_lower.transpose());
+    const SparseMatrix A = d_lower_transpose * Wd;
+    const double terms = (d_lower_transpose.cwiseAbs() * (W.cwiseAbs() * omega_r.cwiseAbs())).norm();
+    const Eigen::VectorXd a = solve_normal_equations(A, d_lower_transpose * (W * omega_r), terms, options.solver, who,
                                                      "the exact part", result.exact_solve);
     exact = op.d_lower * a;
     result.potential = op.lower.extend(a);
   }
   if (k < n) {  // d_k ⋆_k⁻¹ d_kᵀ b = d_k ω
-    const Eigen::VectorXd w_inverse = w.cwiseInverse();
+    const Eigen::VectorXd w_inverse = W.diagonal().cwiseInverse();
     const SparseMatrix dW = op.d_upper * diagonal_matrix(w_inverse);
     const SparseMatrix A = dW * SparseMatrix(op.d_upper.transpose());
     const double terms = (op.d_upper.cwiseAbs() * omega_r.cwiseAbs()).norm();
@@ -472,14 +624,14 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
     result.copotential = op.upper.extend(b);
   }
   const Eigen::MatrixXd forms = op.space.restrict(result.harmonic_basis.forms);
-  result.harmonic_coefficients = forms.transpose() * w.cwiseProduct(omega_r);
+  result.harmonic_coefficients = forms.transpose() * (W * omega_r);
   const Eigen::VectorXd harmonic = forms * result.harmonic_coefficients;
 
-  auto inner = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return x.dot(w.cwiseProduct(y)); };
+  auto inner = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return x.dot(W * y); };
   const double omega_squared = inner(omega_r, omega_r);
   if (omega_squared > 0) {
     const Eigen::VectorXd remainder = omega_r - exact - coexact - harmonic;
-    result.reconstruction_error = std::sqrt(inner(remainder, remainder) / omega_squared);
+    result.reconstruction_error = std::sqrt(std::max(0.0, inner(remainder, remainder)) / omega_squared);
     result.orthogonality_exact_coexact = std::abs(inner(exact, coexact)) / omega_squared;
     result.orthogonality_exact_harmonic = std::abs(inner(exact, harmonic)) / omega_squared;
     result.orthogonality_coexact_harmonic = std::abs(inner(coexact, harmonic)) / omega_squared;

@@ -22,6 +22,15 @@
 /// `HarmonicForms::hodge_laplacian`): the kernel does not change, only the
 /// eigenvalues above it.
 ///
+/// How many: the dimension of the kernel is not read off the spectrum (a
+/// tolerance on λ follows whatever sets the operator's scale, e.g. one
+/// sliver whose star entry is 10¹² times the others) but computed exactly
+/// from the topology: b_k by integer ranks of a Morse complex
+/// (HomotopyOperator::betti_numbers), and for dirichlet the relative Betti
+/// number dim H^k(M, ∂M) (`relative_betti_numbers`). The spectrum then only
+/// says how well the b computed vectors are separated from the rest
+/// (`HarmonicForms::gap`, `reliable`).
+///
 /// Boundary conditions: `natural` works on all cochains, the absolute
 /// cohomology H^k(M) (harmonic fields with zero normal component, weakly);
 /// `dirichlet` on relative cochains, those vanishing on the boundary
@@ -32,6 +41,7 @@
 /// operator are restricted to the interior simplices of their degree. On a
 /// complex without boundary the two agree.
 
+#include <dec/complex.hpp>
 #include <dec/geometry.hpp>
 #include <dec/solvers/eigen.hpp>
 #include <dec/solvers/linear_solver.hpp>
@@ -39,6 +49,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace dec::solvers {
 
@@ -49,31 +60,62 @@ enum class BoundaryCondition {
 
 enum class StarKind {
   diagonal,  ///< W_k = ⋆_k, the circumcentric diagonal star; needs every entry on the unknowns > 0
-  galerkin,  ///< W_k = M_k, the Whitney mass matrix; always symmetric positive definite
+  galerkin,  ///< W_k = M_k, the Whitney mass matrix; symmetric positive definite (in exact arithmetic)
+  /// Per degree k: diagonal when ⋆_k is positive on the unknowns of k
+  /// (no zero, Geometry::zero_star_entries, and no negative entry), else
+  /// galerkin. Results record the kind used, never automatic.
+  automatic,
 };
 
 /// "natural", "dirichlet".
 const char* to_string(BoundaryCondition boundary);
-/// "diagonal", "galerkin".
+/// "diagonal", "galerkin", "automatic".
 const char* to_string(StarKind star);
 /// Inverses of to_string. @throws InputError listing the names.
 BoundaryCondition boundary_condition_from_name(const std::string& name);
 StarKind star_kind_from_name(const std::string& name);
 
+/// The kind W_k of degree k is built from: `star` itself unless automatic,
+/// which is diagonal when ⋆_k has no zero and no negative entry on the
+/// k-simplices the boundary condition keeps (all for natural, the interior
+/// ones for dirichlet), else galerkin. @throws InputError for k outside 0..n.
+StarKind resolve_star(const Geometry& geometry, int k, StarKind star, BoundaryCondition boundary);
+
+/// b_0 … b_n of the complex over Q, exactly (integer ranks of the Morse
+/// complex of HomotopyOperator): dim H^k(M), the number of natural
+/// harmonic k-forms.
+std::vector<int> absolute_betti_numbers(const SimplicialComplex& complex);
+/// dim H^k(M, ∂M) over Q, k = 0 … n, exactly: the number of dirichlet
+/// harmonic k-forms. ∂M is the subcomplex of the boundary (n−1)-simplices
+/// (those with one coface) and their faces, as in
+/// SimplicialComplex::on_boundary. Computed as the reduced Betti numbers of
+/// M ∪ cone(∂M) — one apex vertex a and, for each boundary (n−1)-simplex
+/// σ, the n-simplex σ ∪ {a} — whose simplicial chain complex relative to
+/// the (contractible) cone is that of (M, ∂M): b_k, minus 1 in degree 0.
+/// Without a boundary (or for n = 0) these are the absolute numbers. For
+/// an orientable n-manifold they are b_{n−k} (Lefschetz duality), but no
+/// manifold or orientability is assumed here.
+std::vector<int> relative_betti_numbers(const SimplicialComplex& complex);
+/// absolute_betti_numbers (natural) or relative_betti_numbers (dirichlet).
+std::vector<int> betti_numbers(const SimplicialComplex& complex, BoundaryCondition boundary);
+
 struct HarmonicOptions {
   BoundaryCondition boundary = BoundaryCondition::natural;
-  StarKind star = StarKind::diagonal;
-  /// An eigenvalue λ of L u = λ W u is in the kernel when
-  /// λ ≤ kernel_tolerance · scale, scale = trace(L)/trace(W) (the mean
-  /// eigenvalue: ~h⁻² for a mesh of size h).
+  StarKind star = StarKind::automatic;
+  /// The computed basis is `reliable` when gap ≤ kernel_tolerance
+  /// (HarmonicForms::gap: max|λ| over the b kernel values / λ_{b+1}). The
+  /// kernel's computed eigenvalues are round-off of the size of the eigen-
+  /// solve's backward error, and the angle between the computed basis and
+  /// ℋ^k is about that error over the distance to the rest of the spectrum
+  /// (Davis–Kahan), i.e. about `gap`: 1e-8 asks for 8 correct digits. The
+  /// number of forms never depends on it (it is b_k, exactly).
   double kernel_tolerance = 1e-8;
-  /// Refuse (SolverError) more harmonic forms than this: the number of
-  /// eigenpairs asked for doubles from 4 until one lies above the
-  /// threshold, at most max_forms + 1.
+  /// Refuse (SolverError, before any eigen-solve) when the Betti number
+  /// b exceeds this: b + 1 eigenpairs are computed, densely or by Lanczos.
   int max_forms = 64;
   /// Problems with at most this many unknowns are solved densely
   /// (Eigen::GeneralizedSelfAdjointEigenSolver, every eigenpair; ~10 ms at
-  /// 200), as are those too small for the Lanczos basis (2·count + 1 >
+  /// 200), as are those too small for the Lanczos basis (2·(b + 1) + 1 >
   /// unknowns). 0: Lanczos whenever it fits.
   Index dense_max_unknowns = 200;
   /// The shift-invert Lanczos (smallest_eigenpairs) for larger problems;
@@ -84,20 +126,45 @@ struct HarmonicOptions {
 struct HarmonicForms {
   int degree = 0;
   BoundaryCondition boundary = BoundaryCondition::natural;
+  /// The kind W_k was built from (diagonal or galerkin: automatic resolved,
+  /// `resolve_star`).
   StarKind star = StarKind::diagonal;
   /// #F_k × b: a W_k-orthonormal basis of ℋ^k (formsᵀ W_k forms = I), one
   /// k-cochain a column, in the complex's k-simplex numbering; rows of
   /// boundary simplices are exactly zero for dirichlet.
   Eigen::MatrixXd forms;
-  /// The smallest eigenvalues of L u = λ W u computed, ascending: the b in
-  /// the kernel (≈ 0) and at least one above it (unless every unknown is
-  /// harmonic).
+  /// b: the exact Betti number the count comes from (b_k natural,
+  /// dim H^k(M, ∂M) dirichlet; `betti_numbers`); = count().
+  int betti = 0;
+  /// The smallest eigenvalues of L u = λ W u computed, ascending: the b
+  /// taken as the kernel and λ_{b+1} above it (b + 1 in all, or b when
+  /// every unknown is harmonic).
   Eigen::VectorXd eigenvalues;
-  /// trace(L) / trace(W_k): the unit of the eigenvalues (0 when L = 0).
+  /// trace(L) / trace(W_k): the unit of the eigenvalues (0 when L = 0), for
+  /// reports (λ_{b+1}/scale); no count depends on it.
   double scale = 0;
-  /// max |λ| over the kernel / the smallest eigenvalue above it (0 when b = 0
-  /// or nothing lies above): ≪ 1 when the count is trustworthy.
+  /// max |λ| over the b kernel values / λ_{b+1} (0 when b = 0 or nothing lies
+  /// above; +∞ when λ_{b+1} ≤ 0): the basis's angle to ℋ^k is about this.
   double gap = 0;
+  /// gap ≤ HarmonicOptions::kernel_tolerance: the b vectors are the kernel
+  /// to that accuracy. False: the spectrum does not separate the kernel
+  /// (e.g. round-off from a sliver whose star entries dwarf the others):
+  /// the count is still exact, the basis is not to be trusted.
+  bool reliable = true;
+  /// Only when !reliable (else −1): the k-simplex (complex numbering; for
+  /// k = n a top simplex) to look at. Every computed eigenvalue carries
+  /// round-off ≥ ε·max_σ L_σσ/W_σσ (the Rayleigh quotient of the unit
+  /// cochain on σ). If that floor reaches kernel_tolerance·λ_{b+1}, no
+  /// double-precision solve separates the kernel, and this is the stiffest
+  /// unknown, argmax L_σσ/W_σσ (on a sliver's vertex, edge, face or the
+  /// sliver itself: its entries are ~10¹² times the median). Otherwise λ_{b+1}
+  /// is genuinely that small: a non-harmonic vector nearly in the kernel, and
+  /// this is where its eigenvector has the largest W-weighted magnitude
+  /// W_σσ v_σ².
+  Index gap_simplex = -1;
+  /// Only when !reliable: one line naming gap, threshold and gap_simplex
+  /// (SimplicialComplex::describe), and what to do.
+  std::string diagnostic;
   /// max over the forms of ‖d_k h‖∞ / ‖|d_k| |h|‖∞: the largest sum of a
   /// (k+1)-simplex's boundary values relative to the sum of their sizes
   /// (0 exactly closed, ~1e-16 round-off, 1 no cancellation at all);
@@ -124,22 +191,28 @@ struct HarmonicForms {
   Index count() const { return static_cast<Index>(forms.cols()); }  ///< b
 };
 
-/// The harmonic k-cochains of `geometry`'s complex, 0 ≤ k ≤ n, as the kernel
-/// of L (file comment). k = 0 has no second term, k = n no first term.
-/// No unknown (every k-simplex on the boundary, dirichlet) gives b = 0.
-/// @throws InputError for k outside 0..n, bad options, or, for the diagonal
-///         star, entries of ⋆_k on the unknowns that are zero or negative
-///         (naming the counts and a simplex; ⋆_k is then no inner product:
-///         use StarKind::galerkin). Zeros in ⋆_{k±1} are not refused (the
-///         stand-ins above).
-/// @throws SolverError when more than max_forms eigenvalues are below the
-///         threshold, when the Lanczos run fails, or when its deflated check
-///         ran out of rounds before confirming the count.
+/// The harmonic k-cochains of `geometry`'s complex, 0 ≤ k ≤ n: the b
+/// eigenvectors of L u = λ W u (file comment) of smallest λ, b the exact
+/// Betti number (`betti_numbers(complex, boundary)[k]`), computed with one
+/// more pair (λ_{b+1}) to measure the gap. k = 0 has no second term, k = n
+/// no first term. No unknown (every k-simplex on the boundary, dirichlet)
+/// gives b = 0.
+/// @throws InputError for k outside 0..n, bad options, or, for
+///         StarKind::diagonal, entries of ⋆_k on the unknowns that are zero
+///         or negative (naming the counts and a simplex; ⋆_k is then no
+///         inner product: use StarKind::galerkin or automatic). Zeros in
+///         ⋆_{k±1} are not refused (the stand-ins above).
+/// @throws SolverError when b > max_forms (before any eigen-solve), when a
+///         Whitney mass matrix M_{k−1}, M_k, M_{k+1} has a non-positive
+///         diagonal entry on the unknowns (positive definiteness lost to
+///         round-off on a degenerate simplex, which the message names), when
+///         the eigen-solve fails, or when the Lanczos' deflated check ran
+///         out of rounds before confirming that no eigenvalue was missed.
 HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOptions& options = {});
 
 /// The harmonic options choose the boundary condition and the inner
-/// product of the whole decomposition (star must be diagonal); `solver`
-/// solves the two potentials.
+/// product of the whole decomposition (the star must resolve to diagonal);
+/// `solver` solves the two potentials.
 struct HodgeOptions : HarmonicOptions {
   /// The normal equations are singular but consistent: only Method::cg
   /// (automatic: cg with cg_tolerance ≤ 1e-12) and Method::spqr (a basic
@@ -165,6 +238,9 @@ struct HodgeDecomposition {
   Eigen::VectorXd copotential;
   /// harmonic = forms · harmonic_coefficients, the coefficients ⟨h_i, ω⟩_W.
   Eigen::VectorXd harmonic_coefficients;
+  /// The basis used, with the same W_k; its `star` is the kind the whole
+  /// decomposition used. Not refused when !reliable: check it (and its
+  /// `diagnostic`) before trusting the harmonic part.
   HarmonicForms harmonic_basis;
   /// ‖ω − (exact + coexact + harmonic)‖_W / ‖ω‖_W (0 for ω = 0).
   double reconstruction_error = 0;
@@ -189,10 +265,11 @@ struct HodgeDecomposition {
 /// k-simplices, and a, b vanish on boundary (k∓1)-simplices.
 /// @param[in] omega  #F_k values of a primal k-cochain
 /// @throws InputError for k outside 0..n, a wrong length or a non-finite ω,
-///         ω nonzero on a boundary simplex (dirichlet), StarKind::galerkin
-///         (the coexact part needs W_k⁻¹, dense for a mass matrix), a ⋆_k
-///         with zero/negative entries on the unknowns, or a method other
-///         than automatic, cg, spqr.
+///         ω nonzero on a boundary simplex (dirichlet), a star that is or
+///         resolves to galerkin (the coexact part needs W_k⁻¹, dense for a
+///         mass matrix), an explicitly diagonal ⋆_k with zero/negative
+///         entries on the unknowns, or a method other than automatic, cg,
+///         spqr.
 /// @throws SolverError when a solve fails or leaves a residual above
 ///         1e-8 · ‖t‖₂ (HodgeOptions::solver); and whatever harmonic_forms
 ///         throws.
