@@ -161,6 +161,24 @@ Mesh moebius_band(int segments) {
   return mesh;
 }
 
+// Moves every vertex by up to `fraction` of the shortest edge in a random
+// direction (seeded): obtuse triangles, negative entries in ⋆_1.
+Mesh jittered(Mesh mesh, double fraction, unsigned seed) {
+  const SimplicialComplex complex = mesh.complex();
+  const auto edges = complex.simplices(1);
+  double shortest = std::numeric_limits<double>::infinity();
+  for (Index e = 0; e < edges.rows(); ++e)
+    shortest = std::min(shortest, (mesh.vertices.row(edges(e, 0)) - mesh.vertices.row(edges(e, 1))).norm());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (Index v = 0; v < mesh.vertices.rows(); ++v) {
+    Eigen::RowVector3d step(uniform(rng), uniform(rng), uniform(rng));
+    mesh.vertices.row(v) += fraction * shortest * step / std::max(1.0, step.norm());
+  }
+  mesh.source += " jittered";
+  return mesh;
+}
+
 const Scene& twisted() {
   static const Scene scene(twisted_torus(12, 6));
   return scene;
@@ -843,7 +861,7 @@ TEST(HodgeDecomposition, SingleSimplexEveryDegreeBothBoundaryConditions) {
   for (int n : {2, 3}) {
     const Scene scene(single_simplex(n));
     for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
-      for (StarKind star : {StarKind::diagonal}) {
+      for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
         for (int k = 0; k <= n; ++k) {
           const bool natural = boundary == BoundaryCondition::natural;
           const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) +
@@ -963,10 +981,12 @@ TEST(HodgeDecomposition, SolidTorusAbsoluteAndRelative) {
 TEST(HodgeDecomposition, RefusalsNameTheReason) {
   const Scene& scene = twisted();
   const Eigen::VectorXd omega = circulation(scene.complex);
-  HodgeOptions galerkin;
-  galerkin.star = StarKind::galerkin;
-  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, galerkin); },
-                                {"diagonal W_k", "dense"});
+  // The Whitney coexact system d_k M_k⁻¹ d_kᵀ is dense: CG only.
+  HodgeOptions galerkin_spqr;
+  galerkin_spqr.star = StarKind::galerkin;
+  galerkin_spqr.solver.method = Method::spqr;
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, galerkin_spqr); },
+                                {"M_k⁻¹", "dense", "use cg or automatic"});
   HodgeOptions cholmod;
   cholmod.solver.method = Method::cholmod;
   dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, cholmod); }, {"singular", "cholmod", "cg, spqr"});
@@ -987,6 +1007,170 @@ TEST(HodgeDecomposition, RefusalsNameTheReason) {
   diagonal.star = StarKind::diagonal;
   dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex), diagonal); },
                                 {"⋆_1", "72 entries are zero", "positive diagonal star", "StarKind::galerkin"});
-  dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex)); },
-                                {"diagonal W_k", "automatic chose it"});
+  EXPECT_EQ(hodge_decomposition(plain.geometry, 1, circulation(plain.complex)).harmonic_basis.star, StarKind::galerkin);
+}
+
+// --- the decomposition with the Whitney mass matrix (mixed form) ----------
+
+// The closed-form identities of a decomposition in the M_k inner product,
+// re-derived here: d(coexact) = d ω (d kills the other two parts), the
+// coexact part is M-orthogonal to every exact cochain (d_{k−1}ᵀ M c = 0 on
+// the interior rows), the harmonic part closed and M-co-closed, and the
+// three parts M-orthogonal to 1e-10 of ‖ω‖²_M. Tolerances are relative to
+// the terms of each product.
+void expect_whitney_identities(const Scene& scene, int k, const Eigen::VectorXd& omega, const HodgeDecomposition& h,
+                               const std::string& label) {
+  const SimplicialComplex& complex = scene.complex;
+  const int n = complex.dimension();
+  ASSERT_EQ(h.harmonic_basis.star, StarKind::galerkin) << label;
+  const bool dirichlet = h.harmonic_basis.boundary == BoundaryCondition::dirichlet;
+  const SparseMatrix M = whitney_mass_matrix(scene.geometry, k);
+  const double size = omega.dot(M * omega);
+  EXPECT_LT(h.reconstruction_error, 1e-10) << label;
+  EXPECT_LT(std::max({h.orthogonality_exact_coexact, h.orthogonality_exact_harmonic, h.orthogonality_coexact_harmonic}),
+            1e-10)
+      << label;
+  EXPECT_LT(std::abs(h.exact.dot(M * h.coexact)) / size, 1e-10) << label;
+  if (k < n) {
+    const SparseMatrix d = SparseMatrix(complex.coboundary(k));
+    const Eigen::VectorXd terms = d.cwiseAbs() * omega.cwiseAbs();
+    EXPECT_LT((d * h.coexact - d * omega).cwiseAbs().maxCoeff(), 1e-10 * terms.maxCoeff()) << label << " d c = d ω";
+    EXPECT_LT((d * h.harmonic).cwiseAbs().maxCoeff(), 1e-10 * terms.maxCoeff()) << label << " d h = 0";
+  }
+  if (k > 0) {
+    const SparseMatrix d_transpose = SparseMatrix(complex.coboundary(k - 1)).transpose();
+    for (const auto& [part, name] : {std::pair{&h.coexact, "coexact"}, std::pair{&h.harmonic, "harmonic"}}) {
+      Eigen::VectorXd codifferential = d_transpose * (M * *part);
+      const Eigen::VectorXd terms = d_transpose.cwiseAbs() * (M.cwiseAbs() * omega.cwiseAbs());
+      if (dirichlet) codifferential = zero_on_boundary(complex, k - 1, codifferential);
+      EXPECT_LT(codifferential.cwiseAbs().maxCoeff(), 1e-10 * terms.maxCoeff())
+          << label << " " << name << " M-co-closed";
+    }
+  }
+  std::printf("[ whitney  ] %-36s CG %d it (res %.1e, M factor %.3f s, CG %.3f s), exact %d it, %.3f s total\n",
+              label.c_str(), h.coexact_solve.iterations, h.coexact_solve.relative_residual,
+              h.coexact_solve.factor_seconds, h.coexact_solve.solve_seconds, h.exact_solve.iterations, h.seconds);
+}
+
+HodgeOptions hodge_with(StarKind star, BoundaryCondition boundary) {
+  HodgeOptions options;
+  options.star = star;
+  options.boundary = boundary;
+  return options;
+}
+
+TEST(HodgeDecomposition, WhitneyMassOnAJitteredTorusWithNegativeStarEntries) {
+  const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
+  ASSERT_GT(scene.geometry.star_report(1).negative, 0);  // the diagonal decomposition is refused here
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  for (StarKind star : {StarKind::galerkin, StarKind::automatic}) {
+    const HodgeDecomposition h =
+        hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, BoundaryCondition::natural));
+    ASSERT_EQ(h.harmonic_basis.count(), 2);
+    const std::string label = std::string("jittered torus k=1 ") + to_string(star);
+    expect_decomposition(scene, 1, omega, h, {true, true, true}, label);
+    expect_whitney_identities(scene, 1, omega, h, label);
+    EXPECT_EQ(h.coexact_solve.method, Method::cg);
+    EXPECT_GT(h.coexact_solve.iterations, 0);
+  }
+  // 0- and 2-forms: a function's mean is harmonic, a 2-form's total.
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd f = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
+  const HodgeDecomposition h0 =
+      hodge_decomposition(scene.geometry, 0, f, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+  expect_decomposition(scene, 0, f, h0, {false, true, true}, "jittered torus k=0 galerkin");
+  expect_whitney_identities(scene, 0, f, h0, "jittered torus k=0 galerkin");
+  const Eigen::VectorXd w = flux(scene.complex);
+  const HodgeDecomposition h2 =
+      hodge_decomposition(scene.geometry, 2, w, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+  expect_decomposition(scene, 2, w, h2, {true, false, true}, "jittered torus k=2 galerkin");
+  expect_whitney_identities(scene, 2, w, h2, "jittered torus k=2 galerkin");
+}
+
+TEST(HodgeDecomposition, WhitneyMassOnTheHollowBallAbsoluteAndRelative) {
+  // CGAL's hollow ball: negative entries in ⋆_1 and ⋆_2; b = (1, 0, 1, 0),
+  // relative (0, 1, 0, 1).
+  const Scene scene(io::read_mesh(path("hollow-ball.mesh")));
+  ASSERT_GT(scene.geometry.star_report(1).negative, 0);
+  ASSERT_GT(scene.geometry.star_report(2).negative, 0);
+  const HodgeOptions natural = hodge_with(StarKind::automatic, BoundaryCondition::natural),
+                     relative = hodge_with(StarKind::automatic, BoundaryCondition::dirichlet);
+  const Eigen::VectorXd omega1 = circulation(scene.complex), omega2 = flux(scene.complex);
+  const HodgeDecomposition a1 = hodge_decomposition(scene.geometry, 1, omega1, natural);
+  expect_decomposition(scene, 1, omega1, a1, {true, true, false}, "hollow ball k=1 natural");
+  expect_whitney_identities(scene, 1, omega1, a1, "hollow ball k=1 natural");
+  const HodgeDecomposition a2 = hodge_decomposition(scene.geometry, 2, omega2, natural);
+  expect_decomposition(scene, 2, omega2, a2, {true, true, true}, "hollow ball k=2 natural");
+  expect_whitney_identities(scene, 2, omega2, a2, "hollow ball k=2 natural");
+  const Eigen::VectorXd omega1_0 = zero_on_boundary(scene.complex, 1, omega1);
+  const HodgeDecomposition r1 = hodge_decomposition(scene.geometry, 1, omega1_0, relative);
+  // H^1(M, ∂M) = Q: d of a function 0 on one boundary sphere and 1 on the
+  // other, which is not d of a relative 0-form.
+  ASSERT_EQ(r1.harmonic_basis.count(), 1);
+  expect_decomposition(scene, 1, omega1_0, r1, {true, true, true}, "hollow ball k=1 dirichlet");
+  expect_whitney_identities(scene, 1, omega1_0, r1, "hollow ball k=1 dirichlet");
+  const Eigen::VectorXd omega2_0 = zero_on_boundary(scene.complex, 2, omega2);
+  const HodgeDecomposition r2 = hodge_decomposition(scene.geometry, 2, omega2_0, relative);
+  expect_decomposition(scene, 2, omega2_0, r2, {true, true, false}, "hollow ball k=2 dirichlet");
+  expect_whitney_identities(scene, 2, omega2_0, r2, "hollow ball k=2 dirichlet");
+}
+
+TEST(HodgeDecomposition, WhitneyMassExactAndHarmonicInputsAreReproduced) {
+  const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
+  const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd alpha = (x.col(0).array().sin() + x.col(1).array() * x.col(2).array()).matrix();
+  const Eigen::VectorXd exact = SparseMatrix(scene.complex.coboundary(0)) * alpha;
+  const HodgeDecomposition e = hodge_decomposition(scene.geometry, 1, exact, galerkin);
+  expect_decomposition(scene, 1, exact, e, {true, false, false}, "jittered torus exact input");
+  EXPECT_EQ(e.coexact_solve.iterations, 0);  // d(dα) is round-off: no solve
+  const HarmonicForms basis = harmonic_forms(scene.geometry, 1, galerkin);
+  const Eigen::VectorXd harmonic = basis.forms * Eigen::Vector2d(1.0, -2.0);
+  const HodgeDecomposition g = hodge_decomposition(scene.geometry, 1, harmonic, galerkin);
+  expect_decomposition(scene, 1, harmonic, g, {false, false, true}, "jittered torus harmonic input");
+  const SparseMatrix M = whitney_mass_matrix(scene.geometry, 1);
+  EXPECT_LT(w_norm(M, g.harmonic - harmonic) / w_norm(M, harmonic), 1e-10);
+}
+
+// Where both stars apply (positive ⋆ everywhere) the two decompositions use
+// different inner products, so their parts differ; both must reconstruct,
+// and their harmonic parts have the same dimension, b_k.
+TEST(HodgeDecomposition, DiagonalAndWhitneyBothDecomposeWhereBothApply) {
+  struct Case {
+    const Scene* scene;
+    int k;
+    Eigen::VectorXd omega;
+    std::array<bool, 3> parts;
+    BoundaryCondition boundary;
+    const char* name;
+  };
+  const Scene& torus = twisted();
+  const Scene& solid = bcc_solid_torus();
+  const std::vector<Case> cases = {
+      {&torus, 1, circulation(torus.complex), {true, true, true}, BoundaryCondition::natural, "twisted torus k=1"},
+      {&solid, 1, circulation(solid.complex), {true, true, true}, BoundaryCondition::natural, "bcc solid torus k=1"},
+      {&solid,
+       2,
+       zero_on_boundary(solid.complex, 2, flux(solid.complex)),
+       {true, true, true},
+       BoundaryCondition::dirichlet,
+       "bcc solid torus k=2 dirichlet"}};
+  for (const Case& c : cases) {
+    ASSERT_TRUE(diagonal_star_positive(c.scene->geometry, c.k)) << c.name;
+    const HodgeDecomposition d =
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::diagonal, c.boundary));
+    const HodgeDecomposition g =
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::galerkin, c.boundary));
+    EXPECT_EQ(d.harmonic_basis.star, StarKind::diagonal) << c.name;
+    expect_decomposition(*c.scene, c.k, c.omega, d, c.parts, std::string(c.name) + " diagonal");
+    expect_decomposition(*c.scene, c.k, c.omega, g, c.parts, std::string(c.name) + " galerkin");
+    expect_whitney_identities(*c.scene, c.k, c.omega, g, std::string(c.name) + " galerkin");
+    EXPECT_EQ(d.harmonic_basis.count(), g.harmonic_basis.count()) << c.name;
+    EXPECT_EQ(d.harmonic_coefficients.size(), g.harmonic_coefficients.size()) << c.name;
+    // Automatic takes the diagonal star here, and so gives its parts exactly.
+    const HodgeDecomposition a =
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::automatic, c.boundary));
+    EXPECT_EQ(a.harmonic_basis.star, StarKind::diagonal) << c.name;
+    EXPECT_EQ((a.exact - d.exact).cwiseAbs().maxCoeff(), 0.0) << c.name;
+  }
 }

@@ -279,6 +279,105 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
   return x;
 }
 
+// The coexact part for a Whitney W_k = M_k in mixed form (hodge.hpp): y
+// with S y = B ω, S = B M⁻¹ Bᵀ (B = d_k on the spaces), coexact = M⁻¹ Bᵀ y.
+// S is dense (M⁻¹ is), so CG applies it matrix-free, each product one
+// CHOLMOD solve with M factored once. S is symmetric positive
+// semidefinite and B ω lies in its range (range S = range B, M⁻¹ being
+// SPD), so CG from y₀ = 0 stays in the range and converges there, as for
+// the normal equations above; the same absolute tolerance and the same
+// "rhs at round-off: the part is 0" rule apply, t = |B| |ω|. The
+// preconditioner is the inverse diagonal of B diag(M)⁻¹ Bᵀ, S with M
+// lumped to its diagonal (S's own diagonal needs M⁻¹'s, dense). Rows of B
+// without an entry (no k-face in the space) are left out and get y = 0.
+struct MixedSolution {
+  Eigen::VectorXd coexact, copotential;
+};
+
+MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, const Eigen::VectorXd& omega,
+                                  const SolverOptions& options, const std::string& who, SolveReport& report) {
+  const Clock::time_point start = Clock::now();
+  MixedSolution result{Eigen::VectorXd::Zero(B.cols()), Eigen::VectorXd::Zero(B.rows())};
+  const Eigen::VectorXd row_sizes = B.cwiseAbs() * Eigen::VectorXd::Ones(B.cols());
+  std::vector<Index> used;
+  for (Index i = 0; i < B.rows(); ++i)
+    if (row_sizes[i] != 0) used.push_back(i);
+  const SparseMatrix S = selection_matrix(used, B.rows());
+  const SparseMatrix B_used = S * B, B_used_transpose = SparseMatrix(B_used.transpose());
+  const Eigen::VectorXd rhs = B_used * omega;
+  const double terms = (B_used.cwiseAbs() * omega.cwiseAbs()).norm(), tolerance = cg_tolerance(options);
+  const double rhs_norm = rhs.norm(), floor = tolerance * terms;
+  report = SolveReport();
+  report.method = Method::cg;
+  report.kind = MatrixKind::spd;
+  report.preconditioner = Preconditioner::diagonal;
+  report.rows = report.cols = report.rank = static_cast<Index>(used.size());
+  report.nnz_A = B_used.nonZeros();
+  if (rhs_norm <= floor) {  // round-off: the part is 0
+    report.relative_residual = rhs_norm > 0 ? 1 : 0;
+    return result;
+  }
+
+  SolverOptions mass_options;
+  mass_options.method = Method::cholmod;
+  mass_options.constant_kernel_tolerance = 0;  // M is SPD; its constant vector means nothing
+  LinearSolver mass(mass_options);
+  try {
+    mass.factor(M, MatrixKind::spd);
+  } catch (const SolverError& e) {
+    throw SolverError(who + "the coexact part needs M⁻¹, but the Whitney mass matrix (" + std::to_string(M.rows()) +
+                      " unknowns) could not be factored: " + e.what());
+  }
+  report.factor_seconds = mass.report().factor_seconds;
+  report.nnz_factor = mass.report().nnz_factor;
+  const auto schur = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
+    return B_used * mass.solve(B_used_transpose * y);
+  };
+  Eigen::VectorXd lumped = Eigen::VectorXd::Zero(B_used.rows());
+  const Eigen::VectorXd mass_inverse = M.diagonal().cwiseInverse();
+  for (Index c = 0; c < B_used.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(B_used, c); it; ++it)
+      lumped[it.row()] += it.value() * it.value() * mass_inverse[c];
+  const Eigen::VectorXd preconditioner = lumped.cwiseInverse();
+
+  // Preconditioned CG (Saad, Iterative Methods, Alg. 9.1) to ‖r‖₂ ≤ floor.
+  const int max_iterations =
+      options.cg_max_iterations > 0 ? options.cg_max_iterations : 2 * static_cast<int>(used.size());
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(B_used.rows()), r = rhs, z = preconditioner.cwiseProduct(r), p = z;
+  double rz = r.dot(z);
+  int iterations = 0;
+  while (r.norm() > floor && iterations < max_iterations) {
+    const Eigen::VectorXd q = schur(p);
+    const double curvature = p.dot(q);
+    if (!(curvature > 0)) break;  // p in the kernel to round-off: nothing more to gain
+    const double alpha = rz / curvature;
+    y += alpha * p;
+    r -= alpha * q;
+    z = preconditioner.cwiseProduct(r);
+    const double rz_next = r.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+    ++iterations;
+  }
+  const double residual_norm = (rhs - schur(y)).norm();  // the true residual, not CG's recurrence
+  report.iterations = iterations;
+  report.relative_residual = residual_norm / rhs_norm;
+  report.solve_seconds = seconds_since(start) - report.factor_seconds;
+  const double residual = residual_norm / terms;
+  if (!(residual <= residual_limit)) {
+    std::ostringstream message;
+    message << who << "the coexact part (mixed form, d_k M_k⁻¹ d_kᵀ y = d_k ω, " << used.size()
+            << " unknowns): CG reached only the residual ‖r‖₂ = " << residual << " ‖t‖₂ > " << residual_limit
+            << " ‖t‖₂ after " << iterations << " iterations (t: the terms of d_k ω) on a system that is consistent "
+            << "in exact arithmetic; raise solver.cg_max_iterations, or repair degenerate simplices (M_k's "
+            << "condition number enters every product)";
+    throw SolverError(message.str());
+  }
+  result.copotential = S.transpose() * y;
+  result.coexact = mass.solve(B_used_transpose * y);
+  return result;
+}
+
 // Where an unreliable basis goes wrong (HarmonicForms::gap_simplex), from
 // the b + 1 computed pairs (λ_j, u_j) of L u = λ W u, b ≥ 1 (`values`
 // ascending, `vectors` the matching columns). Every computed eigenvalue
@@ -571,11 +670,11 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
                            "cochains), so " + to_string(method) + " cannot solve them: use cg, spqr or automatic");
   const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(complex, k, options.boundary));
   const bool diagonal = star == StarKind::diagonal;
-  if (!diagonal)
-    throw InputError(who + "needs a diagonal W_k = ⋆_k: the coexact part W_k⁻¹ d_kᵀ b needs W_k⁻¹, which is dense "
-                           "for the Galerkin mass matrix" +
-                     (options.star == StarKind::automatic ? " (automatic chose it: ⋆_k is not positive here)" : "") +
-                     "; harmonic_forms takes StarKind::galerkin");
+  if (!diagonal && k < n && method == Method::spqr)
+    throw InputError(who +
+                     "with the Whitney mass matrix W_k = M_k the coexact part's system d_k M_k⁻¹ d_kᵀ y = "
+                     "d_k ω is dense (M_k⁻¹ is) and is solved matrix-free by CG: use cg or automatic (spqr "
+                     "needs the matrix)");
   const Operators op = build_operators(geometry, k, options.boundary, star);
   if (diagonal)
     require_positive_star(geometry, k, op.space, who,
@@ -613,7 +712,7 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
     exact = op.d_lower * a;
     result.potential = op.lower.extend(a);
   }
-  if (k < n) {  // d_k ⋆_k⁻¹ d_kᵀ b = d_k ω
+  if (k < n && diagonal) {  // d_k ⋆_k⁻¹ d_kᵀ b = d_k ω
     const Eigen::VectorXd w_inverse = W.diagonal().cwiseInverse();
     const SparseMatrix dW = op.d_upper * diagonal_matrix(w_inverse);
     const SparseMatrix A = dW * SparseMatrix(op.d_upper.transpose());
@@ -622,6 +721,10 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
                                                      "the coexact part", result.coexact_solve);
     coexact = w_inverse.cwiseProduct(op.d_upper.transpose() * b);
     result.copotential = op.upper.extend(b);
+  } else if (k < n) {  // mixed form: coexact = M_k⁻¹ d_kᵀ y, d_k M_k⁻¹ d_kᵀ y = d_k ω
+    const MixedSolution mixed = solve_coexact_mixed(W, op.d_upper, omega_r, options.solver, who, result.coexact_solve);
+    coexact = mixed.coexact;
+    result.copotential = op.upper.extend(mixed.copotential);
   }
   const Eigen::MatrixXd forms = op.space.restrict(result.harmonic_basis.forms);
   result.harmonic_coefficients = forms.transpose() * (W * omega_r);

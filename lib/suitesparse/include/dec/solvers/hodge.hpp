@@ -211,10 +211,11 @@ struct HarmonicForms {
 HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOptions& options = {});
 
 /// The harmonic options choose the boundary condition and the inner
-/// product of the whole decomposition (the star must resolve to diagonal);
-/// `solver` solves the two potentials.
+/// product W_k of the whole decomposition (any kind; automatic resolves per
+/// `resolve_star`); `solver` solves the potentials.
 struct HodgeOptions : HarmonicOptions {
-  /// The normal equations are singular but consistent: only Method::cg
+  /// The normal equations of the exact part (and, for a diagonal W_k, of
+  /// the coexact part) are singular but consistent: only Method::cg
   /// (automatic: cg with cg_tolerance ≤ 1e-12) and Method::spqr (a basic
   /// least-squares solution) are accepted. The constant-kernel check is
   /// switched off for them (their kernels are the closed cochains).
@@ -222,7 +223,11 @@ struct HodgeOptions : HarmonicOptions {
   /// t = |Bᵀ| |W| |ω|, so CG stops at ‖residual‖₂ ≤ cg_tolerance · ‖t‖₂ (not
   /// · ‖r‖₂), a solve reaching only > 1e-8 · ‖t‖₂ is an error, and
   /// ‖r‖₂ ≤ cg_tolerance · ‖t‖₂ (e.g. the coexact part of an exact ω) is
-  /// round-off: that part is 0 without a solve.
+  /// round-off: that part is 0 without a solve. With a Whitney W_k = M_k
+  /// the coexact part's Schur system d_k M_k⁻¹ d_kᵀ y = d_k ω is dense and
+  /// is solved matrix-free by CG only (same tolerances, t = |d_k| |ω|;
+  /// cg_max_iterations ≤ 0: 2 × its unknowns), each product applying M_k⁻¹
+  /// by one CHOLMOD solve with M_k factored once; spqr is refused there.
   SolverOptions solver;
 };
 
@@ -232,9 +237,9 @@ struct HodgeDecomposition {
   /// (k−1)-cochain a with exact = d_{k−1} a (#F_{k−1}; empty for k = 0),
   /// a W-least-squares solution: unique up to closed (k−1)-cochains.
   Eigen::VectorXd potential;
-  /// (k+1)-cochain b with coexact = ⋆_k⁻¹ d_kᵀ b (#F_{k+1}; empty for k = n);
+  /// (k+1)-cochain b with coexact = W_k⁻¹ d_kᵀ b (#F_{k+1}; empty for k = n);
   /// for dirichlet on the interior k-simplices (the relative complex's
-  /// adjoint), coexact being 0 on the boundary ones.
+  /// adjoint, W_k restricted to them), coexact being 0 on the boundary ones.
   Eigen::VectorXd copotential;
   /// harmonic = forms · harmonic_coefficients, the coefficients ⟨h_i, ω⟩_W.
   Eigen::VectorXd harmonic_coefficients;
@@ -251,28 +256,39 @@ struct HodgeDecomposition {
   /// The two singular solves (method, iterations, relative_residual
   /// ‖Ax − r‖₂/‖r‖₂); default-constructed when a part has no potential
   /// (k = 0, k = n); iterations 0 and relative_residual 1 when r was
-  /// round-off and not solved (HodgeOptions::solver).
+  /// round-off and not solved (HodgeOptions::solver). For a Whitney W_k the
+  /// coexact report is the Schur CG's: A = d_k M_k⁻¹ d_kᵀ (never formed:
+  /// nnz_A = nnz(d_k)), iterations, the true residual recomputed after the
+  /// last iteration, factor_seconds/nnz_factor of M_k's CHOLMOD factor,
+  /// solve_seconds of the whole CG.
   SolveReport exact_solve, coexact_solve;
   double seconds = 0;
 };
 
-/// ω = d a + ⋆_k⁻¹ d_kᵀ b + h, each part computed on its own:
+/// ω = d a + W_k⁻¹ d_kᵀ b + h, each part computed on its own, in the inner
+/// product ⟨x, y⟩_W = xᵀ W_k y of the resolved star (harmonic_basis.star):
 /// - exact = d_{k−1} a, a minimising ‖ω − d a‖_W:
-///   d_{k−1}ᵀ ⋆_k d_{k−1} a = d_{k−1}ᵀ ⋆_k ω;
-/// - coexact = ⋆_k⁻¹ d_kᵀ b, with d_k ⋆_k⁻¹ d_kᵀ b = d_k ω;
-/// - harmonic = Σ_i h_i ⟨h_i, ω⟩_W over harmonic_forms(geometry, k, options).
+///   d_{k−1}ᵀ W_k d_{k−1} a = d_{k−1}ᵀ W_k ω;
+/// - coexact = W_k⁻¹ d_kᵀ b, with d_k W_k⁻¹ d_kᵀ b = d_k ω. Diagonal W_k:
+///   as a sparse normal equation. Whitney W_k = M_k: the mixed (saddle-
+///   point) form of the discrete Hodge decomposition of Arnold–Falk–Winther
+///   FEEC (Acta Numerica 15 (2006), whitney.hpp): σ = coexact solves
+///   M_k σ − d_kᵀ b = 0, d_k σ = d_k ω; eliminating σ leaves the singular,
+///   consistent Schur system above, solved by CG on its range with M_k⁻¹
+///   applied by sparse Cholesky solves, never formed (it is dense);
+/// - harmonic = Σ_i h_i ⟨h_i, ω⟩_W over harmonic_forms(geometry, k, options)
+///   with the same W_k.
 /// For dirichlet every cochain is relative: ω must vanish on the boundary
 /// k-simplices, and a, b vanish on boundary (k∓1)-simplices.
 /// @param[in] omega  #F_k values of a primal k-cochain
 /// @throws InputError for k outside 0..n, a wrong length or a non-finite ω,
-///         ω nonzero on a boundary simplex (dirichlet), a star that is or
-///         resolves to galerkin (the coexact part needs W_k⁻¹, dense for a
-///         mass matrix), an explicitly diagonal ⋆_k with zero/negative
-///         entries on the unknowns, or a method other than automatic, cg,
-///         spqr.
+///         ω nonzero on a boundary simplex (dirichlet), StarKind::diagonal
+///         with zero/negative entries of ⋆_k on the unknowns, a method
+///         other than automatic, cg, spqr, or spqr for a Whitney coexact
+///         part.
 /// @throws SolverError when a solve fails or leaves a residual above
-///         1e-8 · ‖t‖₂ (HodgeOptions::solver); and whatever harmonic_forms
-///         throws.
+///         1e-8 · ‖t‖₂ (HodgeOptions::solver), when M_k cannot be factored;
+///         and whatever harmonic_forms throws.
 HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
                                        const HodgeOptions& options = {});
 
