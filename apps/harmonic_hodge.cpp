@@ -3,8 +3,9 @@
 // computed on its own (dec::solvers::hodge_decomposition), and the
 // harmonic forms of every degree with natural boundary conditions
 // (absolute cohomology: counts = Betti numbers b_k) and Dirichlet ones
-// (relative cohomology: counts = b_{n−k} by Lefschetz duality on an
-// orientable manifold), each found as the kernel of a Hodge Laplacian.
+// (relative cohomology H^k(M, ∂M), = b_{n−k} by Lefschetz duality on an
+// orientable manifold), each found as the kernel of a Hodge Laplacian whose
+// dimension is the exact Betti number (solvers::betti_numbers).
 //
 // The decomposed form is the de Rham-like sample of a smooth field
 // F = (−y + xz, x + y², z + xy): ω(edge) = F(midpoint)·(x1 − x0) for k = 1,
@@ -15,8 +16,9 @@
 
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
-#include <dec/homotopy.hpp>
+#include <dec/inner_product.hpp>
 #include <dec/solvers/hodge.hpp>
+#include <dec/whitney.hpp>
 
 #include <Eigen/Geometry>
 
@@ -60,13 +62,18 @@ int run_hodge(const Options& o) {
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(o.input, o.json);
   const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file ? 0 : 2));
-  const solvers::StarKind star = o.star == InnerProduct::galerkin ? solvers::StarKind::galerkin : solvers::StarKind::diagonal;
   const std::vector<std::string> names = solver_names(o, {"cg", "spqr"});
   for (const std::string& s : names)
     if (s != "automatic" && s != "cg" && s != "spqr")
       throw InputError("hodge: --solver " + s + ": the decomposition's normal equations are singular (consistent): "
                        "use cg, spqr or automatic");
   if (o.degree != 1 && o.degree != 2) throw InputError("hodge: --degree must be 1 or 2 (the sampled field F)");
+  // The kind each degree's W_k is built from on the discretization's
+  // geometry: automatic resolves per degree and boundary condition (the
+  // diagonal star where positive on the unknowns, else the Whitney mass).
+  const solvers::StarKind star = o.star == InnerProduct::galerkin  ? solvers::StarKind::galerkin
+                                 : o.star == InnerProduct::automatic ? solvers::StarKind::automatic
+                                                                     : solvers::StarKind::diagonal;
 
   std::vector<Row> rows;
   std::vector<Check> checks;
@@ -75,77 +82,105 @@ int run_hodge(const Options& o) {
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
     const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, "hodge");
-    const SimplicialComplex K = mesh.complex();
-    const int n = K.dimension();
+    const SimplicialComplex input = mesh.complex();
+    const int n = input.dimension();
     if (o.degree > n) throw InputError("hodge: --degree " + std::to_string(o.degree) + " on a " + std::to_string(n) + "-dimensional mesh");
-    if (K.ambient_dimension() > 3 || (o.degree == 2 && K.ambient_dimension() != 3))
+    if (input.ambient_dimension() > 3 || (o.degree == 2 && input.ambient_dimension() != 3))
       throw InputError("hodge: the sampled field needs positions in R^3 (or R^2 for 1-forms)");
-    const Geometry G(K);
+    // On a surface whose stars are not positive, automatic computes on its
+    // intrinsic Delaunay triangulation (the same surface, so the same Betti
+    // numbers); ω moves there by the Whitney transfer.
+    const Discretization D(input, o.star, {o.degree});
+    const SimplicialComplex& K = D.complex();
+    const Geometry& G = D.geometry();
     const double build = seconds_since(start);
 
-    // Harmonic forms of every degree, both boundary conditions, against
-    // the exact (integer) Betti numbers.
+    // Harmonic forms of every degree, both boundary conditions. Their
+    // number is the exact Betti number by construction (no tolerance), so
+    // what is checked is what could fail: that the spectrum separates the
+    // kernel (reliable), that the forms are closed and co-closed, and —
+    // where it holds, on an orientable manifold with boundary — Lefschetz
+    // duality between the two exact counts.
     progress.step(mesh.source + ": harmonic forms of every degree");
-    const HomotopyOperator H(K);
-    const std::vector<int>& betti = H.betti_numbers();
+    const std::vector<int> betti = solvers::betti_numbers(K, solvers::BoundaryCondition::natural);
+    const std::vector<int> relative = solvers::betti_numbers(K, solvers::BoundaryCondition::dirichlet);
     const bool has_boundary = K.boundary_simplices(n - 1).size() > 0;
-    const bool duality = K.orientation().orientable;
+    const OrientationReport& orientation = K.orientation();
+    const bool manifold = orientation.pseudomanifold && orientation.non_manifold_vertices == 0;
     nlohmann::json counts = nlohmann::json::array();
-    std::ostringstream natural, dirichlet, natural_expected, dirichlet_expected;
-    bool natural_ok = true, dirichlet_ok = true;
-    double worst_gap = 0;
+    std::ostringstream natural, dirichlet, unreliable;
+    bool all_reliable = true, solved = true;
+    double worst_residual = 0;
     for (int k = 0; k <= n; ++k) {
-      nlohmann::json entry{{"degree", k}, {"betti", betti[k]}};
+      nlohmann::json entry{{"degree", k}, {"betti", betti[k]}, {"relative_betti", relative[k]}};
       for (const auto bc : {solvers::BoundaryCondition::natural, solvers::BoundaryCondition::dirichlet}) {
         solvers::HarmonicOptions h;
         h.boundary = bc;
         h.star = star;
         const bool is_natural = bc == solvers::BoundaryCondition::natural;
-        const int expected = is_natural || !has_boundary ? betti[k] : betti[n - k];
         try {
           const solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
-          worst_gap = std::max(worst_gap, f.gap);
-          entry[to_string(bc)] = {{"count", f.count()},     {"expected", expected},  {"gap", f.gap},
-                                  {"closed_residual", f.closed_residual}, {"coclosed_residual", f.coclosed_residual},
-                                  {"hodge_laplacian", f.hodge_laplacian}, {"seconds", f.seconds}};
+          worst_residual = std::max({worst_residual, f.closed_residual, f.coclosed_residual});
+          entry[to_string(bc)] = {{"count", f.count()},
+                                  {"betti", f.betti},
+                                  {"star", solvers::to_string(f.star)},
+                                  {"gap", f.gap},
+                                  {"reliable", f.reliable},
+                                  {"closed_residual", f.closed_residual},
+                                  {"coclosed_residual", f.coclosed_residual},
+                                  {"hodge_laplacian", f.hodge_laplacian},
+                                  {"seconds", f.seconds}};
+          if (!f.reliable) {
+            entry[to_string(bc)]["diagnostic"] = f.diagnostic;
+            unreliable << (all_reliable ? "" : "; ") << k << "-forms (" << to_string(bc) << "): " << f.diagnostic;
+            all_reliable = false;
+          }
           (is_natural ? natural : dirichlet) << (k ? "," : "") << f.count();
-          (is_natural ? natural_ok : dirichlet_ok) &= f.count() == expected;
         } catch (const std::exception& e) {
-          entry[to_string(bc)] = {{"error", e.what()}, {"expected", expected}};
+          entry[to_string(bc)] = {{"error", e.what()}};
           (is_natural ? natural : dirichlet) << (k ? "," : "") << "?";
-          (is_natural ? natural_ok : dirichlet_ok) = false;
+          solved = false;
           checks.push_back({"level " + std::to_string(level) + ": harmonic " + std::to_string(k) + "-forms (" +
                                 to_string(bc) + ")",
                             false, e.what()});
         }
-        (is_natural ? natural_expected : dirichlet_expected) << (k ? "," : "") << expected;
       }
       counts.push_back(entry);
     }
-    checks.push_back({"level " + std::to_string(level) + ": harmonic forms (natural) = Betti numbers", natural_ok,
-                      "(" + natural.str() + ") against (" + natural_expected.str() + ")"});
-    if (duality)
-      checks.push_back({"level " + std::to_string(level) +
-                            (has_boundary ? ": harmonic forms (dirichlet) = relative Betti numbers (Lefschetz: b_{n-k})"
-                                          : ": harmonic forms (dirichlet) = Betti numbers (no boundary: nothing to "
-                                            "vanish on)"),
-                        dirichlet_ok, "(" + dirichlet.str() + ") against (" + dirichlet_expected.str() + ")"});
-
-    // The decomposition, once per solver.
-    const Eigen::VectorXd omega = sample_form(K, o.degree);
-    nlohmann::json decomposition;
-    if (star == solvers::StarKind::galerkin) {
-      Row row;
-      row.problem = "hodge";
-      row.mesh = mesh.source;
-      row.solver = "-";
-      row.level = level;
-      row.status = "skipped";
-      row.note = "the decomposition needs the diagonal star (its coexact part inverts W_k, dense for a mass "
-                 "matrix); the harmonic forms above use the Galerkin star";
-      rows.push_back(row);
+    const std::string prefix = "level " + std::to_string(level) + ": ";
+    std::ostringstream residuals;
+    residuals << "counts (natural " << natural.str() << " | dirichlet " << dirichlet.str()
+              << ") from the exact Betti numbers; largest closed/co-closed residual " << worst_residual;
+    checks.push_back({prefix + "harmonic forms of every degree are closed and co-closed (<= 1e-8)",
+                      solved && worst_residual <= 1e-8, residuals.str()});
+    checks.push_back({prefix + "every harmonic basis is separated from the rest of its spectrum (reliable)",
+                      solved && all_reliable, all_reliable ? "gap <= kernel tolerance in every degree" : unreliable.str()});
+    // Lefschetz: dim H^k(M, ∂M) = b_{n−k} on a compact orientable manifold;
+    // not a property of non-manifolds or non-orientable ones (a Möbius band
+    // has 0, 0, 0 against 1, 1, 0), where it is reported and not checked.
+    std::ostringstream duality;
+    bool dual = true;
+    for (int k = 0; k <= n; ++k) {
+      dual = dual && relative[k] == (has_boundary ? betti[n - k] : betti[k]);
+      duality << (k ? "," : "") << relative[k];
     }
-    for (const std::string& name : star == solvers::StarKind::galerkin ? std::vector<std::string>{} : names) {
+    duality << " against " << (has_boundary ? "b_{n-k} = " : "b_k = ");
+    for (int k = 0; k <= n; ++k) duality << (k ? "," : "") << (has_boundary ? betti[n - k] : betti[k]);
+    if (manifold && orientation.orientable)
+      checks.push_back({prefix + "relative Betti numbers satisfy Lefschetz duality (orientable manifold)", dual,
+                        duality.str()});
+    else
+      checks.push_back({prefix + "Lefschetz duality: not applicable (" +
+                            std::string(!manifold ? "not a manifold" : "not orientable") + "): " + duality.str(),
+                        true, "not applicable"});
+
+    // The decomposition, once per solver, on the discretization's complex.
+    const Eigen::VectorXd omega = D.transfer(o.degree, sample_form(input, o.degree));
+    const solvers::StarKind used = solvers::resolve_star(G, o.degree, star, solvers::BoundaryCondition::natural);
+    const SparseMatrix W = used == solvers::StarKind::galerkin ? whitney_mass_matrix(G, o.degree)
+                                                                : G.hodge_star_matrix(o.degree);
+    nlohmann::json decomposition;
+    for (const std::string& name : names) {
       progress.step(mesh.source + ": decomposition, " + name);
       Row row;
       row.problem = "hodge";
@@ -174,15 +209,16 @@ int run_hodge(const Options& o) {
           return r.iterations == 0 && r.relative_residual == 1 ? 0.0 : r.relative_residual;
         };
         row.residual = std::max(residual(d.exact_solve), residual(d.coexact_solve));
-        // ‖part‖²_⋆ / ‖ω‖²_⋆: the parts are ⋆-orthogonal, so the shares sum to 1.
-        const Eigen::VectorXd& w = G.hodge_star(o.degree);
-        const double total = omega.cwiseAbs2().dot(w);
-        const auto share = [&](const Eigen::VectorXd& part) { return total > 0 ? part.cwiseAbs2().dot(w) / total : 0.0; };
+        // ‖part‖²_W / ‖ω‖²_W: the parts are W-orthogonal, so the shares sum to 1.
+        const double total = omega.dot(W * omega);
+        const auto share = [&](const Eigen::VectorXd& part) { return total > 0 ? part.dot(W * part) / total : 0.0; };
         std::ostringstream note;
         note << "energy shares exact " << share(d.exact) << ", coexact " << share(d.coexact) << ", harmonic "
-             << share(d.harmonic) << " (" << d.harmonic_basis.count() << " harmonic forms)";
+             << share(d.harmonic) << " (" << d.harmonic_basis.count() << " harmonic forms, W = "
+             << (used == solvers::StarKind::galerkin ? "Whitney mass" : "diagonal star") << ")";
         row.note = note.str();
         decomposition = {{"solver", name},
+                         {"star", solvers::to_string(used)},
                          {"reconstruction_error", d.reconstruction_error},
                          {"orthogonality", {{"exact_coexact", d.orthogonality_exact_coexact},
                                             {"exact_harmonic", d.orthogonality_exact_harmonic},
@@ -202,7 +238,11 @@ int run_hodge(const Options& o) {
       row.total_s = row.build_s + row.factor_s + row.solve_s;
       rows.push_back(row);
     }
-    levels_json.push_back({{"level", level}, {"mesh", mesh.source}, {"harmonic_forms", counts},
+    levels_json.push_back({{"level", level},
+                           {"mesh", mesh.source},
+                           {"inner_product", D.name()},
+                           {"inner_product_summary", D.summary()},
+                           {"harmonic_forms", counts},
                            {"decomposition", decomposition}});
   }
   progress.done();
@@ -235,6 +275,8 @@ int run_hodge(const Options& o) {
   } else {
     std::cout << "dec harmonic hodge: " << o.degree
               << "-form of F = (-y + xz, x + y^2, z + xy) = exact + coexact + harmonic; star " << to_string(o.star) << "\n";
+    if (!levels_json.empty())
+      std::cout << "  inner product: " << levels_json.back()["inner_product_summary"].get<std::string>() << "\n";
     print_rows(rows, "recon_err");
     for (const auto& l : levels_json) {
       std::cout << "  level " << l["level"].get<int>() << ", harmonic forms by degree (natural | dirichlet):";
