@@ -136,6 +136,8 @@ cgal::MeshingOptions meshing_options(const TetrahedralizeOptions& t, const CLI::
   o.cell_radius_edge_ratio = t.radius_edge;
   o.edge_size = t.edge_size;
   o.feature_angle = t.feature_angle;
+  // An angle the user chose is kept: a failure then is an error, not a retry.
+  o.retry_without_features = cmd->get_option("--feature-angle")->count() == 0;
   o.max_vertices = static_cast<Index>(t.max_vertices);
   o.seed = t.seed;
   if (cmd->get_option("--optimize")->count() > 0) {
@@ -301,7 +303,8 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_option("--edge-size", t->edge_size, "Upper bound on edge length along sharp features (default h)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--feature-angle", t->feature_angle,
-                  "Sharp features: edges whose face normals differ by more than this, degrees (default 60; 0: none)")
+                  "Sharp features: edges whose face normals differ by more than this, degrees (default 60, and "
+                  "without protection, announced, where Mesh_3 fails to protect them; 0: none)")
       ->check(CLI::Range(0.0, 179.0));
   cmd->add_option("--optimize", t->optimize,
                   "Optimisers to run, comma-separated from odt, lloyd, perturb, exude, or none (default perturb,exude)")

@@ -16,6 +16,7 @@
 
 #include <dec/cgal/tetrahedralize.hpp>
 #include <dec/error.hpp>
+#include <dec/homotopy.hpp>
 
 #include "numbering.hpp"
 
@@ -28,6 +29,7 @@
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Random.h>
 #include <CGAL/assertions_behaviour.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/exude_mesh_3.h>
 #include <CGAL/lloyd_optimize_mesh_3.h>
@@ -41,6 +43,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -367,9 +370,8 @@ Mesh to_mesh(const C3t3& c3t3, MeshingStatistics& stats) {
   return mesh;
 }
 
-}  // namespace
-
-Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingStatistics* statistics) {
+// One Mesh_3 run with these options (the public tetrahedralize retries).
+Mesh tetrahedralize_once(const Mesh& surface, const MeshingOptions& options, MeshingStatistics* statistics) {
   const auto start = Clock::now();
   const std::string where = detail::prefix(surface);
   MeshingStatistics stats;
@@ -452,6 +454,129 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
   stats.total_seconds = seconds_since(start);
   if (statistics) *statistics = std::move(stats);
   return mesh;
+}
+
+// The first line of a CGAL failure (its message spans many lines of
+// debugging output).
+std::string first_line(const std::string& text) {
+  std::string out;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.find("Explanation:") != std::string::npos) return line.substr(line.find(':') + 2);
+  return text.substr(0, text.find('\n'));
+}
+
+}  // namespace
+
+// One tetrahedralisation, with the feature-protection fallback.
+Mesh mesh_with_fallback(const Mesh& surface, const MeshingOptions& options, MeshingStatistics* statistics) {
+  const std::string where = detail::prefix(surface);
+  try {
+    return tetrahedralize_once(surface, options, statistics);
+  } catch (const CGAL::Failure_exception& e) {
+    // Mesh_3's protection of sharp features fails on some scanned surfaces
+    // (their noise makes short, kinked feature polylines): one known CGAL
+    // 5.5 failure is "A facet is not in conflict with its refinement
+    // point" in Refine_facets_3.h. Without protection the same surface
+    // meshes; that retry is announced, never silent.
+    const std::string reason = first_line(e.what());
+    if (!(options.feature_angle > 0) || !options.retry_without_features)
+      throw InputError(where + "tetrahedralize: CGAL Mesh_3 failed: " + reason +
+                       (options.feature_angle > 0 ? " (with sharp features protected at " +
+                                                        number(options.feature_angle) + "°: try --feature-angle 0)"
+                                                  : ""));
+    MeshingOptions plain = options;
+    plain.feature_angle = 0;
+    try {
+      Mesh mesh = tetrahedralize_once(surface, plain, statistics);
+      const std::string warning = "Mesh_3 failed while protecting sharp features at " +
+                                  number(options.feature_angle) + "° (" + reason +
+                                  "): meshed again without feature protection, so sharp edges are not kept exactly";
+      mesh.warnings.push_back(warning);
+      if (statistics) statistics->warnings.push_back(warning);
+      return mesh;
+    } catch (const CGAL::Failure_exception& again) {
+      throw InputError(where + "tetrahedralize: CGAL Mesh_3 failed: " + reason + ", and again without feature " +
+                       "protection: " + first_line(again.what()));
+    }
+  }
+}
+
+// Betti numbers over Q as text, e.g. "(1, 0, 1)".
+std::string betti_text(const std::vector<int>& betti) {
+  std::ostringstream out;
+  out << "(";
+  for (std::size_t i = 0; i < betti.size(); ++i) out << (i ? ", " : "") << betti[i];
+  return out.str() + ")";
+}
+
+Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingStatistics* statistics) {
+  const std::string where = detail::prefix(surface);
+  // The mesh's boundary must be the surface, topologically: at a size
+  // coarser than the surface's features Mesh_3 can fuse parts that come
+  // close (a model's ears with its head, making a handle), and every DEC
+  // count on the volume is then wrong. The Betti numbers of the boundary
+  // are compared with the surface's, exactly (HomotopyOperator); on a
+  // mismatch the size is halved and the surface meshed again, announced.
+  const std::vector<int> expected = HomotopyOperator(surface.complex()).betti_numbers();
+  auto boundary_betti = [](const Mesh& mesh) {
+    const std::optional<SimplicialComplex> boundary = mesh.complex().boundary_complex();
+    return boundary ? HomotopyOperator(*boundary).betti_numbers() : std::vector<int>{};
+  };
+  // The size is probed without the optimisers (the refinement alone, a
+  // fraction of the time), then meshed in full; the optimisers move
+  // boundary vertices too and can pinch the boundary, so the full mesh is
+  // checked again, and halved again on a mismatch.
+  MeshingOptions o = options;
+  std::vector<std::string> notes;
+  auto mismatch = [&](const std::vector<int>& found, double size, const char* when, int attempt) {
+    std::ostringstream note;
+    note << "at size " << number(size) << " the mesh's boundary" << when << " has Betti numbers " << betti_text(found)
+         << " where the surface has " << betti_text(expected) << " (parts closer than the size were fused)";
+    if (!options.match_topology || attempt >= options.max_topology_retries)
+      throw InputError(where + "tetrahedralize: " + note.str() + ": try a smaller --size");
+    notes.push_back(note.str() + ": meshed again at size " + number(size / 2));
+    o.size = size / 2;
+  };
+  for (int attempt = 0;; ++attempt) {
+    MeshingOptions probe = o;
+    for (OptimiserOptions* opt : {&probe.odt, &probe.lloyd, &probe.perturb, &probe.exude}) opt->enabled = false;
+    MeshingStatistics probe_stats;
+    const std::vector<int> probed = boundary_betti(mesh_with_fallback(surface, probe, &probe_stats));
+    if (probed != expected) {
+      mismatch(probed, probe_stats.options.size, "", attempt);
+      continue;
+    }
+    MeshingStatistics stats;
+    Mesh mesh = mesh_with_fallback(surface, o, &stats);
+    const std::vector<int> found = boundary_betti(mesh);
+    if (found != expected) {
+      // The refinement was right at this size (the probe), so an optimiser
+      // that moves boundary vertices broke it (perturb and lloyd do on
+      // scans): keep only exude, which moves none.
+      if (o.odt.enabled || o.lloyd.enabled || o.perturb.enabled) {
+        if (!options.match_topology) mismatch(found, stats.options.size, " after the optimisers", attempt);
+        std::ostringstream note;
+        note << "at size " << number(stats.options.size) << " the optimisers left the mesh's boundary with Betti "
+             << "numbers " << betti_text(found) << " where the refinement alone had the surface's "
+             << betti_text(expected) << ": meshed again with exude only (odt, lloyd and perturb move boundary vertices)";
+        notes.push_back(note.str());
+        o.odt.enabled = o.lloyd.enabled = o.perturb.enabled = false;
+        o.size = stats.options.size;
+        --attempt;  // not a change of size
+        continue;
+      }
+      mismatch(found, stats.options.size, " after the optimisers", attempt);
+      continue;
+    }
+    for (auto note = notes.rbegin(); note != notes.rend(); ++note) {
+      mesh.warnings.insert(mesh.warnings.begin(), *note);
+      stats.warnings.insert(stats.warnings.begin(), *note);
+    }
+    if (statistics) *statistics = std::move(stats);
+    return mesh;
+  }
 }
 
 Mesh box_surface(const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) {

@@ -80,6 +80,17 @@ struct MeshingOptions {
   /// Edges whose two faces' normals differ by more than this (degrees)
   /// are sharp features; ≤ 0: no features are detected.
   double feature_angle = 60;
+  /// When Mesh_3 fails while protecting the sharp features (it does on
+  /// some scans), mesh again without protection and say so in the
+  /// warnings; false: the failure is an error.
+  bool retry_without_features = true;
+  /// The boundary of the mesh must have the surface's Betti numbers
+  /// (checked exactly): when it does not (the size fused parts of the
+  /// surface), halve the size and mesh again, at most max_topology_retries
+  /// times, each announced in the warnings; then, or with match_topology
+  /// false, a mismatch is an error.
+  bool match_topology = true;
+  int max_topology_retries = 3;
   /// Ask Mesh_3 for a manifold boundary surface (CGAL::parameters::manifold()):
   /// the boundary triangles then form a 2-manifold, as a simplicial
   /// complex for DEC needs.
