@@ -122,6 +122,7 @@ int run_hodge(const Options& o) {
           const solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
           worst_residual = std::max({worst_residual, f.closed_residual, f.coclosed_residual});
           entry[to_string(bc)] = {{"count", f.count()},
+                                  {"expected", is_natural ? betti[k] : relative[k]},
                                   {"betti", f.betti},
                                   {"star", solvers::to_string(f.star)},
                                   {"gap", f.gap},
@@ -137,7 +138,7 @@ int run_hodge(const Options& o) {
           }
           (is_natural ? natural : dirichlet) << (k ? "," : "") << f.count();
         } catch (const std::exception& e) {
-          entry[to_string(bc)] = {{"error", e.what()}};
+          entry[to_string(bc)] = {{"error", e.what()}, {"expected", is_natural ? betti[k] : relative[k]}};
           (is_natural ? natural : dirichlet) << (k ? "," : "") << "?";
           solved = false;
           checks.push_back({"level " + std::to_string(level) + ": harmonic " + std::to_string(k) + "-forms (" +
