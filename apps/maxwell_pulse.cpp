@@ -117,6 +117,8 @@ int run_pulse(const Options& o) {
                       {"gershgorin", bound.gershgorin},
                       {"certificate", bound.certificate},
                       {"dt_max", bound.dt_max()},
+                      {"dt_max_set_by", bound.dominant_edge >= 0 ? K.describe(1, bound.dominant_edge) : std::string()},
+                      {"dt_max_set_by_share", bound.dominant_share},
                       {"inner_product", system.diagonal_mass() ? "diagonal" : "galerkin"}});
     // The discrete frequencies the leapfrog should show, from the
     // eigenproblem on the same mesh.
@@ -201,8 +203,16 @@ int run_pulse(const Options& o) {
         const double naive = leapfrog.naive_energy();
         if (!std::isfinite(naive) || (reference_naive > 0 && naive > 1e6 * reference_naive)) {
           std::ostringstream message;
-          message << "the energy grew by a factor " << naive / reference_naive << " in " << taken << " steps: dt = "
-                  << fraction << " dt_max is unstable (the bound is dt_max = " << bound.dt_max() << "); stopped";
+          message << "the energy grew by a factor " << naive / reference_naive << " in " << taken << " steps at dt = "
+                  << fraction << " dt_max (dt_max = " << bound.dt_max() << ", certified by " << bound.certificate << ")";
+          // Below a certified bound the leapfrog of a positive definite
+          // system cannot grow: then the cause is the operator, not Δt.
+          if (fraction <= 1)
+            message << ": below the certified bound, so the cause is not the time step but an operator that is not "
+                       "positive definite (a negative star entry; --star automatic or galerkin avoids them)";
+          else
+            message << ": above the stability bound (--force), the time step is the cause";
+          message << "; stopped";
           failure = message.str();
           break;
         }
@@ -371,7 +381,8 @@ int run_pulse(const Options& o) {
       std::cout << "  level " << s["level"].get<int>() << ": lambda_max <= " << s["lambda_max_upper_bound"].get<double>()
                 << " (Ritz " << s["ritz_value"].get<double>() << " + residual " << s["residual"].get<double>()
                 << ", certified by " << s["certificate"].get<std::string>() << "), dt_max = " << s["dt_max"].get<double>()
-                << "\n";
+                << ", set by the fastest mode's largest share (" << s["dt_max_set_by_share"].get<double>() << ") on "
+                << s["dt_max_set_by"].get<std::string>() << "\n";
     harmonic::print_rows(rows, "dt_err");
     print_checks(checks);
   }

@@ -272,6 +272,45 @@ TEST(MaxwellSystem, GalerkinStabilityBoundIsCertified) {
   EXPECT_LE(bound.upper_bound, lambda_max * (1 + 1e-6));
 }
 
+TEST(MaxwellSystem, StabilityBoundNamesTheEdgeThatSetsIt) {
+  // The diagonal star: on the box the named edge is an unknown (not on the
+  // wall). (A pulled vertex, below, makes Kuhn stars negative.)
+  {
+    Scene scene(box(4, CubeSplit::kuhn));
+    const MaxwellSystem system = maxwell_system(scene.geometry);
+    const StabilityBound bound = stability_bound(system);
+    ASSERT_GE(bound.dominant_edge, 0);
+    EXPECT_FALSE(scene.complex.on_boundary(1)[bound.dominant_edge]);
+    EXPECT_GT(bound.dominant_share, 0);
+  }
+  // Whitney mass (any mesh): one interior vertex pulled 0.8 of the way
+  // toward a neighbour; the short edge's vertex carries the fastest mode.
+  for (const auto& [star, pull] : {std::pair{MaxwellStar::galerkin, 0.8}}) {
+    Mesh mesh = box(4, CubeSplit::kuhn);
+    int moved = -1, neighbour = -1;
+    const Eigen::RowVector3d centre(0.5, 0.5, 0.5), toward(0.75, 0.5, 0.5);
+    for (Index v = 0; v < mesh.vertices.rows(); ++v) {
+      if ((mesh.vertices.row(v) - centre).norm() < 1e-12) moved = static_cast<int>(v);
+      if ((mesh.vertices.row(v) - toward).norm() < 1e-12) neighbour = static_cast<int>(v);
+    }
+    ASSERT_GE(moved, 0);
+    ASSERT_GE(neighbour, 0);
+    mesh.vertices.row(moved) = centre + pull * (toward - centre);
+    Scene scene(mesh);
+    ASSERT_GE(scene.complex.find_simplex({moved, neighbour}), 0);
+    MaxwellOptions options;
+    options.star = star;
+    const StabilityBound bound = stability_bound(maxwell_system(scene.geometry, options));
+    ASSERT_GE(bound.dominant_edge, 0);
+    const auto edge = scene.complex.simplices(1).row(bound.dominant_edge);
+    EXPECT_TRUE(edge(0) == moved || edge(1) == moved)
+        << scene.complex.describe(1, bound.dominant_edge) << " (share " << bound.dominant_share
+        << "), expected an edge of vertex " << moved << ", pull " << pull;
+    EXPECT_GT(bound.dominant_share, 0);
+    EXPECT_LE(bound.dominant_share, 1 + 1e-12);
+  }
+}
+
 TEST(MaxwellSystem, Refusals) {
   {
     Scene closed(icosphere(1));

@@ -509,6 +509,9 @@ StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_un
     }
     y.normalize();
     bound.residual = (A * y - bound.ritz_value * y).norm();
+    Index where = 0;
+    bound.dominant_share = y.cwiseAbs2().maxCoeff(&where);  // y = M^{1/2} x: its squares are energy shares
+    bound.dominant_edge = system.unknowns[where];
   } else {
     // Generalized: x M-normalised, ‖r‖_{M⁻¹} by a CHOLMOD solve.
     Eigen::VectorXd x;
@@ -531,6 +534,11 @@ StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_un
     }
     x /= std::sqrt(x.dot(M * x));
     const Eigen::VectorXd r = S * x - bound.ritz_value * (M * x);
+    // Energy shares x_i (M x)_i sum to 1 (they may be slightly negative off
+    // the diagonal of a Galerkin mass); the largest names the edge.
+    Index where = 0;
+    bound.dominant_share = x.cwiseProduct(M * x).maxCoeff(&where);
+    bound.dominant_edge = system.unknowns[where];
     SolverOptions cholmod;
     cholmod.method = Method::cholmod;
     cholmod.constant_kernel_tolerance = 0;

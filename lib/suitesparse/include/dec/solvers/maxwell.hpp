@@ -196,6 +196,11 @@ struct StabilityBound {
   double upper_bound = 0;               ///< certified λ_max ≤ upper_bound
   double gershgorin = 0;                ///< diagonal mass; 0 for Galerkin
   std::string certificate;              ///< "inertia" or "gershgorin"
+  /// The unknown edge (complex edge id) where the fastest mode, the Ritz
+  /// vector of λ_max, has the largest share of its energy (M-weighted): the
+  /// element that sets Δt_max — a short edge or a sliver's, typically.
+  Index dominant_edge = -1;
+  double dominant_share = 0;            ///< that share, in (0, 1]
   double seconds = 0;
   double dt_max() const;                ///< 2/√upper_bound
 };
