@@ -182,6 +182,31 @@ int run_pulse(const Options& o) {
                 << ") ends before the current source does (after 8 tau = " << source_off << "); run longer";
         throw InputError(message.str());
       }
+      // The groups of modes the probe spectrum can tell apart (closer than
+      // 2.5 resolutions merge). With all of several modes in one group the
+      // frequency check could not fail: refuse such a run before stepping.
+      const auto group_count = [&](double resolution) {
+        int groups = 0;
+        for (Index i = 0; i < count;) {
+          Index j = i + 1;
+          while (j < count && leapfrog_frequency(std::sqrt(modes.omega2[j]), dt) -
+                                      leapfrog_frequency(std::sqrt(modes.omega2[j - 1]), dt) <
+                                  2.5 * resolution)
+            ++j;
+          ++groups;
+          i = j;
+        }
+        return groups;
+      };
+      const double planned_resolution = 2 * 3.14159265358979323846 / (static_cast<double>(steps) * dt);
+      if (count > 1 && group_count(planned_resolution) < 2) {
+        std::ostringstream message;
+        message << "--steps " << o.steps << ": the probe's resolution " << planned_resolution << " after " << steps
+                << " steps of " << dt << " merges all " << count
+                << " modes into one group, so the frequency check could not fail; run longer (more --steps) or ask "
+                   "fewer --modes";
+        throw InputError(message.str());
+      }
       auto advance = [&](bool with_energy) {
         const double staggered = with_energy ? leapfrog.step_with_energy() : (leapfrog.step(1), 0.0);
         const double t = (static_cast<double>(leapfrog.steps_taken()) - 0.5) * dt;

@@ -114,6 +114,13 @@ TEST(CliMaxwellCavity, SolversAgreeAndTheOutputsAreWritten) {
   EXPECT_NE(picture.find("|E|"), std::string::npos);
 }
 
+TEST(CliMaxwellPulse, ARunTooShortToSeparateAnyModesIsRefused) {
+  // 64 steps: a resolution coarser than every gap between the 11 modes, so
+  // "1 of 1 groups matched" could not fail; it is refused before stepping.
+  expect_one_line_error({"maxwell", "pulse", "--steps", "64", "--quiet"},
+                        {"--steps 64", "merges all 11 modes into one group", "could not fail"});
+}
+
 TEST(CliMaxwellCavity, NegativeStarsBreakTheDiagonalStarAndGalerkinConverges) {
   expect_one_line_error({"maxwell", "cavity", "--n", "4", "--refine", "0", "--jitter", "0.3", "--star", "diagonal", "--quiet"},
                         {"jittered 0.3", "negative ⋆1", "not positive definite", "--star galerkin"});
