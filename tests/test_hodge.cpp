@@ -906,8 +906,13 @@ TEST(HodgeDecomposition, TwistedTorusOneFormHasAllThreeParts) {
   const HodgeDecomposition h = hodge_decomposition(scene.geometry, 1, omega);
   ASSERT_EQ(h.harmonic_basis.count(), 2);
   EXPECT_GT(h.harmonic_coefficients.cwiseAbs().minCoeff(), 1e-3 * star_norm(scene.geometry, 1, omega));
-  expect_decomposition(scene, 1, omega, h, {true, true, true}, "twisted torus k=1 cg");
-  EXPECT_EQ(h.exact_solve.method, Method::cg);
+  expect_decomposition(scene, 1, omega, h, {true, true, true}, "twisted torus k=1 grounded");
+  // Both systems grounded (one component, closed and orientable: one
+  // constant, one oriented all-±1 2-cochain) and factored.
+  EXPECT_EQ(h.exact_solve.method, Method::cholmod);
+  EXPECT_EQ(h.exact_solve.rank, h.exact_solve.rows - 1);
+  EXPECT_EQ(h.coexact_solve.method, Method::cholmod);
+  EXPECT_EQ(h.coexact_solve.rank, h.coexact_solve.rows - 1);
   // SPQR's basic solution gives the same parts (the potentials differ by
   // closed cochains only).
   HodgeOptions spqr;
@@ -1058,6 +1063,167 @@ HodgeOptions hodge_with(StarKind star, BoundaryCondition boundary) {
   options.boundary = boundary;
   return options;
 }
+
+// --- grounding the singular systems ---------------------------------------
+
+// Disjoint copies of `parts` in one mesh (positions shifted apart along x;
+// all parts of the same ambient dimension); `first_vertex` receives where
+// each part's vertices start.
+Mesh disjoint_union(const std::vector<Mesh>& parts, std::vector<Index>& first_vertex) {
+  Mesh all;
+  Index V = 0, T = 0;
+  for (const Mesh& part : parts) V += part.vertices.rows(), T += part.simplices.rows();
+  const Index N = parts.front().vertices.cols(), n = parts.front().simplices.cols();
+  all.vertices = PositionMatrix::Zero(V, N);
+  all.simplices.resize(T, n);
+  first_vertex.clear();
+  Index v = 0, t = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const Mesh& part = parts[p];
+    first_vertex.push_back(v);
+    all.vertices.middleRows(v, part.vertices.rows()) = part.vertices;
+    all.vertices.middleRows(v, part.vertices.rows()).col(0).array() += 4.0 * static_cast<double>(p);
+    all.simplices.middleRows(t, part.simplices.rows()) = part.simplices.array() + static_cast<int>(v);
+    v += part.vertices.rows();
+    t += part.simplices.rows();
+  }
+  first_vertex.push_back(V);
+  all.source = "disjoint union";
+  return all;
+}
+
+// The equilateral lattice patch in R³ (every triangle equilateral: ⋆_1 > 0
+// up to the boundary).
+Mesh flat_disk(int n) {
+  Mesh disk = regular_plane(n, PlaneLattice::equilateral);
+  const double size = (disk.vertices.colwise().maxCoeff() - disk.vertices.colwise().minCoeff()).maxCoeff();
+  disk.vertices.conservativeResize(disk.vertices.rows(), 3);
+  disk.vertices.col(2).setZero();
+  disk.vertices *= 2.0 / size;
+  return disk;
+}
+
+// The parts agree with those of explicit CG (the Jacobi-preconditioned
+// iteration the grounding replaced), to the CG's tolerance.
+void expect_same_parts(const Scene& scene, int k, const HodgeDecomposition& h, const HodgeDecomposition& cg,
+                       const std::string& label) {
+  const SparseMatrix W = inner_product(scene.geometry, k, h.harmonic_basis.star);
+  const double size = w_norm(W, h.exact + h.coexact + h.harmonic);
+  EXPECT_LT(w_norm(W, h.exact - cg.exact) / size, 1e-8) << label << " exact";
+  EXPECT_LT(w_norm(W, h.coexact - cg.coexact) / size, 1e-8) << label << " coexact";
+  EXPECT_LT(w_norm(W, h.harmonic - cg.harmonic) / size, 1e-12) << label << " harmonic";
+}
+
+// A closed orientable surface (the twisted torus), a disk and a closed
+// sphere in one complex. The kernels the grounding relies on, counted here
+// by hand: d_0 on edges has the constants of each component (3; for
+// dirichlet, only those of the two closed components, since the disk's
+// interior vertices are tied to its boundary ones), and d_1ᵀ on
+// triangles (the diagonal coexact system and the Whitney preconditioner)
+// the oriented all-±1 2-cochain of each closed component (2; for
+// dirichlet also the disk's, whose boundary edges are not unknowns: 3).
+// A wrong count shows in the ranks; a grounding of a component without
+// kernel, or a wrong sign, in the reconstruction and the parts (the
+// dropped equation is then not implied by the others).
+TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
+  std::vector<Index> first;
+  const Scene scene(disjoint_union({twisted_torus(12, 6), flat_disk(6), io::read_mesh(path("sphere.obj"))}, first));
+  const SimplicialComplex& complex = scene.complex;
+  ASSERT_EQ(absolute_betti_numbers(complex), (std::vector<int>{3, 2, 2}));
+  for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
+  for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+    for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+      const bool natural = boundary == BoundaryCondition::natural;
+      const std::string label = std::string("three components k=1 ") + to_string(star) + " " + to_string(boundary);
+      Eigen::VectorXd omega = circulation(complex);
+      if (!natural) omega = zero_on_boundary(complex, 1, omega);
+      const HodgeDecomposition h = hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, boundary));
+      ASSERT_EQ(h.harmonic_basis.count(), 2) << label;  // the torus's, absolute and relative
+      expect_decomposition(scene, 1, omega, h, {true, true, true}, label);
+      EXPECT_LT(std::max({h.orthogonality_exact_coexact, h.orthogonality_exact_harmonic,
+                          h.orthogonality_coexact_harmonic}),
+                1e-10)
+          << label;
+      // Grounded: CHOLMOD, rank = unknowns − the kernel counted above.
+      EXPECT_EQ(h.exact_solve.method, Method::cholmod) << label;
+      EXPECT_EQ(h.exact_solve.rows - h.exact_solve.rank, natural ? 3 : 2) << label;
+      if (star == StarKind::diagonal) {
+        EXPECT_EQ(h.coexact_solve.method, Method::cholmod) << label;
+        EXPECT_EQ(h.coexact_solve.rows - h.coexact_solve.rank, natural ? 2 : 3) << label;
+      }
+      // The potential is the minimum-norm one: zero mean on each component
+      // whose constants are in the kernel (natural: all three).
+      if (natural)
+        for (std::size_t c = 0; c + 1 < first.size(); ++c) {
+          const Eigen::VectorXd a = h.potential.segment(first[c], first[c + 1] - first[c]);
+          EXPECT_LT(std::abs(a.mean()), 1e-12 * h.potential.cwiseAbs().maxCoeff()) << label << " component " << c;
+        }
+      HodgeOptions cg = hodge_with(star, boundary);
+      cg.solver.method = Method::cg;
+      const HodgeDecomposition reference = hodge_decomposition(scene.geometry, 1, omega, cg);
+      EXPECT_EQ(reference.exact_solve.method, Method::cg) << label;
+      EXPECT_GT(reference.exact_solve.iterations, 0) << label;
+      expect_same_parts(scene, 1, h, reference, label);
+    }
+}
+
+// The real projective plane, 6 vertices at the unit vectors of R⁶ (every
+// triangle equilateral, every star entry positive): closed but not
+// orientable, so going around a loop of triangles reverses the signs of
+// d_1ᵀ's relations and d_1ᵀ has no kernel on the triangles (b_2 = 0 over
+// Q). Grounding one there would drop an equation that is not implied: the
+// coexact system is solved as it is, nonsingular (rank = unknowns); the
+// exact part still grounds the one component's constants.
+TEST(HodgeDecomposition, NonOrientableClosedSurfaceGroundsNoTriangle) {
+  Mesh plane;
+  plane.vertices = PositionMatrix::Identity(6, 6);
+  plane.simplices.resize(10, 3);
+  plane.simplices << 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 1, 1, 2, 4, 2, 3, 5, 3, 4, 1, 4, 5, 2, 5, 1, 3;
+  plane.source = "RP2";
+  const Scene scene(plane);
+  ASSERT_FALSE(scene.complex.orientation().orientable);
+  ASSERT_EQ(absolute_betti_numbers(scene.complex), (std::vector<int>{1, 0, 0}));
+  Eigen::VectorXd omega(scene.complex.num_simplices(1));
+  for (Index e = 0; e < omega.size(); ++e) omega[e] = std::sin(1.0 + 3.0 * static_cast<double>(e));
+  for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+    const std::string label = std::string("RP2 k=1 ") + to_string(star);
+    const HodgeDecomposition h =
+        hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, BoundaryCondition::natural));
+    expect_decomposition(scene, 1, omega, h, {true, true, false}, label);
+    EXPECT_EQ(h.exact_solve.method, Method::cholmod) << label;
+    EXPECT_EQ(h.exact_solve.rows - h.exact_solve.rank, 1) << label;
+    if (star == StarKind::diagonal) {
+      EXPECT_EQ(h.coexact_solve.method, Method::cholmod) << label;
+      EXPECT_EQ(h.coexact_solve.rank, h.coexact_solve.rows) << label;
+    }
+    HodgeOptions cg = hodge_with(star, BoundaryCondition::natural);
+    cg.solver.method = Method::cg;
+    expect_same_parts(scene, 1, h, hodge_decomposition(scene.geometry, 1, omega, cg), label);
+  }
+}
+
+// Where the kernel is not that of a signed graph (the exact part of 2-forms:
+// d_1 has three entries a row; the diagonal coexact part of 0-forms: d_0ᵀ
+// has a vertex's degree), automatic keeps CG.
+TEST(HodgeDecomposition, UnknownKernelsKeepConjugateGradients) {
+  const Scene& scene = twisted();
+  const HodgeDecomposition two = hodge_decomposition(scene.geometry, 2, flux(scene.complex));
+  EXPECT_EQ(two.exact_solve.method, Method::cg);
+  EXPECT_GT(two.exact_solve.iterations, 0);
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd f = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
+  const HodgeDecomposition zero = hodge_decomposition(scene.geometry, 0, f);
+  EXPECT_EQ(zero.coexact_solve.method, Method::cg);
+  EXPECT_GT(zero.coexact_solve.iterations, 0);
+  // The guard: no direct factor above direct_max_unknowns (here 10 rows).
+  HodgeOptions small;
+  small.solver.direct_max_unknowns = 10;
+  const HodgeDecomposition one = hodge_decomposition(scene.geometry, 1, circulation(scene.complex), small);
+  EXPECT_EQ(one.exact_solve.method, Method::cg);
+  EXPECT_EQ(one.coexact_solve.method, Method::cg);
+  expect_decomposition(scene, 1, circulation(scene.complex), one, {true, true, true}, "twisted torus k=1 guarded");
+}
+
 
 TEST(HodgeDecomposition, WhitneyMassOnAJitteredTorusWithNegativeStarEntries) {
   const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));

@@ -223,19 +223,223 @@ double cg_tolerance(const SolverOptions& options) {
 
 constexpr double residual_limit = 1e-8;  // of ‖t‖₂, for every singular consistent solve here
 
-// One of the two singular, consistent normal equations A x = rhs (A = BᵀWB
-// symmetric positive semidefinite, rhs in its range). `terms` = ‖t‖₂, t the
-// terms of rhs in absolute value (|Bᵀ| |W| |ω|): rhs is known to round-off
-// of t only (for an exact ω the coexact rhs d(dα) is pure round-off, whose
-// kernel component CG cannot reduce: it broke down there), so the
-// tolerance is absolute, ‖r‖₂ ≤ tol·‖t‖₂, and a rhs below it gives x = 0
-// without a solve. Unknowns with an empty row of A (no coface in the
-// space, e.g. an interior edge between two boundary vertices for
-// dirichlet: its row of d is empty, and so is its value of rhs) are left
-// out and set to 0.
-Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::VectorXd& rhs, double terms,
-                                       SolverOptions options, const std::string& who, const std::string& what,
-                                       SolveReport& report) {
+// --- known kernels: grounding ------------------------------------------------
+
+// The kernel of a matrix B each of whose rows has at most two nonzero
+// entries, each ±1: the incidence matrix of a signed graph on B's columns.
+// Two of the coboundaries here are such: d_0 (an edge has two vertices; the
+// exact part's d_{k−1} for k = 1, in any dimension) and d_{n−1}ᵀ on a
+// pseudomanifold (an (n−1)-face has at most two cofaces; the coexact
+// systems' d_kᵀ for k = n − 1). A row with one entry says x_i = 0 (an
+// anchor: an edge from an unknown vertex to a boundary one for dirichlet, a
+// boundary edge for natural k = 1 coexact); a row (i, c_i), (j, c_j) says
+// c_i x_i + c_j x_j = 0, x_j = −c_i c_j x_i. On a connected component of the
+// graph x is therefore x_root · s, s = ±1 read along a spanning tree, and the
+// component carries exactly one kernel vector, s, unless it holds an anchor
+// or a cycle whose signs disagree with s (for d_{n−1}ᵀ a non-orientable
+// component; never for d_0, where every relation is x_j = x_i) — then none.
+// So ker B is spanned by the s of the free components, exactly, with no
+// tolerance: for d_0 the locally constant 0-cochains, for d_{n−1}ᵀ the
+// consistently oriented all-±1 n-cochain of each closed orientable
+// component (its fundamental class). Any other row (three entries: a
+// triangle's edges, a non-manifold face) leaves the kernel unknown here.
+struct SignedGraphKernel {
+  bool known = false;            // every row had ≤ 2 entries, each ±1
+  std::vector<Index> grounded;   // per kernel vector: the column fixed to 0
+  std::vector<Index> sizes;      // per kernel vector: its number of columns
+  std::vector<Index> component;  // per column: its kernel vector, or −1 (none: anchored or frustrated)
+  Eigen::VectorXd sign;          // per column: its entry in that kernel vector (±1; 0 for −1)
+  Index dimension() const { return static_cast<Index>(grounded.size()); }
+};
+
+SignedGraphKernel signed_graph_kernel(const SparseMatrix& B) {
+  SignedGraphKernel kernel;
+  const Index columns = B.cols();
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = B;
+  // Union–find with parity: x_c = parity[c] · x_parent[c].
+  std::vector<Index> parent(static_cast<std::size_t>(columns)), rank(static_cast<std::size_t>(columns), 0);
+  for (Index c = 0; c < columns; ++c) parent[static_cast<std::size_t>(c)] = c;
+  std::vector<signed char> parity(static_cast<std::size_t>(columns), 1);
+  std::vector<char> anchored(static_cast<std::size_t>(columns), 0), frustrated(static_cast<std::size_t>(columns), 0);
+  const auto find = [&](Index c) {  // (root, p) with x_c = p · x_root; compresses the path
+    Index root = c;
+    int p = 1;
+    while (parent[static_cast<std::size_t>(root)] != root) {
+      p *= parity[static_cast<std::size_t>(root)];
+      root = parent[static_cast<std::size_t>(root)];
+    }
+    for (Index v = c, pv = p; parent[static_cast<std::size_t>(v)] != root && v != root;) {
+      const Index next = parent[static_cast<std::size_t>(v)];
+      const Index p_next = pv * parity[static_cast<std::size_t>(v)];
+      parent[static_cast<std::size_t>(v)] = root;
+      parity[static_cast<std::size_t>(v)] = static_cast<signed char>(pv);
+      v = next;
+      pv = p_next;
+    }
+    return std::pair<Index, int>{root, p};
+  };
+  for (Index r = 0; r < rows.outerSize(); ++r) {
+    Index column[2] = {-1, -1};
+    int value[2] = {0, 0}, count = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, r); it; ++it) {
+      if (it.value() == 0) continue;
+      if (count == 2 || std::abs(it.value()) != 1) return kernel;  // not a signed graph: unknown
+      column[count] = it.col();
+      value[count++] = it.value() > 0 ? 1 : -1;
+    }
+    if (count == 0) continue;
+    auto [root_i, p_i] = find(column[0]);
+    if (count == 1) {
+      anchored[static_cast<std::size_t>(root_i)] = 1;
+      continue;
+    }
+    auto [root_j, p_j] = find(column[1]);
+    const int relation = -value[0] * value[1];  // x_j = relation · x_i
+    if (root_i == root_j) {
+      if (p_i * p_j != relation) frustrated[static_cast<std::size_t>(root_i)] = 1;
+      continue;
+    }
+    // x_root_j = q · x_root_i (and, q being ±1, the other way round).
+    const int q = relation * p_i * p_j;
+    if (rank[static_cast<std::size_t>(root_i)] < rank[static_cast<std::size_t>(root_j)]) std::swap(root_i, root_j);
+    parent[static_cast<std::size_t>(root_j)] = root_i;
+    parity[static_cast<std::size_t>(root_j)] = static_cast<signed char>(q);
+    if (rank[static_cast<std::size_t>(root_i)] == rank[static_cast<std::size_t>(root_j)])
+      ++rank[static_cast<std::size_t>(root_i)];
+    anchored[static_cast<std::size_t>(root_i)] |= anchored[static_cast<std::size_t>(root_j)];
+    frustrated[static_cast<std::size_t>(root_i)] |= frustrated[static_cast<std::size_t>(root_j)];
+  }
+  kernel.known = true;
+  kernel.component.assign(static_cast<std::size_t>(columns), -1);
+  kernel.sign = Eigen::VectorXd::Zero(columns);
+  std::vector<Index> vector_of_root(static_cast<std::size_t>(columns), -1);
+  for (Index c = 0; c < columns; ++c) {
+    const auto [root, p] = find(c);
+    if (anchored[static_cast<std::size_t>(root)] || frustrated[static_cast<std::size_t>(root)]) continue;
+    Index& id = vector_of_root[static_cast<std::size_t>(root)];
+    if (id < 0) {
+      id = kernel.dimension();
+      kernel.grounded.push_back(root);
+      kernel.sizes.push_back(0);
+    }
+    kernel.component[static_cast<std::size_t>(c)] = id;
+    kernel.sign[c] = p;
+    ++kernel.sizes[static_cast<std::size_t>(id)];
+  }
+  return kernel;
+}
+
+// x minus its Euclidean projection on the kernel: the representative of
+// x + ker B of least norm (for d_0: zero mean on each free component).
+void remove_kernel(const SignedGraphKernel& kernel, Eigen::VectorXd& x) {
+  if (kernel.dimension() == 0) return;
+  std::vector<double> along(static_cast<std::size_t>(kernel.dimension()), 0.0);
+  for (Index c = 0; c < x.size(); ++c)
+    if (kernel.component[static_cast<std::size_t>(c)] >= 0)
+      along[static_cast<std::size_t>(kernel.component[static_cast<std::size_t>(c)])] += kernel.sign[c] * x[c];
+  for (std::size_t v = 0; v < along.size(); ++v) along[v] /= static_cast<double>(kernel.sizes[v]);
+  for (Index c = 0; c < x.size(); ++c)
+    if (kernel.component[static_cast<std::size_t>(c)] >= 0)
+      x[c] -= along[static_cast<std::size_t>(kernel.component[static_cast<std::size_t>(c)])] * kernel.sign[c];
+}
+
+// The rows and columns of a matrix on the kernel's columns that stay after
+// grounding: S_keep (|kept| × columns) selects them, its transpose puts the
+// grounded values to 0.
+SparseMatrix kept_selection(const SignedGraphKernel& kernel, Index columns) {
+  std::vector<char> grounded(static_cast<std::size_t>(columns), 0);
+  for (Index g : kernel.grounded) grounded[static_cast<std::size_t>(g)] = 1;
+  std::vector<Index> kept;
+  kept.reserve(static_cast<std::size_t>(columns - kernel.dimension()));
+  for (Index c = 0; c < columns; ++c)
+    if (!grounded[static_cast<std::size_t>(c)]) kept.push_back(c);
+  return selection_matrix(kept, columns);
+}
+
+// Whether a direct factor of an SPD matrix of this size and sparsity is
+// practical: the automatic rule of LinearSolver (choose_method), which
+// factors while CHOLMOD costs about a second (3D-like sparsity: 30,000
+// unknowns) and hands larger volumes to CG, where fill and memory grow as
+// n^{4/3}. A surface-like matrix (≤ 10 entries a row) is factored up to
+// grounded_direct_max_unknowns_surface instead of the rule's 100,000: the
+// rule weighs one factor against one *well-conditioned* CG solve, while
+// here the alternative is a singular system whose CG needs O(1/h)
+// iterations (thousands on a 10⁵-triangle scan), and a planar factor's fill
+// grows as n log n (measured in docs/solvers.md, "Hodge decomposition:
+// grounding"). SolverOptions::direct_max_unknowns > 0 overrides both.
+constexpr Index grounded_direct_max_unknowns_surface = 1000000;
+
+bool direct_factor_fits(Index rows, long long nnz, const SolverOptions& options) {
+  Index threshold = options.direct_max_unknowns;
+  if (threshold <= 0 && static_cast<double>(nnz) <= surface_max_entries_per_row * static_cast<double>(rows))
+    threshold = grounded_direct_max_unknowns_surface;
+  return choose_method(MatrixKind::spd, rows, nnz, threshold) == Method::cholmod;
+}
+
+// A x = rhs (A symmetric positive semidefinite on the used unknowns, rhs in
+// its range) with ker A = ker B the signed-graph kernel `kernel`: fixing
+// x = 0 on one column per kernel vector leaves the rows and columns of the
+// others positive definite (a vector in its kernel would extend by the 0s to
+// one of ker A vanishing on each free component's grounded column, hence on
+// the component), so CHOLMOD factors it. Its solution satisfies every kept
+// equation; each dropped one is then s_Cᵀ-combination of the kept ones
+// minus s_Cᵀ rhs (sᵀA = 0), i.e. its residual is −s_Cᵀ rhs, zero in exact
+// arithmetic because rhs ∈ range A ⊥ s_C — and in floating point round-off
+// of rhs's terms, which the caller's residual check over *all* rows
+// (A x − rhs, not the grounded system's) confirms. Up to two steps of
+// iterative refinement bring the residual to the CG floor where round-off
+// of the factor leaves it above; the kernel component is then removed
+// (remove_kernel), so x is the minimum-norm solution. Throws SolverError
+// when CHOLMOD refuses (definiteness lost to round-off).
+Eigen::VectorXd solve_grounded(const SparseMatrix& A, const Eigen::VectorXd& rhs, const SignedGraphKernel& kernel,
+                               double floor, SolveReport& report) {
+  const Clock::time_point start = Clock::now();
+  const SparseMatrix keep = kept_selection(kernel, A.rows()), keep_transpose = SparseMatrix(keep.transpose());
+  const SparseMatrix grounded = keep * A * keep_transpose;
+  SolverOptions direct;
+  direct.method = Method::cholmod;
+  direct.constant_kernel_tolerance = 0;  // grounded: nonsingular by construction; the residual below checks it
+  LinearSolver solver(direct);
+  solver.factor(grounded, MatrixKind::spd);
+  const double factor_seconds = solver.report().factor_seconds;
+  Eigen::VectorXd x = keep_transpose * solver.solve(keep * rhs);
+  Eigen::VectorXd residual = rhs - A * x;
+  for (int step = 0; step < 2 && residual.norm() > floor; ++step) {
+    x += keep_transpose * solver.solve(keep * residual);
+    residual = rhs - A * x;
+  }
+  remove_kernel(kernel, x);
+  residual = rhs - A * x;
+  report.method = Method::cholmod;
+  report.kind = MatrixKind::spd;
+  report.rows = report.cols = A.rows();
+  report.rank = A.rows() - kernel.dimension();
+  report.nnz_A = A.nonZeros();
+  report.nnz_factor = solver.report().nnz_factor;
+  report.factor_seconds = factor_seconds;
+  report.solve_seconds = seconds_since(start) - factor_seconds;
+  report.iterations = 0;
+  const double rhs_norm = rhs.norm();
+  report.relative_residual = rhs_norm > 0 ? residual.norm() / rhs_norm : 0;
+  return x;
+}
+
+// One of the two singular, consistent normal equations A x = rhs, A = BᵀWB
+// (W symmetric positive definite, so ker A = ker B; B is given for its
+// kernel only), rhs in its range. `terms` = ‖t‖₂, t the terms of rhs in
+// absolute value (|Bᵀ| |W| |ω|): rhs is known to round-off of t only (for
+// an exact ω the coexact rhs d(dα) is pure round-off, whose kernel
+// component CG cannot reduce: it broke down there), so the tolerance is
+// absolute, ‖r‖₂ ≤ tol·‖t‖₂, and a rhs below it gives x = 0 without a
+// solve. Unknowns with an empty row of A (no coface in the space, e.g. an
+// interior edge between two boundary vertices for dirichlet: its row of d
+// is empty, and so is its value of rhs) are left out and set to 0.
+// Method::automatic grounds where ker B is a signed-graph kernel and a
+// direct factor fits (solve_grounded: CHOLMOD, no iterations), else — and
+// for an explicit cg — CG with Jacobi; spqr as asked.
+Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const SparseMatrix& B, const Eigen::VectorXd& rhs,
+                                       double terms, SolverOptions options, const std::string& who,
+                                       const std::string& what, SolveReport& report) {
   std::vector<Index> used;
   const Eigen::VectorXd diagonal = A.diagonal();
   for (Index i = 0; i < A.rows(); ++i)
@@ -245,11 +449,9 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
   const Eigen::VectorXd rhs_used = S * rhs;
 
   const double tolerance = cg_tolerance(options);
-  if (options.method == Method::automatic) options.method = Method::cg;
-  options.constant_kernel_tolerance = 0;  // the kernel is expected: closed cochains
   const double rhs_norm = rhs_used.norm(), floor = tolerance * terms;
   report = SolveReport();
-  report.method = options.method;
+  report.method = options.method == Method::automatic ? Method::cg : options.method;
   report.rows = report.cols = report.rank = A_used.rows();
   report.nnz_A = A_used.nonZeros();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
@@ -257,6 +459,41 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
     report.relative_residual = rhs_norm > 0 ? 1 : 0;
     return x;
   }
+  const auto check = [&](const SolveReport& solved) {
+    const double residual = solved.relative_residual * rhs_norm / terms;
+    if (residual <= residual_limit) return;
+    std::ostringstream message;
+    message << who << what << ": " << to_string(solved.method) << " reached only the residual ‖r‖₂ = " << residual
+            << " ‖t‖₂ > " << residual_limit << " ‖t‖₂ (t: the terms of the right-hand side) on a system that is "
+            << "consistent in exact arithmetic (rank " << solved.rank << " of " << solved.rows
+            << "); try the other method (cg, spqr) or a smaller cg_tolerance";
+    throw SolverError(message.str());
+  };
+
+  if (options.method == Method::automatic) {
+    const SignedGraphKernel kernel = signed_graph_kernel(B * SparseMatrix(S.transpose()));
+    const Index grounded_rows = A_used.rows() - (kernel.known ? kernel.dimension() : 0);
+    if (kernel.known && grounded_rows > 0 && direct_factor_fits(grounded_rows, A_used.nonZeros(), options)) {
+      SolveReport grounded;
+      Eigen::VectorXd x_used;
+      bool factored = true;
+      try {
+        x_used = solve_grounded(A_used, rhs_used, kernel, floor, grounded);
+      } catch (const SolverError&) {
+        // CHOLMOD's "not positive definite" on a grounded matrix is
+        // definiteness lost to round-off (a near-zero weight): CG needs
+        // only semidefiniteness on the range.
+        factored = false;
+      }
+      if (factored) {
+        check(grounded);  // a direct solve's residual above the limit is the system's, not CG's to fix
+        report = grounded;
+        return S.transpose() * x_used;
+      }
+    }
+    options.method = Method::cg;
+  }
+  options.constant_kernel_tolerance = 0;  // the kernel is expected: closed cochains
   options.cg_tolerance = floor / rhs_norm;
   LinearSolver solver(options);
   try {
@@ -267,15 +504,7 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
                       to_string(options.method) + "): " + e.what());
   }
   report = solver.report();
-  const double residual = report.relative_residual * rhs_norm / terms;
-  if (!(residual <= residual_limit)) {
-    std::ostringstream message;
-    message << who << what << ": " << to_string(report.method) << " reached only the residual ‖r‖₂ = " << residual
-            << " ‖t‖₂ > " << residual_limit << " ‖t‖₂ (t: the terms of the right-hand side) on a system that is "
-            << "consistent in exact arithmetic (rank " << report.rank << " of " << report.rows
-            << "); try the other method (cg, spqr) or a smaller cg_tolerance";
-    throw SolverError(message.str());
-  }
+  check(report);
   return x;
 }
 
@@ -707,7 +936,7 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
     const SparseMatrix Wd = W * op.d_lower, d_lower_transpose = SparseMatrix(op.d_lower.transpose());
     const SparseMatrix A = d_lower_transpose * Wd;
     const double terms = (d_lower_transpose.cwiseAbs() * (W.cwiseAbs() * omega_r.cwiseAbs())).norm();
-    const Eigen::VectorXd a = solve_normal_equations(A, d_lower_transpose * (W * omega_r), terms, options.solver, who,
+    const Eigen::VectorXd a = solve_normal_equations(A, op.d_lower, d_lower_transpose * (W * omega_r), terms, options.solver, who,
                                                      "the exact part", result.exact_solve);
     exact = op.d_lower * a;
     result.potential = op.lower.extend(a);
@@ -717,7 +946,7 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
     const SparseMatrix dW = op.d_upper * diagonal_matrix(w_inverse);
     const SparseMatrix A = dW * SparseMatrix(op.d_upper.transpose());
     const double terms = (op.d_upper.cwiseAbs() * omega_r.cwiseAbs()).norm();
-    const Eigen::VectorXd b = solve_normal_equations(A, op.d_upper * omega_r, terms, options.solver, who,
+    const Eigen::VectorXd b = solve_normal_equations(A, SparseMatrix(op.d_upper.transpose()), op.d_upper * omega_r, terms, options.solver, who,
                                                      "the coexact part", result.coexact_solve);
     coexact = w_inverse.cwiseProduct(op.d_upper.transpose() * b);
     result.copotential = op.upper.extend(b);
