@@ -996,6 +996,13 @@ TEST(HodgeDecomposition, RefusalsNameTheReason) {
   cholmod.solver.method = Method::cholmod;
   dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, cholmod); }, {"singular", "cholmod", "cg, spqr"});
   dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 3, omega); }, {"degree k = 3"});
+  // The Schur CG's preconditioner needs d_k and M_k, not a matrix.
+  SolverOptions lumped;
+  lumped.method = Method::cg;
+  lumped.preconditioner = Preconditioner::lumped_schur;
+  LinearSolver solver(lumped);
+  dec::test::expect_input_error([&] { solver.factor(whitney_mass_matrix(scene.geometry, 1), MatrixKind::spd); },
+                                {"lumped_schur", "diagonal or incomplete_cholesky"});
   dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 2, omega); }, {"ω has 216 values", "144 2-simplices"});
   Eigen::VectorXd nan = omega;
   nan[3] = std::nan("");
@@ -1149,8 +1156,11 @@ TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
       EXPECT_EQ(h.exact_solve.rows - h.exact_solve.rank, natural ? 3 : 2) << label;
       if (star == StarKind::diagonal) {
         EXPECT_EQ(h.coexact_solve.method, Method::cholmod) << label;
-        EXPECT_EQ(h.coexact_solve.rows - h.coexact_solve.rank, natural ? 2 : 3) << label;
+      } else {  // the Schur CG's preconditioner d_1 diag(M_1)⁻¹ d_1ᵀ, grounded alike
+        EXPECT_EQ(h.coexact_solve.method, Method::cg) << label;
+        EXPECT_EQ(h.coexact_solve.preconditioner, Preconditioner::lumped_schur) << label;
       }
+      EXPECT_EQ(h.coexact_solve.rows - h.coexact_solve.rank, natural ? 2 : 3) << label;
       // The potential is the minimum-norm one: zero mean on each component
       // whose constants are in the kernel (natural: all three).
       if (natural)
@@ -1163,6 +1173,10 @@ TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
       const HodgeDecomposition reference = hodge_decomposition(scene.geometry, 1, omega, cg);
       EXPECT_EQ(reference.exact_solve.method, Method::cg) << label;
       EXPECT_GT(reference.exact_solve.iterations, 0) << label;
+      if (star == StarKind::galerkin) {
+        EXPECT_EQ(reference.coexact_solve.preconditioner, Preconditioner::diagonal) << label;
+        EXPECT_LT(3 * h.coexact_solve.iterations, reference.coexact_solve.iterations) << label;
+      }
       expect_same_parts(scene, 1, h, reference, label);
     }
 }
@@ -1192,10 +1206,11 @@ TEST(HodgeDecomposition, NonOrientableClosedSurfaceGroundsNoTriangle) {
     expect_decomposition(scene, 1, omega, h, {true, true, false}, label);
     EXPECT_EQ(h.exact_solve.method, Method::cholmod) << label;
     EXPECT_EQ(h.exact_solve.rows - h.exact_solve.rank, 1) << label;
-    if (star == StarKind::diagonal) {
+    if (star == StarKind::diagonal)
       EXPECT_EQ(h.coexact_solve.method, Method::cholmod) << label;
-      EXPECT_EQ(h.coexact_solve.rank, h.coexact_solve.rows) << label;
-    }
+    else
+      EXPECT_EQ(h.coexact_solve.preconditioner, Preconditioner::lumped_schur) << label;
+    EXPECT_EQ(h.coexact_solve.rank, h.coexact_solve.rows) << label;
     HodgeOptions cg = hodge_with(star, BoundaryCondition::natural);
     cg.solver.method = Method::cg;
     expect_same_parts(scene, 1, h, hodge_decomposition(scene.geometry, 1, omega, cg), label);
@@ -1222,6 +1237,34 @@ TEST(HodgeDecomposition, UnknownKernelsKeepConjugateGradients) {
   EXPECT_EQ(one.exact_solve.method, Method::cg);
   EXPECT_EQ(one.coexact_solve.method, Method::cg);
   expect_decomposition(scene, 1, circulation(scene.complex), one, {true, true, true}, "twisted torus k=1 guarded");
+}
+
+// The Whitney Schur CG preconditioned by the factored lumped Schur
+// complement P = d_k diag(M_k)⁻¹ d_kᵀ against the Jacobi diagonal of P
+// (explicit cg): the same parts, far fewer iterations — on a surface (P
+// grounded: one triangle for the closed torus) and in a volume, k = 1,
+// where ker d_1ᵀ is not a signed graph's and P is shifted instead.
+TEST(HodgeDecomposition, WhitneySchurCgIsPreconditionedByTheLumpedSchurComplement) {
+  const Scene torus(jittered(torus_surface(40, 20), 0.3, 11));
+  const Scene ball(io::read_mesh(path("hollow-ball.mesh")));
+  for (const auto& [scene, name] : {std::pair{&torus, "jittered torus(40, 20)"}, std::pair{&ball, "hollow ball"}}) {
+    const std::string label = std::string(name) + " k=1 galerkin";
+    const Eigen::VectorXd omega = circulation(scene->complex);
+    const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
+    const HodgeDecomposition h = hodge_decomposition(scene->geometry, 1, omega, galerkin);
+    HodgeOptions cg = galerkin;
+    cg.solver.method = Method::cg;
+    const HodgeDecomposition jacobi = hodge_decomposition(scene->geometry, 1, omega, cg);
+    expect_decomposition(*scene, 1, omega, h, {true, true, scene == &torus}, label);
+    expect_whitney_identities(*scene, 1, omega, h, label);
+    EXPECT_EQ(h.coexact_solve.preconditioner, Preconditioner::lumped_schur) << label;
+    EXPECT_EQ(jacobi.coexact_solve.preconditioner, Preconditioner::diagonal) << label;
+    EXPECT_EQ(h.coexact_solve.rows - h.coexact_solve.rank, scene == &torus ? 1 : 0) << label;
+    EXPECT_LT(4 * h.coexact_solve.iterations, jacobi.coexact_solve.iterations) << label;
+    expect_same_parts(*scene, 1, h, jacobi, label);
+    std::printf("[ schur    ] %-36s lumped Schur %d it, Jacobi %d it\n", label.c_str(), h.coexact_solve.iterations,
+                jacobi.coexact_solve.iterations);
+  }
 }
 
 

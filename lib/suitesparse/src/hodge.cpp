@@ -362,11 +362,16 @@ SparseMatrix kept_selection(const SignedGraphKernel& kernel, Index columns) {
 // unknowns) and hands larger volumes to CG, where fill and memory grow as
 // n^{4/3}. A surface-like matrix (≤ 10 entries a row) is factored up to
 // grounded_direct_max_unknowns_surface instead of the rule's 100,000: the
-// rule weighs one factor against one *well-conditioned* CG solve, while
-// here the alternative is a singular system whose CG needs O(1/h)
-// iterations (thousands on a 10⁵-triangle scan), and a planar factor's fill
-// grows as n log n (measured in docs/solvers.md, "Hodge decomposition:
-// grounding"). SolverOptions::direct_max_unknowns > 0 overrides both.
+// rule weighs one factor against one well-conditioned CG solve, while here
+// the alternative is a singular system whose CG needs O(1/h) iterations on
+// a scan's needles (1,643 on ogre.obj's 62k vertices, 4,818 on
+// beetle-alt.obj's 39k triangles), and a planar factor's fill grows as
+// n log n. Measured (docs/solvers.md, "Grounding"): the grounded dual
+// Laplacian of icosphere(7), 327,679 rows, factors in 1.4 s (nnz(L) 12M)
+// where CG + Jacobi takes 2,716 iterations, 3.9 s; the vertex Laplacian of
+// icosphere(8), 655,361 rows, in 8.0 s (nnz(L) 39M, 0.3 GB). Past 10⁶ rows
+// the factor's memory, not its time, is the limit. SolverOptions::
+// direct_max_unknowns > 0 overrides both.
 constexpr Index grounded_direct_max_unknowns_surface = 1000000;
 
 bool direct_factor_fits(Index rows, long long nnz, const SolverOptions& options) {
@@ -515,12 +520,107 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const SparseMatrix
 // semidefinite and B ω lies in its range (range S = range B, M⁻¹ being
 // SPD), so CG from y₀ = 0 stays in the range and converges there, as for
 // the normal equations above; the same absolute tolerance and the same
-// "rhs at round-off: the part is 0" rule apply, t = |B| |ω|. The
-// preconditioner is the inverse diagonal of B diag(M)⁻¹ Bᵀ, S with M
-// lumped to its diagonal (S's own diagonal needs M⁻¹'s, dense). Rows of B
+// "rhs at round-off: the part is 0" rule apply, t = |B| |ω|. Rows of B
 // without an entry (no k-face in the space) are left out and get y = 0.
+//
+// Preconditioner: S with M lumped to its diagonal, P = B diag(M)⁻¹ Bᵀ
+// (S's own diagonal needs M⁻¹'s, dense). M and diag(M) are spectrally
+// equivalent with constants set by the elements' shapes, not by h, so
+// uᵀSu / uᵀPu is bounded above and below for u ⊥ ker Bᵀ and the condition
+// number of P⁺S does not grow with refinement — the Jacobi diagonal of P
+// alone leaves the O(1/h) iterations of a Laplacian (3,145 on ogre.obj's
+// intrinsic triangulation, 124k triangles). ker P = ker Bᵀ = ker S, so P is
+// as singular as S:
+// - automatic, ker Bᵀ a signed-graph kernel (k = n − 1 on a pseudomanifold:
+//   per closed orientable component its oriented all-±1 n-cochain): P
+//   grounded (one n-simplex per kernel vector) and factored once by
+//   CHOLMOD; it is applied as the pseudo-inverse P⁺ = Π P_g⁻¹ Π (Π the
+//   Euclidean projector off the known kernel; P_g⁻¹ r for r ∈ range P is a
+//   solution of P z = r, and Π makes it the minimum-norm one). P⁺ is SPD on
+//   range S and zero on ker S, so the preconditioned CG is CG on the
+//   nonsingular restriction of S to its range, and y (the copotential) stays
+//   ⊥ ker S;
+// - automatic, kernel unknown (k < n − 1: ker d_kᵀ contains all of
+//   d_{k+1}ᵀ's range, far too large to ground): P + εI factored, ε =
+//   1e-8 · mean diag(P). On range P, (P + εI)⁻¹ is P⁻¹ to a relative 1e-8
+//   of P's scale — against eigenvalues ≥ ~h² of it, a preconditioner error
+//   well below what CG notices —, and the pivots of kernel directions are ε,
+//   10⁸ above CHOLMOD's round-off of P's scale, so the factor exists. Round-
+//   off kernel components of r are amplified by ≤ 1/ε but are in ker S:
+//   they add to y a part that S, and so the coexact part, never sees;
+// - when the factor does not fit (direct_factor_fits), CHOLMOD refuses it,
+//   or for an explicit cg: the inverse diagonal of P (Jacobi), as before.
 struct MixedSolution {
   Eigen::VectorXd coexact, copotential;
+};
+
+// The preconditioner of the Schur CG (solve_coexact_mixed): z = P⁺ r by a
+// grounded factor, (P + εI)⁻¹ r by a shifted one, or diag(P)⁻¹ r.
+class SchurPreconditioner {
+ public:
+  SchurPreconditioner(const SparseMatrix& B, const SparseMatrix& B_transpose, const Eigen::VectorXd& mass_inverse,
+                      const SolverOptions& options)
+      : factor_(factor_options()) {
+    const SparseMatrix P = symmetric_part(B * diagonal_matrix(mass_inverse) * B_transpose);
+    jacobi_ = P.diagonal().cwiseInverse();
+    if (options.method != Method::automatic || P.rows() == 0) return;
+    const SignedGraphKernel kernel = signed_graph_kernel(B_transpose);
+    try {
+      if (kernel.known) {
+        if (P.rows() - kernel.dimension() == 0 ||
+            !direct_factor_fits(P.rows() - kernel.dimension(), P.nonZeros(), options))
+          return;
+        keep_ = kept_selection(kernel, P.rows());
+        keep_transpose_ = SparseMatrix(keep_.transpose());
+        factor_.factor(keep_ * P * keep_transpose_, MatrixKind::spd);
+        kernel_ = kernel;
+        kind_ = Kind::grounded;
+      } else {
+        if (!direct_factor_fits(P.rows(), P.nonZeros(), options)) return;
+        const double shift = 1e-8 * P.diagonal().mean();
+        factor_.factor(P + shift * identity(P.rows()), MatrixKind::spd);
+        kind_ = Kind::shifted;
+      }
+    } catch (const SolverError&) {  // definiteness lost to round-off: Jacobi still applies
+      kind_ = Kind::jacobi;
+    }
+  }
+
+  Eigen::VectorXd apply(const Eigen::VectorXd& r) {
+    switch (kind_) {
+      case Kind::grounded: {
+        Eigen::VectorXd projected = r;
+        remove_kernel(kernel_, projected);
+        Eigen::VectorXd z = keep_transpose_ * factor_.solve(keep_ * projected);
+        remove_kernel(kernel_, z);
+        return z;
+      }
+      case Kind::shifted: return factor_.solve(r);
+      case Kind::jacobi: break;
+    }
+    return jacobi_.cwiseProduct(r);
+  }
+
+  bool factored() const { return kind_ != Kind::jacobi; }
+  bool grounded() const { return kind_ == Kind::grounded; }
+  Index kernel_dimension() const { return kernel_.dimension(); }
+  const SolveReport& factor_report() const { return factor_.report(); }
+
+ private:
+  enum class Kind { jacobi, grounded, shifted };
+  static SolverOptions factor_options() {
+    SolverOptions o;
+    o.method = Method::cholmod;
+    o.constant_kernel_tolerance = 0;  // grounded or shifted: nonsingular by construction
+    return o;
+  }
+  static SparseMatrix identity(Index size) { return diagonal_matrix(Eigen::VectorXd::Ones(size)); }
+
+  Kind kind_ = Kind::jacobi;
+  Eigen::VectorXd jacobi_;
+  SignedGraphKernel kernel_;
+  SparseMatrix keep_, keep_transpose_;
+  LinearSolver factor_;
 };
 
 MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, const Eigen::VectorXd& omega,
@@ -557,22 +657,23 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
     throw SolverError(who + "the coexact part needs M⁻¹, but the Whitney mass matrix (" + std::to_string(M.rows()) +
                       " unknowns) could not be factored: " + e.what());
   }
-  report.factor_seconds = mass.report().factor_seconds;
-  report.nnz_factor = mass.report().nnz_factor;
   const auto schur = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
     return B_used * mass.solve(B_used_transpose * y);
   };
-  Eigen::VectorXd lumped = Eigen::VectorXd::Zero(B_used.rows());
-  const Eigen::VectorXd mass_inverse = M.diagonal().cwiseInverse();
-  for (Index c = 0; c < B_used.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(B_used, c); it; ++it)
-      lumped[it.row()] += it.value() * it.value() * mass_inverse[c];
-  const Eigen::VectorXd preconditioner = lumped.cwiseInverse();
+  SchurPreconditioner preconditioner(B_used, B_used_transpose, M.diagonal().cwiseInverse(), options);
+  report.factor_seconds = mass.report().factor_seconds;
+  report.nnz_factor = mass.report().nnz_factor;
+  if (preconditioner.factored()) {
+    report.preconditioner = Preconditioner::lumped_schur;
+    report.factor_seconds += preconditioner.factor_report().factor_seconds;
+    report.nnz_factor += preconditioner.factor_report().nnz_factor;
+    if (preconditioner.grounded()) report.rank -= preconditioner.kernel_dimension();
+  }
 
   // Preconditioned CG (Saad, Iterative Methods, Alg. 9.1) to ‖r‖₂ ≤ floor.
   const int max_iterations =
       options.cg_max_iterations > 0 ? options.cg_max_iterations : 2 * static_cast<int>(used.size());
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(B_used.rows()), r = rhs, z = preconditioner.cwiseProduct(r), p = z;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(B_used.rows()), r = rhs, z = preconditioner.apply(r), p = z;
   double rz = r.dot(z);
   int iterations = 0;
   while (r.norm() > floor && iterations < max_iterations) {
@@ -582,7 +683,7 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
     const double alpha = rz / curvature;
     y += alpha * p;
     r -= alpha * q;
-    z = preconditioner.cwiseProduct(r);
+    z = preconditioner.apply(r);
     const double rz_next = r.dot(z);
     p = z + (rz_next / rz) * p;
     rz = rz_next;

@@ -141,7 +141,12 @@ const char* to_string(MatrixKind kind) {
 }
 
 const char* to_string(Preconditioner preconditioner) {
-  return preconditioner == Preconditioner::incomplete_cholesky ? "incomplete_cholesky" : "diagonal";
+  switch (preconditioner) {
+    case Preconditioner::incomplete_cholesky: return "incomplete_cholesky";
+    case Preconditioner::diagonal: return "diagonal";
+    case Preconditioner::lumped_schur: return "lumped_schur";
+  }
+  return "?";
 }
 
 Method method_from_name(const std::string& name) {
@@ -182,6 +187,9 @@ void LinearSolver::factor(const SparseMatrix& A, MatrixKind kind) {
     throw InputError(message.str());
   }
   if (A.rows() == 0 || A.cols() == 0) throw InputError(who + "the matrix is empty");
+  if (method == Method::cg && options_.preconditioner == Preconditioner::lumped_schur)
+    throw InputError(who + "Preconditioner::lumped_schur is the Hodge decomposition's own (it needs d_k and M_k, "
+                           "not A): use diagonal or incomplete_cholesky");
   if ((method == Method::cholmod || method == Method::cg) && kind != MatrixKind::spd)
     throw InputError(who + "needs an SPD matrix (MatrixKind::spd), got " + to_string(kind) +
                      "; use umfpack (or ldlt for a symmetric matrix)");

@@ -55,9 +55,13 @@ enum class MatrixKind { spd, symmetric_indefinite, general };
 
 /// CG preconditioners: incomplete Cholesky (Eigen::IncompleteCholesky,
 /// AMD ordering, diagonal shift when needed) or diagonal (Jacobi).
-enum class Preconditioner { incomplete_cholesky, diagonal };
+/// `lumped_schur` is reported only, by hodge_decomposition's matrix-free
+/// Schur CG (a CHOLMOD factor of d_k diag(M_k)⁻¹ d_kᵀ, hodge.hpp); it
+/// needs the operator's structure, so LinearSolver refuses it.
+enum class Preconditioner { incomplete_cholesky, diagonal, lumped_schur };
 
-/// "automatic", "cholmod", "umfpack", "spqr", "cg", "ldlt".
+/// "automatic", "cholmod", "umfpack", "spqr", "cg", "ldlt"; preconditioners
+/// "incomplete_cholesky", "diagonal", "lumped_schur".
 const char* to_string(Method method);
 const char* to_string(MatrixKind kind);
 const char* to_string(Preconditioner preconditioner);
