@@ -1071,6 +1071,48 @@ HodgeOptions hodge_with(StarKind star, BoundaryCondition boundary) {
   return options;
 }
 
+// A basis already computed (harmonic_forms with the same options) is used as
+// given: with its columns permuted and negated — still an orthonormal basis
+// of ℋ¹ — the decomposition keeps that order (a recomputed basis would not)
+// and the same parts; bases that do not fit are refused, naming why.
+TEST(HodgeDecomposition, GivenHarmonicBasisIsUsedNotRecomputed) {
+  const Scene& scene = twisted();
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+    const std::string label = std::string("given basis ") + to_string(star);
+    const HodgeOptions options = hodge_with(star, BoundaryCondition::natural);
+    const HodgeDecomposition computed = hodge_decomposition(scene.geometry, 1, omega, options);
+    HarmonicForms basis = harmonic_forms(scene.geometry, 1, options);
+    ASSERT_EQ(basis.count(), 2) << label;
+    basis.forms.col(0).swap(basis.forms.col(1));
+    basis.forms.col(0) *= -1;
+    const HodgeDecomposition given = hodge_decomposition(scene.geometry, 1, omega, basis, options);
+    EXPECT_EQ((given.harmonic_basis.forms - basis.forms).cwiseAbs().maxCoeff(), 0.0) << label;
+    EXPECT_NEAR(given.harmonic_coefficients[0], -computed.harmonic_coefficients[1], 1e-12 * omega.norm()) << label;
+    expect_decomposition(scene, 1, omega, given, {true, true, true}, label);
+    const double size = omega.cwiseAbs().maxCoeff();
+    EXPECT_LT((given.harmonic - computed.harmonic).cwiseAbs().maxCoeff(), 1e-12 * size) << label;
+    EXPECT_EQ((given.exact - computed.exact).cwiseAbs().maxCoeff(), 0.0) << label;
+    EXPECT_EQ((given.coexact - computed.coexact).cwiseAbs().maxCoeff(), 0.0) << label;
+  }
+  const HodgeOptions diagonal = hodge_with(StarKind::diagonal, BoundaryCondition::natural);
+  const HarmonicForms basis = harmonic_forms(scene.geometry, 1, diagonal);
+  dec::test::expect_input_error(
+      [&] { hodge_decomposition(scene.geometry, 1, omega, basis, hodge_with(StarKind::galerkin, BoundaryCondition::natural)); },
+      {"does not fit", "star diagonal", "star galerkin"});
+  dec::test::expect_input_error(
+      [&] { hodge_decomposition(scene.geometry, 1, omega, basis, hodge_with(StarKind::diagonal, BoundaryCondition::dirichlet)); },
+      {"does not fit", "natural", "dirichlet"});
+  HarmonicForms scaled = basis;
+  scaled.forms *= 2;
+  dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, scaled, diagonal); },
+                                {"not W_1-orthonormal", "another geometry"});
+  const Scene other(twisted_torus(14, 6));
+  dec::test::expect_input_error(
+      [&] { hodge_decomposition(other.geometry, 1, circulation(other.complex), basis, diagonal); },
+      {"does not fit", "216 rows", "another complex"});
+}
+
 // --- grounding the singular systems ---------------------------------------
 
 // Disjoint copies of `parts` in one mesh (positions shifted apart along x;

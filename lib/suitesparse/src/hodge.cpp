@@ -143,11 +143,14 @@ void check_degree(const Geometry& geometry, int k, const std::string& who) {
 }
 
 // The restricted operators of degree k: d_{k−1}: lower → space,
-// d_k: space → upper, and W_k on the space.
+// d_k: space → upper, and W_k on the space; W_k d_{k−1} and d_{k−1}ᵀ, which
+// the harmonic forms' L, their co-closed check and the exact part all use,
+// built once here.
 struct Operators {
   CochainSpace lower, space, upper;
   SparseMatrix d_lower, d_upper;  // |space| × |lower|, |upper| × |space| (0 × 0 when absent)
   SparseMatrix W;
+  SparseMatrix W_d_lower, d_lower_transpose;  // W_k d_{k−1}, d_{k−1}ᵀ (0 × 0 for k = 0)
 };
 
 Operators build_operators(const Geometry& geometry, int k, BoundaryCondition boundary, StarKind star) {
@@ -169,6 +172,10 @@ Operators build_operators(const Geometry& geometry, int k, BoundaryCondition bou
     op.W = diagonal_matrix(w);
   } else {
     op.W = inner_product_matrix(geometry, k, star, op.space);
+  }
+  if (k > 0) {
+    op.W_d_lower = op.W * op.d_lower;
+    op.d_lower_transpose = SparseMatrix(op.d_lower.transpose());
   }
   return op;
 }
@@ -763,8 +770,19 @@ StarKind resolve_on(const Geometry& geometry, int k, StarKind star, const Cochai
   return non_positive_entries(geometry, k, space).none() ? StarKind::diagonal : StarKind::galerkin;
 }
 
-// harmonic_forms on operators built for the resolved star `star`
-// (hodge_decomposition shares them).
+// W_k must be an inner product on the unknowns: a positive diagonal star,
+// or a Whitney mass matrix with a positive diagonal. Each public entry
+// checks this once, with its own remedy for the diagonal case.
+void require_inner_product(const Geometry& geometry, int k, StarKind star, const Operators& op,
+                           const std::string& who, const char* diagonal_remedy) {
+  if (star == StarKind::diagonal)
+    require_positive_star(geometry, k, op.space, who, diagonal_remedy);
+  else
+    require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
+}
+
+// harmonic_forms on operators built for the resolved star `star`, W_k
+// already checked (require_inner_product; hodge_decomposition shares them).
 HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
                                 const Operators& op, const std::string& who) {
   const Clock::time_point start = Clock::now();
@@ -777,11 +795,6 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
   result.star = star;
   const Index unknowns = op.space.size();
   result.unknowns = unknowns;
-  if (diagonal)
-    require_positive_star(geometry, k, op.space, who,
-                          "use StarKind::galerkin or automatic (the Whitney mass matrix, positive definite)");
-  else
-    require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
   // The count is topology, exact: never a threshold on the spectrum.
   const int b = betti_numbers(complex, options.boundary)[static_cast<std::size_t>(k)];
   result.betti = b;
@@ -833,7 +846,7 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
         result.hodge_laplacian = false;
       }
     }
-    const SparseMatrix Wd = op.W * op.d_lower;
+    const SparseMatrix& Wd = op.W_d_lower;
     L += Wd * diagonal_matrix(D) * SparseMatrix(Wd.transpose());
   }
   L = symmetric_part(L);
@@ -891,7 +904,7 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
   result.forms = op.space.extend(kernel);
   // Closed: d_k h against |d_k| |h|; co-closed: d_{k−1}ᵀ (W h) against
   // |d_{k−1}ᵀ| |W| |h|, the terms of both products.
-  const SparseMatrix d_lower_transpose = k > 0 ? SparseMatrix(op.d_lower.transpose()) : SparseMatrix();
+  const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
   for (Index j = 0; j < b; ++j) {
     const Eigen::VectorXd h = kernel.col(j), size = h.cwiseAbs();
     if (k < n)
@@ -974,13 +987,56 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   const Clock::time_point start = Clock::now();
   const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(geometry.complex(), k, options.boundary));
   const Operators op = build_operators(geometry, k, options.boundary, star);
+  require_inner_product(geometry, k, star, op, who,
+                        "use StarKind::galerkin or automatic (the Whitney mass matrix, positive definite)");
   HarmonicForms result = harmonic_forms_on(geometry, k, options, star, op, who);
   result.seconds = seconds_since(start);
   return result;
 }
 
-HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
-                                       const HodgeOptions& options) {
+namespace {
+
+// A harmonic basis handed to hodge_decomposition must be one that
+// harmonic_forms would give for the same geometry, degree and options: it
+// is used as it is (its Lanczos is what the caller saves), so what can be
+// checked cheaply is: the degree, boundary condition and resolved star it
+// records, one row per k-simplex, as many columns as its exact Betti
+// number, and W-orthonormality on the unknowns in this geometry's W_k (a
+// basis of another geometry, or another star's, is not: ‖HᵀWH − I‖ ≫ 1e-8;
+// every basis harmonic_forms returns is, to ~1e-12, by its final
+// Rayleigh–Ritz or dense step, reliable or not).
+void require_fitting_basis(const HarmonicForms& basis, int k, BoundaryCondition boundary, StarKind star,
+                           const Operators& op, const std::string& who) {
+  std::ostringstream message;
+  message << who << "the harmonic basis given does not fit: ";
+  if (basis.degree != k || basis.boundary != boundary || basis.star != star) {
+    message << "it is of " << basis.degree << "-forms, " << to_string(basis.boundary) << ", star "
+            << to_string(basis.star) << ", the decomposition of " << k << "-forms, " << to_string(boundary)
+            << ", star " << to_string(star) << " (resolved); compute it with harmonic_forms(geometry, k, options) "
+            << "and the same options";
+    throw InputError(message.str());
+  }
+  if (basis.forms.rows() != op.space.full_size() || basis.count() != basis.betti) {
+    message << "it has " << basis.forms.rows() << " rows and " << basis.count() << " forms (Betti number "
+            << basis.betti << "), the complex " << op.space.full_size() << ' ' << k
+            << "-simplices: a basis of another complex?";
+    throw InputError(message.str());
+  }
+  if (basis.count() == 0) return;
+  const Eigen::MatrixXd H = op.space.restrict(basis.forms);
+  const Eigen::MatrixXd gram = H.transpose() * (op.W * H);
+  const double error = (gram - Eigen::MatrixXd::Identity(basis.count(), basis.count())).cwiseAbs().maxCoeff();
+  if (!(error <= 1e-8)) {
+    message << "its forms are not W_" << k << "-orthonormal in this geometry (max |HᵀWH − I| = " << error
+            << " > 1e-8): a basis of another geometry (other positions, another star)?";
+    throw InputError(message.str());
+  }
+}
+
+// hodge_decomposition, computing the harmonic basis, or using `given`.
+HodgeDecomposition decompose(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                             const HodgeOptions& options, const HarmonicForms* given) {
+
   const Clock::time_point start = Clock::now();
   const std::string who = "hodge_decomposition(" + std::to_string(k) + "): ";
   check_degree(geometry, k, who);
@@ -1006,10 +1062,10 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
                      "d_k ω is dense (M_k⁻¹ is) and is solved matrix-free by CG: use cg or automatic (spqr "
                      "needs the matrix)");
   const Operators op = build_operators(geometry, k, options.boundary, star);
-  if (diagonal)
-    require_positive_star(geometry, k, op.space, who,
-                          "the diagonal decomposition needs a positive diagonal star (a well-centred or Delaunay "
-                          "mesh); use StarKind::galerkin or automatic (the Whitney mass matrix) otherwise");
+  require_inner_product(geometry, k, star, op, who,
+                        "the diagonal decomposition needs a positive diagonal star (a well-centred or Delaunay "
+                        "mesh); use StarKind::galerkin or automatic (the Whitney mass matrix) otherwise");
+  if (given) require_fitting_basis(*given, k, options.boundary, star, op, who);
   if (options.boundary == BoundaryCondition::dirichlet) {
     const auto& on_boundary = complex.on_boundary(k);
     Index nonzero = 0, example = -1;
@@ -1027,15 +1083,15 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   }
 
   HodgeDecomposition result;
-  result.harmonic_basis = harmonic_forms_on(geometry, k, options, star, op, who);
+  result.harmonic_basis = given ? *given : harmonic_forms_on(geometry, k, options, star, op, who);
   const SparseMatrix& W = op.W;  // W_k on the unknowns: ⋆_k or M_k
   const Eigen::VectorXd omega_r = op.space.restrict(omega);
   const Index size = op.space.size();
   Eigen::VectorXd exact = Eigen::VectorXd::Zero(size), coexact = Eigen::VectorXd::Zero(size);
 
   if (k > 0) {  // d_{k−1}ᵀ W_k d_{k−1} a = d_{k−1}ᵀ W_k ω, the same for both kinds
-    const SparseMatrix Wd = W * op.d_lower, d_lower_transpose = SparseMatrix(op.d_lower.transpose());
-    const SparseMatrix A = d_lower_transpose * Wd;
+    const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
+    const SparseMatrix A = d_lower_transpose * op.W_d_lower;
     const double terms = (d_lower_transpose.cwiseAbs() * (W.cwiseAbs() * omega_r.cwiseAbs())).norm();
     const Eigen::VectorXd a = solve_normal_equations(A, op.d_lower, d_lower_transpose * (W * omega_r), terms, options.solver, who,
                                                      "the exact part", result.exact_solve);
@@ -1074,6 +1130,18 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   result.harmonic = op.space.extend(harmonic);
   result.seconds = seconds_since(start);
   return result;
+}
+
+}  // namespace
+
+HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                                       const HodgeOptions& options) {
+  return decompose(geometry, k, omega, options, nullptr);
+}
+
+HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                                       const HarmonicForms& basis, const HodgeOptions& options) {
+  return decompose(geometry, k, omega, options, &basis);
 }
 
 }  // namespace dec::solvers

@@ -215,10 +215,23 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
 /// `resolve_star`); `solver` solves the potentials.
 struct HodgeOptions : HarmonicOptions {
   /// The normal equations of the exact part (and, for a diagonal W_k, of
-  /// the coexact part) are singular but consistent: only Method::cg
-  /// (automatic: cg with cg_tolerance ≤ 1e-12) and Method::spqr (a basic
-  /// least-squares solution) are accepted. The constant-kernel check is
-  /// switched off for them (their kernels are the closed cochains).
+  /// the coexact part) are singular but consistent: only Method::automatic,
+  /// Method::cg and Method::spqr (a basic least-squares solution) are
+  /// accepted. Automatic *grounds* a system whose kernel is known exactly —
+  /// the constants per component for the exact part of 1-forms (d_0's rows
+  /// have two entries), the oriented all-±1 n-cochain per closed orientable
+  /// component for the diagonal coexact part of (n−1)-forms (an (n−1)-face
+  /// of a pseudomanifold has ≤ 2 cofaces) —: one unknown per kernel vector
+  /// is fixed to 0, CHOLMOD factors the rest (SPD), and the kernel part is
+  /// projected out, so the potential is the minimum-norm one (zero mean on
+  /// each such component); SolveReport: method cholmod, rank = rows − the
+  /// kernel's dimension. It does so while the factor fits: the automatic
+  /// rule's sizes for volume-like sparsity (choose_method: 30,000 rows),
+  /// 10⁶ rows for surface-like (≤ 10 entries a row; direct_max_unknowns
+  /// overrides both). Otherwise (other degrees, larger systems, an explicit
+  /// cg) CG with Jacobi, cg_tolerance ≤ 1e-12 for automatic. The
+  /// constant-kernel check is switched off for them (their kernels are the
+  /// closed cochains).
   /// A right-hand side r = Bᵀ W ω is known only to round-off of its terms
   /// t = |Bᵀ| |W| |ω|, so CG stops at ‖residual‖₂ ≤ cg_tolerance · ‖t‖₂ (not
   /// · ‖r‖₂), a solve reaching only > 1e-8 · ‖t‖₂ is an error, and
@@ -228,6 +241,11 @@ struct HodgeOptions : HarmonicOptions {
   /// is solved matrix-free by CG only (same tolerances, t = |d_k| |ω|;
   /// cg_max_iterations ≤ 0: 2 × its unknowns), each product applying M_k⁻¹
   /// by one CHOLMOD solve with M_k factored once; spqr is refused there.
+  /// Its preconditioner (automatic) is the lumped Schur complement
+  /// P = d_k diag(M_k)⁻¹ d_kᵀ factored once by CHOLMOD — grounded as above
+  /// where ker d_kᵀ is known (k = n − 1), shifted by 1e-8 · mean diag(P)
+  /// elsewhere — (Preconditioner::lumped_schur), or P's diagonal (Jacobi)
+  /// for an explicit cg and where the factor does not fit.
   SolverOptions solver;
 };
 
@@ -235,7 +253,8 @@ struct HodgeDecomposition {
   /// #F_k each, ω = exact + coexact + harmonic, mutually W_k-orthogonal.
   Eigen::VectorXd exact, coexact, harmonic;
   /// (k−1)-cochain a with exact = d_{k−1} a (#F_{k−1}; empty for k = 0),
-  /// a W-least-squares solution: unique up to closed (k−1)-cochains.
+  /// a W-least-squares solution: unique up to closed (k−1)-cochains; when
+  /// grounded (HodgeOptions::solver) the one of least norm.
   Eigen::VectorXd potential;
   /// (k+1)-cochain b with coexact = W_k⁻¹ d_kᵀ b (#F_{k+1}; empty for k = n);
   /// for dirichlet on the interior k-simplices (the relative complex's
@@ -256,12 +275,15 @@ struct HodgeDecomposition {
   /// The two singular solves (method, iterations, relative_residual
   /// ‖Ax − r‖₂/‖r‖₂); default-constructed when a part has no potential
   /// (k = 0, k = n); iterations 0 and relative_residual 1 when r was
-  /// round-off and not solved (HodgeOptions::solver). For a Whitney W_k the
-  /// coexact report is the Schur CG's: A = d_k M_k⁻¹ d_kᵀ (never formed:
+  /// round-off and not solved (HodgeOptions::solver); a grounded solve is
+  /// method cholmod, iterations 0, rank = rows − dim ker. For a Whitney W_k
+  /// the coexact report is the Schur CG's: A = d_k M_k⁻¹ d_kᵀ (never formed:
   /// nnz_A = nnz(d_k)), iterations, the true residual recomputed after the
-  /// last iteration, factor_seconds/nnz_factor of M_k's CHOLMOD factor,
-  /// solve_seconds of the whole CG.
+  /// last iteration, its preconditioner (lumped_schur or diagonal; rank =
+  /// rows − the kernel grounded in P), factor_seconds/nnz_factor of M_k's
+  /// CHOLMOD factor plus P's, solve_seconds of the whole CG.
   SolveReport exact_solve, coexact_solve;
+  /// The whole call, the harmonic basis included unless it was given.
   double seconds = 0;
 };
 
@@ -291,5 +313,20 @@ struct HodgeDecomposition {
 ///         and whatever harmonic_forms throws.
 HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
                                        const HodgeOptions& options = {});
+
+/// The same with the harmonic basis given, not computed: `basis` =
+/// harmonic_forms(geometry, k, options) for this geometry and options (e.g.
+/// one already computed for a report). Its shift-invert Lanczos is most of
+/// a large surface's decomposition (13.7 s of 15.6 s on ogre.obj's
+/// intrinsic triangulation, 186,162 edges, Whitney M_1); a caller that has
+/// it should not pay twice. It is used as it is (copied to
+/// harmonic_basis), after checks of what can be checked cheaply: its
+/// degree, boundary condition and star equal k, options.boundary and the
+/// star options resolve to, one row per k-simplex, count = betti, and the
+/// forms W_k-orthonormal on the unknowns to 1e-8 in this geometry.
+/// @throws InputError when the basis does not fit (naming what differs),
+///         and whatever the other overload throws.
+HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                                       const HarmonicForms& basis, const HodgeOptions& options = {});
 
 }  // namespace dec::solvers
