@@ -1071,6 +1071,124 @@ HodgeOptions hodge_with(StarKind star, BoundaryCondition boundary) {
   return options;
 }
 
+TEST(HodgeDecomposition, WhitneyMassOnAJitteredTorusWithNegativeStarEntries) {
+  const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
+  ASSERT_GT(scene.geometry.star_report(1).negative, 0);  // the diagonal decomposition is refused here
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  for (StarKind star : {StarKind::galerkin, StarKind::automatic}) {
+    const HodgeDecomposition h =
+        hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, BoundaryCondition::natural));
+    ASSERT_EQ(h.harmonic_basis.count(), 2);
+    const std::string label = std::string("jittered torus k=1 ") + to_string(star);
+    expect_decomposition(scene, 1, omega, h, {true, true, true}, label);
+    expect_whitney_identities(scene, 1, omega, h, label);
+    EXPECT_EQ(h.coexact_solve.method, Method::cg);
+    EXPECT_GT(h.coexact_solve.iterations, 0);
+  }
+  // 0- and 2-forms: a function's mean is harmonic, a 2-form's total.
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd f = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
+  const HodgeDecomposition h0 =
+      hodge_decomposition(scene.geometry, 0, f, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+  expect_decomposition(scene, 0, f, h0, {false, true, true}, "jittered torus k=0 galerkin");
+  expect_whitney_identities(scene, 0, f, h0, "jittered torus k=0 galerkin");
+  const Eigen::VectorXd w = flux(scene.complex);
+  const HodgeDecomposition h2 =
+      hodge_decomposition(scene.geometry, 2, w, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+  expect_decomposition(scene, 2, w, h2, {true, false, true}, "jittered torus k=2 galerkin");
+  expect_whitney_identities(scene, 2, w, h2, "jittered torus k=2 galerkin");
+}
+
+TEST(HodgeDecomposition, WhitneyMassOnTheHollowBallAbsoluteAndRelative) {
+  // CGAL's hollow ball: negative entries in ⋆_1 and ⋆_2; b = (1, 0, 1, 0),
+  // relative (0, 1, 0, 1).
+  const Scene scene(io::read_mesh(path("hollow-ball.mesh")));
+  ASSERT_GT(scene.geometry.star_report(1).negative, 0);
+  ASSERT_GT(scene.geometry.star_report(2).negative, 0);
+  const HodgeOptions natural = hodge_with(StarKind::automatic, BoundaryCondition::natural),
+                     relative = hodge_with(StarKind::automatic, BoundaryCondition::dirichlet);
+  const Eigen::VectorXd omega1 = circulation(scene.complex), omega2 = flux(scene.complex);
+  const HodgeDecomposition a1 = hodge_decomposition(scene.geometry, 1, omega1, natural);
+  expect_decomposition(scene, 1, omega1, a1, {true, true, false}, "hollow ball k=1 natural");
+  expect_whitney_identities(scene, 1, omega1, a1, "hollow ball k=1 natural");
+  const HodgeDecomposition a2 = hodge_decomposition(scene.geometry, 2, omega2, natural);
+  expect_decomposition(scene, 2, omega2, a2, {true, true, true}, "hollow ball k=2 natural");
+  expect_whitney_identities(scene, 2, omega2, a2, "hollow ball k=2 natural");
+  const Eigen::VectorXd omega1_0 = zero_on_boundary(scene.complex, 1, omega1);
+  const HodgeDecomposition r1 = hodge_decomposition(scene.geometry, 1, omega1_0, relative);
+  // H^1(M, ∂M) = Q: d of a function 0 on one boundary sphere and 1 on the
+  // other, which is not d of a relative 0-form.
+  ASSERT_EQ(r1.harmonic_basis.count(), 1);
+  expect_decomposition(scene, 1, omega1_0, r1, {true, true, true}, "hollow ball k=1 dirichlet");
+  expect_whitney_identities(scene, 1, omega1_0, r1, "hollow ball k=1 dirichlet");
+  const Eigen::VectorXd omega2_0 = zero_on_boundary(scene.complex, 2, omega2);
+  const HodgeDecomposition r2 = hodge_decomposition(scene.geometry, 2, omega2_0, relative);
+  expect_decomposition(scene, 2, omega2_0, r2, {true, true, false}, "hollow ball k=2 dirichlet");
+  expect_whitney_identities(scene, 2, omega2_0, r2, "hollow ball k=2 dirichlet");
+}
+
+TEST(HodgeDecomposition, WhitneyMassExactAndHarmonicInputsAreReproduced) {
+  const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
+  const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd alpha = (x.col(0).array().sin() + x.col(1).array() * x.col(2).array()).matrix();
+  const Eigen::VectorXd exact = SparseMatrix(scene.complex.coboundary(0)) * alpha;
+  const HodgeDecomposition e = hodge_decomposition(scene.geometry, 1, exact, galerkin);
+  expect_decomposition(scene, 1, exact, e, {true, false, false}, "jittered torus exact input");
+  EXPECT_EQ(e.coexact_solve.iterations, 0);  // d(dα) is round-off: no solve
+  const HarmonicForms basis = harmonic_forms(scene.geometry, 1, galerkin);
+  const Eigen::VectorXd harmonic = basis.forms * Eigen::Vector2d(1.0, -2.0);
+  const HodgeDecomposition g = hodge_decomposition(scene.geometry, 1, harmonic, galerkin);
+  expect_decomposition(scene, 1, harmonic, g, {false, false, true}, "jittered torus harmonic input");
+  const SparseMatrix M = whitney_mass_matrix(scene.geometry, 1);
+  EXPECT_LT(w_norm(M, g.harmonic - harmonic) / w_norm(M, harmonic), 1e-10);
+}
+
+// Where both stars apply (positive ⋆ everywhere) the two decompositions use
+// different inner products, so their parts differ; both must reconstruct,
+// and their harmonic parts have the same dimension, b_k.
+TEST(HodgeDecomposition, DiagonalAndWhitneyBothDecomposeWhereBothApply) {
+  struct Case {
+    const Scene* scene;
+    int k;
+    Eigen::VectorXd omega;
+    std::array<bool, 3> parts;
+    BoundaryCondition boundary;
+    const char* name;
+  };
+  const Scene& torus = twisted();
+  const Scene& solid = bcc_solid_torus();
+  const std::vector<Case> cases = {
+      {&torus, 1, circulation(torus.complex), {true, true, true}, BoundaryCondition::natural, "twisted torus k=1"},
+      {&solid, 1, circulation(solid.complex), {true, true, true}, BoundaryCondition::natural, "bcc solid torus k=1"},
+      {&solid,
+       2,
+       zero_on_boundary(solid.complex, 2, flux(solid.complex)),
+       {true, true, true},
+       BoundaryCondition::dirichlet,
+       "bcc solid torus k=2 dirichlet"}};
+  for (const Case& c : cases) {
+    ASSERT_TRUE(diagonal_star_positive(c.scene->geometry, c.k)) << c.name;
+    const HodgeDecomposition d =
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::diagonal, c.boundary));
+    const HodgeDecomposition g =
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::galerkin, c.boundary));
+    EXPECT_EQ(d.harmonic_basis.star, StarKind::diagonal) << c.name;
+    expect_decomposition(*c.scene, c.k, c.omega, d, c.parts, std::string(c.name) + " diagonal");
+    expect_decomposition(*c.scene, c.k, c.omega, g, c.parts, std::string(c.name) + " galerkin");
+    expect_whitney_identities(*c.scene, c.k, c.omega, g, std::string(c.name) + " galerkin");
+    EXPECT_EQ(d.harmonic_basis.count(), g.harmonic_basis.count()) << c.name;
+    EXPECT_EQ(d.harmonic_coefficients.size(), g.harmonic_coefficients.size()) << c.name;
+    // Automatic takes the diagonal star here, and so gives its parts exactly.
+    const HodgeDecomposition a =
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::automatic, c.boundary));
+    EXPECT_EQ(a.harmonic_basis.star, StarKind::diagonal) << c.name;
+    EXPECT_EQ((a.exact - d.exact).cwiseAbs().maxCoeff(), 0.0) << c.name;
+  }
+}
+
+// --- a harmonic basis given ---------------------------------------------
+
 // A basis already computed (harmonic_forms with the same options) is used as
 // given: with its columns permuted and negated — still an orthonormal basis
 // of ℋ¹ — the decomposition keeps that order (a recomputed basis would not)
@@ -1283,145 +1401,53 @@ TEST(HodgeDecomposition, UnknownKernelsKeepConjugateGradients) {
 
 // The Whitney Schur CG preconditioned by the factored lumped Schur
 // complement P = d_k diag(M_k)⁻¹ d_kᵀ against the Jacobi diagonal of P
-// (explicit cg): the same parts, far fewer iterations — on a surface (P
-// grounded: one triangle for the closed torus) and in a volume, k = 1,
-// where ker d_1ᵀ is not a signed graph's and P is shifted instead.
+// (explicit cg): the same parts, far fewer iterations — on a surface for
+// k = 1 (P grounded: one triangle for the closed torus) and k = 0 (P on
+// edges, kernel the cycles: shifted), and in a volume for k = 2 dirichlet
+// (P on tetrahedra, grounded: the interior faces of the one component tie
+// all of them, and no boundary face is an unknown to anchor them). In a
+// volume with an unknown kernel (k = 1) P is not factored: Jacobi.
 TEST(HodgeDecomposition, WhitneySchurCgIsPreconditionedByTheLumpedSchurComplement) {
   const Scene torus(jittered(torus_surface(40, 20), 0.3, 11));
   const Scene ball(io::read_mesh(path("hollow-ball.mesh")));
-  for (const auto& [scene, name] : {std::pair{&torus, "jittered torus(40, 20)"}, std::pair{&ball, "hollow ball"}}) {
-    const std::string label = std::string(name) + " k=1 galerkin";
-    const Eigen::VectorXd omega = circulation(scene->complex);
-    const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
-    const HodgeDecomposition h = hodge_decomposition(scene->geometry, 1, omega, galerkin);
-    HodgeOptions cg = galerkin;
-    cg.solver.method = Method::cg;
-    const HodgeDecomposition jacobi = hodge_decomposition(scene->geometry, 1, omega, cg);
-    expect_decomposition(*scene, 1, omega, h, {true, true, scene == &torus}, label);
-    expect_whitney_identities(*scene, 1, omega, h, label);
-    EXPECT_EQ(h.coexact_solve.preconditioner, Preconditioner::lumped_schur) << label;
-    EXPECT_EQ(jacobi.coexact_solve.preconditioner, Preconditioner::diagonal) << label;
-    EXPECT_EQ(h.coexact_solve.rows - h.coexact_solve.rank, scene == &torus ? 1 : 0) << label;
-    EXPECT_LT(4 * h.coexact_solve.iterations, jacobi.coexact_solve.iterations) << label;
-    expect_same_parts(*scene, 1, h, jacobi, label);
-    std::printf("[ schur    ] %-36s lumped Schur %d it, Jacobi %d it\n", label.c_str(), h.coexact_solve.iterations,
-                jacobi.coexact_solve.iterations);
-  }
-}
-
-
-TEST(HodgeDecomposition, WhitneyMassOnAJitteredTorusWithNegativeStarEntries) {
-  const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
-  ASSERT_GT(scene.geometry.star_report(1).negative, 0);  // the diagonal decomposition is refused here
-  const Eigen::VectorXd omega = circulation(scene.complex);
-  for (StarKind star : {StarKind::galerkin, StarKind::automatic}) {
-    const HodgeDecomposition h =
-        hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, BoundaryCondition::natural));
-    ASSERT_EQ(h.harmonic_basis.count(), 2);
-    const std::string label = std::string("jittered torus k=1 ") + to_string(star);
-    expect_decomposition(scene, 1, omega, h, {true, true, true}, label);
-    expect_whitney_identities(scene, 1, omega, h, label);
-    EXPECT_EQ(h.coexact_solve.method, Method::cg);
-    EXPECT_GT(h.coexact_solve.iterations, 0);
-  }
-  // 0- and 2-forms: a function's mean is harmonic, a 2-form's total.
-  const PositionMatrix& x = scene.complex.positions();
-  const Eigen::VectorXd f = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
-  const HodgeDecomposition h0 =
-      hodge_decomposition(scene.geometry, 0, f, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
-  expect_decomposition(scene, 0, f, h0, {false, true, true}, "jittered torus k=0 galerkin");
-  expect_whitney_identities(scene, 0, f, h0, "jittered torus k=0 galerkin");
-  const Eigen::VectorXd w = flux(scene.complex);
-  const HodgeDecomposition h2 =
-      hodge_decomposition(scene.geometry, 2, w, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
-  expect_decomposition(scene, 2, w, h2, {true, false, true}, "jittered torus k=2 galerkin");
-  expect_whitney_identities(scene, 2, w, h2, "jittered torus k=2 galerkin");
-}
-
-TEST(HodgeDecomposition, WhitneyMassOnTheHollowBallAbsoluteAndRelative) {
-  // CGAL's hollow ball: negative entries in ⋆_1 and ⋆_2; b = (1, 0, 1, 0),
-  // relative (0, 1, 0, 1).
-  const Scene scene(io::read_mesh(path("hollow-ball.mesh")));
-  ASSERT_GT(scene.geometry.star_report(1).negative, 0);
-  ASSERT_GT(scene.geometry.star_report(2).negative, 0);
-  const HodgeOptions natural = hodge_with(StarKind::automatic, BoundaryCondition::natural),
-                     relative = hodge_with(StarKind::automatic, BoundaryCondition::dirichlet);
-  const Eigen::VectorXd omega1 = circulation(scene.complex), omega2 = flux(scene.complex);
-  const HodgeDecomposition a1 = hodge_decomposition(scene.geometry, 1, omega1, natural);
-  expect_decomposition(scene, 1, omega1, a1, {true, true, false}, "hollow ball k=1 natural");
-  expect_whitney_identities(scene, 1, omega1, a1, "hollow ball k=1 natural");
-  const HodgeDecomposition a2 = hodge_decomposition(scene.geometry, 2, omega2, natural);
-  expect_decomposition(scene, 2, omega2, a2, {true, true, true}, "hollow ball k=2 natural");
-  expect_whitney_identities(scene, 2, omega2, a2, "hollow ball k=2 natural");
-  const Eigen::VectorXd omega1_0 = zero_on_boundary(scene.complex, 1, omega1);
-  const HodgeDecomposition r1 = hodge_decomposition(scene.geometry, 1, omega1_0, relative);
-  // H^1(M, ∂M) = Q: d of a function 0 on one boundary sphere and 1 on the
-  // other, which is not d of a relative 0-form.
-  ASSERT_EQ(r1.harmonic_basis.count(), 1);
-  expect_decomposition(scene, 1, omega1_0, r1, {true, true, true}, "hollow ball k=1 dirichlet");
-  expect_whitney_identities(scene, 1, omega1_0, r1, "hollow ball k=1 dirichlet");
-  const Eigen::VectorXd omega2_0 = zero_on_boundary(scene.complex, 2, omega2);
-  const HodgeDecomposition r2 = hodge_decomposition(scene.geometry, 2, omega2_0, relative);
-  expect_decomposition(scene, 2, omega2_0, r2, {true, true, false}, "hollow ball k=2 dirichlet");
-  expect_whitney_identities(scene, 2, omega2_0, r2, "hollow ball k=2 dirichlet");
-}
-
-TEST(HodgeDecomposition, WhitneyMassExactAndHarmonicInputsAreReproduced) {
-  const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
-  const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
-  const PositionMatrix& x = scene.complex.positions();
-  const Eigen::VectorXd alpha = (x.col(0).array().sin() + x.col(1).array() * x.col(2).array()).matrix();
-  const Eigen::VectorXd exact = SparseMatrix(scene.complex.coboundary(0)) * alpha;
-  const HodgeDecomposition e = hodge_decomposition(scene.geometry, 1, exact, galerkin);
-  expect_decomposition(scene, 1, exact, e, {true, false, false}, "jittered torus exact input");
-  EXPECT_EQ(e.coexact_solve.iterations, 0);  // d(dα) is round-off: no solve
-  const HarmonicForms basis = harmonic_forms(scene.geometry, 1, galerkin);
-  const Eigen::VectorXd harmonic = basis.forms * Eigen::Vector2d(1.0, -2.0);
-  const HodgeDecomposition g = hodge_decomposition(scene.geometry, 1, harmonic, galerkin);
-  expect_decomposition(scene, 1, harmonic, g, {false, false, true}, "jittered torus harmonic input");
-  const SparseMatrix M = whitney_mass_matrix(scene.geometry, 1);
-  EXPECT_LT(w_norm(M, g.harmonic - harmonic) / w_norm(M, harmonic), 1e-10);
-}
-
-// Where both stars apply (positive ⋆ everywhere) the two decompositions use
-// different inner products, so their parts differ; both must reconstruct,
-// and their harmonic parts have the same dimension, b_k.
-TEST(HodgeDecomposition, DiagonalAndWhitneyBothDecomposeWhereBothApply) {
   struct Case {
     const Scene* scene;
     int k;
-    Eigen::VectorXd omega;
-    std::array<bool, 3> parts;
     BoundaryCondition boundary;
+    Index grounded;
+    std::array<bool, 3> parts;
     const char* name;
   };
-  const Scene& torus = twisted();
-  const Scene& solid = bcc_solid_torus();
   const std::vector<Case> cases = {
-      {&torus, 1, circulation(torus.complex), {true, true, true}, BoundaryCondition::natural, "twisted torus k=1"},
-      {&solid, 1, circulation(solid.complex), {true, true, true}, BoundaryCondition::natural, "bcc solid torus k=1"},
-      {&solid,
-       2,
-       zero_on_boundary(solid.complex, 2, flux(solid.complex)),
-       {true, true, true},
-       BoundaryCondition::dirichlet,
-       "bcc solid torus k=2 dirichlet"}};
+      {&torus, 1, BoundaryCondition::natural, 1, {true, true, true}, "jittered torus(40, 20) k=1"},
+      {&torus, 0, BoundaryCondition::natural, 0, {false, true, true}, "jittered torus(40, 20) k=0"},
+      {&ball, 2, BoundaryCondition::dirichlet, 1, {true, true, false}, "hollow ball k=2 dirichlet"}};
   for (const Case& c : cases) {
-    ASSERT_TRUE(diagonal_star_positive(c.scene->geometry, c.k)) << c.name;
-    const HodgeDecomposition d =
-        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::diagonal, c.boundary));
-    const HodgeDecomposition g =
-        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::galerkin, c.boundary));
-    EXPECT_EQ(d.harmonic_basis.star, StarKind::diagonal) << c.name;
-    expect_decomposition(*c.scene, c.k, c.omega, d, c.parts, std::string(c.name) + " diagonal");
-    expect_decomposition(*c.scene, c.k, c.omega, g, c.parts, std::string(c.name) + " galerkin");
-    expect_whitney_identities(*c.scene, c.k, c.omega, g, std::string(c.name) + " galerkin");
-    EXPECT_EQ(d.harmonic_basis.count(), g.harmonic_basis.count()) << c.name;
-    EXPECT_EQ(d.harmonic_coefficients.size(), g.harmonic_coefficients.size()) << c.name;
-    // Automatic takes the diagonal star here, and so gives its parts exactly.
-    const HodgeDecomposition a =
-        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::automatic, c.boundary));
-    EXPECT_EQ(a.harmonic_basis.star, StarKind::diagonal) << c.name;
-    EXPECT_EQ((a.exact - d.exact).cwiseAbs().maxCoeff(), 0.0) << c.name;
+    const std::string label = std::string(c.name) + " galerkin";
+    const PositionMatrix& x = c.scene->complex.positions();
+    Eigen::VectorXd omega;
+    if (c.k == 0)
+      omega = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
+    else
+      omega = zero_on_boundary(c.scene->complex, c.k,
+                               c.k == 1 ? circulation(c.scene->complex) : flux(c.scene->complex));
+    const HodgeOptions galerkin = hodge_with(StarKind::galerkin, c.boundary);
+    const HodgeDecomposition h = hodge_decomposition(c.scene->geometry, c.k, omega, galerkin);
+    HodgeOptions cg = galerkin;
+    cg.solver.method = Method::cg;
+    cg.solver.cg_tolerance = 1e-12;
+    const HodgeDecomposition jacobi = hodge_decomposition(c.scene->geometry, c.k, omega, cg);
+    expect_decomposition(*c.scene, c.k, omega, h, c.parts, label);
+    expect_whitney_identities(*c.scene, c.k, omega, h, label);
+    EXPECT_EQ(h.coexact_solve.preconditioner, Preconditioner::lumped_schur) << label;
+    EXPECT_EQ(jacobi.coexact_solve.preconditioner, Preconditioner::diagonal) << label;
+    EXPECT_EQ(h.coexact_solve.rows - h.coexact_solve.rank, c.grounded) << label;
+    EXPECT_LT(4 * h.coexact_solve.iterations, jacobi.coexact_solve.iterations) << label;
+    expect_same_parts(*c.scene, c.k, h, jacobi, label);
+    std::printf("[ schur    ] %-36s lumped Schur %d it, Jacobi %d it\n", label.c_str(), h.coexact_solve.iterations,
+                jacobi.coexact_solve.iterations);
   }
+  const HodgeDecomposition one = hodge_decomposition(ball.geometry, 1, circulation(ball.complex),
+                                                     hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+  EXPECT_EQ(one.coexact_solve.preconditioner, Preconditioner::diagonal);
 }

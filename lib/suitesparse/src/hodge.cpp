@@ -363,28 +363,31 @@ SparseMatrix kept_selection(const SignedGraphKernel& kernel, Index columns) {
   return selection_matrix(kept, columns);
 }
 
-// Whether a direct factor of an SPD matrix of this size and sparsity is
-// practical: the automatic rule of LinearSolver (choose_method), which
-// factors while CHOLMOD costs about a second (3D-like sparsity: 30,000
-// unknowns) and hands larger volumes to CG, where fill and memory grow as
-// n^{4/3}. A surface-like matrix (≤ 10 entries a row) is factored up to
-// grounded_direct_max_unknowns_surface instead of the rule's 100,000: the
-// rule weighs one factor against one well-conditioned CG solve, while here
-// the alternative is a singular system whose CG needs O(1/h) iterations on
-// a scan's needles (1,643 on ogre.obj's 62k vertices, 4,818 on
-// beetle-alt.obj's 39k triangles), and a planar factor's fill grows as
-// n log n. Measured (docs/solvers.md, "Grounding"): the grounded dual
-// Laplacian of icosphere(7), 327,679 rows, factors in 1.4 s (nnz(L) 12M)
-// where CG + Jacobi takes 2,716 iterations, 3.9 s; the vertex Laplacian of
-// icosphere(8), 655,361 rows, in 8.0 s (nnz(L) 39M, 0.3 GB). Past 10⁶ rows
-// the factor's memory, not its time, is the limit. SolverOptions::
-// direct_max_unknowns > 0 overrides both.
+// Whether a direct factor of an SPD matrix of this size, sparsity and
+// complex dimension n is practical. What decides is the matrix's graph:
+// every operator here lives on the simplices of the complex, so on a
+// surface (n ≤ 2) its graph has the O(√rows) separators of a planar mesh
+// whatever its entries per row (d_0 diag(M_0)⁻¹ d_0ᵀ on edges has ~11), and
+// a nested-dissection factor fills as rows·log(rows); in a volume the fill
+// grows as rows^{4/3} and memory becomes the limit. Volumes (n = 3) take the
+// automatic rule of LinearSolver as it is (choose_method: 30,000 rows at
+// > 10 entries a row, where CHOLMOD costs about a second). Surfaces are
+// factored up to grounded_direct_max_unknowns_surface instead of the rule's
+// 100,000 (which weighs one factor against one well-conditioned CG solve):
+// here the alternative is a singular system whose CG needs O(1/h)
+// iterations on a scan's needles (1,643 on ogre.obj's 62k vertices, 4,818
+// on beetle-alt.obj's 39k triangles). Measured (docs/solvers.md,
+// "Grounding"): the grounded dual Laplacian of icosphere(7), 327,679 rows,
+// factors in 1.4 s (nnz(L) 12M) where CG + Jacobi takes 2,716 iterations,
+// 3.9 s; the vertex Laplacian of icosphere(8), 655,361 rows, in 8.0 s
+// (nnz(L) 39M, 0.3 GB). Past 10⁶ rows the factor's memory, not its time,
+// is the limit. SolverOptions::direct_max_unknowns > 0 overrides both.
 constexpr Index grounded_direct_max_unknowns_surface = 1000000;
 
-bool direct_factor_fits(Index rows, long long nnz, const SolverOptions& options) {
-  Index threshold = options.direct_max_unknowns;
-  if (threshold <= 0 && static_cast<double>(nnz) <= surface_max_entries_per_row * static_cast<double>(rows))
-    threshold = grounded_direct_max_unknowns_surface;
+bool direct_factor_fits(Index rows, long long nnz, int dimension, const SolverOptions& options) {
+  const Index threshold = options.direct_max_unknowns > 0 ? options.direct_max_unknowns
+                          : dimension <= 2                ? grounded_direct_max_unknowns_surface
+                                                          : 0;  // choose_method's own defaults
   return choose_method(MatrixKind::spd, rows, nnz, threshold) == Method::cholmod;
 }
 
@@ -450,7 +453,7 @@ Eigen::VectorXd solve_grounded(const SparseMatrix& A, const Eigen::VectorXd& rhs
 // direct factor fits (solve_grounded: CHOLMOD, no iterations), else — and
 // for an explicit cg — CG with Jacobi; spqr as asked.
 Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const SparseMatrix& B, const Eigen::VectorXd& rhs,
-                                       double terms, SolverOptions options, const std::string& who,
+                                       double terms, int dimension, SolverOptions options, const std::string& who,
                                        const std::string& what, SolveReport& report) {
   std::vector<Index> used;
   const Eigen::VectorXd diagonal = A.diagonal();
@@ -485,7 +488,7 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const SparseMatrix
   if (options.method == Method::automatic) {
     const SignedGraphKernel kernel = signed_graph_kernel(B * SparseMatrix(S.transpose()));
     const Index grounded_rows = A_used.rows() - (kernel.known ? kernel.dimension() : 0);
-    if (kernel.known && grounded_rows > 0 && direct_factor_fits(grounded_rows, A_used.nonZeros(), options)) {
+    if (kernel.known && grounded_rows > 0 && direct_factor_fits(grounded_rows, A_used.nonZeros(), dimension, options)) {
       SolveReport grounded;
       Eigen::VectorXd x_used;
       bool factored = true;
@@ -548,15 +551,17 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const SparseMatrix
 //   nonsingular restriction of S to its range, and y (the copotential) stays
 //   ⊥ ker S;
 // - automatic, kernel unknown (k < n − 1: ker d_kᵀ contains all of
-//   d_{k+1}ᵀ's range, far too large to ground): P + εI factored, ε =
+//   d_{k+1}ᵀ's range, far too large to ground), on a surface (k = 0; in a
+//   volume the factor did not pay, below: Jacobi): P + εI factored, ε =
 //   1e-8 · mean diag(P). On range P, (P + εI)⁻¹ is P⁻¹ to a relative 1e-8
 //   of P's scale — against eigenvalues ≥ ~h² of it, a preconditioner error
 //   well below what CG notices —, and the pivots of kernel directions are ε,
 //   10⁸ above CHOLMOD's round-off of P's scale, so the factor exists. Round-
 //   off kernel components of r are amplified by ≤ 1/ε but are in ker S:
 //   they add to y a part that S, and so the coexact part, never sees;
-// - when the factor does not fit (direct_factor_fits), CHOLMOD refuses it,
-//   or for an explicit cg: the inverse diagonal of P (Jacobi), as before.
+// - when the kernel is unknown in a volume, the factor does not fit
+//   (direct_factor_fits), CHOLMOD refuses it, or for an explicit cg: the
+//   inverse diagonal of P (Jacobi), as before.
 struct MixedSolution {
   Eigen::VectorXd coexact, copotential;
 };
@@ -566,7 +571,7 @@ struct MixedSolution {
 class SchurPreconditioner {
  public:
   SchurPreconditioner(const SparseMatrix& B, const SparseMatrix& B_transpose, const Eigen::VectorXd& mass_inverse,
-                      const SolverOptions& options)
+                      int dimension, const SolverOptions& options)
       : factor_(factor_options()) {
     const SparseMatrix P = symmetric_part(B * diagonal_matrix(mass_inverse) * B_transpose);
     jacobi_ = P.diagonal().cwiseInverse();
@@ -575,7 +580,7 @@ class SchurPreconditioner {
     try {
       if (kernel.known) {
         if (P.rows() - kernel.dimension() == 0 ||
-            !direct_factor_fits(P.rows() - kernel.dimension(), P.nonZeros(), options))
+            !direct_factor_fits(P.rows() - kernel.dimension(), P.nonZeros(), dimension, options))
           return;
         keep_ = kept_selection(kernel, P.rows());
         keep_transpose_ = SparseMatrix(keep_.transpose());
@@ -583,7 +588,11 @@ class SchurPreconditioner {
         kernel_ = kernel;
         kind_ = Kind::grounded;
       } else {
-        if (!direct_factor_fits(P.rows(), P.nonZeros(), options)) return;
+        // In a volume the shifted factor did not pay (hollow-ball.mesh,
+        // k = 1: 158 → 29 iterations but 0.055 → 0.064 s; solid-torus-lloyd
+        // 0.36 → 0.43 s): P on triangles fills like a 3D Laplacian and
+        // each of its solves costs about one of M_k's.
+        if (dimension > 2 || !direct_factor_fits(P.rows(), P.nonZeros(), dimension, options)) return;
         const double shift = 1e-8 * P.diagonal().mean();
         factor_.factor(P + shift * identity(P.rows()), MatrixKind::spd);
         kind_ = Kind::shifted;
@@ -631,7 +640,8 @@ class SchurPreconditioner {
 };
 
 MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, const Eigen::VectorXd& omega,
-                                  const SolverOptions& options, const std::string& who, SolveReport& report) {
+                                  int dimension, const SolverOptions& options, const std::string& who,
+                                  SolveReport& report) {
   const Clock::time_point start = Clock::now();
   MixedSolution result{Eigen::VectorXd::Zero(B.cols()), Eigen::VectorXd::Zero(B.rows())};
   const Eigen::VectorXd row_sizes = B.cwiseAbs() * Eigen::VectorXd::Ones(B.cols());
@@ -667,7 +677,7 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
   const auto schur = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
     return B_used * mass.solve(B_used_transpose * y);
   };
-  SchurPreconditioner preconditioner(B_used, B_used_transpose, M.diagonal().cwiseInverse(), options);
+  SchurPreconditioner preconditioner(B_used, B_used_transpose, M.diagonal().cwiseInverse(), dimension, options);
   report.factor_seconds = mass.report().factor_seconds;
   report.nnz_factor = mass.report().nnz_factor;
   if (preconditioner.factored()) {
@@ -1093,7 +1103,7 @@ HodgeDecomposition decompose(const Geometry& geometry, int k, const Eigen::Vecto
     const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
     const SparseMatrix A = d_lower_transpose * op.W_d_lower;
     const double terms = (d_lower_transpose.cwiseAbs() * (W.cwiseAbs() * omega_r.cwiseAbs())).norm();
-    const Eigen::VectorXd a = solve_normal_equations(A, op.d_lower, d_lower_transpose * (W * omega_r), terms, options.solver, who,
+    const Eigen::VectorXd a = solve_normal_equations(A, op.d_lower, d_lower_transpose * (W * omega_r), terms, n, options.solver, who,
                                                      "the exact part", result.exact_solve);
     exact = op.d_lower * a;
     result.potential = op.lower.extend(a);
@@ -1103,12 +1113,12 @@ HodgeDecomposition decompose(const Geometry& geometry, int k, const Eigen::Vecto
     const SparseMatrix dW = op.d_upper * diagonal_matrix(w_inverse);
     const SparseMatrix A = dW * SparseMatrix(op.d_upper.transpose());
     const double terms = (op.d_upper.cwiseAbs() * omega_r.cwiseAbs()).norm();
-    const Eigen::VectorXd b = solve_normal_equations(A, SparseMatrix(op.d_upper.transpose()), op.d_upper * omega_r, terms, options.solver, who,
+    const Eigen::VectorXd b = solve_normal_equations(A, SparseMatrix(op.d_upper.transpose()), op.d_upper * omega_r, terms, n, options.solver, who,
                                                      "the coexact part", result.coexact_solve);
     coexact = w_inverse.cwiseProduct(op.d_upper.transpose() * b);
     result.copotential = op.upper.extend(b);
   } else if (k < n) {  // mixed form: coexact = M_k⁻¹ d_kᵀ y, d_k M_k⁻¹ d_kᵀ y = d_k ω
-    const MixedSolution mixed = solve_coexact_mixed(W, op.d_upper, omega_r, options.solver, who, result.coexact_solve);
+    const MixedSolution mixed = solve_coexact_mixed(W, op.d_upper, omega_r, n, options.solver, who, result.coexact_solve);
     coexact = mixed.coexact;
     result.copotential = op.upper.extend(mixed.copotential);
   }
