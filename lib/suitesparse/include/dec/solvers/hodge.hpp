@@ -225,11 +225,11 @@ struct HodgeOptions : HarmonicOptions {
   /// is fixed to 0, CHOLMOD factors the rest (SPD), and the kernel part is
   /// projected out, so the potential is the minimum-norm one (zero mean on
   /// each such component); SolveReport: method cholmod, rank = rows − the
-  /// kernel's dimension. It does so while the factor fits: the automatic
-  /// rule's sizes for volume-like sparsity (choose_method: 30,000 rows),
-  /// 10⁶ rows for surface-like (≤ 10 entries a row; direct_max_unknowns
-  /// overrides both). Otherwise (other degrees, larger systems, an explicit
-  /// cg) CG with Jacobi, cg_tolerance ≤ 1e-12 for automatic. The
+  /// kernel's dimension. It does so while the factor fits: on a surface
+  /// (n ≤ 2) up to 10⁶ rows, in a volume the automatic rule as it is
+  /// (choose_method; direct_max_unknowns > 0 overrides both). Otherwise
+  /// (other degrees, larger systems, an explicit cg) CG with Jacobi,
+  /// cg_tolerance ≤ 1e-12 for automatic. The
   /// constant-kernel check is switched off for them (their kernels are the
   /// closed cochains).
   /// A right-hand side r = Bᵀ W ω is known only to round-off of its terms
@@ -243,9 +243,11 @@ struct HodgeOptions : HarmonicOptions {
   /// by one CHOLMOD solve with M_k factored once; spqr is refused there.
   /// Its preconditioner (automatic) is the lumped Schur complement
   /// P = d_k diag(M_k)⁻¹ d_kᵀ factored once by CHOLMOD — grounded as above
-  /// where ker d_kᵀ is known (k = n − 1), shifted by 1e-8 · mean diag(P)
-  /// elsewhere — (Preconditioner::lumped_schur), or P's diagonal (Jacobi)
-  /// for an explicit cg and where the factor does not fit.
+  /// where ker d_kᵀ is known (k = n − 1), shifted by 1e-8 · mean diag(P) on
+  /// a surface where it is not (k = 0) — (Preconditioner::lumped_schur), or
+  /// P's diagonal (Jacobi) in a volume where the kernel is unknown (there
+  /// the factor cost more than it saved), for an explicit cg, and where the
+  /// factor does not fit.
   SolverOptions solver;
 };
 
@@ -317,7 +319,7 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
 /// The same with the harmonic basis given, not computed: `basis` =
 /// harmonic_forms(geometry, k, options) for this geometry and options (e.g.
 /// one already computed for a report). Its shift-invert Lanczos is most of
-/// a large surface's decomposition (13.7 s of 15.6 s on ogre.obj's
+/// a large surface's decomposition (13.9 s of 15.9 s on ogre.obj's
 /// intrinsic triangulation, 186,162 edges, Whitney M_1); a caller that has
 /// it should not pay twice. It is used as it is (copied to
 /// harmonic_basis), after checks of what can be checked cheaply: its
