@@ -143,11 +143,14 @@ void check_degree(const Geometry& geometry, int k, const std::string& who) {
 }
 
 // The restricted operators of degree k: d_{k−1}: lower → space,
-// d_k: space → upper, and W_k on the space.
+// d_k: space → upper, and W_k on the space; W_k d_{k−1} and d_{k−1}ᵀ, which
+// the harmonic forms' L, their co-closed check and the exact part all use,
+// built once here.
 struct Operators {
   CochainSpace lower, space, upper;
   SparseMatrix d_lower, d_upper;  // |space| × |lower|, |upper| × |space| (0 × 0 when absent)
   SparseMatrix W;
+  SparseMatrix W_d_lower, d_lower_transpose;  // W_k d_{k−1}, d_{k−1}ᵀ (0 × 0 for k = 0)
 };
 
 Operators build_operators(const Geometry& geometry, int k, BoundaryCondition boundary, StarKind star) {
@@ -169,6 +172,10 @@ Operators build_operators(const Geometry& geometry, int k, BoundaryCondition bou
     op.W = diagonal_matrix(w);
   } else {
     op.W = inner_product_matrix(geometry, k, star, op.space);
+  }
+  if (k > 0) {
+    op.W_d_lower = op.W * op.d_lower;
+    op.d_lower_transpose = SparseMatrix(op.d_lower.transpose());
   }
   return op;
 }
@@ -223,19 +230,231 @@ double cg_tolerance(const SolverOptions& options) {
 
 constexpr double residual_limit = 1e-8;  // of ‖t‖₂, for every singular consistent solve here
 
-// One of the two singular, consistent normal equations A x = rhs (A = BᵀWB
-// symmetric positive semidefinite, rhs in its range). `terms` = ‖t‖₂, t the
-// terms of rhs in absolute value (|Bᵀ| |W| |ω|): rhs is known to round-off
-// of t only (for an exact ω the coexact rhs d(dα) is pure round-off, whose
-// kernel component CG cannot reduce: it broke down there), so the
-// tolerance is absolute, ‖r‖₂ ≤ tol·‖t‖₂, and a rhs below it gives x = 0
-// without a solve. Unknowns with an empty row of A (no coface in the
-// space, e.g. an interior edge between two boundary vertices for
-// dirichlet: its row of d is empty, and so is its value of rhs) are left
-// out and set to 0.
-Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::VectorXd& rhs, double terms,
-                                       SolverOptions options, const std::string& who, const std::string& what,
-                                       SolveReport& report) {
+// --- known kernels: grounding ------------------------------------------------
+
+// The kernel of a matrix B each of whose rows has at most two nonzero
+// entries, each ±1: the incidence matrix of a signed graph on B's columns.
+// Two of the coboundaries here are such: d_0 (an edge has two vertices; the
+// exact part's d_{k−1} for k = 1, in any dimension) and d_{n−1}ᵀ on a
+// pseudomanifold (an (n−1)-face has at most two cofaces; the coexact
+// systems' d_kᵀ for k = n − 1). A row with one entry says x_i = 0 (an
+// anchor: an edge from an unknown vertex to a boundary one for dirichlet, a
+// boundary edge for natural k = 1 coexact); a row (i, c_i), (j, c_j) says
+// c_i x_i + c_j x_j = 0, x_j = −c_i c_j x_i. On a connected component of the
+// graph x is therefore x_root · s, s = ±1 read along a spanning tree, and the
+// component carries exactly one kernel vector, s, unless it holds an anchor
+// or a cycle whose signs disagree with s (for d_{n−1}ᵀ a non-orientable
+// component; never for d_0, where every relation is x_j = x_i) — then none.
+// So ker B is spanned by the s of the free components, exactly, with no
+// tolerance: for d_0 the locally constant 0-cochains, for d_{n−1}ᵀ the
+// consistently oriented all-±1 n-cochain of each closed orientable
+// component (its fundamental class). Any other row (three entries: a
+// triangle's edges, a non-manifold face) leaves the kernel unknown here.
+struct SignedGraphKernel {
+  bool known = false;            // every row had ≤ 2 entries, each ±1
+  std::vector<Index> grounded;   // per kernel vector: the column fixed to 0
+  std::vector<Index> sizes;      // per kernel vector: its number of columns
+  std::vector<Index> component;  // per column: its kernel vector, or −1 (none: anchored or frustrated)
+  Eigen::VectorXd sign;          // per column: its entry in that kernel vector (±1; 0 for −1)
+  Index dimension() const { return static_cast<Index>(grounded.size()); }
+};
+
+SignedGraphKernel signed_graph_kernel(const SparseMatrix& B) {
+  SignedGraphKernel kernel;
+  const Index columns = B.cols();
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = B;
+  // Union–find with parity: x_c = parity[c] · x_parent[c].
+  std::vector<Index> parent(static_cast<std::size_t>(columns)), rank(static_cast<std::size_t>(columns), 0);
+  for (Index c = 0; c < columns; ++c) parent[static_cast<std::size_t>(c)] = c;
+  std::vector<signed char> parity(static_cast<std::size_t>(columns), 1);
+  std::vector<char> anchored(static_cast<std::size_t>(columns), 0), frustrated(static_cast<std::size_t>(columns), 0);
+  const auto find = [&](Index c) {  // (root, p) with x_c = p · x_root; compresses the path
+    Index root = c;
+    int p = 1;
+    while (parent[static_cast<std::size_t>(root)] != root) {
+      p *= parity[static_cast<std::size_t>(root)];
+      root = parent[static_cast<std::size_t>(root)];
+    }
+    for (Index v = c, pv = p; parent[static_cast<std::size_t>(v)] != root && v != root;) {
+      const Index next = parent[static_cast<std::size_t>(v)];
+      const Index p_next = pv * parity[static_cast<std::size_t>(v)];
+      parent[static_cast<std::size_t>(v)] = root;
+      parity[static_cast<std::size_t>(v)] = static_cast<signed char>(pv);
+      v = next;
+      pv = p_next;
+    }
+    return std::pair<Index, int>{root, p};
+  };
+  for (Index r = 0; r < rows.outerSize(); ++r) {
+    Index column[2] = {-1, -1};
+    int value[2] = {0, 0}, count = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, r); it; ++it) {
+      if (it.value() == 0) continue;
+      if (count == 2 || std::abs(it.value()) != 1) return kernel;  // not a signed graph: unknown
+      column[count] = it.col();
+      value[count++] = it.value() > 0 ? 1 : -1;
+    }
+    if (count == 0) continue;
+    auto [root_i, p_i] = find(column[0]);
+    if (count == 1) {
+      anchored[static_cast<std::size_t>(root_i)] = 1;
+      continue;
+    }
+    auto [root_j, p_j] = find(column[1]);
+    const int relation = -value[0] * value[1];  // x_j = relation · x_i
+    if (root_i == root_j) {
+      if (p_i * p_j != relation) frustrated[static_cast<std::size_t>(root_i)] = 1;
+      continue;
+    }
+    // x_root_j = q · x_root_i (and, q being ±1, the other way round).
+    const int q = relation * p_i * p_j;
+    if (rank[static_cast<std::size_t>(root_i)] < rank[static_cast<std::size_t>(root_j)]) std::swap(root_i, root_j);
+    parent[static_cast<std::size_t>(root_j)] = root_i;
+    parity[static_cast<std::size_t>(root_j)] = static_cast<signed char>(q);
+    if (rank[static_cast<std::size_t>(root_i)] == rank[static_cast<std::size_t>(root_j)])
+      ++rank[static_cast<std::size_t>(root_i)];
+    anchored[static_cast<std::size_t>(root_i)] |= anchored[static_cast<std::size_t>(root_j)];
+    frustrated[static_cast<std::size_t>(root_i)] |= frustrated[static_cast<std::size_t>(root_j)];
+  }
+  kernel.known = true;
+  kernel.component.assign(static_cast<std::size_t>(columns), -1);
+  kernel.sign = Eigen::VectorXd::Zero(columns);
+  std::vector<Index> vector_of_root(static_cast<std::size_t>(columns), -1);
+  for (Index c = 0; c < columns; ++c) {
+    const auto [root, p] = find(c);
+    if (anchored[static_cast<std::size_t>(root)] || frustrated[static_cast<std::size_t>(root)]) continue;
+    Index& id = vector_of_root[static_cast<std::size_t>(root)];
+    if (id < 0) {
+      id = kernel.dimension();
+      kernel.grounded.push_back(root);
+      kernel.sizes.push_back(0);
+    }
+    kernel.component[static_cast<std::size_t>(c)] = id;
+    kernel.sign[c] = p;
+    ++kernel.sizes[static_cast<std::size_t>(id)];
+  }
+  return kernel;
+}
+
+// x minus its Euclidean projection on the kernel: the representative of
+// x + ker B of least norm (for d_0: zero mean on each free component).
+void remove_kernel(const SignedGraphKernel& kernel, Eigen::VectorXd& x) {
+  if (kernel.dimension() == 0) return;
+  std::vector<double> along(static_cast<std::size_t>(kernel.dimension()), 0.0);
+  for (Index c = 0; c < x.size(); ++c)
+    if (kernel.component[static_cast<std::size_t>(c)] >= 0)
+      along[static_cast<std::size_t>(kernel.component[static_cast<std::size_t>(c)])] += kernel.sign[c] * x[c];
+  for (std::size_t v = 0; v < along.size(); ++v) along[v] /= static_cast<double>(kernel.sizes[v]);
+  for (Index c = 0; c < x.size(); ++c)
+    if (kernel.component[static_cast<std::size_t>(c)] >= 0)
+      x[c] -= along[static_cast<std::size_t>(kernel.component[static_cast<std::size_t>(c)])] * kernel.sign[c];
+}
+
+// The rows and columns of a matrix on the kernel's columns that stay after
+// grounding: S_keep (|kept| × columns) selects them, its transpose puts the
+// grounded values to 0.
+SparseMatrix kept_selection(const SignedGraphKernel& kernel, Index columns) {
+  std::vector<char> grounded(static_cast<std::size_t>(columns), 0);
+  for (Index g : kernel.grounded) grounded[static_cast<std::size_t>(g)] = 1;
+  std::vector<Index> kept;
+  kept.reserve(static_cast<std::size_t>(columns - kernel.dimension()));
+  for (Index c = 0; c < columns; ++c)
+    if (!grounded[static_cast<std::size_t>(c)]) kept.push_back(c);
+  return selection_matrix(kept, columns);
+}
+
+// Whether a direct factor of an SPD matrix of this size, sparsity and
+// complex dimension n is practical. What decides is the matrix's graph:
+// every operator here lives on the simplices of the complex, so on a
+// surface (n ≤ 2) its graph has the O(√rows) separators of a planar mesh
+// whatever its entries per row (d_0 diag(M_0)⁻¹ d_0ᵀ on edges has ~11), and
+// a nested-dissection factor fills as rows·log(rows); in a volume the fill
+// grows as rows^{4/3} and memory becomes the limit. Volumes (n = 3) take the
+// automatic rule of LinearSolver as it is (choose_method: 30,000 rows at
+// > 10 entries a row, where CHOLMOD costs about a second). Surfaces are
+// factored up to grounded_direct_max_unknowns_surface instead of the rule's
+// 100,000 (which weighs one factor against one well-conditioned CG solve):
+// here the alternative is a singular system whose CG needs O(1/h)
+// iterations on a scan's needles (1,643 on ogre.obj's 62k vertices, 4,818
+// on beetle-alt.obj's 39k triangles). Measured (docs/solvers.md,
+// "Grounding"): the grounded dual Laplacian of icosphere(7), 327,679 rows,
+// factors in 1.4 s (nnz(L) 12M) where CG + Jacobi takes 2,716 iterations,
+// 3.9 s; the vertex Laplacian of icosphere(8), 655,361 rows, in 8.0 s
+// (nnz(L) 39M, 0.3 GB). Past 10⁶ rows the factor's memory, not its time,
+// is the limit. SolverOptions::direct_max_unknowns > 0 overrides both.
+constexpr Index grounded_direct_max_unknowns_surface = 1000000;
+
+bool direct_factor_fits(Index rows, long long nnz, int dimension, const SolverOptions& options) {
+  const Index threshold = options.direct_max_unknowns > 0 ? options.direct_max_unknowns
+                          : dimension <= 2                ? grounded_direct_max_unknowns_surface
+                                                          : 0;  // choose_method's own defaults
+  return choose_method(MatrixKind::spd, rows, nnz, threshold) == Method::cholmod;
+}
+
+// A x = rhs (A symmetric positive semidefinite on the used unknowns, rhs in
+// its range) with ker A = ker B the signed-graph kernel `kernel`: fixing
+// x = 0 on one column per kernel vector leaves the rows and columns of the
+// others positive definite (a vector in its kernel would extend by the 0s to
+// one of ker A vanishing on each free component's grounded column, hence on
+// the component), so CHOLMOD factors it. Its solution satisfies every kept
+// equation; each dropped one is then s_Cᵀ-combination of the kept ones
+// minus s_Cᵀ rhs (sᵀA = 0), i.e. its residual is −s_Cᵀ rhs, zero in exact
+// arithmetic because rhs ∈ range A ⊥ s_C — and in floating point round-off
+// of rhs's terms, which the caller's residual check over *all* rows
+// (A x − rhs, not the grounded system's) confirms. Up to two steps of
+// iterative refinement bring the residual to the CG floor where round-off
+// of the factor leaves it above; the kernel component is then removed
+// (remove_kernel), so x is the minimum-norm solution. Throws SolverError
+// when CHOLMOD refuses (definiteness lost to round-off).
+Eigen::VectorXd solve_grounded(const SparseMatrix& A, const Eigen::VectorXd& rhs, const SignedGraphKernel& kernel,
+                               double floor, SolveReport& report) {
+  const Clock::time_point start = Clock::now();
+  const SparseMatrix keep = kept_selection(kernel, A.rows()), keep_transpose = SparseMatrix(keep.transpose());
+  const SparseMatrix grounded = keep * A * keep_transpose;
+  SolverOptions direct;
+  direct.method = Method::cholmod;
+  direct.constant_kernel_tolerance = 0;  // grounded: nonsingular by construction; the residual below checks it
+  LinearSolver solver(direct);
+  solver.factor(grounded, MatrixKind::spd);
+  const double factor_seconds = solver.report().factor_seconds;
+  Eigen::VectorXd x = keep_transpose * solver.solve(keep * rhs);
+  Eigen::VectorXd residual = rhs - A * x;
+  for (int step = 0; step < 2 && residual.norm() > floor; ++step) {
+    x += keep_transpose * solver.solve(keep * residual);
+    residual = rhs - A * x;
+  }
+  remove_kernel(kernel, x);
+  residual = rhs - A * x;
+  report.method = Method::cholmod;
+  report.kind = MatrixKind::spd;
+  report.rows = report.cols = A.rows();
+  report.rank = A.rows() - kernel.dimension();
+  report.nnz_A = A.nonZeros();
+  report.nnz_factor = solver.report().nnz_factor;
+  report.factor_seconds = factor_seconds;
+  report.solve_seconds = seconds_since(start) - factor_seconds;
+  report.iterations = 0;
+  const double rhs_norm = rhs.norm();
+  report.relative_residual = rhs_norm > 0 ? residual.norm() / rhs_norm : 0;
+  return x;
+}
+
+// One of the two singular, consistent normal equations A x = rhs, A = BᵀWB
+// (W symmetric positive definite, so ker A = ker B; B is given for its
+// kernel only), rhs in its range. `terms` = ‖t‖₂, t the terms of rhs in
+// absolute value (|Bᵀ| |W| |ω|): rhs is known to round-off of t only (for
+// an exact ω the coexact rhs d(dα) is pure round-off, whose kernel
+// component CG cannot reduce: it broke down there), so the tolerance is
+// absolute, ‖r‖₂ ≤ tol·‖t‖₂, and a rhs below it gives x = 0 without a
+// solve. Unknowns with an empty row of A (no coface in the space, e.g. an
+// interior edge between two boundary vertices for dirichlet: its row of d
+// is empty, and so is its value of rhs) are left out and set to 0.
+// Method::automatic grounds where ker B is a signed-graph kernel and a
+// direct factor fits (solve_grounded: CHOLMOD, no iterations), else — and
+// for an explicit cg — CG with Jacobi; spqr as asked.
+Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const SparseMatrix& B, const Eigen::VectorXd& rhs,
+                                       double terms, int dimension, SolverOptions options, const std::string& who,
+                                       const std::string& what, SolveReport& report) {
   std::vector<Index> used;
   const Eigen::VectorXd diagonal = A.diagonal();
   for (Index i = 0; i < A.rows(); ++i)
@@ -245,11 +464,9 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
   const Eigen::VectorXd rhs_used = S * rhs;
 
   const double tolerance = cg_tolerance(options);
-  if (options.method == Method::automatic) options.method = Method::cg;
-  options.constant_kernel_tolerance = 0;  // the kernel is expected: closed cochains
   const double rhs_norm = rhs_used.norm(), floor = tolerance * terms;
   report = SolveReport();
-  report.method = options.method;
+  report.method = options.method == Method::automatic ? Method::cg : options.method;
   report.rows = report.cols = report.rank = A_used.rows();
   report.nnz_A = A_used.nonZeros();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
@@ -257,6 +474,41 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
     report.relative_residual = rhs_norm > 0 ? 1 : 0;
     return x;
   }
+  const auto check = [&](const SolveReport& solved) {
+    const double residual = solved.relative_residual * rhs_norm / terms;
+    if (residual <= residual_limit) return;
+    std::ostringstream message;
+    message << who << what << ": " << to_string(solved.method) << " reached only the residual ‖r‖₂ = " << residual
+            << " ‖t‖₂ > " << residual_limit << " ‖t‖₂ (t: the terms of the right-hand side) on a system that is "
+            << "consistent in exact arithmetic (rank " << solved.rank << " of " << solved.rows
+            << "); try the other method (cg, spqr) or a smaller cg_tolerance";
+    throw SolverError(message.str());
+  };
+
+  if (options.method == Method::automatic) {
+    const SignedGraphKernel kernel = signed_graph_kernel(B * SparseMatrix(S.transpose()));
+    const Index grounded_rows = A_used.rows() - (kernel.known ? kernel.dimension() : 0);
+    if (kernel.known && grounded_rows > 0 && direct_factor_fits(grounded_rows, A_used.nonZeros(), dimension, options)) {
+      SolveReport grounded;
+      Eigen::VectorXd x_used;
+      bool factored = true;
+      try {
+        x_used = solve_grounded(A_used, rhs_used, kernel, floor, grounded);
+      } catch (const SolverError&) {
+        // CHOLMOD's "not positive definite" on a grounded matrix is
+        // definiteness lost to round-off (a near-zero weight): CG needs
+        // only semidefiniteness on the range.
+        factored = false;
+      }
+      if (factored) {
+        check(grounded);  // a direct solve's residual above the limit is the system's, not CG's to fix
+        report = grounded;
+        return S.transpose() * x_used;
+      }
+    }
+    options.method = Method::cg;
+  }
+  options.constant_kernel_tolerance = 0;  // the kernel is expected: closed cochains
   options.cg_tolerance = floor / rhs_norm;
   LinearSolver solver(options);
   try {
@@ -267,15 +519,7 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
                       to_string(options.method) + "): " + e.what());
   }
   report = solver.report();
-  const double residual = report.relative_residual * rhs_norm / terms;
-  if (!(residual <= residual_limit)) {
-    std::ostringstream message;
-    message << who << what << ": " << to_string(report.method) << " reached only the residual ‖r‖₂ = " << residual
-            << " ‖t‖₂ > " << residual_limit << " ‖t‖₂ (t: the terms of the right-hand side) on a system that is "
-            << "consistent in exact arithmetic (rank " << report.rank << " of " << report.rows
-            << "); try the other method (cg, spqr) or a smaller cg_tolerance";
-    throw SolverError(message.str());
-  }
+  check(report);
   return x;
 }
 
@@ -286,16 +530,118 @@ Eigen::VectorXd solve_normal_equations(const SparseMatrix& A, const Eigen::Vecto
 // semidefinite and B ω lies in its range (range S = range B, M⁻¹ being
 // SPD), so CG from y₀ = 0 stays in the range and converges there, as for
 // the normal equations above; the same absolute tolerance and the same
-// "rhs at round-off: the part is 0" rule apply, t = |B| |ω|. The
-// preconditioner is the inverse diagonal of B diag(M)⁻¹ Bᵀ, S with M
-// lumped to its diagonal (S's own diagonal needs M⁻¹'s, dense). Rows of B
+// "rhs at round-off: the part is 0" rule apply, t = |B| |ω|. Rows of B
 // without an entry (no k-face in the space) are left out and get y = 0.
+//
+// Preconditioner: S with M lumped to its diagonal, P = B diag(M)⁻¹ Bᵀ
+// (S's own diagonal needs M⁻¹'s, dense). M and diag(M) are spectrally
+// equivalent with constants set by the elements' shapes, not by h, so
+// uᵀSu / uᵀPu is bounded above and below for u ⊥ ker Bᵀ and the condition
+// number of P⁺S does not grow with refinement — the Jacobi diagonal of P
+// alone leaves the O(1/h) iterations of a Laplacian (3,145 on ogre.obj's
+// intrinsic triangulation, 124k triangles). ker P = ker Bᵀ = ker S, so P is
+// as singular as S:
+// - automatic, ker Bᵀ a signed-graph kernel (k = n − 1 on a pseudomanifold:
+//   per closed orientable component its oriented all-±1 n-cochain): P
+//   grounded (one n-simplex per kernel vector) and factored once by
+//   CHOLMOD; it is applied as the pseudo-inverse P⁺ = Π P_g⁻¹ Π (Π the
+//   Euclidean projector off the known kernel; P_g⁻¹ r for r ∈ range P is a
+//   solution of P z = r, and Π makes it the minimum-norm one). P⁺ is SPD on
+//   range S and zero on ker S, so the preconditioned CG is CG on the
+//   nonsingular restriction of S to its range, and y (the copotential) stays
+//   ⊥ ker S;
+// - automatic, kernel unknown (k < n − 1: ker d_kᵀ contains all of
+//   d_{k+1}ᵀ's range, far too large to ground), on a surface (k = 0; in a
+//   volume the factor did not pay, below: Jacobi): P + εI factored, ε =
+//   1e-8 · mean diag(P). On range P, (P + εI)⁻¹ is P⁻¹ to a relative 1e-8
+//   of P's scale — against eigenvalues ≥ ~h² of it, a preconditioner error
+//   well below what CG notices —, and the pivots of kernel directions are ε,
+//   10⁸ above CHOLMOD's round-off of P's scale, so the factor exists. Round-
+//   off kernel components of r are amplified by ≤ 1/ε but are in ker S:
+//   they add to y a part that S, and so the coexact part, never sees;
+// - when the kernel is unknown in a volume, the factor does not fit
+//   (direct_factor_fits), CHOLMOD refuses it, or for an explicit cg: the
+//   inverse diagonal of P (Jacobi), as before.
 struct MixedSolution {
   Eigen::VectorXd coexact, copotential;
 };
 
+// The preconditioner of the Schur CG (solve_coexact_mixed): z = P⁺ r by a
+// grounded factor, (P + εI)⁻¹ r by a shifted one, or diag(P)⁻¹ r.
+class SchurPreconditioner {
+ public:
+  SchurPreconditioner(const SparseMatrix& B, const SparseMatrix& B_transpose, const Eigen::VectorXd& mass_inverse,
+                      int dimension, const SolverOptions& options)
+      : factor_(factor_options()) {
+    const SparseMatrix P = symmetric_part(B * diagonal_matrix(mass_inverse) * B_transpose);
+    jacobi_ = P.diagonal().cwiseInverse();
+    if (options.method != Method::automatic || P.rows() == 0) return;
+    const SignedGraphKernel kernel = signed_graph_kernel(B_transpose);
+    try {
+      if (kernel.known) {
+        if (P.rows() - kernel.dimension() == 0 ||
+            !direct_factor_fits(P.rows() - kernel.dimension(), P.nonZeros(), dimension, options))
+          return;
+        keep_ = kept_selection(kernel, P.rows());
+        keep_transpose_ = SparseMatrix(keep_.transpose());
+        factor_.factor(keep_ * P * keep_transpose_, MatrixKind::spd);
+        kernel_ = kernel;
+        kind_ = Kind::grounded;
+      } else {
+        // In a volume the shifted factor did not pay (hollow-ball.mesh,
+        // k = 1: 158 → 29 iterations but 0.055 → 0.064 s; solid-torus-lloyd
+        // 0.36 → 0.43 s): P on triangles fills like a 3D Laplacian and
+        // each of its solves costs about one of M_k's.
+        if (dimension > 2 || !direct_factor_fits(P.rows(), P.nonZeros(), dimension, options)) return;
+        const double shift = 1e-8 * P.diagonal().mean();
+        factor_.factor(P + shift * identity(P.rows()), MatrixKind::spd);
+        kind_ = Kind::shifted;
+      }
+    } catch (const SolverError&) {  // definiteness lost to round-off: Jacobi still applies
+      kind_ = Kind::jacobi;
+    }
+  }
+
+  Eigen::VectorXd apply(const Eigen::VectorXd& r) {
+    switch (kind_) {
+      case Kind::grounded: {
+        Eigen::VectorXd projected = r;
+        remove_kernel(kernel_, projected);
+        Eigen::VectorXd z = keep_transpose_ * factor_.solve(keep_ * projected);
+        remove_kernel(kernel_, z);
+        return z;
+      }
+      case Kind::shifted: return factor_.solve(r);
+      case Kind::jacobi: break;
+    }
+    return jacobi_.cwiseProduct(r);
+  }
+
+  bool factored() const { return kind_ != Kind::jacobi; }
+  bool grounded() const { return kind_ == Kind::grounded; }
+  Index kernel_dimension() const { return kernel_.dimension(); }
+  const SolveReport& factor_report() const { return factor_.report(); }
+
+ private:
+  enum class Kind { jacobi, grounded, shifted };
+  static SolverOptions factor_options() {
+    SolverOptions o;
+    o.method = Method::cholmod;
+    o.constant_kernel_tolerance = 0;  // grounded or shifted: nonsingular by construction
+    return o;
+  }
+  static SparseMatrix identity(Index size) { return diagonal_matrix(Eigen::VectorXd::Ones(size)); }
+
+  Kind kind_ = Kind::jacobi;
+  Eigen::VectorXd jacobi_;
+  SignedGraphKernel kernel_;
+  SparseMatrix keep_, keep_transpose_;
+  LinearSolver factor_;
+};
+
 MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, const Eigen::VectorXd& omega,
-                                  const SolverOptions& options, const std::string& who, SolveReport& report) {
+                                  int dimension, const SolverOptions& options, const std::string& who,
+                                  SolveReport& report) {
   const Clock::time_point start = Clock::now();
   MixedSolution result{Eigen::VectorXd::Zero(B.cols()), Eigen::VectorXd::Zero(B.rows())};
   const Eigen::VectorXd row_sizes = B.cwiseAbs() * Eigen::VectorXd::Ones(B.cols());
@@ -328,22 +674,23 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
     throw SolverError(who + "the coexact part needs M⁻¹, but the Whitney mass matrix (" + std::to_string(M.rows()) +
                       " unknowns) could not be factored: " + e.what());
   }
-  report.factor_seconds = mass.report().factor_seconds;
-  report.nnz_factor = mass.report().nnz_factor;
   const auto schur = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
     return B_used * mass.solve(B_used_transpose * y);
   };
-  Eigen::VectorXd lumped = Eigen::VectorXd::Zero(B_used.rows());
-  const Eigen::VectorXd mass_inverse = M.diagonal().cwiseInverse();
-  for (Index c = 0; c < B_used.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(B_used, c); it; ++it)
-      lumped[it.row()] += it.value() * it.value() * mass_inverse[c];
-  const Eigen::VectorXd preconditioner = lumped.cwiseInverse();
+  SchurPreconditioner preconditioner(B_used, B_used_transpose, M.diagonal().cwiseInverse(), dimension, options);
+  report.factor_seconds = mass.report().factor_seconds;
+  report.nnz_factor = mass.report().nnz_factor;
+  if (preconditioner.factored()) {
+    report.preconditioner = Preconditioner::lumped_schur;
+    report.factor_seconds += preconditioner.factor_report().factor_seconds;
+    report.nnz_factor += preconditioner.factor_report().nnz_factor;
+    if (preconditioner.grounded()) report.rank -= preconditioner.kernel_dimension();
+  }
 
   // Preconditioned CG (Saad, Iterative Methods, Alg. 9.1) to ‖r‖₂ ≤ floor.
   const int max_iterations =
       options.cg_max_iterations > 0 ? options.cg_max_iterations : 2 * static_cast<int>(used.size());
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(B_used.rows()), r = rhs, z = preconditioner.cwiseProduct(r), p = z;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(B_used.rows()), r = rhs, z = preconditioner.apply(r), p = z;
   double rz = r.dot(z);
   int iterations = 0;
   while (r.norm() > floor && iterations < max_iterations) {
@@ -353,7 +700,7 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
     const double alpha = rz / curvature;
     y += alpha * p;
     r -= alpha * q;
-    z = preconditioner.cwiseProduct(r);
+    z = preconditioner.apply(r);
     const double rz_next = r.dot(z);
     p = z + (rz_next / rz) * p;
     rz = rz_next;
@@ -433,8 +780,19 @@ StarKind resolve_on(const Geometry& geometry, int k, StarKind star, const Cochai
   return non_positive_entries(geometry, k, space).none() ? StarKind::diagonal : StarKind::galerkin;
 }
 
-// harmonic_forms on operators built for the resolved star `star`
-// (hodge_decomposition shares them).
+// W_k must be an inner product on the unknowns: a positive diagonal star,
+// or a Whitney mass matrix with a positive diagonal. Each public entry
+// checks this once, with its own remedy for the diagonal case.
+void require_inner_product(const Geometry& geometry, int k, StarKind star, const Operators& op,
+                           const std::string& who, const char* diagonal_remedy) {
+  if (star == StarKind::diagonal)
+    require_positive_star(geometry, k, op.space, who, diagonal_remedy);
+  else
+    require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
+}
+
+// harmonic_forms on operators built for the resolved star `star`, W_k
+// already checked (require_inner_product; hodge_decomposition shares them).
 HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
                                 const Operators& op, const std::string& who) {
   const Clock::time_point start = Clock::now();
@@ -447,11 +805,6 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
   result.star = star;
   const Index unknowns = op.space.size();
   result.unknowns = unknowns;
-  if (diagonal)
-    require_positive_star(geometry, k, op.space, who,
-                          "use StarKind::galerkin or automatic (the Whitney mass matrix, positive definite)");
-  else
-    require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
   // The count is topology, exact: never a threshold on the spectrum.
   const int b = betti_numbers(complex, options.boundary)[static_cast<std::size_t>(k)];
   result.betti = b;
@@ -503,7 +856,7 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
         result.hodge_laplacian = false;
       }
     }
-    const SparseMatrix Wd = op.W * op.d_lower;
+    const SparseMatrix& Wd = op.W_d_lower;
     L += Wd * diagonal_matrix(D) * SparseMatrix(Wd.transpose());
   }
   L = symmetric_part(L);
@@ -561,7 +914,7 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
   result.forms = op.space.extend(kernel);
   // Closed: d_k h against |d_k| |h|; co-closed: d_{k−1}ᵀ (W h) against
   // |d_{k−1}ᵀ| |W| |h|, the terms of both products.
-  const SparseMatrix d_lower_transpose = k > 0 ? SparseMatrix(op.d_lower.transpose()) : SparseMatrix();
+  const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
   for (Index j = 0; j < b; ++j) {
     const Eigen::VectorXd h = kernel.col(j), size = h.cwiseAbs();
     if (k < n)
@@ -644,13 +997,56 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   const Clock::time_point start = Clock::now();
   const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(geometry.complex(), k, options.boundary));
   const Operators op = build_operators(geometry, k, options.boundary, star);
+  require_inner_product(geometry, k, star, op, who,
+                        "use StarKind::galerkin or automatic (the Whitney mass matrix, positive definite)");
   HarmonicForms result = harmonic_forms_on(geometry, k, options, star, op, who);
   result.seconds = seconds_since(start);
   return result;
 }
 
-HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
-                                       const HodgeOptions& options) {
+namespace {
+
+// A harmonic basis handed to hodge_decomposition must be one that
+// harmonic_forms would give for the same geometry, degree and options: it
+// is used as it is (its Lanczos is what the caller saves), so what can be
+// checked cheaply is: the degree, boundary condition and resolved star it
+// records, one row per k-simplex, as many columns as its exact Betti
+// number, and W-orthonormality on the unknowns in this geometry's W_k (a
+// basis of another geometry, or another star's, is not: ‖HᵀWH − I‖ ≫ 1e-8;
+// every basis harmonic_forms returns is, to ~1e-12, by its final
+// Rayleigh–Ritz or dense step, reliable or not).
+void require_fitting_basis(const HarmonicForms& basis, int k, BoundaryCondition boundary, StarKind star,
+                           const Operators& op, const std::string& who) {
+  std::ostringstream message;
+  message << who << "the harmonic basis given does not fit: ";
+  if (basis.degree != k || basis.boundary != boundary || basis.star != star) {
+    message << "it is of " << basis.degree << "-forms, " << to_string(basis.boundary) << ", star "
+            << to_string(basis.star) << ", the decomposition of " << k << "-forms, " << to_string(boundary)
+            << ", star " << to_string(star) << " (resolved); compute it with harmonic_forms(geometry, k, options) "
+            << "and the same options";
+    throw InputError(message.str());
+  }
+  if (basis.forms.rows() != op.space.full_size() || basis.count() != basis.betti) {
+    message << "it has " << basis.forms.rows() << " rows and " << basis.count() << " forms (Betti number "
+            << basis.betti << "), the complex " << op.space.full_size() << ' ' << k
+            << "-simplices: a basis of another complex?";
+    throw InputError(message.str());
+  }
+  if (basis.count() == 0) return;
+  const Eigen::MatrixXd H = op.space.restrict(basis.forms);
+  const Eigen::MatrixXd gram = H.transpose() * (op.W * H);
+  const double error = (gram - Eigen::MatrixXd::Identity(basis.count(), basis.count())).cwiseAbs().maxCoeff();
+  if (!(error <= 1e-8)) {
+    message << "its forms are not W_" << k << "-orthonormal in this geometry (max |HᵀWH − I| = " << error
+            << " > 1e-8): a basis of another geometry (other positions, another star)?";
+    throw InputError(message.str());
+  }
+}
+
+// hodge_decomposition, computing the harmonic basis, or using `given`.
+HodgeDecomposition decompose(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                             const HodgeOptions& options, const HarmonicForms* given) {
+
   const Clock::time_point start = Clock::now();
   const std::string who = "hodge_decomposition(" + std::to_string(k) + "): ";
   check_degree(geometry, k, who);
@@ -676,10 +1072,10 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
                      "d_k ω is dense (M_k⁻¹ is) and is solved matrix-free by CG: use cg or automatic (spqr "
                      "needs the matrix)");
   const Operators op = build_operators(geometry, k, options.boundary, star);
-  if (diagonal)
-    require_positive_star(geometry, k, op.space, who,
-                          "the diagonal decomposition needs a positive diagonal star (a well-centred or Delaunay "
-                          "mesh); use StarKind::galerkin or automatic (the Whitney mass matrix) otherwise");
+  require_inner_product(geometry, k, star, op, who,
+                        "the diagonal decomposition needs a positive diagonal star (a well-centred or Delaunay "
+                        "mesh); use StarKind::galerkin or automatic (the Whitney mass matrix) otherwise");
+  if (given) require_fitting_basis(*given, k, options.boundary, star, op, who);
   if (options.boundary == BoundaryCondition::dirichlet) {
     const auto& on_boundary = complex.on_boundary(k);
     Index nonzero = 0, example = -1;
@@ -697,17 +1093,17 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   }
 
   HodgeDecomposition result;
-  result.harmonic_basis = harmonic_forms_on(geometry, k, options, star, op, who);
+  result.harmonic_basis = given ? *given : harmonic_forms_on(geometry, k, options, star, op, who);
   const SparseMatrix& W = op.W;  // W_k on the unknowns: ⋆_k or M_k
   const Eigen::VectorXd omega_r = op.space.restrict(omega);
   const Index size = op.space.size();
   Eigen::VectorXd exact = Eigen::VectorXd::Zero(size), coexact = Eigen::VectorXd::Zero(size);
 
   if (k > 0) {  // d_{k−1}ᵀ W_k d_{k−1} a = d_{k−1}ᵀ W_k ω, the same for both kinds
-    const SparseMatrix Wd = W * op.d_lower, d_lower_transpose = SparseMatrix(op.d_lower.transpose());
-    const SparseMatrix A = d_lower_transpose * Wd;
+    const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
+    const SparseMatrix A = d_lower_transpose * op.W_d_lower;
     const double terms = (d_lower_transpose.cwiseAbs() * (W.cwiseAbs() * omega_r.cwiseAbs())).norm();
-    const Eigen::VectorXd a = solve_normal_equations(A, d_lower_transpose * (W * omega_r), terms, options.solver, who,
+    const Eigen::VectorXd a = solve_normal_equations(A, op.d_lower, d_lower_transpose * (W * omega_r), terms, n, options.solver, who,
                                                      "the exact part", result.exact_solve);
     exact = op.d_lower * a;
     result.potential = op.lower.extend(a);
@@ -717,12 +1113,12 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
     const SparseMatrix dW = op.d_upper * diagonal_matrix(w_inverse);
     const SparseMatrix A = dW * SparseMatrix(op.d_upper.transpose());
     const double terms = (op.d_upper.cwiseAbs() * omega_r.cwiseAbs()).norm();
-    const Eigen::VectorXd b = solve_normal_equations(A, op.d_upper * omega_r, terms, options.solver, who,
+    const Eigen::VectorXd b = solve_normal_equations(A, SparseMatrix(op.d_upper.transpose()), op.d_upper * omega_r, terms, n, options.solver, who,
                                                      "the coexact part", result.coexact_solve);
     coexact = w_inverse.cwiseProduct(op.d_upper.transpose() * b);
     result.copotential = op.upper.extend(b);
   } else if (k < n) {  // mixed form: coexact = M_k⁻¹ d_kᵀ y, d_k M_k⁻¹ d_kᵀ y = d_k ω
-    const MixedSolution mixed = solve_coexact_mixed(W, op.d_upper, omega_r, options.solver, who, result.coexact_solve);
+    const MixedSolution mixed = solve_coexact_mixed(W, op.d_upper, omega_r, n, options.solver, who, result.coexact_solve);
     coexact = mixed.coexact;
     result.copotential = op.upper.extend(mixed.copotential);
   }
@@ -744,6 +1140,18 @@ HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Ei
   result.harmonic = op.space.extend(harmonic);
   result.seconds = seconds_since(start);
   return result;
+}
+
+}  // namespace
+
+HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                                       const HodgeOptions& options) {
+  return decompose(geometry, k, omega, options, nullptr);
+}
+
+HodgeDecomposition hodge_decomposition(const Geometry& geometry, int k, const Eigen::VectorXd& omega,
+                                       const HarmonicForms& basis, const HodgeOptions& options) {
+  return decompose(geometry, k, omega, options, &basis);
 }
 
 }  // namespace dec::solvers
