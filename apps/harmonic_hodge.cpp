@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -108,6 +109,7 @@ int run_hodge(const Options& o) {
     const OrientationReport& orientation = K.orientation();
     const bool manifold = orientation.pseudomanifold && orientation.non_manifold_vertices == 0;
     nlohmann::json counts = nlohmann::json::array();
+    std::optional<solvers::HarmonicForms> decomposed_basis;  // natural, degree o.degree: the decomposition reuses it
     std::ostringstream natural, dirichlet, unreliable;
     bool all_reliable = true, solved = true;
     double worst_residual = 0;
@@ -119,7 +121,7 @@ int run_hodge(const Options& o) {
         h.star = star;
         const bool is_natural = bc == solvers::BoundaryCondition::natural;
         try {
-          const solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
+          solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
           worst_residual = std::max({worst_residual, f.closed_residual, f.coclosed_residual});
           entry[to_string(bc)] = {{"count", f.count()},
                                   {"expected", is_natural ? betti[k] : relative[k]},
@@ -137,6 +139,7 @@ int run_hodge(const Options& o) {
             all_reliable = false;
           }
           (is_natural ? natural : dirichlet) << (k ? "," : "") << f.count();
+          if (is_natural && k == o.degree) decomposed_basis = std::move(f);
         } catch (const std::exception& e) {
           entry[to_string(bc)] = {{"error", e.what()}, {"expected", is_natural ? betti[k] : relative[k]}};
           (is_natural ? natural : dirichlet) << (k ? "," : "") << "?";
@@ -196,9 +199,13 @@ int run_hodge(const Options& o) {
         solvers::HodgeOptions options;
         options.star = star;
         if (name != "automatic") options.solver.method = solvers::method_from_name(name);
-        const solvers::HodgeDecomposition d = solvers::hodge_decomposition(G, o.degree, omega, options);
+        // The basis of the table above, not computed twice (its Lanczos run is
+        // most of a large surface's decomposition).
+        const solvers::HodgeDecomposition d =
+            decomposed_basis ? solvers::hodge_decomposition(G, o.degree, omega, *decomposed_basis, options)
+                             : solvers::hodge_decomposition(G, o.degree, omega, options);
         row.factor_s = d.harmonic_basis.seconds;
-        row.solve_s = d.seconds - d.harmonic_basis.seconds;
+        row.solve_s = decomposed_basis ? d.seconds : d.seconds - d.harmonic_basis.seconds;
         const double orthogonality = std::max({d.orthogonality_exact_coexact, d.orthogonality_exact_harmonic,
                                                d.orthogonality_coexact_harmonic});
         row.error_l2 = row.relative_l2 = d.reconstruction_error;
