@@ -71,7 +71,8 @@ class Discretization {
   Discretization& operator=(const Discretization&) = delete;
 
   /// The complex to compute on: the input's, or the intrinsic triangulation
-  /// (the same vertices, numbering and positions; other edges).
+  /// (the input's vertices first, in their numbering and positions, then
+  /// the boundary split vertices; other edges).
   const SimplicialComplex& complex() const;
   const Geometry& geometry() const;
   /// The intrinsic triangulation in use, or null.
@@ -79,7 +80,7 @@ class Discretization {
   /// The kind asked for.
   InnerProduct requested() const { return requested_; }
   /// Whether degree k uses the Whitney mass (else the diagonal star of
-  /// `geometry()`). Degrees outside the `degrees` given use the diagonal star.
+  /// `geometry()`). Degrees the job did not list use the diagonal star.
   bool galerkin(int k) const;
   /// W_k: ⋆_k as a diagonal matrix, or M_k.
   SparseMatrix mass_matrix(int k) const;
