@@ -40,9 +40,13 @@ struct Check {
   std::string name;
   bool passed;
   std::string detail;
+  /// False: the property does not hold for this input (e.g. Lefschetz
+  /// duality on a non-manifold), so nothing was checked; reported as "n/a"
+  /// (JSON "applicable": false), never as a pass, and it fails nothing.
+  bool applicable = true;
 };
 nlohmann::json to_json(const std::vector<Check>& checks);
-/// "  ok    name  (detail)" lines.
+/// "  ok    name  (detail)" lines ("FAIL", "n/a" for the others).
 void print_checks(const std::vector<Check>& checks);
 
 double seconds_since(std::chrono::steady_clock::time_point start);

@@ -174,9 +174,9 @@ int run_hodge(const Options& o) {
       checks.push_back({prefix + "relative Betti numbers satisfy Lefschetz duality (orientable manifold)", dual,
                         duality.str()});
     else
-      checks.push_back({prefix + "Lefschetz duality: not applicable (" +
-                            std::string(!manifold ? "not a manifold" : "not orientable") + "): " + duality.str(),
-                        true, "not applicable"});
+      checks.push_back({prefix + "relative Betti numbers satisfy Lefschetz duality: not applicable (" +
+                            std::string(!manifold ? "not a manifold" : "not orientable") + ")",
+                        true, duality.str(), false});
 
     // The decomposition, once per solver, on the discretization's complex.
     const Eigen::VectorXd omega = D.transfer(o.degree, sample_form(input, o.degree));

@@ -69,10 +69,11 @@ void check_spectrum(const std::string& path) {
 
 // Hodge: the counts are the exact Betti numbers (natural) and relative ones
 // (dirichlet), the decomposition reconstructs ω with W-orthogonal parts.
-void check_hodge(const std::string& path) {
+json check_hodge(const std::string& path) {
   SCOPED_TRACE(path);
   const json doc = run_json({"harmonic", "hodge", path, "--json", "--quiet"});
   expect_passed(doc, path);
+  if (!doc.is_object()) return doc;
   const json level = at(doc, "/levels/0");
   for (const json& degree : at(level, "/harmonic_forms")) {
     EXPECT_EQ(at(degree, "/natural/count"), at(degree, "/betti")) << degree.dump();
@@ -80,6 +81,15 @@ void check_hodge(const std::string& path) {
     EXPECT_EQ(at(degree, "/natural/reliable"), true) << degree.dump();
   }
   EXPECT_LE(at(level, "/decomposition/reconstruction_error").get<double>(), 1e-8);
+  return doc;
+}
+
+// The Lefschetz check of a hodge run: applicable (and then passed), or not.
+bool lefschetz_applicable(const json& doc) {
+  for (const json& c : at(doc, "/checks"))
+    if (c.value("name", "").find("Lefschetz") != std::string::npos) return c.value("applicable", true);
+  ADD_FAILURE() << "no Lefschetz check";
+  return false;
 }
 
 #ifndef DEC_CORPUS_LARGE
@@ -91,7 +101,7 @@ TEST(CliCorpus, SpectrumOnEverySurfaceAndVolume) {
 
 TEST(CliCorpus, HodgeOnEverySurfaceAndVolume) {
   for (const MeshFile& f : surfaces())
-    if (!f.large) check_hodge(f.path);
+    if (!f.large) EXPECT_TRUE(lefschetz_applicable(check_hodge(f.path))) << f.path;  // orientable surfaces
   for (const std::string& v : volumes()) check_hodge(v);
 }
 
@@ -159,7 +169,9 @@ TEST(CliCorpusLarge, HodgeOnTheLargestRealMeshes) {
   for (const MeshFile& f : surfaces())
     if (f.large) {
       any = true;
-      check_hodge(f.path);
+      // ogre is not a manifold: Lefschetz duality does not apply, and is
+      // reported so rather than passed.
+      EXPECT_FALSE(lefschetz_applicable(check_hodge(f.path)));
     }
   if (!any) GTEST_SKIP() << "no large real mesh here: not applicable";
 }
