@@ -7,8 +7,9 @@
 #include <dec/generators.hpp>
 #include <dec/geometry.hpp>
 
+#include "bench_support.hpp"
+
 #include <malloc.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,17 +18,10 @@
 #include <vector>
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-long peak_rss() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss * 1024L;
-}
+using dec::bench::Clock;
+using dec::bench::median;
+using dec::bench::peak_rss;
+using dec::bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {

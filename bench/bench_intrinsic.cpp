@@ -4,16 +4,16 @@
 //
 //   bench_intrinsic [subdivisions=7] [repetitions=4]
 //
-// The surface is the unit icosphere with every triangle split 1-to-3 near
-// the middle of an edge (as in tests/test_intrinsic_spectrum.cpp): 60·4^s
-// triangles, a third of its edges not Delaunay.
+// The surface is dec::irregular_icosphere(s): 60·4^s triangles, a third
+// of its edges not Delaunay.
 
 #include <dec/complex.hpp>
 #include <dec/examples.hpp>
 #include <dec/intrinsic.hpp>
 
+#include "bench_support.hpp"
+
 #include <malloc.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,36 +22,10 @@
 #include <vector>
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-long peak_rss() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss * 1024L;
-}
-
-dec::Mesh irregular_sphere(int subdivisions) {
-  const dec::Mesh ico = dec::icosphere(subdivisions);
-  dec::Mesh mesh;
-  const dec::Index V = ico.vertices.rows(), T = ico.simplices.rows();
-  mesh.vertices.resize(V + T, 3);
-  mesh.vertices.topRows(V) = ico.vertices;
-  mesh.simplices.resize(3 * T, 3);
-  for (dec::Index t = 0; t < T; ++t) {
-    const int a = ico.simplices(t, 0), b = ico.simplices(t, 1), c = ico.simplices(t, 2);
-    const Eigen::RowVector3d p = 0.95 * 0.5 * (ico.vertices.row(a) + ico.vertices.row(b)) + 0.05 * ico.vertices.row(c);
-    mesh.vertices.row(V + t) = p.normalized();
-    const int q = static_cast<int>(V + t);
-    mesh.simplices.row(3 * t) << a, b, q;
-    mesh.simplices.row(3 * t + 1) << b, c, q;
-    mesh.simplices.row(3 * t + 2) << c, a, q;
-  }
-  return mesh;
-}
+using dec::bench::Clock;
+using dec::bench::median;
+using dec::bench::peak_rss;
+using dec::bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,7 +33,7 @@ int main(int argc, char** argv) {
   const int reps = argc > 2 ? std::max(2, std::atoi(argv[2])) : 4;
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, -1);
-  const dec::Mesh mesh = irregular_sphere(subdivisions);
+  const dec::Mesh mesh = dec::irregular_icosphere(subdivisions);
   std::vector<double> build, flips;
   long rss_before = 0, rss_complex = 0, rss_intrinsic = 0;
   dec::IntrinsicDelaunayReport report;

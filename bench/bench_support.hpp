@@ -1,14 +1,32 @@
 #pragma once
-// What the solver benchmarks share: which BLAS the process runs on
-// (CHOLMOD's speed depends on it).
+// What the benchmarks share: timing, peak memory, and which BLAS the
+// process runs on (CHOLMOD's speed depends on it).
 
 #include <dlfcn.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
 
 #include <fstream>
 #include <set>
 #include <string>
 
 namespace dec::bench {
+
+using Clock = std::chrono::steady_clock;
+inline double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+/// Peak resident memory of this process so far, bytes.
+inline long peak_rss() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss * 1024L;
+}
 
 // The BLAS/LAPACK libraries mapped into this process, and OpenBLAS's
 // own configuration string when it is the one loaded.

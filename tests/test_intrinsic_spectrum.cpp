@@ -1,4 +1,5 @@
-// The Laplace–Beltrami spectrum on an irregular sphere: the input's
+// The Laplace–Beltrami spectrum on an irregular sphere
+// (dec::irregular_icosphere): the input's
 // circumcentric ⋆0 is not a mass (negative entries), while on the intrinsic
 // Delaunay triangulation the first 25 eigenvalues converge to l(l+1) at
 // second order (intrinsic.hpp, inner_product.hpp).
@@ -17,30 +18,6 @@
 namespace dec {
 namespace {
 
-// The unit icosphere with every triangle abc split 1-to-3 at a point close
-// to the middle of its edge ab (a twentieth of the way toward c), on the
-// sphere: each split edge is then opposite two angles near 180°, and the
-// old vertices' circumcentric dual areas turn negative.
-Mesh irregular_sphere(int subdivisions) {
-  const Mesh ico = icosphere(subdivisions);
-  Mesh mesh;
-  const Index V = ico.vertices.rows(), T = ico.simplices.rows();
-  mesh.vertices.resize(V + T, 3);
-  mesh.vertices.topRows(V) = ico.vertices;
-  mesh.simplices.resize(3 * T, 3);
-  for (Index t = 0; t < T; ++t) {
-    const int a = ico.simplices(t, 0), b = ico.simplices(t, 1), c = ico.simplices(t, 2);
-    const Eigen::RowVector3d p = 0.95 * 0.5 * (ico.vertices.row(a) + ico.vertices.row(b)) + 0.05 * ico.vertices.row(c);
-    mesh.vertices.row(V + t) = p.normalized();
-    const int q = static_cast<int>(V + t);
-    mesh.simplices.row(3 * t) << a, b, q;
-    mesh.simplices.row(3 * t + 1) << b, c, q;
-    mesh.simplices.row(3 * t + 2) << c, a, q;
-  }
-  mesh.source = "irregular sphere " + std::to_string(subdivisions);
-  return mesh;
-}
-
 // Largest relative error of the first 25 eigenvalues against l(l+1)
 // (l = 1..4; the 0 eigenvalue against 0 in absolute terms).
 double spectrum_error(const Eigen::VectorXd& values) {
@@ -56,7 +33,10 @@ double spectrum_error(const Eigen::VectorXd& values) {
 TEST(IntrinsicSpectrum, FirstTwentyFiveEigenvaluesOfAnIrregularSphereConvergeAtSecondOrder) {
   std::vector<double> h, error;
   for (int s = 1; s <= 4; ++s) {
-    const SimplicialComplex K = irregular_sphere(s).complex();
+    const SimplicialComplex K = irregular_icosphere(s).complex();
+    ASSERT_EQ(K.num_top_simplices(), 60 << (2 * s));
+    ASSERT_EQ(K.euler_characteristic(), 2);
+    ASSERT_TRUE(K.orientation().orientable);
     // The input: ⋆0 has negative entries, so d0ᵀ⋆1d0 u = λ⋆0 u is no
     // definite pencil and the eigensolver refuses it.
     const Geometry input(K);

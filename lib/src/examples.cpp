@@ -180,6 +180,28 @@ Mesh icosphere(int subdivisions) {
   return mesh;
 }
 
+Mesh irregular_icosphere(int subdivisions) {
+  if (subdivisions < 0 || subdivisions > 11)
+    throw InputError("irregular_icosphere: subdivisions must be in 0..11 (got " + std::to_string(subdivisions) + ")");
+  const Mesh ico = icosphere(subdivisions);
+  const Index V = ico.vertices.rows(), T = ico.simplices.rows();
+  Mesh mesh;
+  mesh.vertices.resize(V + T, 3);
+  mesh.vertices.topRows(V) = ico.vertices;
+  mesh.simplices.resize(3 * T, 3);
+  for (Index t = 0; t < T; ++t) {
+    const int a = ico.simplices(t, 0), b = ico.simplices(t, 1), c = ico.simplices(t, 2), q = static_cast<int>(V + t);
+    const Eigen::RowVector3d p =
+        0.95 * 0.5 * (ico.vertices.row(a) + ico.vertices.row(b)) + 0.05 * ico.vertices.row(c);
+    mesh.vertices.row(q) = p.normalized();
+    mesh.simplices.row(3 * t) << a, b, q;
+    mesh.simplices.row(3 * t + 1) << b, c, q;
+    mesh.simplices.row(3 * t + 2) << c, a, q;
+  }
+  mesh.source = "irregular_icosphere(" + std::to_string(subdivisions) + ")";
+  return mesh;
+}
+
 namespace {
 
 void check_torus_radii(const char* name, double R, double r) {

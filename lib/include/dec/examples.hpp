@@ -125,6 +125,16 @@ Mesh example46();
 /// @throws InputError unless 0 ≤ subdivisions ≤ 12.
 Mesh icosphere(int subdivisions);
 
+/// A badly shaped sphere, as scans are: `icosphere(subdivisions)` with each
+/// triangle abc split 1-to-3 at the point 0.95·(a + b)/2 + 0.05·c projected
+/// to the sphere (close to the middle of ab). The angles opposite each old
+/// edge are then near 180°: a third of the edges are not Delaunay and the
+/// old vertices' circumcentric dual areas are negative. Vertices: the
+/// icosphere's, then one per triangle (row V + t); 60·4^s triangles (3t,
+/// 3t + 1, 3t + 2 from triangle t), outward oriented; Euler 2.
+/// @throws InputError unless 0 ≤ subdivisions ≤ 11.
+Mesh irregular_icosphere(int subdivisions);
+
 /// The torus ((R + r cos φ) cos θ, (R + r cos φ) sin θ, r sin φ) in R^3,
 /// sampled at θ_i = 2πi/n_major, φ_j = 2πj/n_minor; vertex (i, j) is row
 /// i·n_minor + j; each cell (i, j) gives [(i,j), (i+1,j), (i+1,j+1)] and
