@@ -116,7 +116,9 @@ solvers::MaxwellSystem cavity_system(const Options& o, const Mesh& mesh, const G
   // automatic: the diagonal stars unless one of them is negative where the
   // cavity uses it (⋆1 on an unknown edge is its mass, ⋆2 on an interior
   // face its curl-curl weight), then the Whitney/Nédélec mass matrices.
-  const NegativeStar negative = negative_cavity_star(geometry);
+  // (--star galerkin needs no diagonal star at all: none is computed.)
+  const NegativeStar negative =
+      o.base.star == InnerProduct::galerkin ? NegativeStar{} : negative_cavity_star(geometry);
   const bool galerkin = o.base.star == InnerProduct::galerkin ||
                         (o.base.star == InnerProduct::automatic && negative.count > 0);
   options.star = galerkin ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;

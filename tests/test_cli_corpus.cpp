@@ -142,21 +142,17 @@ TEST(CliCorpus, ClosedRealSurfacesTetrahedralisedRunTheVolumeDemos) {
     any = true;
     SCOPED_TRACE(f.path);
     const std::string volume = temp_path("corpus_" + std::filesystem::path(f.path).stem().string() + ".mesh");
-    const json made = run_json({"tetrahedralize", f.path, "-o", volume, "--json"});
+    ASSERT_TRUE(run_json({"tetrahedralize", f.path, "-o", volume, "--json"}).is_object());
     // The volume's boundary has the surface's topology (checked exactly by
     // tetrahedralize; here against the surface's own count).
     const json surface_info = run_json({"info", f.path, "--json", "--topology-only"});
     const json volume_info = run_json({"info", volume, "--json", "--topology-only"});
     EXPECT_EQ(at(volume_info, "/complex/euler_characteristic"), 1) << volume_info.dump();  // a ball
     EXPECT_EQ(at(surface_info, "/complex/euler_characteristic"), 2);
-    for (const char* demo : {"cavity"}) {
-      const json doc = run_json({"maxwell", demo, volume, "--json", "--quiet"});
-      expect_passed(doc, volume);
-    }
+    expect_passed(run_json({"maxwell", "cavity", volume, "--json", "--quiet"}), volume);
     check_hodge(volume);
     check_spectrum(volume);
     std::filesystem::remove(volume);
-    (void)made;
   }
   if (!any) GTEST_SKIP() << "no closed real surface here (" << DEC_REAL_MESHES << "): not applicable";
 }

@@ -518,64 +518,53 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
   // close (a model's ears with its head, making a handle), and every DEC
   // count on the volume is then wrong. The Betti numbers of the boundary
   // are compared with the surface's, exactly (HomotopyOperator); on a
-  // mismatch the size is halved and the surface meshed again, announced.
+  // mismatch the surface is meshed again (below), announced.
   const std::vector<int> expected = HomotopyOperator(surface.complex()).betti_numbers();
   auto boundary_betti = [](const Mesh& mesh) {
     const std::optional<SimplicialComplex> boundary = mesh.complex().boundary_complex();
     return boundary ? HomotopyOperator(*boundary).betti_numbers() : std::vector<int>{};
   };
-  // The size is probed without the optimisers (the refinement alone, a
-  // fraction of the time), then meshed in full; the optimisers move
-  // boundary vertices too and can pinch the boundary, so the full mesh is
-  // checked again, and halved again on a mismatch.
+  // The full mesh is checked; on a mismatch the refinement alone (no
+  // optimiser, a fraction of the time) tells who fused the parts: when it
+  // has the surface's topology, an optimiser moving boundary vertices did
+  // (perturb and lloyd do on scans), and only exude is kept; otherwise the
+  // size was too coarse, and it is halved. A right mesh costs one run.
   MeshingOptions o = options;
   std::vector<std::string> notes;
-  auto mismatch = [&](const std::vector<int>& found, double size, const char* when, int attempt) {
+  for (int attempt = 0;; ++attempt) {
+    MeshingStatistics stats;
+    Mesh mesh = mesh_with_fallback(surface, o, &stats);
+    const std::vector<int> found = boundary_betti(mesh);
+    if (found == expected) {
+      for (auto note = notes.rbegin(); note != notes.rend(); ++note) {
+        mesh.warnings.insert(mesh.warnings.begin(), *note);
+        stats.warnings.insert(stats.warnings.begin(), *note);
+      }
+      if (statistics) *statistics = std::move(stats);
+      return mesh;
+    }
+    const double size = stats.options.size;
+    const bool moving = o.odt.enabled || o.lloyd.enabled || o.perturb.enabled;
     std::ostringstream note;
-    note << "at size " << number(size) << " the mesh's boundary" << when << " has Betti numbers " << betti_text(found)
-         << " where the surface has " << betti_text(expected) << " (parts closer than the size were fused)";
+    note << "at size " << number(size) << " the mesh's boundary has Betti numbers " << betti_text(found)
+         << " where the surface has " << betti_text(expected);
+    if (options.match_topology && moving) {
+      MeshingOptions probe = o;
+      for (OptimiserOptions* opt : {&probe.odt, &probe.lloyd, &probe.perturb, &probe.exude}) opt->enabled = false;
+      if (boundary_betti(mesh_with_fallback(surface, probe, nullptr)) == expected) {
+        notes.push_back(note.str() + ", which the refinement alone had right: meshed again with exude only (odt, " +
+                        "lloyd and perturb move boundary vertices)");
+        o.odt.enabled = o.lloyd.enabled = o.perturb.enabled = false;
+        o.size = size;
+        --attempt;  // not a change of size
+        continue;
+      }
+    }
+    note << " (parts closer than the size were fused)";
     if (!options.match_topology || attempt >= options.max_topology_retries)
       throw InputError(where + "tetrahedralize: " + note.str() + ": try a smaller --size");
     notes.push_back(note.str() + ": meshed again at size " + number(size / 2));
     o.size = size / 2;
-  };
-  for (int attempt = 0;; ++attempt) {
-    MeshingOptions probe = o;
-    for (OptimiserOptions* opt : {&probe.odt, &probe.lloyd, &probe.perturb, &probe.exude}) opt->enabled = false;
-    MeshingStatistics probe_stats;
-    const std::vector<int> probed = boundary_betti(mesh_with_fallback(surface, probe, &probe_stats));
-    if (probed != expected) {
-      mismatch(probed, probe_stats.options.size, "", attempt);
-      continue;
-    }
-    MeshingStatistics stats;
-    Mesh mesh = mesh_with_fallback(surface, o, &stats);
-    const std::vector<int> found = boundary_betti(mesh);
-    if (found != expected) {
-      // The refinement was right at this size (the probe), so an optimiser
-      // that moves boundary vertices broke it (perturb and lloyd do on
-      // scans): keep only exude, which moves none.
-      if (o.odt.enabled || o.lloyd.enabled || o.perturb.enabled) {
-        if (!options.match_topology) mismatch(found, stats.options.size, " after the optimisers", attempt);
-        std::ostringstream note;
-        note << "at size " << number(stats.options.size) << " the optimisers left the mesh's boundary with Betti "
-             << "numbers " << betti_text(found) << " where the refinement alone had the surface's "
-             << betti_text(expected) << ": meshed again with exude only (odt, lloyd and perturb move boundary vertices)";
-        notes.push_back(note.str());
-        o.odt.enabled = o.lloyd.enabled = o.perturb.enabled = false;
-        o.size = stats.options.size;
-        --attempt;  // not a change of size
-        continue;
-      }
-      mismatch(found, stats.options.size, " after the optimisers", attempt);
-      continue;
-    }
-    for (auto note = notes.rbegin(); note != notes.rend(); ++note) {
-      mesh.warnings.insert(mesh.warnings.begin(), *note);
-      stats.warnings.insert(stats.warnings.begin(), *note);
-    }
-    if (statistics) *statistics = std::move(stats);
-    return mesh;
   }
 }
 
