@@ -81,7 +81,14 @@ Run add_harmonic(CLI::App& app) {
                       "part listed wins where parts meet)");
     if (name == "spectrum") sub->add_option("--modes", o->modes, "Eigenvalues to compute, the b0 zero ones (one per component) "
                                                                    "included (default 16, or b0 + 15)")->check(CLI::Range(1, 400));
-    if (name == "hodge") sub->add_option("--degree", o->degree, "Degree of the decomposed form")->check(CLI::Range(0, 3));
+    if (name == "hodge") {
+      sub->add_option("--degree", o->degree, "Degree of the decomposed form")->check(CLI::Range(0, 3));
+      sub->add_option("--harmonic-method", o->harmonic_method,
+                      "How the harmonic bases are found: projection (exact cocycle representatives made co-closed; "
+                      "degrees 0, 1 and n), spectral (the kernel of a Laplacian by Lanczos), or automatic "
+                      "(projection where it applies)")
+          ->check(CLI::IsMember({"automatic", "projection", "spectral"}));
+    }
   }
   return [cmd, o] {
     for (const auto* sub : cmd->get_subcommands()) {

@@ -45,6 +45,8 @@ struct Options {
   int modes = 0;  // 0: 16, or b0 + 15 on a mesh of more components
   // hodge
   int degree = 1;
+  /// hodge: how the harmonic bases are found (solvers::HarmonicMethod).
+  std::string harmonic_method = "automatic";
 };
 
 // --- shared by the problems -------------------------------------------------

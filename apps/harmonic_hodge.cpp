@@ -76,6 +76,10 @@ int run_hodge(const Options& o) {
                                  : o.star == InnerProduct::automatic ? solvers::StarKind::automatic
                                                                      : solvers::StarKind::diagonal;
 
+  // An explicit projection applies to degrees 0, 1 and n only: the
+  // others then take the spectrum, as automatic does.
+  const solvers::HarmonicMethod requested = solvers::harmonic_method_from_name(o.harmonic_method);
+
   std::vector<Row> rows;
   std::vector<Check> checks;
   nlohmann::json levels_json = nlohmann::json::array();
@@ -112,13 +116,19 @@ int run_hodge(const Options& o) {
     std::optional<solvers::HarmonicForms> decomposed_basis;  // natural, degree o.degree: the decomposition reuses it
     std::ostringstream natural, dirichlet, unreliable;
     bool all_reliable = true, solved = true;
+    int spectral = 0, projected = 0;  // bases by method
     double worst_residual = 0;
     for (int k = 0; k <= n; ++k) {
+      const solvers::HarmonicMethod method =
+          requested == solvers::HarmonicMethod::projection && !(k == 0 || k == 1 || k == n)
+              ? solvers::HarmonicMethod::spectral
+              : requested;
       nlohmann::json entry{{"degree", k}, {"betti", betti[k]}, {"relative_betti", relative[k]}};
       for (const auto bc : {solvers::BoundaryCondition::natural, solvers::BoundaryCondition::dirichlet}) {
         solvers::HarmonicOptions h;
         h.boundary = bc;
         h.star = star;
+        h.method = method;
         const bool is_natural = bc == solvers::BoundaryCondition::natural;
         try {
           solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
@@ -127,12 +137,15 @@ int run_hodge(const Options& o) {
                                   {"expected", is_natural ? betti[k] : relative[k]},
                                   {"betti", f.betti},
                                   {"star", solvers::to_string(f.star)},
-                                  {"gap", f.gap},
+                                  {"method", solvers::to_string(f.method)},
+                                  {"gap", f.method == solvers::HarmonicMethod::spectral ? nlohmann::json(f.gap)
+                                                                                        : nlohmann::json(nullptr)},
                                   {"reliable", f.reliable},
                                   {"closed_residual", f.closed_residual},
                                   {"coclosed_residual", f.coclosed_residual},
                                   {"hodge_laplacian", f.hodge_laplacian},
                                   {"seconds", f.seconds}};
+          ++(f.method == solvers::HarmonicMethod::spectral ? spectral : projected);
           if (!f.reliable) {
             entry[to_string(bc)]["diagnostic"] = f.diagnostic;
             unreliable << (all_reliable ? "" : "; ") << k << "-forms (" << to_string(bc) << "): " << f.diagnostic;
@@ -157,8 +170,11 @@ int run_hodge(const Options& o) {
               << ") from the exact Betti numbers; largest closed/co-closed residual " << worst_residual;
     checks.push_back({prefix + "harmonic forms of every degree are closed and co-closed (<= 1e-8)",
                       solved && worst_residual <= 1e-8, residuals.str()});
-    checks.push_back({prefix + "every harmonic basis is separated from the rest of its spectrum (reliable)",
-                      solved && all_reliable, all_reliable ? "gap <= kernel tolerance in every degree" : unreliable.str()});
+    std::ostringstream methods;
+    methods << spectral << " bases spectral (gap to the rest of the spectrum <= 1e-8), " << projected
+            << " projected cocycle representatives (residual <= 1e-8)";
+    checks.push_back({prefix + "every harmonic basis is reliable", solved && all_reliable,
+                      all_reliable ? methods.str() : unreliable.str()});
     // Lefschetz: dim H^k(M, ∂M) = b_{n−k} on a compact orientable manifold;
     // not a property of non-manifolds or non-orientable ones (a Möbius band
     // has 0, 0, 0 against 1, 1, 0), where it is reported and not checked.
@@ -198,6 +214,9 @@ int run_hodge(const Options& o) {
       try {
         solvers::HodgeOptions options;
         options.star = star;
+        options.method = requested == solvers::HarmonicMethod::projection && !(o.degree == 1 || o.degree == n)
+                             ? solvers::HarmonicMethod::spectral
+                             : requested;
         if (name != "automatic") options.solver.method = solvers::method_from_name(name);
         // The basis of the table above, not computed twice (its Lanczos run is
         // most of a large surface's decomposition).

@@ -249,7 +249,8 @@ std::vector<int> harmonic_counts(const Scene& scene, const HarmonicOptions& opti
     const double above = h.eigenvalues.size() > h.count() ? h.eigenvalues[h.count()] / h.scale : 0;
     std::printf("[ harmonic ] %-44s b=%d unknowns=%d %s gap=%.1e λ_b/scale=%.1e closed=%.1e coclosed=%.1e "
                 "laplacian=%d %.3f s\n",
-                name.c_str(), h.count(), h.unknowns, h.dense ? "dense  " : "lanczos", h.gap, above,
+                name.c_str(), h.count(), h.unknowns,
+                h.method == HarmonicMethod::projection ? "project" : h.dense ? "dense  " : "lanczos", h.gap, above,
                 h.closed_residual, h.coclosed_residual, h.hodge_laplacian, h.seconds);
     counts.push_back(h.count());
   }
@@ -259,10 +260,12 @@ std::vector<int> harmonic_counts(const Scene& scene, const HarmonicOptions& opti
 std::vector<int> betti(const Scene& scene) { return HomotopyOperator(scene.complex).betti_numbers(); }
 std::vector<int> reversed(std::vector<int> b) { return {b.rbegin(), b.rend()}; }
 
-HarmonicOptions with(StarKind star, BoundaryCondition boundary) {
+HarmonicOptions with(StarKind star, BoundaryCondition boundary,
+                     HarmonicMethod method = HarmonicMethod::automatic) {
   HarmonicOptions options;
   options.star = star;
   options.boundary = boundary;
+  options.method = method;
   return options;
 }
 
@@ -417,6 +420,10 @@ TEST(HodgeNames, RoundTripAndUnknownNamesListTheNames) {
   EXPECT_STREQ(to_string(StarKind::automatic), "automatic");
   dec::test::expect_input_error([] { boundary_condition_from_name("neumann"); }, {"neumann", "natural", "dirichlet"});
   dec::test::expect_input_error([] { star_kind_from_name("lumped"); }, {"lumped", "diagonal", "galerkin", "automatic"});
+  for (HarmonicMethod m : {HarmonicMethod::spectral, HarmonicMethod::projection, HarmonicMethod::automatic})
+    EXPECT_EQ(harmonic_method_from_name(to_string(m)), m);
+  dec::test::expect_input_error([] { harmonic_method_from_name("lanczos"); },
+                                {"lanczos", "spectral", "projection", "automatic"});
 }
 
 // --- exact Betti numbers, absolute and relative --------------------------
@@ -539,7 +546,10 @@ TEST(HarmonicForms, TwistedTorusDiagonalCountsAreBettiNumbers) {
   EXPECT_EQ(harmonic_counts(scene, with(StarKind::diagonal, BoundaryCondition::dirichlet), "twisted_torus(12,6)"),
             (std::vector<int>{1, 2, 1}));
   for (int k = 0; k <= 2; ++k) {
-    EXPECT_TRUE(harmonic_forms(scene.geometry, k, diagonal).hodge_laplacian) << k;
+    EXPECT_TRUE(harmonic_forms(scene.geometry, k,
+                               with(StarKind::diagonal, BoundaryCondition::natural, HarmonicMethod::spectral))
+                    .hodge_laplacian)
+        << k;
     EXPECT_EQ(harmonic_forms(scene.geometry, k).star, StarKind::diagonal) << "automatic, k = " << k;
   }
   EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "twisted_torus(12,6)"),
@@ -550,7 +560,7 @@ TEST(HarmonicForms, LanczosAndDenseSpanTheSameSpace) {
   // The W-orthogonal projectors H Hᵀ W onto the two bases agree.
   const Scene& scene = twisted();
   for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
-    HarmonicOptions lanczos = with(star, BoundaryCondition::natural), dense = lanczos;
+    HarmonicOptions lanczos = with(star, BoundaryCondition::natural, HarmonicMethod::spectral), dense = lanczos;
     lanczos.dense_max_unknowns = 0;
     dense.dense_max_unknowns = 100000;
     const HarmonicForms a = harmonic_forms(scene.geometry, 1, lanczos), b = harmonic_forms(scene.geometry, 1, dense);
@@ -564,6 +574,110 @@ TEST(HarmonicForms, LanczosAndDenseSpanTheSameSpace) {
     // The eigenvalues above the kernel agree too.
     EXPECT_NEAR(a.eigenvalues[2], b.eigenvalues[2], 1e-8 * b.eigenvalues[2]) << to_string(star);
   }
+}
+
+// Two tori sharing one vertex: a non-manifold surface, b = (1, 4, 2).
+Mesh wedge_of_tori() {
+  const Mesh a = twisted_torus(12, 6);
+  Mesh b = twisted_torus(10, 5);
+  b.vertices.col(0).array() += 2 * (a.vertices.col(0).maxCoeff() - b.vertices.col(0).minCoeff());
+  const Index V = a.vertices.rows();
+  Mesh two;
+  two.vertices.resize(V + b.vertices.rows() - 1, 3);
+  two.vertices.topRows(V) = a.vertices;
+  two.vertices.bottomRows(b.vertices.rows() - 1) = b.vertices.bottomRows(b.vertices.rows() - 1);
+  two.simplices.resize(a.simplices.rows() + b.simplices.rows(), 3);
+  two.simplices.topRows(a.simplices.rows()) = a.simplices;
+  for (Index t = 0; t < b.simplices.rows(); ++t)
+    for (int j = 0; j < 3; ++j) {  // b's vertex 0 becomes a's vertex 0, the others shift past a's
+      const int v = b.simplices(t, j);
+      two.simplices(a.simplices.rows() + t, j) = v == 0 ? 0 : static_cast<int>(V) + v - 1;
+    }
+  return two;
+}
+
+// A unit square of 8 × 8 Kuhn cells with two square holes and, apart, a
+// twisted torus: b = (2, 4, 1), relative (1, 4, 2) (the torus keeps its
+// constants and volume form; the plate's relative 1-forms are dual to its
+// two holes and the torus's two loops).
+Mesh plate_with_holes_and_torus() {
+  const Mesh grid = kuhn_grid(2, 8);
+  Mesh plate;
+  plate.vertices = Eigen::MatrixXd::Zero(grid.vertices.rows(), 3);
+  plate.vertices.leftCols(2) = grid.vertices;
+  std::vector<Eigen::RowVector3i> kept;
+  for (Index t = 0; t < grid.simplices.rows(); ++t) {
+    Eigen::RowVector2d centre = Eigen::RowVector2d::Zero();
+    for (int j = 0; j < 3; ++j) centre += grid.vertices.row(grid.simplices(t, j)) / 3;
+    const Eigen::RowVector2d cell = (centre / grid.vertices.col(0).maxCoeff() * 8).array().floor();
+    const bool hole = (cell == Eigen::RowVector2d(2, 2)) || (cell == Eigen::RowVector2d(5, 4));
+    if (!hole) kept.push_back(grid.simplices.row(t));
+  }
+  const Mesh torus = twisted_torus(12, 6);
+  const Index V = plate.vertices.rows();
+  Mesh both;
+  both.vertices.resize(V + torus.vertices.rows(), 3);
+  both.vertices.topRows(V) = plate.vertices;
+  both.vertices.bottomRows(torus.vertices.rows()) = torus.vertices.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  both.simplices.resize(static_cast<Index>(kept.size()) + torus.simplices.rows(), 3);
+  for (std::size_t t = 0; t < kept.size(); ++t) both.simplices.row(static_cast<Index>(t)) = kept[t];
+  both.simplices.bottomRows(torus.simplices.rows()) = torus.simplices.array() + static_cast<int>(V);
+  return both;
+}
+
+TEST(HarmonicForms, ProjectionAndSpectralSpanTheSameSpace) {
+  // The W-orthogonal projectors H Hᵀ W onto the projected representatives'
+  // basis and the spectral one agree, for both boundary conditions; the
+  // projected bases are themselves harmonic, orthonormal and reliable
+  // (expect_harmonic_basis).
+  const Scene wedge(wedge_of_tori());
+  ASSERT_EQ(betti(wedge), (std::vector<int>{1, 4, 2}));
+  ASSERT_GT(wedge.complex.orientation().non_manifold_vertices, 0);
+  const Scene plate(plate_with_holes_and_torus());
+  ASSERT_EQ(betti(plate), (std::vector<int>{2, 4, 1}));
+  ASSERT_EQ(relative_betti_numbers(plate.complex), (std::vector<int>{1, 4, 2}));
+  const Scene solid(io::read_mesh(path("solid-torus.mesh")));
+  const Scene hollow(io::read_mesh(path("hollow-ball.mesh")));
+  ASSERT_EQ(relative_betti_numbers(hollow.complex), (std::vector<int>{0, 1, 0, 1}));
+  struct Case {
+    const Scene* scene;
+    std::string label;
+    StarKind star;
+  };
+  for (const Case& c : {Case{&twisted(), "twisted torus", StarKind::diagonal},
+                        Case{&twisted(), "twisted torus", StarKind::galerkin},
+                        Case{&wedge, "wedge of two tori", StarKind::galerkin},
+                        Case{&plate, "plate with holes + torus", StarKind::galerkin},
+                        Case{&solid, "solid-torus.mesh", StarKind::galerkin},
+                        Case{&hollow, "hollow-ball.mesh", StarKind::galerkin}}) {
+    const int n = c.scene->dimension();
+    for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+      for (int k : {0, 1, n}) {
+        const std::string label =
+            c.label + " " + to_string(c.star) + " " + to_string(boundary) + " k=" + std::to_string(k);
+        const HarmonicForms p = harmonic_forms(c.scene->geometry, k, with(c.star, boundary, HarmonicMethod::projection));
+        const HarmonicForms s = harmonic_forms(c.scene->geometry, k, with(c.star, boundary, HarmonicMethod::spectral));
+        EXPECT_EQ(p.method, HarmonicMethod::projection) << label;
+        EXPECT_EQ(s.method, HarmonicMethod::spectral) << label;
+        ASSERT_EQ(p.count(), s.count()) << label;
+        ASSERT_EQ(p.count(), betti_numbers(c.scene->complex, boundary)[static_cast<std::size_t>(k)]) << label;
+        expect_harmonic_basis(*c.scene, p, label + " projection");
+        if (p.count() == 0) continue;
+        const SparseMatrix W = inner_product(c.scene->geometry, k, p.star);
+        const Eigen::MatrixXd Pp = p.forms * (p.forms.transpose() * W), Ps = s.forms * (s.forms.transpose() * W);
+        EXPECT_LT((Pp - Ps).cwiseAbs().maxCoeff(), 1e-8) << label;
+        std::printf("[ project  ] %-52s b=%d projection %.4f s, spectral %.4f s\n", label.c_str(), p.betti,
+                    p.seconds, s.seconds);
+      }
+  }
+  // Where it does not apply (0 < k < n other than 1) an explicit projection
+  // is refused; automatic takes the spectrum there.
+  dec::test::expect_input_error(
+      [&] { harmonic_forms(solid.geometry, 2, with(StarKind::galerkin, BoundaryCondition::natural, HarmonicMethod::projection)); },
+      {"HarmonicMethod::projection", "k = 2"});
+  EXPECT_EQ(harmonic_forms(solid.geometry, 2).method, HarmonicMethod::spectral);
+  EXPECT_EQ(harmonic_forms(solid.geometry, 1, with(StarKind::galerkin, BoundaryCondition::dirichlet)).method,
+            HarmonicMethod::projection);
 }
 
 TEST(HarmonicForms, IcosphereCountsAreBettiNumbers) {
@@ -628,7 +742,11 @@ TEST(HarmonicForms, WellCentredSolidTorusDiagonalAbsoluteAndRelative) {
   ASSERT_EQ(scene.complex.orientation().non_manifold_vertices, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
   expect_betti_numbers_and_duals(scene, StarKind::diagonal, "bcc solid torus");
-  for (int k = 0; k <= 3; ++k) EXPECT_TRUE(harmonic_forms(scene.geometry, k).hodge_laplacian) << k;
+  for (int k = 0; k <= 3; ++k)
+    EXPECT_TRUE(harmonic_forms(scene.geometry, k, with(StarKind::automatic, BoundaryCondition::natural,
+                                                       HarmonicMethod::spectral))
+                    .hodge_laplacian)
+        << k;
 }
 
 TEST(HarmonicForms, WellCentredHollowBoxDiagonalAbsoluteAndRelative) {
@@ -696,7 +814,8 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
   // rule (λ ≤ 1e-8·trace(L)/trace(W), a scale the sliver sets) would have
   // counted more: the first eigenvalue above the kernel lies below it.
   for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet}) {
-    const HarmonicForms h = harmonic_forms(scene.geometry, 3, with(StarKind::automatic, boundary));
+    const HarmonicForms h =
+        harmonic_forms(scene.geometry, 3, with(StarKind::automatic, boundary, HarmonicMethod::spectral));
     const std::string label = std::string("sliver k=3 ") + to_string(boundary);
     EXPECT_EQ(h.star, StarKind::diagonal) << label;  // ⋆_3 = 1/|T| > 0
     EXPECT_EQ(h.count(), boundary == BoundaryCondition::natural ? 0 : 1) << label;
@@ -714,6 +833,7 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
   // moved vertex.
   for (Index dense : {Index(200), Index(0)}) {
     HarmonicOptions options;
+    options.method = HarmonicMethod::spectral;
     options.dense_max_unknowns = dense;
     const HarmonicForms h = harmonic_forms(scene.geometry, 0, options);
     const std::string label = std::string("sliver k=0 ") + (dense ? "dense" : "lanczos");
@@ -729,9 +849,22 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
     EXPECT_NE(h.diagnostic.find("unreliable"), std::string::npos) << h.diagnostic;
     std::printf("[ sliver   ] %-22s gap=%.1e: %s\n", label.c_str(), h.gap, h.diagnostic.c_str());
   }
+  // The projected cocycle representatives (the default for natural k = 0
+  // and k = n) need no spectrum: the constants and the (empty) 3-cycles
+  // are exact, so the sliver that defeats the spectral basis leaves these
+  // bases exact, orthonormal and reliable.
+  for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
+    for (int k : {0, 3}) {
+      const HarmonicForms h = harmonic_forms(scene.geometry, k, with(StarKind::automatic, boundary));
+      const std::string label = "sliver k=" + std::to_string(k) + " " + to_string(boundary) + " projection";
+      EXPECT_EQ(h.method, HarmonicMethod::projection) << label;
+      EXPECT_EQ(h.count(), boundary == BoundaryCondition::natural ? (k == 0 ? 1 : 0) : (k == 0 ? 0 : 1)) << label;
+      EXPECT_EQ(h.eigenvalues.size(), 0) << label;
+      expect_harmonic_basis(scene, h, label);
+    }
   // With Lanczos the dirichlet 3-form is not separated either (its shift
   // follows the sliver's scale): named, the sliver itself.
-  HarmonicOptions lanczos = with(StarKind::automatic, BoundaryCondition::dirichlet);
+  HarmonicOptions lanczos = with(StarKind::automatic, BoundaryCondition::dirichlet, HarmonicMethod::spectral);
   lanczos.dense_max_unknowns = 0;
   const HarmonicForms h3 = harmonic_forms(scene.geometry, 3, lanczos);
   EXPECT_EQ(h3.count(), 1);
@@ -740,10 +873,11 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
   EXPECT_EQ(h3.gap_simplex, sliver.tetrahedra[0]) << h3.diagnostic;
 
   // k = 1, 2: M_2 loses positive definiteness in round-off on the sliver;
-  // refused before any solve, naming one of its faces.
+  // the spectral basis needs it (k = 2 as W, k = 1 as E) and is refused
+  // before any solve, naming one of its faces.
   for (int k : {1, 2}) {
     try {
-      harmonic_forms(scene.geometry, k);
+      harmonic_forms(scene.geometry, k, with(StarKind::automatic, BoundaryCondition::natural, HarmonicMethod::spectral));
       ADD_FAILURE() << "k = " << k << ": expected a SolverError";
     } catch (const SolverError& e) {
       const std::string what = e.what();
@@ -756,6 +890,21 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
       EXPECT_TRUE(named) << what;
     }
   }
+  // The projected 1-forms never touch M_2: the one harmonic 1-form of the
+  // solid torus, exact in count and closed exactly.
+  const HarmonicForms h1 = harmonic_forms(scene.geometry, 1);
+  EXPECT_EQ(h1.method, HarmonicMethod::projection);
+  ASSERT_EQ(h1.count(), 1);
+  EXPECT_TRUE(h1.reliable) << h1.diagnostic;
+  EXPECT_LT(h1.closed_residual, 1e-12);
+  EXPECT_LT(h1.coclosed_residual, 1e-10);
+  // ‖h‖_W = 1 to the round-off of the product itself, whose terms |h|ᵀ|W||h|
+  // the sliver's entries of M_1 make large next to hᵀWh.
+  const SparseMatrix W1 = inner_product(scene.geometry, 1, h1.star);
+  const Eigen::VectorXd h = h1.forms.col(0);
+  const double norm = h.dot(W1 * h), terms = h.cwiseAbs().dot(W1.cwiseAbs() * h.cwiseAbs());
+  std::printf("[ sliver   ] k=1 projection: |hᵀWh − 1| = %.1e, terms |h|ᵀ|W||h| = %.1e\n", std::abs(norm - 1), terms);
+  EXPECT_LT(std::abs(norm - 1), 1e-12 * terms);
 }
 
 TEST(HarmonicForms, ManyComponentKernelAsksForBettiPlusOnePairs) {
@@ -771,6 +920,7 @@ TEST(HarmonicForms, ManyComponentKernelAsksForBettiPlusOnePairs) {
   }
   const Scene scene(six);
   HarmonicOptions options;
+  options.method = HarmonicMethod::spectral;
   options.dense_max_unknowns = 0;
   for (int k : {0, 2}) {
     const HarmonicForms h = harmonic_forms(scene.geometry, k, options);

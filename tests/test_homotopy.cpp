@@ -242,6 +242,69 @@ TEST(Homotopy, NonExactCocycleGivesItsClassNotAPrimitive) {
   EXPECT_LT(e.residual, 1e-12);
 }
 
+// The cocycle and cycle bases: z closed, c a cycle, and the Kronecker
+// pairing Cᵀ Z (b × b) invertible, which holds exactly when both sets are
+// bases of (co)homology (⟨c, z⟩ only depends on the classes, and the
+// pairing H_k × H^k → ℝ is perfect over a field).
+void expect_homology_bases(const SimplicialComplex& K, const HomotopyOperator& H, const std::string& label) {
+  const int n = K.dimension();
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::MatrixXd Z = H.cocycle_basis(k), C = H.cycle_basis(k);
+    const Index b = H.betti_numbers()[static_cast<std::size_t>(k)];
+    ASSERT_EQ(Z.cols(), b) << label << " k=" << k;
+    ASSERT_EQ(C.cols(), b) << label << " k=" << k;
+    ASSERT_EQ(Z.rows(), K.num_simplices(k));
+    if (b == 0) continue;
+    const double size = std::max({1.0, Z.cwiseAbs().maxCoeff(), C.cwiseAbs().maxCoeff()});
+    if (k < n) EXPECT_LE((SparseMatrix(K.coboundary(k)) * Z).cwiseAbs().maxCoeff(), 1e-12 * size) << label << " k=" << k;
+    if (k > 0) EXPECT_LE((K.boundary(k) * C).cwiseAbs().maxCoeff(), 1e-12 * size) << label << " k=" << k;
+    const Eigen::MatrixXd pairing = C.transpose() * Z;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(pairing);
+    lu.setThreshold(1e-9);
+    EXPECT_EQ(lu.rank(), b) << label << " k=" << k << ": pairing\n" << pairing;
+  }
+}
+
+TEST(Homotopy, CocycleAndCycleBasesPairPerfectly) {
+  const SimplicialComplex torus = *solid_torus(4, 1).complex().boundary_complex();
+  for (const auto& [K, label] : std::vector<std::pair<SimplicialComplex, std::string>>{
+           {solid_torus(3, 1).complex(), "solid torus"},
+           {hollow_cube(3, 1, CubeSplit::kuhn).complex(), "hollow cube"},
+           {torus, "torus surface"},
+           {box(2).complex(), "box"}}) {
+    const HomotopyOperator H(K);
+    expect_homology_bases(K, H, label);
+    // A perfect-enough matching: the representatives are integers.
+    for (int k = 0; k <= K.dimension(); ++k) {
+      const Eigen::MatrixXd Z = H.cocycle_basis(k);
+      if (Z.size() > 0) EXPECT_EQ((Z - Z.array().round().matrix()).cwiseAbs().maxCoeff(), 0.0) << label << " k=" << k;
+    }
+  }
+  // Shuffled queues leave excess critical cells and a nonzero Morse
+  // differential: the bases then come from the Morse complex's SVD.
+  int nonzero_morse = 0;
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    MatchingOptions o;
+    o.shuffle_seed = seed;
+    o.retries = 0;
+    const SimplicialComplex K = hollow_cube(3, 1).complex();
+    const HomotopyOperator H(K, o);
+    for (int k = 0; k < 3; ++k) nonzero_morse += H.morse_coboundary(k).size() > 0 && !H.morse_coboundary(k).isZero();
+    expect_homology_bases(K, H, "hollow cube, seed " + std::to_string(seed));
+  }
+  std::mt19937 rng(7);
+  const SimplicialComplex K = box(3).complex();
+  MatchingOptions o;
+  o.growth_order.resize(K.num_top_simplices());
+  std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
+  std::shuffle(o.growth_order.begin(), o.growth_order.end(), rng);
+  const HomotopyOperator bad(K, o);
+  ASSERT_FALSE(bad.perfect());
+  for (int k = 0; k < 3; ++k) nonzero_morse += bad.morse_coboundary(k).size() > 0 && !bad.morse_coboundary(k).isZero();
+  expect_homology_bases(K, bad, "box, shuffled growth order");
+  EXPECT_GT(nonzero_morse, 0) << "no case exercised the Morse complex's SVD path";
+}
+
 TEST(Homotopy, GeneratorOrderIsAOneRingAugmentation) {
   // The box's own order (cube by cube) grows it by one-ring cone augmentations.
   for (CubeSplit split : {CubeSplit::example42, CubeSplit::kuhn}) {

@@ -38,6 +38,26 @@ struct Cofaces {
   }
 };
 
+// d_k and ∂_k on integer vectors: (d_k x)(τ) = Σ_{ρ ∈ ∂τ} [τ:ρ] x(ρ) from
+// ∂_{k+1}, and (∂_k y)(ρ) = Σ_{τ ≻ ρ} [τ:ρ] y(τ) from ∂_k.
+LongVector integer_coboundary(const SimplicialComplex& K, int k, const LongVector& x) {
+  const SparseMatrix& B = K.boundary(k + 1);
+  LongVector y = LongVector::Zero(B.cols());
+  for (Index c = 0; c < B.cols(); ++c)
+    for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i)
+      y[c] += static_cast<long long>(B.valuePtr()[i]) * x[B.innerIndexPtr()[i]];
+  return y;
+}
+
+LongVector integer_boundary(const SimplicialComplex& K, int k, const LongVector& y) {
+  const SparseMatrix& B = K.boundary(k);
+  LongVector x = LongVector::Zero(B.rows());
+  for (Index c = 0; c < B.cols(); ++c)
+    for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i)
+      x[B.innerIndexPtr()[i]] += static_cast<long long>(B.valuePtr()[i]) * y[c];
+  return x;
+}
+
 // Rank over Q of a small integer matrix: fraction-free (Bareiss)
 // elimination in 128-bit integers, exact.
 int exact_rank(LongMatrix m) {
@@ -467,15 +487,7 @@ bool HomotopyOperator::acyclic() const {
 
 void HomotopyOperator::build_morse_complex() {
   const SimplicialComplex& K = *complex_;
-  // d on integer cochains: (dx)(τ) = Σ_{ρ ∈ ∂τ} [τ:ρ] x(ρ).
-  auto d = [&](int k, const LongVector& x) {
-    const SparseMatrix& B = K.boundary(k + 1);
-    LongVector y = LongVector::Zero(B.cols());
-    for (Index c = 0; c < B.cols(); ++c)
-      for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i)
-        y[c] += static_cast<long long>(B.valuePtr()[i]) * x[B.innerIndexPtr()[i]];
-    return y;
-  };
+  auto d = [&](int k, const LongVector& x) { return integer_coboundary(K, k, x); };
   morse_.assign(n_ + 1, LongMatrix());
   for (int k = 0; k < n_; ++k) {
     LongMatrix D(static_cast<Index>(critical_[k + 1].size()), static_cast<Index>(critical_[k].size()));
@@ -503,6 +515,115 @@ Eigen::VectorXd HomotopyOperator::projection(int k, const Eigen::VectorXd& a) co
   if (k < n_) p -= cocone(k, K.coboundary(k) * a);
   if (k > 0) p -= K.coboundary(k - 1) * cocone(k - 1, a);
   return p;
+}
+
+namespace {
+
+// An orthonormal basis of ker M (Identity when M has no rows) and of
+// range M. The Morse matrices are small integer matrices, so their SVDs
+// cost nothing and ranks well away from 1e-9 (entries are integers; a
+// rank decision at 1e-9 errs only on matrices with a singular value below
+// it, which integer matrices of the sizes met here do not have). SVDs of
+// empty matrices are avoided: Eigen does not handle them.
+Eigen::MatrixXd null_space(const Eigen::MatrixXd& M) {
+  if (M.rows() == 0) return Eigen::MatrixXd::Identity(M.cols(), M.cols());
+  if (M.cols() == 0) return Eigen::MatrixXd(0, 0);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+  const Index rank = (svd.singularValues().array() > 1e-9).count();
+  return svd.matrixV().rightCols(M.cols() - rank);
+}
+
+Eigen::MatrixXd range_of(const Eigen::MatrixXd& M) {
+  if (M.cols() == 0 || M.rows() == 0) return Eigen::MatrixXd::Zero(M.rows(), 0);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
+  const Index rank = (svd.singularValues().array() > 1e-9).count();
+  return svd.matrixU().leftCols(rank);
+}
+
+// A basis of ker `cocycle` modulo range `coboundary` on c critical cells
+// (the matrices may be empty: no cells on that side).
+Eigen::MatrixXd morse_classes(const Eigen::MatrixXd& cocycle, const Eigen::MatrixXd& coboundary, Index c) {
+  Eigen::MatrixXd Z = cocycle.rows() > 0 ? null_space(cocycle) : Eigen::MatrixXd::Identity(c, c);
+  const Eigen::MatrixXd U = coboundary.cols() > 0 ? range_of(coboundary) : Eigen::MatrixXd::Zero(c, 0);
+  if (U.cols() > 0) Z -= U * (U.transpose() * Z);
+  return range_of(Z);
+}
+
+}  // namespace
+
+Eigen::MatrixXd HomotopyOperator::cocycle_basis(int k) const {
+  const SimplicialComplex& K = *complex_;
+  if (k < 0 || k > n_) throw InputError("cocycle_basis: degree " + std::to_string(k) + " outside 0.." + std::to_string(n_));
+  const auto& cells = critical_[static_cast<std::size_t>(k)];
+  const Index c = static_cast<Index>(cells.size()), size = K.num_simplices(k);
+  const bool zero_above = k == n_ || morse_[k].size() == 0 || morse_[k].isZero();
+  const bool zero_below = k == 0 || morse_[k - 1].size() == 0 || morse_[k - 1].isZero();
+  Eigen::MatrixXd Z(size, 0);
+  if (zero_above && zero_below) {  // every critical k-cell is a class: integers throughout
+    Z.resize(size, c);
+    for (Index j = 0; j < c; ++j) {
+      LongVector e = LongVector::Zero(size);
+      e[cells[static_cast<std::size_t>(j)]] = 1;
+      LongVector z = e;
+      if (k < n_) z -= sweep_cocone<long long>(k, integer_coboundary(K, k, e));
+      if (k > 0) z -= integer_coboundary(K, k - 1, sweep_cocone<long long>(k - 1, e));
+      Z.col(j) = z.cast<double>();
+    }
+  } else {
+    const Eigen::MatrixXd above = k < n_ ? Eigen::MatrixXd(morse_[k].cast<double>()) : Eigen::MatrixXd(0, c);
+    const Eigen::MatrixXd below = k > 0 ? Eigen::MatrixXd(morse_[k - 1].cast<double>()) : Eigen::MatrixXd(c, 0);
+    const Eigen::MatrixXd mu = morse_classes(above, below, c);
+    Z.resize(size, mu.cols());
+    for (Index j = 0; j < mu.cols(); ++j) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(size);
+      for (Index i = 0; i < c; ++i) e[cells[static_cast<std::size_t>(i)]] = mu(i, j);
+      Z.col(j) = projection(k, e);
+    }
+  }
+  if (Z.cols() != betti_[static_cast<std::size_t>(k)])
+    throw std::logic_error("cocycle_basis: " + std::to_string(Z.cols()) + " classes for b_" + std::to_string(k) +
+                           " = " + std::to_string(betti_[static_cast<std::size_t>(k)]));
+  return Z;
+}
+
+Eigen::MatrixXd HomotopyOperator::cycle_basis(int k) const {
+  const SimplicialComplex& K = *complex_;
+  if (k < 0 || k > n_) throw InputError("cycle_basis: degree " + std::to_string(k) + " outside 0.." + std::to_string(n_));
+  const auto& cells = critical_[static_cast<std::size_t>(k)];
+  const Index c = static_cast<Index>(cells.size()), size = K.num_simplices(k);
+  // Homology of the Morse complex: the boundary ∂_M = d_Mᵀ.
+  const bool zero_above = k == n_ || morse_[k].size() == 0 || morse_[k].isZero();
+  const bool zero_below = k == 0 || morse_[k - 1].size() == 0 || morse_[k - 1].isZero();
+  Eigen::MatrixXd C(size, 0);
+  if (zero_above && zero_below) {
+    C.resize(size, c);
+    for (Index j = 0; j < c; ++j) {
+      LongVector e = LongVector::Zero(size);
+      e[cells[static_cast<std::size_t>(j)]] = 1;
+      // πᵀ e = e − p(∂e) − ∂(p e), p = cone.
+      LongVector x = e;
+      if (k > 0) x -= sweep_cone<long long>(k - 1, integer_boundary(K, k, e));
+      if (k < n_) x -= integer_boundary(K, k + 1, sweep_cone<long long>(k, e));
+      C.col(j) = x.cast<double>();
+    }
+  } else {
+    const Eigen::MatrixXd cycles = k > 0 ? Eigen::MatrixXd(morse_[k - 1].cast<double>().transpose()) : Eigen::MatrixXd(0, c);
+    const Eigen::MatrixXd bounds = k < n_ ? Eigen::MatrixXd(morse_[k].cast<double>().transpose()) : Eigen::MatrixXd(c, 0);
+    const Eigen::MatrixXd mu = morse_classes(cycles, bounds, c);
+    C.resize(size, mu.cols());
+    for (Index j = 0; j < mu.cols(); ++j) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(size);
+      for (Index i = 0; i < c; ++i) e[cells[static_cast<std::size_t>(i)]] = mu(i, j);
+      Eigen::VectorXd x = e;
+      if (k > 0) x -= sweep_cone<double>(k - 1, K.boundary(k) * e);
+      if (k < n_) x -= K.boundary(k + 1) * sweep_cone<double>(k, e);
+      C.col(j) = x;
+    }
+  }
+  if (C.cols() != betti_[static_cast<std::size_t>(k)])
+    throw std::logic_error("cycle_basis: " + std::to_string(C.cols()) + " classes for b_" + std::to_string(k) +
+                           " = " + std::to_string(betti_[static_cast<std::size_t>(k)]));
+  return C;
 }
 
 Primitive HomotopyOperator::primitive(const Cochain& alpha) const {
@@ -541,24 +662,9 @@ Primitive HomotopyOperator::primitive(const Cochain& alpha) const {
     if (!out.exact) {
       // Class coefficients: b in an orthonormal basis of the Morse cocycles
       // (ker d_M^{k+1}) orthogonal to the coboundaries (im d_M^k).
-      // (SVDs of empty matrices are avoided: Eigen does not handle them.)
-      auto null_space = [](const Eigen::MatrixXd& M) -> Eigen::MatrixXd {
-        if (M.rows() == 0) return Eigen::MatrixXd::Identity(M.cols(), M.cols());
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
-        const Index rank = (svd.singularValues().array() > 1e-9).count();
-        return svd.matrixV().rightCols(M.cols() - rank);
-      };
-      auto range = [](const Eigen::MatrixXd& M) -> Eigen::MatrixXd {
-        if (M.cols() == 0 || M.rows() == 0) return Eigen::MatrixXd::Zero(M.rows(), 0);
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
-        const Index rank = (svd.singularValues().array() > 1e-9).count();
-        return svd.matrixU().leftCols(rank);
-      };
-      Eigen::MatrixXd Z = k + 1 < n_ ? null_space(morse_[k + 1].cast<double>())
-                                     : Eigen::MatrixXd::Identity(b.size(), b.size());
-      const Eigen::MatrixXd U = range(D);
-      if (U.cols() > 0) Z -= U * (U.transpose() * Z);
-      const Eigen::MatrixXd basis = range(Z);
+      const Eigen::MatrixXd basis =
+          morse_classes(k + 1 < n_ ? Eigen::MatrixXd(morse_[k + 1].cast<double>()) : Eigen::MatrixXd(0, b.size()), D,
+                        b.size());
       out.class_coefficients = basis.transpose() * b;
     }
   }

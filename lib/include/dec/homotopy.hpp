@@ -123,6 +123,20 @@ class HomotopyOperator {
   /// π = I − dH − Hd on a k-cochain (zero for every k when perfect()).
   Eigen::VectorXd projection(int k, const Eigen::VectorXd& alpha) const;
 
+  /// b_k closed k-cochains whose cohomology classes form a basis of
+  /// H^k(K; ℝ), one a column (#F_k × b_k): z = π(Eμ) for μ a basis of the
+  /// Morse cocycles ker d_M^k modulo im d_M^{k−1} (π commutes with d and
+  /// is the identity on cohomology, so dz = 0 and the classes are
+  /// independent). Where d_M vanishes around degree k (a matching with no
+  /// excess critical simplices there: every mesh of the corpus) μ runs over
+  /// the critical k-simplices and z is computed in integers, exactly.
+  Eigen::MatrixXd cocycle_basis(int k) const;
+  /// The same for homology: b_k k-chains c = πᵀ(Eμ) = (I − p∂ − ∂p)(Eμ)
+  /// with ∂c = 0 whose classes form a basis of H_k(K; ℝ), μ a basis of
+  /// ker (d_M^{k−1})ᵀ modulo im (d_M^k)ᵀ. For k = n these are all the
+  /// n-cycles (an orientable closed component's fundamental class, ...).
+  Eigen::MatrixXd cycle_basis(int k) const;
+
   /// A primitive of a closed (k+1)-cochain α: β = Hα + π(Eμ) with
   /// d_M μ = R(α − dHα), so dβ = α whenever α is exact; otherwise
   /// `exact = false` with the class coefficients of α.

@@ -7,12 +7,14 @@
 #include <dec/homotopy.hpp>
 #include <dec/whitney.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -406,37 +408,56 @@ bool direct_factor_fits(Index rows, long long nnz, int dimension, const SolverOp
 // of the factor leaves it above; the kernel component is then removed
 // (remove_kernel), so x is the minimum-norm solution. Throws SolverError
 // when CHOLMOD refuses (definiteness lost to round-off).
+// The grounded system factored once, for any number of right-hand sides.
+class GroundedSystem {
+ public:
+  GroundedSystem(const SparseMatrix& A, const SignedGraphKernel& kernel) : A_(A), kernel_(kernel) {
+    const Clock::time_point start = Clock::now();
+    keep_ = kept_selection(kernel, A.rows());
+    keep_transpose_ = SparseMatrix(keep_.transpose());
+    SolverOptions direct;
+    direct.method = Method::cholmod;
+    direct.constant_kernel_tolerance = 0;  // grounded: nonsingular by construction; the residual below checks it
+    solver_ = LinearSolver(direct);
+    solver_.factor(SparseMatrix(keep_ * A * keep_transpose_), MatrixKind::spd);
+    factor_seconds_ = seconds_since(start);
+  }
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs, double floor, SolveReport& report) {
+    const Clock::time_point start = Clock::now();
+    Eigen::VectorXd x = keep_transpose_ * solver_.solve(keep_ * rhs);
+    Eigen::VectorXd residual = rhs - A_ * x;
+    for (int step = 0; step < 2 && residual.norm() > floor; ++step) {
+      x += keep_transpose_ * solver_.solve(keep_ * residual);
+      residual = rhs - A_ * x;
+    }
+    remove_kernel(kernel_, x);
+    residual = rhs - A_ * x;
+    report.method = Method::cholmod;
+    report.kind = MatrixKind::spd;
+    report.rows = report.cols = A_.rows();
+    report.rank = A_.rows() - kernel_.dimension();
+    report.nnz_A = A_.nonZeros();
+    report.nnz_factor = solver_.report().nnz_factor;
+    report.factor_seconds = factor_seconds_;
+    report.solve_seconds = seconds_since(start);
+    report.iterations = 0;
+    const double rhs_norm = rhs.norm();
+    report.relative_residual = rhs_norm > 0 ? residual.norm() / rhs_norm : 0;
+    return x;
+  }
+
+ private:
+  const SparseMatrix& A_;
+  const SignedGraphKernel& kernel_;
+  SparseMatrix keep_, keep_transpose_;
+  LinearSolver solver_;
+  double factor_seconds_ = 0;
+};
+
 Eigen::VectorXd solve_grounded(const SparseMatrix& A, const Eigen::VectorXd& rhs, const SignedGraphKernel& kernel,
                                double floor, SolveReport& report) {
-  const Clock::time_point start = Clock::now();
-  const SparseMatrix keep = kept_selection(kernel, A.rows()), keep_transpose = SparseMatrix(keep.transpose());
-  const SparseMatrix grounded = keep * A * keep_transpose;
-  SolverOptions direct;
-  direct.method = Method::cholmod;
-  direct.constant_kernel_tolerance = 0;  // grounded: nonsingular by construction; the residual below checks it
-  LinearSolver solver(direct);
-  solver.factor(grounded, MatrixKind::spd);
-  const double factor_seconds = solver.report().factor_seconds;
-  Eigen::VectorXd x = keep_transpose * solver.solve(keep * rhs);
-  Eigen::VectorXd residual = rhs - A * x;
-  for (int step = 0; step < 2 && residual.norm() > floor; ++step) {
-    x += keep_transpose * solver.solve(keep * residual);
-    residual = rhs - A * x;
-  }
-  remove_kernel(kernel, x);
-  residual = rhs - A * x;
-  report.method = Method::cholmod;
-  report.kind = MatrixKind::spd;
-  report.rows = report.cols = A.rows();
-  report.rank = A.rows() - kernel.dimension();
-  report.nnz_A = A.nonZeros();
-  report.nnz_factor = solver.report().nnz_factor;
-  report.factor_seconds = factor_seconds;
-  report.solve_seconds = seconds_since(start) - factor_seconds;
-  report.iterations = 0;
-  const double rhs_norm = rhs.norm();
-  report.relative_residual = rhs_norm > 0 ? residual.norm() / rhs_norm : 0;
-  return x;
+  return GroundedSystem(A, kernel).solve(rhs, floor, report);
 }
 
 // One of the two singular, consistent normal equations A x = rhs, A = BᵀWB
@@ -791,6 +812,176 @@ void require_inner_product(const Geometry& geometry, int k, StarKind star, const
     require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
 }
 
+bool projection_applies(int k, int n) { return k == 0 || k == 1 || k == n; }
+
+HarmonicMethod resolve_method(int k, int n, const HarmonicOptions& options, const std::string& who) {
+  const bool applies = projection_applies(k, n);
+  if (options.method == HarmonicMethod::automatic) return applies ? HarmonicMethod::projection : HarmonicMethod::spectral;
+  if (options.method == HarmonicMethod::projection && !applies) {
+    std::ostringstream message;
+    message << who << "HarmonicMethod::projection needs k ∈ {0, 1, n = " << n << "}, not k = " << k
+            << ": use spectral or automatic";
+    throw InputError(message.str());
+  }
+  return options.method;
+}
+
+// M ∪ cone(∂M) (relative_betti_numbers): the top simplices of M first, in
+// their order, then facet ∪ {apex} per boundary facet; the vertices of M
+// keep their numbers, the apex is #V. Purely combinatorial.
+SimplicialComplex coned_complex(const SimplicialComplex& complex) {
+  const int n = complex.dimension();
+  const Eigen::VectorXi facets = complex.boundary_simplices(n - 1);
+  const IndexMatrixView top = complex.simplices(n), faces = complex.simplices(n - 1);
+  const Index apex = complex.num_vertices(), T = top.rows();
+  IndexMatrix coned(T + facets.size(), n + 1);
+  coned.topRows(T) = top;
+  for (Index f = 0; f < facets.size(); ++f) {
+    coned.block(T + f, 0, 1, n) = faces.row(facets[f]);
+    coned(T + f, n) = static_cast<int>(apex);
+  }
+  return SimplicialComplex(coned, apex + 1);
+}
+
+// Exact representatives of a basis of the cohomology the boundary
+// condition asks for, on all k-simplices (#F_k × b; rows of boundary
+// simplices zero for dirichlet): cocycles for k < n, cycles for k = n (the
+// caller applies W⁻¹). natural: the homotopy operator's (cocycle_basis,
+// cycle_basis). dirichlet, H^k(M, ∂M), through K' = M ∪ cone(∂M), whose
+// reduced (co)homology it is:
+// - k = 0: the indicator of each component without boundary (a closed
+//   relative 0-cochain is locally constant and vanishes on ∂M);
+// - k = n: the n-cycles of K' restricted to M (∂ of the restriction is
+//   minus that of the cone part, which lies in ∂M: relative cycles; no
+//   relative boundaries exist in degree n);
+// - k = 1 < n: a 1-cocycle z' of K' minus dc, c(v) the value that makes dc
+//   = z' on the cone edge [v, apex] (c = 0 at the apex and off ∂M): z' − dc
+//   then vanishes on every cone edge (on [u, v] ⊂ ∂M by closedness on the
+//   cone triangle [u, v, apex]), so its restriction to M is a relative
+//   cocycle; cohomologous in K', it keeps the class.
+Eigen::MatrixXd class_representatives(const SimplicialComplex& complex, int k, BoundaryCondition boundary,
+                                      const std::string& who) {
+  const int n = complex.dimension();
+  Eigen::MatrixXd R;
+  const Eigen::VectorXi facets = n > 0 ? complex.boundary_simplices(n - 1) : Eigen::VectorXi();
+  if (boundary == BoundaryCondition::natural || facets.size() == 0) {
+    const HomotopyOperator homotopy(complex);
+    R = k == n && n > 0 ? homotopy.cycle_basis(n) : homotopy.cocycle_basis(k);
+  } else if (k == 0) {
+    const Components components = complex.vertex_components();
+    std::vector<char> bounded(static_cast<std::size_t>(components.count), 0);
+    const auto& on_boundary = complex.on_boundary(0);
+    for (Index v = 0; v < complex.num_vertices(); ++v)
+      if (on_boundary[v]) bounded[static_cast<std::size_t>(components.label[v])] = 1;
+    std::vector<Index> column(static_cast<std::size_t>(components.count), -1);
+    Index columns = 0;
+    for (Index c = 0; c < components.count; ++c)
+      if (!bounded[static_cast<std::size_t>(c)]) column[static_cast<std::size_t>(c)] = columns++;
+    R = Eigen::MatrixXd::Zero(complex.num_vertices(), columns);
+    for (Index v = 0; v < complex.num_vertices(); ++v)
+      if (column[static_cast<std::size_t>(components.label[v])] >= 0) R(v, column[static_cast<std::size_t>(components.label[v])]) = 1;
+  } else {
+    const SimplicialComplex coned = coned_complex(complex);
+    const HomotopyOperator homotopy(coned);
+    if (k == n) {
+      R = homotopy.cycle_basis(n).topRows(complex.num_simplices(n));
+    } else {  // k == 1
+      const Eigen::MatrixXd Z = homotopy.cocycle_basis(1);
+      const Index apex = complex.num_vertices();
+      const SparseMatrix d0 = SparseMatrix(coned.coboundary(0));
+      const auto& on_boundary = complex.on_boundary(0);
+      std::vector<Index> cone_edge(static_cast<std::size_t>(apex), -1);
+      for (Index v = 0; v < apex; ++v)
+        if (on_boundary[v]) cone_edge[static_cast<std::size_t>(v)] = coned.find_simplex({static_cast<int>(v), static_cast<int>(apex)});
+      const Index edges = complex.num_simplices(1);
+      std::vector<Index> edge_in_cone(static_cast<std::size_t>(edges));
+      const IndexMatrixView e = complex.simplices(1);
+      for (Index i = 0; i < edges; ++i) edge_in_cone[static_cast<std::size_t>(i)] = coned.find_simplex({e(i, 0), e(i, 1)});
+      R.resize(edges, Z.cols());
+      for (Index j = 0; j < Z.cols(); ++j) {
+        Eigen::VectorXd c = Eigen::VectorXd::Zero(apex + 1);
+        for (Index v = 0; v < apex; ++v) {
+          const Index edge = cone_edge[static_cast<std::size_t>(v)];
+          if (edge >= 0) c[v] = Z(edge, j) / d0.coeff(edge, v);
+        }
+        const Eigen::VectorXd relative = Z.col(j) - d0 * c;
+        for (Index i = 0; i < edges; ++i) R(i, j) = relative[edge_in_cone[static_cast<std::size_t>(i)]];
+      }
+      // Zero on ∂M: exactly where the representatives are integers (a
+      // matching without excess critical cells), to round-off where the
+      // Morse complex's SVD made them real; the unknowns exclude those rows.
+      const auto& edge_on_boundary = complex.on_boundary(1);
+      const double scale = R.size() > 0 ? R.cwiseAbs().maxCoeff() : 0;
+      for (Index i = 0; i < edges; ++i) {
+        if (!edge_on_boundary[i] || R.cols() == 0) continue;
+        if (R.row(i).cwiseAbs().maxCoeff() > 1e-10 * scale)
+          throw SolverError(who + "a relative cocycle representative is nonzero on the boundary (internal error)");
+        R.row(i).setZero();
+      }
+    }
+  }
+  return R;  // as many as the Betti number: cocycle_basis and cycle_basis check it
+}
+
+// The basis of HarmonicMethod::projection (hodge.hpp) on the unknowns:
+// the class representatives made co-closed, W-orthonormalised; W_k checked
+// by the caller.
+Eigen::MatrixXd project_cocycles(const Geometry& geometry, int k, const Eigen::MatrixXd& representatives,
+                                 const Operators& op, const std::string& who) {
+  const int n = geometry.complex().dimension();
+  const Index b = representatives.cols();
+  const SolverOptions solver_options;  // automatic: grounded CHOLMOD where it fits, else CG
+  Eigen::MatrixXd H = op.space.restrict(representatives);
+  if (k == n && n > 0) {
+    // ℋ^n = W⁻¹ ker d_{n−1}ᵀ (rows of the unknowns): W⁻¹ of the (relative) n-cycles.
+    if (op.W.nonZeros() == op.W.rows()) {  // diagonal (⋆_n, or M_n = diag(1/|τ|))
+      H = op.W.diagonal().cwiseInverse().asDiagonal() * H;
+    } else {
+      SolverOptions direct;
+      direct.method = Method::cholmod;
+      LinearSolver solver(direct);
+      solver.factor(op.W, MatrixKind::spd);
+      for (Index j = 0; j < b; ++j) H.col(j) = solver.solve(Eigen::VectorXd(H.col(j)));
+    }
+  } else if (k == 1) {
+    // h = z − d_0 a, d_0ᵀ W d_0 a = d_0ᵀ W z: one grounded factor (ker d_0 on
+    // the unknowns: the constants of components without boundary, a
+    // signed-graph kernel) for all b.
+    const SparseMatrix A = op.d_lower_transpose * op.W_d_lower;
+    const SignedGraphKernel kernel = signed_graph_kernel(op.d_lower);
+    const double tolerance = cg_tolerance(solver_options);
+    const bool direct = kernel.known && A.rows() > kernel.dimension() &&
+                        direct_factor_fits(A.rows() - kernel.dimension(), A.nonZeros(), n, solver_options);
+    std::optional<GroundedSystem> grounded;
+    if (direct) grounded.emplace(A, kernel);
+    for (Index j = 0; j < b; ++j) {
+      const Eigen::VectorXd z = H.col(j);
+      const Eigen::VectorXd rhs = op.d_lower_transpose * (op.W * z);
+      const double terms = (op.d_lower_transpose.cwiseAbs() * (op.W.cwiseAbs() * z.cwiseAbs())).norm();
+      SolveReport report;
+      const Eigen::VectorXd a =
+          grounded ? grounded->solve(rhs, tolerance * terms, report)
+                   : solve_normal_equations(A, op.d_lower, rhs, terms, n, solver_options, who,
+                                            "the exact part of a cocycle representative", report);
+      H.col(j) = z - op.d_lower * a;
+    }
+  }
+  // W-orthonormal: H ← H R⁻¹ with RᵀR = HᵀWH, twice (the second pass
+  // removes what round-off of the first left).
+  for (int pass = 0; pass < 2 && b > 0; ++pass) {
+    const Eigen::MatrixXd gram = H.transpose() * (op.W * H);
+    const Eigen::LLT<Eigen::MatrixXd> cholesky(gram);
+    if (cholesky.info() != Eigen::Success)
+      throw SolverError(who + "the cocycle representatives are not independent in W_k (internal error: their "
+                              "classes are a basis of H^k)");
+    H = cholesky.matrixU().solve<Eigen::OnTheRight>(H);
+  }
+  return H;
+}
+
+Eigen::MatrixXd spectral_kernel(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
+                                const Operators& op, Index b, const std::string& who, HarmonicForms& result);
+
 // harmonic_forms on operators built for the resolved star `star`, W_k
 // already checked (require_inner_product; hodge_decomposition shares them).
 HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
@@ -798,7 +989,6 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
   const Clock::time_point start = Clock::now();
   const SimplicialComplex& complex = geometry.complex();
   const int n = complex.dimension();
-  const bool diagonal = star == StarKind::diagonal;
   HarmonicForms result;
   result.degree = k;
   result.boundary = options.boundary;
@@ -806,7 +996,14 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
   const Index unknowns = op.space.size();
   result.unknowns = unknowns;
   // The count is topology, exact: never a threshold on the spectrum.
-  const int b = betti_numbers(complex, options.boundary)[static_cast<std::size_t>(k)];
+  result.method = resolve_method(k, n, options, who);
+  const bool projection = result.method == HarmonicMethod::projection;
+  // Projection: the representatives of a basis, as many as the exact Betti
+  // number (the homotopy operator's); spectral: the number alone.
+  Eigen::MatrixXd representatives;
+  if (projection) representatives = class_representatives(complex, k, options.boundary, who);
+  const int b = projection ? static_cast<int>(representatives.cols())
+                           : betti_numbers(complex, options.boundary)[static_cast<std::size_t>(k)];
   result.betti = b;
   if (b > options.max_forms) throw_too_many(who, k, options.boundary, b, options.max_forms);
   if (b > unknowns) {  // ℋ^k is a subspace of the unknowns: a broken invariant, not bad input
@@ -821,6 +1018,49 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
     return result;
   }
 
+  const Eigen::MatrixXd kernel = projection ? project_cocycles(geometry, k, representatives, op, who)
+                                            : spectral_kernel(geometry, k, options, star, op, b, who, result);
+  result.forms = op.space.extend(kernel);
+  // Closed: d_k h against |d_k| |h|; co-closed: d_{k−1}ᵀ (W h) against
+  // |d_{k−1}ᵀ| |W| |h|, the terms of both products.
+  const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
+  for (Index j = 0; j < b; ++j) {
+    const Eigen::VectorXd h = kernel.col(j), size = h.cwiseAbs();
+    if (k < n)
+      result.closed_residual =
+          std::max(result.closed_residual, cancellation(op.d_upper * h, op.d_upper.cwiseAbs() * size));
+    if (k > 0)
+      result.coclosed_residual =
+          std::max(result.coclosed_residual, cancellation(d_lower_transpose * (op.W * h),
+                                                          d_lower_transpose.cwiseAbs() * (op.W.cwiseAbs() * size)));
+  }
+  if (projection) {
+    result.verified = true;  // nothing to miss: the count is exact and no spectrum was searched
+    const double residual = std::max(result.closed_residual, result.coclosed_residual);
+    result.reliable = residual <= options.kernel_tolerance;
+    if (!result.reliable) {
+      std::ostringstream message;
+      message << who << "the basis is unreliable: the " << b << " harmonic " << k << "-form(s) (an exact count, "
+              << "projected cocycle representatives) keep a residual " << residual << " > kernel_tolerance = "
+              << options.kernel_tolerance << " (closed " << result.closed_residual << ", co-closed "
+              << result.coclosed_residual << "): the exact part's solve lost accuracy; try HarmonicMethod::spectral";
+      result.diagnostic = message.str();
+    }
+  }
+  result.seconds = seconds_since(start);
+  return result;
+}
+
+// The spectral kernel (HarmonicMethod::spectral): the b eigenvectors of
+// smallest λ of L u = λ W u on the unknowns; fills the spectral fields of
+// `result` (eigenvalues, scale, gap, reliable, gap_simplex, diagnostic,
+// dense, verified, hodge_laplacian).
+Eigen::MatrixXd spectral_kernel(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
+                                const Operators& op, Index b, const std::string& who, HarmonicForms& result) {
+  const SimplicialComplex& complex = geometry.complex();
+  const int n = complex.dimension();
+  const bool diagonal = star == StarKind::diagonal;
+  const Index unknowns = op.space.size();
   // L = d_kᵀ E d_k + (W d_{k−1}) D (W d_{k−1})ᵀ: its kernel is ker d_k ∩
   // ker d_{k−1}ᵀW for every positive definite E and positive diagonal D.
   result.hodge_laplacian = diagonal;
@@ -911,28 +1151,28 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
               << " % of it): check the simplices around it (a near-zero weight, a bottleneck)";
     result.diagnostic = message.str();
   }
-  result.forms = op.space.extend(kernel);
-  // Closed: d_k h against |d_k| |h|; co-closed: d_{k−1}ᵀ (W h) against
-  // |d_{k−1}ᵀ| |W| |h|, the terms of both products.
-  const SparseMatrix& d_lower_transpose = op.d_lower_transpose;
-  for (Index j = 0; j < b; ++j) {
-    const Eigen::VectorXd h = kernel.col(j), size = h.cwiseAbs();
-    if (k < n)
-      result.closed_residual =
-          std::max(result.closed_residual, cancellation(op.d_upper * h, op.d_upper.cwiseAbs() * size));
-    if (k > 0)
-      result.coclosed_residual =
-          std::max(result.coclosed_residual, cancellation(d_lower_transpose * (op.W * h),
-                                                          d_lower_transpose.cwiseAbs() * (op.W.cwiseAbs() * size)));
-  }
-  result.seconds = seconds_since(start);
-  return result;
+  return kernel;
 }
 
 }  // namespace
 
 const char* to_string(BoundaryCondition boundary) {
   return boundary == BoundaryCondition::natural ? "natural" : "dirichlet";
+}
+
+const char* to_string(HarmonicMethod method) {
+  switch (method) {
+    case HarmonicMethod::spectral: return "spectral";
+    case HarmonicMethod::projection: return "projection";
+    case HarmonicMethod::automatic: return "automatic";
+  }
+  return "?";
+}
+
+HarmonicMethod harmonic_method_from_name(const std::string& name) {
+  for (HarmonicMethod m : {HarmonicMethod::spectral, HarmonicMethod::projection, HarmonicMethod::automatic})
+    if (name == to_string(m)) return m;
+  throw InputError("unknown harmonic method \"" + name + "\" (methods: spectral, projection, automatic)");
 }
 
 const char* to_string(StarKind star) {
@@ -971,17 +1211,7 @@ std::vector<int> relative_betti_numbers(const SimplicialComplex& complex) {
   if (n == 0) return absolute_betti_numbers(complex);
   const Eigen::VectorXi facets = complex.boundary_simplices(n - 1);
   if (facets.size() == 0) return absolute_betti_numbers(complex);
-  // M ∪ cone(∂M): the top simplices of M, then facet ∪ {apex}; purely
-  // combinatorial (no positions, no geometry).
-  const IndexMatrixView top = complex.simplices(n), faces = complex.simplices(n - 1);
-  const Index apex = complex.num_vertices(), T = top.rows();
-  IndexMatrix coned(T + facets.size(), n + 1);
-  coned.topRows(T) = top;
-  for (Index f = 0; f < facets.size(); ++f) {
-    coned.block(T + f, 0, 1, n) = faces.row(facets[f]);
-    coned(T + f, n) = apex;
-  }
-  std::vector<int> betti = absolute_betti_numbers(SimplicialComplex(coned, apex + 1));
+  std::vector<int> betti = absolute_betti_numbers(coned_complex(complex));
   betti[0] -= 1;  // reduced: the cone point joins every bounded component into one
   return betti;
 }
@@ -1033,10 +1263,15 @@ void require_fitting_basis(const HarmonicForms& basis, int k, BoundaryCondition 
     throw InputError(message.str());
   }
   if (basis.count() == 0) return;
-  const Eigen::MatrixXd H = op.space.restrict(basis.forms);
+  const Eigen::MatrixXd H = op.space.restrict(basis.forms), magnitude = H.cwiseAbs();
   const Eigen::MatrixXd gram = H.transpose() * (op.W * H);
+  // Against 1e-8 plus the round-off of the products themselves, whose terms
+  // |H|ᵀ|W||H| a sliver's entries make large next to HᵀWH.
+  const Eigen::MatrixXd terms = magnitude.transpose() * (op.W.cwiseAbs() * magnitude);
+  const Eigen::MatrixXd excess = (gram - Eigen::MatrixXd::Identity(basis.count(), basis.count())).cwiseAbs() -
+                                 1e-12 * terms;
   const double error = (gram - Eigen::MatrixXd::Identity(basis.count(), basis.count())).cwiseAbs().maxCoeff();
-  if (!(error <= 1e-8)) {
+  if (!(excess.maxCoeff() <= 1e-8)) {
     message << "its forms are not W_" << k << "-orthonormal in this geometry (max |HᵀWH − I| = " << error
             << " > 1e-8): a basis of another geometry (other positions, another star)?";
     throw InputError(message.str());

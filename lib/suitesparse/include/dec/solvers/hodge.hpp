@@ -99,9 +99,36 @@ std::vector<int> relative_betti_numbers(const SimplicialComplex& complex);
 /// absolute_betti_numbers (natural) or relative_betti_numbers (dirichlet).
 std::vector<int> betti_numbers(const SimplicialComplex& complex, BoundaryCondition boundary);
 
+/// How a harmonic basis is found (HarmonicOptions::method).
+enum class HarmonicMethod {
+  /// The b smallest eigenpairs of L u = λ W u (file comment), with the gap
+  /// to λ_{b+1} as the measure of reliability. Every degree, both boundary
+  /// conditions.
+  spectral,
+  /// Exact representatives of a basis of H^k (natural) or H^k(M, ∂M)
+  /// (dirichlet), integer cochains from the homotopy operator's Morse
+  /// complex (HomotopyOperator::cocycle_basis, cycle_basis; dirichlet through
+  /// M ∪ cone(∂M) as in relative_betti_numbers), made W-co-closed: k = 0:
+  /// they already are (the constants of each component; dirichlet: of each
+  /// component without boundary); k = 1 < n: h = z − d_0 a with d_0ᵀ W d_0 a
+  /// = d_0ᵀ W z (one grounded factor for all b forms); k = n: h = W⁻¹ c for
+  /// the (relative) n-cycles c, co-closed exactly since ∂c = 0 (on the
+  /// interior (n−1)-simplices). Then W-orthonormalised. No eigen-solve, so
+  /// no gap and nothing a sliver's round-off can hide the kernel in:
+  /// reliability is the residuals. k ∈ {0, 1, n} only.
+  projection,
+  /// projection where it applies (k ∈ {0, 1, n}), else spectral.
+  automatic,
+};
+
+/// "spectral", "projection", "automatic"; and the inverse (InputError).
+const char* to_string(HarmonicMethod method);
+HarmonicMethod harmonic_method_from_name(const std::string& name);
+
 struct HarmonicOptions {
   BoundaryCondition boundary = BoundaryCondition::natural;
   StarKind star = StarKind::automatic;
+  HarmonicMethod method = HarmonicMethod::automatic;
   /// The computed basis is `reliable` when gap ≤ kernel_tolerance
   /// (HarmonicForms::gap: max|λ| over the b kernel values / λ_{b+1}). The
   /// kernel's computed eigenvalues are round-off of the size of the eigen-
@@ -136,6 +163,10 @@ struct HarmonicForms {
   /// b: the exact Betti number the count comes from (b_k natural,
   /// dim H^k(M, ∂M) dirichlet; `betti_numbers`); = count().
   int betti = 0;
+  /// spectral or projection (automatic resolved). For projection,
+  /// `eigenvalues` is empty, `gap` and `scale` are 0, `dense` false, and
+  /// `reliable` means the residuals below are ≤ kernel_tolerance.
+  HarmonicMethod method = HarmonicMethod::spectral;
   /// The smallest eigenvalues of L u = λ W u computed, ascending: the b
   /// taken as the kernel and λ_{b+1} above it (b + 1 in all, or b when
   /// every unknown is harmonic).
