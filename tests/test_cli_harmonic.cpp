@@ -584,13 +584,39 @@ TEST(CliHarmonicDemo, SmallDemoBoxStartsThePoissonSectionAtFourCubes) {
   EXPECT_EQ(doc["harmonic"]["runs"][1]["n"], 8);
 }
 
+TEST(CliHarmonicHodge, HarmonicMethodChoosesHowEachBasisIsFoundAndKeepsTheCounts) {
+  const std::string mesh = std::string(DEC_SOURCE_DIR) + "/meshes/solid-torus.mesh";
+  const json automatic = run_quiet_json({"harmonic", "hodge", mesh, "--json"});
+  const json spectral = run_quiet_json({"harmonic", "hodge", mesh, "--json", "--harmonic-method", "spectral"});
+  ASSERT_EQ(at(automatic, "/passed"), true) << automatic.dump(1);
+  ASSERT_EQ(at(spectral, "/passed"), true) << spectral.dump(1);
+  const json a = at(automatic, "/levels/0/harmonic_forms"), s = at(spectral, "/levels/0/harmonic_forms");
+  ASSERT_EQ(a.size(), 4u);
+  for (int k = 0; k <= 3; ++k)
+    for (const char* bc : {"natural", "dirichlet"}) {
+      SCOPED_TRACE(std::to_string(k) + " " + bc);
+      EXPECT_EQ(a[k][bc]["method"], k == 2 ? "spectral" : "projection");
+      EXPECT_EQ(s[k][bc]["method"], "spectral");
+      EXPECT_EQ(a[k][bc]["count"], s[k][bc]["count"]);
+      EXPECT_EQ(a[k][bc]["gap"].is_null(), k != 2);
+      EXPECT_FALSE(s[k][bc]["gap"].is_null());
+    }
+  const double ea = at(automatic, "/levels/0/decomposition/reconstruction_error").get<double>(),
+               es = at(spectral, "/levels/0/decomposition/reconstruction_error").get<double>();
+  EXPECT_LE(ea, 1e-8);
+  EXPECT_LE(es, 1e-8);
+  const Result bad = run({"harmonic", "hodge", mesh, "--harmonic-method", "lanczos"});
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("lanczos"), std::string::npos) << bad.err;
+}
+
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
       {"poisson", {"--refine", "--solver", "--star", "--csv", "--plot", "--json", "--source", "--boundary-data",
                    "--coefficient"}},
       {"laplace", {"--refine", "--solver", "--dirichlet", "--coefficient", "--contrast"}},
       {"spectrum", {"--refine", "--solver", "--modes"}},
-      {"hodge", {}},
+      {"hodge", {"--degree", "--harmonic-method", "--star"}},
   };
   for (const auto& [name, options] : expected) {
     const std::vector<std::string> args{"harmonic", name, "--help"};
