@@ -164,6 +164,50 @@ TEST(IntrinsicDelaunay, RejectsWhatIsNotATriangleSurface) {
 // Every surface: after the flips, interior cotan weights are nonnegative
 // except on refused edges, interior vertices have positive dual areas, the
 // total area is unchanged, and the transfer keeps common chains and d.
+TEST(IntrinsicDelaunay, BackToTheInputIsExactForConstantFormsAndKeepsCommonValues) {
+  // With flips and boundary splits on the flat quad: the round trip of the
+  // de Rham map of a constant 1-form (which Whitney forms reproduce) and of
+  // dx∧dy is exact, vertex values come back as they were, and d commutes.
+  const SimplicialComplex K = flat_quad().complex();
+  const IntrinsicTriangulation T(K);
+  ASSERT_GT(T.report().flips, 0);
+  ASSERT_GT(T.report().boundary_splits, 0);
+  const SimplicialComplex& I = T.complex();
+  auto constant_form = [](const SimplicialComplex& C) {
+    Eigen::VectorXd values(C.num_simplices(1));
+    const auto edges = C.simplices(1);
+    for (Index e = 0; e < edges.rows(); ++e) {
+      const Eigen::RowVectorXd t = C.positions().row(edges(e, 1)) - C.positions().row(edges(e, 0));
+      values[e] = 2 * t[0] - 3 * t[1];
+    }
+    return values;
+  };
+  EXPECT_LT((T.to_input(1, constant_form(I)) - constant_form(K)).lpNorm<Eigen::Infinity>(), 1e-13);
+  auto signed_areas = [](const SimplicialComplex& C) {
+    Eigen::VectorXd values(C.num_top_simplices());
+    const auto tri = C.simplices(2);
+    for (Index t = 0; t < tri.rows(); ++t) {
+      const Eigen::RowVectorXd u = C.positions().row(tri(t, 1)) - C.positions().row(tri(t, 0));
+      const Eigen::RowVectorXd v = C.positions().row(tri(t, 2)) - C.positions().row(tri(t, 0));
+      values[t] = 0.5 * (u[0] * v[1] - u[1] * v[0]);
+    }
+    return values;
+  };
+  EXPECT_LT((T.to_input(2, signed_areas(I)) - signed_areas(K)).lpNorm<Eigen::Infinity>(), 1e-13);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd f(I.num_vertices()), beta(I.num_simplices(1));
+  for (Index v = 0; v < f.size(); ++v) f[v] = normal(rng);
+  for (Index e = 0; e < beta.size(); ++e) beta[e] = normal(rng);
+  EXPECT_EQ(T.to_input(0, f), f.head(K.num_vertices()));
+  EXPECT_LT((T.to_input(1, I.coboundary(0) * f) - K.coboundary(0) * T.to_input(0, f)).lpNorm<Eigen::Infinity>(),
+            1e-13);
+  EXPECT_LT((T.to_input(2, I.coboundary(1) * beta) - K.coboundary(1) * T.to_input(1, beta)).lpNorm<Eigen::Infinity>(),
+            1e-13);
+  dec::test::expect_input_error([&] { T.to_input(1, Eigen::VectorXd::Zero(3)); }, {"to_input", "values"});
+  dec::test::expect_input_error([&] { T.to_input(3, f); }, {"to_input", "degree 3"});
+}
+
 TEST(IntrinsicDelaunay, EverySurfaceBecomesDelaunayWithItsMetricAndCochainsKept) {
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
@@ -246,6 +290,21 @@ TEST(IntrinsicDelaunay, EverySurfaceBecomesDelaunayWithItsMetricAndCochainsKept)
     const Eigen::VectorXd dalpha = K.coboundary(1) * alpha;
     const Eigen::VectorXd d_moved = I.coboundary(1) * moved;
     EXPECT_LT((T.transfer(2, dalpha) - d_moved).lpNorm<Eigen::Infinity>(), 1e-12 * dalpha.lpNorm<Eigen::Infinity>() * 8);
+    // Back to the input: values on common edges are kept, and d commutes.
+    Eigen::VectorXd beta(I.num_simplices(1));
+    for (Index e = 0; e < beta.size(); ++e) beta[e] = normal(rng);
+    const Eigen::VectorXd back = T.to_input(1, beta);
+    Index kept = 0, changed = 0;
+    for (Index e = 0; e < I.num_simplices(1); ++e) {
+      const Index input_edge = T.input_edge()[e];
+      if (input_edge < 0) continue;
+      ++kept;
+      changed += back[input_edge] != beta[e];
+    }
+    EXPECT_EQ(changed, 0) << "of " << kept << " common edges";
+    const Eigen::VectorXd dbeta = I.coboundary(1) * beta;
+    EXPECT_LT((T.to_input(2, dbeta) - K.coboundary(1) * back).lpNorm<Eigen::Infinity>(),
+              1e-12 * dbeta.lpNorm<Eigen::Infinity>() * 8);
     // A 2-cochain's integral over each component (a chain common to both
     // complexes, oriented up to its sign) is kept.
     if (K.orientation().orientable) {

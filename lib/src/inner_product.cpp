@@ -111,6 +111,17 @@ Eigen::VectorXd Discretization::transfer(int k, const Eigen::VectorXd& input_coc
   return input_cochain;
 }
 
+Eigen::VectorXd Discretization::to_input(int k, const Eigen::VectorXd& cochain) const {
+  if (intrinsic_) return intrinsic_->to_input(k, cochain);
+  if (k < 0 || k > input_.dimension() || cochain.size() != input_.num_simplices(k)) {
+    std::ostringstream message;
+    message << "Discretization::to_input: a " << k << "-cochain needs "
+            << (k >= 0 && k <= input_.dimension() ? input_.num_simplices(k) : 0) << " values, not " << cochain.size();
+    throw InputError(message.str());
+  }
+  return cochain;
+}
+
 Index Discretization::input_failures(int k) const {
   return k >= 0 && k < static_cast<int>(input_failures_.size()) ? input_failures_[static_cast<std::size_t>(k)] : -1;
 }

@@ -31,6 +31,7 @@ struct IntrinsicTriangulation::Flip {
   int t1 = -1, t2 = -1;
   int a = -1, b = -1, c = -1, d = -1;
   double s = 0;
+  double r = 0;  // a flip: cd crosses ab at c + r (d − c) (the share of (a, b, c) in the quad's area)
 };
 
 namespace {
@@ -340,7 +341,7 @@ void IntrinsicTriangulation::build(const SimplicialComplex& surface, const Eigen
       }
       Flip f;
       f.edge = e, f.ca = ca, f.ad = ad, f.cb = cb, f.bd = bd, f.t1 = t1, f.t2 = t2;
-      f.a = a, f.b = b, f.c = c, f.d = d, f.s = s;
+      f.a = a, f.b = b, f.c = c, f.d = d, f.s = s, f.r = yc / (yc + yd);
       flips_->push_back(f);
       present->erase(EdgeSet::key(a, b));
       present->insert(EdgeSet::key(c, d));
@@ -519,6 +520,57 @@ Eigen::VectorXd IntrinsicTriangulation::transfer(int k, const Eigen::VectorXd& a
     }
   }
   return slots;  // triangle slots are the complex's top simplex ids
+}
+
+Eigen::VectorXd IntrinsicTriangulation::to_input(int k, const Eigen::VectorXd& beta) const {
+  if (k < 0 || k > 2)
+    throw InputError("IntrinsicTriangulation::to_input: degree " + std::to_string(k) + " is outside 0..2");
+  if (beta.size() != complex_->num_simplices(k)) {
+    std::ostringstream message;
+    message << "IntrinsicTriangulation::to_input: a " << k << "-cochain of the intrinsic complex has "
+            << complex_->num_simplices(k) << " values, not " << beta.size();
+    throw InputError(message.str());
+  }
+  // Vertex slots and triangle slots are the complex's ids; the input's come
+  // first. A vertex value is its own (the split vertices are dropped).
+  if (k == 0) return beta.head(input_sizes_[0]);
+  const std::vector<Flip>& steps = *flips_;
+  if (k == 1) {
+    Eigen::VectorXd slots(beta.size());
+    for (Index slot = 0; slot < slots.size(); ++slot) slots[slot] = beta[edge_of_slot_[slot]];
+    auto along = [&](int slot, int u, int v) { return u < v ? slots[slot] : -slots[slot]; };
+    auto store = [&](int slot, int u, int v, double value) { slots[slot] = u < v ? value : -value; };
+    for (auto f = steps.rbegin(); f != steps.rend(); ++f) {
+      if (f->split) {  // ab = ad + db, exactly
+        store(f->edge, f->a, f->b, along(f->edge, f->a, f->d) + along(f->db, f->d, f->b));
+      } else {
+        // ∫ along ab of the Whitney 1-form of (c, a, d) and (d, b, c): ab
+        // crosses cd at c + r (d − c), so it runs from a to that point in
+        // (c, a, d) and on to b in (d, b, c).
+        const double ab = (1 - f->r) * (along(f->ca, f->a, f->c) + along(f->cb, f->c, f->b)) +
+                          f->r * (along(f->ad, f->a, f->d) + along(f->bd, f->d, f->b));
+        store(f->edge, f->a, f->b, ab);
+      }
+    }
+    return slots.head(input_sizes_[1]);  // input edges are the first slots
+  }
+  // k = 2: ∫ over each old triangle of the Whitney 2-form (constant density
+  // per triangle) of the current ones: across a flip (a, b, c) takes the
+  // part r of the quad's total, (b, a, d) the rest; a split's two halves sum.
+  Eigen::VectorXd slots = beta;
+  for (auto f = steps.rbegin(); f != steps.rend(); ++f) {
+    if (f->split) {
+      const double total =
+          order_sign(f->a, f->d, f->c) * slots[f->t1] + order_sign(f->d, f->b, f->c) * slots[f->t2];
+      slots[f->t1] = order_sign(f->a, f->b, f->c) * total;
+    } else {
+      const double total =
+          order_sign(f->c, f->a, f->d) * slots[f->t1] + order_sign(f->d, f->b, f->c) * slots[f->t2];
+      slots[f->t1] = order_sign(f->a, f->b, f->c) * f->r * total;
+      slots[f->t2] = order_sign(f->b, f->a, f->d) * (1 - f->r) * total;
+    }
+  }
+  return slots.head(input_sizes_[2]);
 }
 
 }  // namespace dec

@@ -87,6 +87,10 @@ class Discretization {
   /// An input k-cochain on `complex()` (identity unless intrinsic; then
   /// IntrinsicTriangulation::transfer).
   Eigen::VectorXd transfer(int k, const Eigen::VectorXd& input_cochain) const;
+  /// A k-cochain of `complex()` on the input (identity unless intrinsic;
+  /// then IntrinsicTriangulation::to_input): for writing results on the
+  /// user's mesh.
+  Eigen::VectorXd to_input(int k, const Eigen::VectorXd& cochain) const;
   /// One line, e.g. "intrinsic Delaunay triangulation (812 flips, 0 refused,
   /// 5 boundary splits): W0 = diagonal star ⋆0, W1 = diagonal star ⋆1; the
   /// input's diagonal stars fail in 1 entry of ⋆0, 269 of ⋆1".

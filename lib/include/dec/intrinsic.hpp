@@ -115,6 +115,17 @@ class IntrinsicTriangulation {
   /// The input's k-cochain α (#F_k of the input, 0 ≤ k ≤ 2) on `complex()`
   /// (file comment, "Cochains"). @throws InputError on a wrong degree or size.
   Eigen::VectorXd transfer(int k, const Eigen::VectorXd& alpha) const;
+  /// The other way: a k-cochain β of `complex()` on the input, the steps
+  /// replayed backwards with the same Whitney rule (an unflipped edge keeps
+  /// its value, the old diagonal ab gets ∫_ab of β's Whitney 1-form, a split
+  /// edge the sum of its halves, the two old triangles of a flip their
+  /// integrals of β's Whitney 2-form; vertex values are kept and the split
+  /// vertices dropped). It commutes with d; `to_input(k, transfer(k, α))`
+  /// is α where the Whitney forms reproduce α (a constant 1-form on a flat
+  /// surface), and keeps α on every common simplex. For output: fields
+  /// computed on the intrinsic triangulation, written on the user's mesh.
+  /// @throws InputError on a wrong degree or size.
+  Eigen::VectorXd to_input(int k, const Eigen::VectorXd& beta) const;
 
  private:
   struct Flip;
