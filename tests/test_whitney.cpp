@@ -463,3 +463,52 @@ TEST(Whitney, WeightedMassMatrixScalesEachTopSimplex) {
   EXPECT_THROW(whitney_mass_matrix(G, 1, w), InputError);
   EXPECT_THROW(whitney_mass_matrix(G, 1, Eigen::VectorXd::Ones(3)), InputError);
 }
+
+namespace dec {
+namespace {
+
+// The de Rham map of the constant 1-form X·dx: α_e = X·(x_b − x_a).
+Eigen::VectorXd constant_one_form(const SimplicialComplex& K, const Eigen::RowVectorXd& X) {
+  const auto edges = K.simplices(1);
+  Eigen::VectorXd alpha(edges.rows());
+  for (Index e = 0; e < edges.rows(); ++e) alpha[e] = X.dot(K.positions().row(edges(e, 1)) - K.positions().row(edges(e, 0)));
+  return alpha;
+}
+
+TEST(WhitneySharp, ReproducesConstantFieldsAndTheirTangentialPartOnSurfaces) {
+  // Flat: a Kuhn box in R^3 and a 4D Kuhn grid give X itself.
+  for (const Mesh& m : {kuhn_grid(3, 3), kuhn_grid(4, 2), kuhn_grid(2, 4)}) {
+    const SimplicialComplex K = m.complex();
+    const Index N = K.ambient_dimension();
+    Eigen::RowVectorXd X(N);
+    for (Index c = 0; c < N; ++c) X[c] = 0.5 + c - 0.3 * c * c;
+    const Eigen::MatrixXd sharp = whitney_sharp(K, constant_one_form(K, X));
+    ASSERT_EQ(sharp.rows(), K.num_top_simplices());
+    EXPECT_LT((sharp.rowwise() - X).cwiseAbs().maxCoeff(), 1e-12) << "n = " << K.dimension();
+  }
+  // On a sphere: the tangential part of X in each triangle's plane.
+  const SimplicialComplex S = icosphere(2).complex();
+  const Eigen::RowVector3d X(1.0, -2.0, 0.5);
+  const Eigen::MatrixXd sharp = whitney_sharp(S, constant_one_form(S, X));
+  const auto tri = S.simplices(2);
+  double worst = 0;
+  for (Index t = 0; t < tri.rows(); ++t) {
+    const Eigen::RowVector3d a = S.positions().row(tri(t, 0)), b = S.positions().row(tri(t, 1)),
+                             c = S.positions().row(tri(t, 2));
+    const Eigen::RowVector3d normal = (b - a).cross(c - a).normalized();
+    const Eigen::RowVector3d tangential = X - X.dot(normal) * normal;
+    worst = std::max(worst, (sharp.row(t) - tangential).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(WhitneySharp, BadInputIsRefused) {
+  const SimplicialComplex K = kuhn_grid(2, 2).complex();
+  dec::test::expect_input_error([&] { whitney_sharp(K, Eigen::VectorXd::Zero(3)); }, {"whitney_sharp", "3 values"});
+  const SimplicialComplex abstract(K.simplices(2), K.num_vertices());
+  dec::test::expect_input_error([&] { whitney_sharp(abstract, Eigen::VectorXd::Zero(abstract.num_simplices(1))); },
+                                {"whitney_sharp", "no positions"});
+}
+
+}  // namespace
+}  // namespace dec

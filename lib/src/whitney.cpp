@@ -3,6 +3,8 @@
 
 #include "local_faces.hpp"
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -152,6 +154,43 @@ SparseMatrix p1_stiffness(const Geometry& geometry) {
   SparseMatrix L(K.num_vertices(), K.num_vertices());
   L.setFromTriplets(triplets.begin(), triplets.end());
   return L;
+}
+
+Eigen::MatrixXd whitney_sharp(const SimplicialComplex& complex, const Eigen::VectorXd& alpha) {
+  const int n = complex.dimension();
+  if (!complex.has_positions()) throw InputError("whitney_sharp: the complex has no positions");
+  if (n < 1) throw InputError("whitney_sharp: a complex of dimension 0 has no edges");
+  if (alpha.size() != complex.num_simplices(1)) {
+    std::ostringstream message;
+    message << "whitney_sharp: the 1-cochain has " << alpha.size() << " values, the complex "
+            << complex.num_simplices(1) << " edges";
+    throw InputError(message.str());
+  }
+  const PositionMatrix& x = complex.positions();
+  const Index N = x.cols(), T = complex.num_top_simplices();
+  const IndexMatrixView top = complex.simplices(n), edges_of = complex.top_simplex_faces(1);
+  const IndexMatrixView edges = complex.simplices(1);
+  Eigen::MatrixXd result(T, N);
+  Eigen::MatrixXd E(N, n), gradients(N, n + 1);
+  for (Index t = 0; t < T; ++t) {
+    for (int j = 1; j <= n; ++j) E.col(j - 1) = (x.row(top(t, j)) - x.row(top(t, 0))).transpose();
+    // ∇λ_j = the columns of E (EᵀE)⁻¹ (j ≥ 1), ∇λ_0 = −Σ_j ∇λ_j.
+    const Eigen::MatrixXd gram = E.transpose() * E;
+    gradients.rightCols(n) = E * gram.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+    gradients.col(0) = -gradients.rightCols(n).rowwise().sum();
+    Eigen::VectorXd X = Eigen::VectorXd::Zero(N);
+    for (Index j = 0; j < edges_of.cols(); ++j) {
+      const Index e = edges_of(t, j);
+      int a = -1, b = -1;  // positions of the edge's vertices in the top simplex
+      for (int i = 0; i <= n; ++i) {
+        if (top(t, i) == edges(e, 0)) a = i;
+        if (top(t, i) == edges(e, 1)) b = i;
+      }
+      X += alpha[e] * (gradients.col(b) - gradients.col(a));
+    }
+    result.row(t) = X.transpose() / (n + 1);
+  }
+  return result;
 }
 
 }  // namespace dec

@@ -72,4 +72,16 @@ SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k, const Eigen::V
 /// @throws InputError if the complex has dimension 0.
 SparseMatrix p1_stiffness(const Geometry& geometry);
 
+/// A vector per top simplex from a primal 1-cochain α: its Whitney
+/// interpolant W(α) = Σ_e α_e W_e at the simplex's barycentre, in the
+/// ambient coordinates of the positions (#T × N; tangent to the simplex).
+/// There λ_i = 1/(n+1), so W_{ab} = (∇λ_b − ∇λ_a)/(n+1) for the edge a < b.
+/// Exact for constant forms on flat simplices (W R ω = ω): the de Rham map
+/// of a constant field X, α_e = X·(x_b − x_a), gives X's tangential part.
+/// A ♯ for output and inspection (vector fields of demos; DEC §7 defines
+/// others); not cached.
+/// @throws InputError without positions, for n = 0, or when α has not one
+///         value per edge.
+Eigen::MatrixXd whitney_sharp(const SimplicialComplex& complex, const Eigen::VectorXd& alpha);
+
 }  // namespace dec
