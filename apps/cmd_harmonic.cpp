@@ -51,6 +51,10 @@ Run add_harmonic(CLI::App& app) {
                     "Inner product: automatic (default: the first positive of diagonal, intrinsic, galerkin), "
                     "diagonal (circumcentric stars), intrinsic (the intrinsic Delaunay triangulation of a surface), "
                     "galerkin (Whitney mass matrices); docs/inner-products.md");
+    sub->add_option("-o,--output", o->output,
+                    "Write the finest level's fields on the mesh: .vtu (every degree, 1-forms also as cell "
+                    "vectors), .ply or .obj (vertex values; ply also face values)");
+    sub->add_flag("--ascii", o->ascii, "-o OUT.vtu as text with 17 digits (default: raw appended binary)");
     sub->add_option("--csv", o->csv, "Write one CSV row per run to this file");
     sub->add_option("--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
     sub->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");

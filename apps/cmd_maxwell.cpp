@@ -62,7 +62,9 @@ Run add_maxwell(CLI::App& app) {
     sub->add_option("--seed", b.seed, "Seed of --jitter and of the probe");
     sub->add_option("--csv", b.csv, "Write one CSV row per run to this file");
     sub->add_option("--plot", b.plot, "Write the work-precision diagram (error against run time) as SVG");
-    sub->add_option("--vtu", o->vtu, "Write the field of the finest mesh (first mode, or the final E) as VTU");
+    sub->add_option("-o,--output,--vtu", o->vtu,
+                    "Write the field of the finest mesh (first mode, or the final E) as VTU: |E|, E_x, E_y, E_z "
+                    "per cell and E on the edges");
     sub->add_option("--slice", o->slice, "Write |E| of that field on a slice (3D: the middle of the last axis) as SVG");
     sub->add_flag("--json", b.json, "Print one JSON document (docs/cli-json.md)");
     sub->add_flag("--quiet", b.quiet, "No progress lines on stderr");

@@ -10,7 +10,10 @@
 
 #include <dec/generators.hpp>
 #include <dec/inner_product.hpp>
+#include <dec/io/mesh_io.hpp>
 #include <dec/mesh.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include <limits>
 #include <optional>
@@ -29,6 +32,8 @@ struct Options {
   InnerProduct star = InnerProduct::automatic;
   bool json = false, quiet = false;
   std::string csv, plot;
+  std::string output;  // -o: the finest level's fields (write_output)
+  bool ascii = false;  // -o OUT.vtu as text (default: raw appended binary)
   // Mesh transformations, applied to every level (stiff and extreme cases).
   double jitter = 0;     // interior vertices moved by up to this fraction of the shortest edge
   unsigned seed = 1;
@@ -57,6 +62,18 @@ Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level, const 
 /// lists the names a command takes.
 CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vector<InnerProduct>& allowed,
                              const std::string& help);
+/// -o OUT: the fields of the finest level, written on the user's mesh in
+/// the file's numbering (docs/harmonic.md, "Output"). `check_output` runs
+/// before any solve, once the dimension n is known: the format must hold
+/// fields (vtu: every degree; ply: 0-forms on vertices, n-forms on faces;
+/// obj: 0-forms; surfaces only for ply and obj) and the folder must exist.
+void check_output(const Options& options, int n);
+/// Writes `fields` (cochains of mesh.complex()): in VTU also each 1-form as
+/// per-cell vectors NAME_x, NAME_y, NAME_z (whitney_sharp); fields of a
+/// degree the format cannot hold are left out and named. Returns
+/// {path, format, files, fields, left_out} for the JSON document and
+/// prints one line unless quiet or json.
+nlohmann::json write_output(const Options& options, const Mesh& mesh, std::vector<io::Field> fields);
 /// Longest edge of a complex (the h of the error tables).
 double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.

@@ -6,10 +6,13 @@
 
 #include <dec/error.hpp>
 #include <dec/examples.hpp>
+#include <dec/io/vtu.hpp>
 #include <dec/refine.hpp>
+#include <dec/whitney.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -244,6 +247,63 @@ void write_outputs(const Options& o, const std::string& problem, const std::vect
                                                 "total run time (s): build + factor + solve",
                                                 error_name + " (relative)"}));
   }
+}
+
+void check_output(const Options& options, int n) {
+  if (options.output.empty()) return;
+  const std::string format = io::format_of(options.output);  // FileError for an unknown extension
+  const std::string what = "-o " + options.output + ": ";
+  if (format != "vtu" && format != "ply" && format != "obj")
+    throw InputError(what + "the " + format + " format cannot hold fields; use .vtu (every degree), .ply (vertex "
+                            "and face values) or .obj (vertex values)");
+  if (format != "vtu" && n != 2)
+    throw InputError(what + format + " holds triangle surfaces; this mesh is " + std::to_string(n) +
+                     "-dimensional: use .vtu");
+  const std::filesystem::path parent = std::filesystem::path(options.output).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw InputError(what + "the folder " + parent.string() + " does not exist");
+}
+
+nlohmann::json write_output(const Options& options, const Mesh& mesh, std::vector<io::Field> fields) {
+  const std::string format = io::format_of(options.output);
+  const SimplicialComplex K = mesh.complex();
+  const int n = K.dimension();
+  std::vector<io::Field> kept;
+  std::vector<std::string> left_out;
+  for (io::Field& f : fields) {
+    const bool holds = format == "vtu" || f.degree == 0 || (format == "ply" && f.degree == n);
+    if (!holds) {
+      left_out.push_back(f.name);
+      continue;
+    }
+    if (format == "vtu" && f.degree == 1 && n > 1 && K.has_positions()) {
+      const Eigen::MatrixXd X = whitney_sharp(K, f.values);
+      const char* axis[] = {"_x", "_y", "_z"};
+      for (Index c = 0; c < X.cols() && c < 3; ++c) kept.push_back({f.name + axis[c], n, X.col(c)});
+    }
+    kept.push_back(std::move(f));
+  }
+  io::WriteOptions w;
+  w.fields = kept;
+  w.binary = format == "vtu" && !options.ascii;  // raw appended: several times smaller (ParaView's own default)
+  std::vector<std::string> files;
+  if (format == "vtu") {
+    files = io::write_vtu(options.output, mesh, w);
+  } else {
+    io::write_mesh(options.output, mesh, w);
+    files.push_back(options.output);
+  }
+  nlohmann::json names = nlohmann::json::array();
+  for (const io::Field& f : kept) names.push_back({{"name", f.name}, {"degree", f.degree}});
+  if (!options.quiet && !options.json) {
+    std::cerr << "dec: wrote " << kept.size() << " fields to " << files.front();
+    if (files.size() > 1) std::cerr << " (and " << files.size() - 1 << " more files)";
+    if (!left_out.empty())
+      std::cerr << "; left out " << left_out.size() << " fields of degrees the " << format << " format cannot hold "
+                << "(use .vtu for every degree)";
+    std::cerr << "\n";
+  }
+  return {{"path", options.output}, {"format", format}, {"files", files}, {"fields", names}, {"left_out", left_out}};
 }
 
 }  // namespace dec::cli::harmonic

@@ -83,6 +83,7 @@ int run_hodge(const Options& o) {
   std::vector<Row> rows;
   std::vector<Check> checks;
   nlohmann::json levels_json = nlohmann::json::array();
+  nlohmann::json output;  // what -o wrote (null without -o)
   Progress progress("hodge", levels * (static_cast<int>(names.size()) + 1), !o.quiet);
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
@@ -90,6 +91,7 @@ int run_hodge(const Options& o) {
     const SimplicialComplex input = mesh.complex();
     const int n = input.dimension();
     if (o.degree > n) throw InputError("hodge: --degree " + std::to_string(o.degree) + " on a " + std::to_string(n) + "-dimensional mesh");
+    if (level == 0) check_output(o, n);
     if (input.ambient_dimension() > 3 || (o.degree == 2 && input.ambient_dimension() != 3))
       throw InputError("hodge: the sampled field needs positions in R^3 (or R^2 for 1-forms)");
     // On a surface whose stars are not positive, automatic computes on its
@@ -114,6 +116,7 @@ int run_hodge(const Options& o) {
     const bool manifold = orientation.pseudomanifold && orientation.non_manifold_vertices == 0;
     nlohmann::json counts = nlohmann::json::array();
     std::optional<solvers::HarmonicForms> decomposed_basis;  // natural, degree o.degree: the decomposition reuses it
+    Eigen::MatrixXd dirichlet_basis;                         // dirichlet, degree o.degree: for -o
     std::ostringstream natural, dirichlet, unreliable;
     bool all_reliable = true, solved = true;
     int spectral = 0, projected = 0;  // bases by method
@@ -152,6 +155,7 @@ int run_hodge(const Options& o) {
             all_reliable = false;
           }
           (is_natural ? natural : dirichlet) << (k ? "," : "") << f.count();
+          if (!is_natural && k == o.degree && !o.output.empty()) dirichlet_basis = f.forms;
           if (is_natural && k == o.degree) decomposed_basis = std::move(f);
         } catch (const std::exception& e) {
           entry[to_string(bc)] = {{"error", e.what()}, {"expected", is_natural ? betti[k] : relative[k]}};
@@ -200,6 +204,7 @@ int run_hodge(const Options& o) {
     const SparseMatrix W = used == solvers::StarKind::galerkin ? whitney_mass_matrix(G, o.degree)
                                                                 : G.hodge_star_matrix(o.degree);
     nlohmann::json decomposition;
+    std::vector<io::Field> fields;  // the first decomposition's, on the user's mesh: for -o
     for (const std::string& name : names) {
       progress.step(mesh.source + ": decomposition, " + name);
       Row row;
@@ -255,6 +260,23 @@ int run_hodge(const Options& o) {
                          {"harmonic_coefficients", std::vector<double>(d.harmonic_coefficients.data(),
                                                                        d.harmonic_coefficients.data() +
                                                                            d.harmonic_coefficients.size())}};
+        if (fields.empty() && level == levels - 1 && !o.output.empty()) {
+          // Everything back on the input complex (intrinsic: by the reverse
+          // Whitney transfer; the identity otherwise).
+          const int k = o.degree;
+          const auto back = [&](int degree, const Eigen::VectorXd& x) { return D.to_input(degree, x); };
+          fields = {{"omega", k, back(k, omega)},       {"exact", k, back(k, d.exact)},
+                    {"coexact", k, back(k, d.coexact)}, {"harmonic", k, back(k, d.harmonic)},
+                    {"potential", k - 1, back(k - 1, d.potential)}};
+          // The copotential b (coexact = W⁻¹ d_kᵀ b) is no cochain the
+          // transfer keeps that relation for: written on the input's own
+          // complex only.
+          if (k < n && !D.intrinsic()) fields.push_back({"copotential", k + 1, d.copotential});
+          for (Index j = 0; j < d.harmonic_basis.count(); ++j)
+            fields.push_back({"harmonic_natural_" + std::to_string(j), k, back(k, d.harmonic_basis.forms.col(j))});
+          for (Index j = 0; j < dirichlet_basis.cols(); ++j)
+            fields.push_back({"harmonic_dirichlet_" + std::to_string(j), k, back(k, dirichlet_basis.col(j))});
+        }
       } catch (const solvers::SolverError& e) {
         row.status = "failed";
         row.note = e.what();
@@ -265,6 +287,7 @@ int run_hodge(const Options& o) {
       row.total_s = row.build_s + row.factor_s + row.solve_s;
       rows.push_back(row);
     }
+    if (!fields.empty()) output = write_output(o, mesh, fields);
     levels_json.push_back({{"level", level},
                            {"mesh", mesh.source},
                            {"inner_product", D.name()},
@@ -298,6 +321,7 @@ int run_hodge(const Options& o) {
                        {"runs", rows_json(rows)}, {"levels", levels_json}, {"checks", to_json(checks)},
                        {"passed", passed}};
     if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
+    if (!output.is_null()) doc["output"] = output;
     print_json(doc);
   } else {
     std::cout << "dec harmonic hodge: " << o.degree

@@ -330,6 +330,7 @@ int run_poisson(const Options& o, bool laplace) {
   if (!(o.contrast > 0) || !std::isfinite(o.contrast)) throw InputError("--contrast must be positive and finite");
 
   std::vector<Row> rows;
+  nlohmann::json output;  // what -o wrote (null without -o)
   std::vector<Check> checks;
   std::vector<std::string> warnings;  // printed after the progress line is gone
   bool aligned = true;                // every mesh aligned with the layers (when layered)
@@ -344,6 +345,7 @@ int run_poisson(const Options& o, bool laplace) {
     const SimplicialComplex input = mesh.complex();
     const int n = input.dimension();
     if (n < 1) throw InputError(mesh.source + ": a " + problem + " problem needs edges");
+    if (level == 0) check_output(o, n);
     // The inner product (inner_product.hpp): ⋆0 is a mass, ⋆1 only a
     // stiffness weight. K is the complex solved on: the input's, or its
     // intrinsic Delaunay triangulation (the input's vertices first, then
@@ -498,6 +500,7 @@ int run_poisson(const Options& o, bool laplace) {
     }
     const double h = longest_edge(K);
 
+    std::optional<Eigen::VectorXd> first_solution;  // of the first solver that succeeded: for -o
     for (const std::string& name : names) {
       progress.step(mesh.source + " (" + std::to_string(K.num_vertices()) + " vertices), " + name);
       Row row;
@@ -522,6 +525,7 @@ int run_poisson(const Options& o, bool laplace) {
         row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
         row.iterations = dirichlet.report().iterations;
         row.residual = dirichlet.report().relative_residual;
+        if (!first_solution) first_solution = x;
         if (exact) {
           const Eigen::VectorXd e = x - *exact;
           row.error_l2 = std::sqrt(e.cwiseAbs2().dot(weights));
@@ -550,6 +554,15 @@ int run_poisson(const Options& o, bool laplace) {
       }
       row.total_s = row.build_s + row.factor_s + row.solve_s;
       rows.push_back(row);
+    }
+    if (level == levels - 1 && !o.output.empty() && first_solution) {
+      // On the user's mesh: the input's vertices (split vertices dropped).
+      std::vector<io::Field> fields{{"u", 0, D.to_input(0, *first_solution)}};
+      if (exact) {
+        fields.push_back({"u_exact", 0, D.to_input(0, *exact)});
+        fields.push_back({"error", 0, D.to_input(0, *first_solution - *exact)});
+      }
+      output = write_output(o, mesh, fields);
     }
   }
   progress.done();
@@ -603,6 +616,7 @@ int run_poisson(const Options& o, bool laplace) {
                        {"warnings", warnings}};
     if (o.coefficient == "layered") doc["contrast"] = o.contrast;
     if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
+    if (!output.is_null()) doc["output"] = output;
     print_json(doc);
   } else {
     std::cout << "dec harmonic " << problem << ": " << (laplace ? "div(k grad u) = 0" : "-lap u = f") << ", "

@@ -58,6 +58,7 @@ int run_spectrum(const Options& o) {
   Progress progress("spectrum", levels * static_cast<int>(names.size()), !o.quiet);
   double radius = 0;
   int modes_used = o.modes;
+  nlohmann::json output;  // what -o wrote (null without -o)
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
     Mesh mesh;
@@ -76,6 +77,7 @@ int run_spectrum(const Options& o) {
     }
     const SimplicialComplex K = mesh.complex();
     if (K.dimension() < 1) throw InputError(mesh.source + ": a spectrum needs edges");
+    if (level == 0) check_output(o, K.dimension());
     // The kernel is the constants of each component: b0 eigenvalues 0,
     // exactly b0 (no tolerance), then the spectrum proper.
     const Index b0 = K.vertex_components().count;
@@ -147,6 +149,14 @@ int run_spectrum(const Options& o) {
           }
           values.push_back(v);
         }
+        if (s == 0 && level == levels - 1 && !o.output.empty()) {
+          // The eigenvectors on the user's mesh, W0-normalised, mode_i with
+          // λ_i as in "eigenvalues" (split vertices dropped).
+          std::vector<io::Field> fields;
+          for (Index i = 0; i < r.eigenvectors.cols(); ++i)
+            fields.push_back({"mode_" + std::to_string(i), 0, D.to_input(0, r.eigenvectors.col(i))});
+          output = write_output(o, mesh, fields);
+        }
         if (radius > 0 && modes > 1) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
         // The kernel: the first b0 values against the first one above them.
         const double kernel = r.eigenvalues.head(b0).cwiseAbs().maxCoeff(), above = r.eigenvalues[b0];
@@ -213,6 +223,7 @@ int run_spectrum(const Options& o) {
                        {"runs", rows_json(rows)}, {"spectra", spectra}, {"order", orders},
                        {"checks", to_json(checks)}, {"passed", passed}};
     if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
+    if (!output.is_null()) doc["output"] = output;
     print_json(doc);
   } else {
     std::cout << "dec harmonic spectrum: d0^T W1 d0 u = lambda W0 u, " << modes_used << " smallest; star "
