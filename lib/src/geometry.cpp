@@ -54,12 +54,18 @@ void householder_r(double* E, int N_, int k_) {
   }
 }
 
-// Volume and circumcenter of a k-simplex from its frame R (k × k upper
+// Volume and centre of a k-simplex from its frame R (k × k upper
 // triangular, R(r, j) = R[j·ld + r], only the upper triangle read): writes
 // |σ| = |det R| / k! and the k+1 barycentric coordinates of c(σ); false
 // when the simplex is degenerate (det R zero or not finite).
+// `weight_difference` (k entries w_{i+1} − w_0, or null for none) makes
+// c(σ) the power centre: the point x of the hull with equal power
+// |x − v_i|² − w_i to every vertex (Mullen et al. 2011, HOT §3; de Goes et
+// al. 2014 §2.2). Subtracting |x − v_0|² − w_0 from each equation leaves
+// the linear system 2 x·r_i = |r_i|² − (w_i − w_0), the circumcentre's
+// with a shifted right-hand side: it has one solution whenever det R ≠ 0.
 template <int KC, int LDC>
-bool simplex_shape(const double* R, int k_, int ld_, double* volume, double* bary) {
+bool simplex_shape(const double* R, int k_, int ld_, const double* weight_difference, double* volume, double* bary) {
   const int k = KC > 0 ? KC : k_, ld = LDC > 0 ? LDC : ld_;
   double det = 1, kf = 1;
   for (int i = 0; i < k; ++i) det *= R[i * ld + i];
@@ -67,11 +73,13 @@ bool simplex_shape(const double* R, int k_, int ld_, double* volume, double* bar
   if (det == 0 || !std::isfinite(det)) return false;
   *volume = std::abs(det) / kf;
   // Circumcenter x in the frame (vertex 0 at the origin, vertex i at
-  // column i of R): Rᵀx = ½ (|r_i|²), then λ_{1..k} = R⁻¹ x.
+  // column i of R): Rᵀx = ½ (|r_i|²), then λ_{1..k} = R⁻¹ x; the power
+  // centre: Rᵀx = ½ (|r_i|² − (w_i − w_0)).
   double x[KC > 0 ? KC : 21];
   for (int i = 0; i < k; ++i) {
     double b = 0;
     for (int r = 0; r <= i; ++r) b += R[i * ld + r] * R[i * ld + r];
+    if (weight_difference) b -= weight_difference[i];
     b *= 0.5;
     for (int r = 0; r < i; ++r) b -= R[i * ld + r] * x[r];
     x[i] = b / R[i * ld + i];
@@ -87,15 +95,26 @@ bool simplex_shape(const double* R, int k_, int ld_, double* volume, double* bar
   return true;
 }
 
-// Volume and circumcenter from the N × k edge vectors E (column j: vertex
+// Volume and centre from the N × k edge vectors E (column j: vertex
 // j+1 minus vertex 0), overwritten.
 template <int NC, int KC>
-bool shape_from_edges(double* E, int N, int k, double* volume, double* bary) {
+bool shape_from_edges(double* E, int N, int k, const double* weight_difference, double* volume, double* bary) {
   householder_r<NC, KC>(E, N, k);
-  return simplex_shape<KC, NC>(E, k, N, volume, bary);
+  return simplex_shape<KC, NC>(E, k, N, weight_difference, volume, bary);
 }
 
-using ShapeFunction = bool (*)(double* E, int N, int k, double* volume, double* bary);
+using ShapeFunction = bool (*)(double* E, int N, int k, const double* weight_difference, double* volume,
+                               double* bary);
+
+// The k differences w(vertex(i+1)) − w(vertex(0)) of a k-face's vertex
+// weights, into `out`; null (the circumcentre) without weights.
+template <class VertexOf>
+const double* weight_differences(const Eigen::VectorXd& weights, int k, VertexOf vertex, double* out) {
+  if (weights.size() == 0) return nullptr;
+  const double w0 = weights[vertex(0)];
+  for (int i = 0; i < k; ++i) out[i] = weights[vertex(i + 1)] - w0;
+  return out;
+}
 
 ShapeFunction shape_function(int N, int k) {
   if (N == 3 && k == 1) return &shape_from_edges<3, 1>;
@@ -113,8 +132,9 @@ ShapeFunction shape_function(int N, int k) {
 // Returns false when the Gram matrix is not positive definite.
 class FrameBuilder {
  public:
-  FrameBuilder(const SimplicialComplex& K, const Eigen::VectorXd& lengths, const detail::LocalFaces& local)
-      : K_(K), lengths_(lengths), verts_(K.top_simplex_faces(0)),
+  FrameBuilder(const SimplicialComplex& K, const Eigen::VectorXd& lengths, const Eigen::VectorXd& weights,
+               const detail::LocalFaces& local)
+      : K_(K), lengths_(lengths), weights_(weights), verts_(K.top_simplex_faces(0)),
         edges_(K.dimension() >= 1 && lengths.size() > 0 ? K.top_simplex_faces(1) : K.top_simplex_faces(0)),
         n_(K.dimension()), N_(static_cast<int>(K.positions().cols())), edge_of_((n_ + 1) * (n_ + 1), -1) {
     for (int a = 0; a <= n_; ++a)
@@ -151,20 +171,23 @@ class FrameBuilder {
     }
     return true;
   }
-  // Volume and circumcenter (k+1 barycentric coordinates) of the k-face
-  // `pos` of top simplex t; false when degenerate.
+  // Volume and centre (k+1 barycentric coordinates) of the k-face `pos`
+  // of top simplex t; false when degenerate.
   bool shape(Index t, int k, const int* pos, double* volume, double* bary) {
     R_.resize(static_cast<std::size_t>(k) * k);
-    return build(t, k, pos, R_.data()) && simplex_shape<0, 0>(R_.data(), k, k, volume, bary);
+    dw_.resize(static_cast<std::size_t>(k));
+    const double* dw = weight_differences(weights_, k, [&](int i) { return verts_(t, pos[i]); }, dw_.data());
+    return build(t, k, pos, R_.data()) && simplex_shape<0, 0>(R_.data(), k, k, dw, volume, bary);
   }
 
  private:
   const SimplicialComplex& K_;
   const Eigen::VectorXd& lengths_;
+  const Eigen::VectorXd& weights_;
   IndexMatrixView verts_, edges_;
   int n_, N_;
   std::vector<int> edge_of_;
-  std::vector<double> E_, R_;
+  std::vector<double> E_, R_, dw_;
 };
 
 // Flag sums of one top simplex in closed form, for the common cases
@@ -277,10 +300,23 @@ bool triangle_flags(const Vec3* p, double* P0, double* P1) {
 // from the face's own frame, as `Geometry::volume` computes them (so the
 // same numbers, without global per-face tables); or in closed form where
 // there is one and the simplex is well shaped.
+// With vertex weights the centres are power centres and the same
+// recursion gives the power (orthogonal) dual: the power centre of
+// σ^{j+1} projects orthogonally onto the hull of σ^j at σ^j's power centre
+// (the projection p of x keeps the power differences, |x − v|² = |x − p|² +
+// |p − v|² for v in the hull, so p has equal power to σ^j's vertices), so
+// the elementary duals [c(σ^k), …, c(σ^n)] still have mutually orthogonal
+// edges and volume Π h_j / (n−k)! (HOT §3; de Goes et al. 2014 §3;
+// Glickenstein 2005). A top simplex whose vertices have equal weights has
+// its circumcentres as power centres, faces included, and takes the closed
+// forms as without weights: constant weights give the circumcentric
+// duals bit for bit.
 class FlagSums {
  public:
-  FlagSums(const SimplicialComplex& K, const Eigen::VectorXd& lengths, const detail::LocalFaces& local)
-      : K_(K), local_(local), frames_(K, lengths, local), verts_(K.top_simplex_faces(0)), n_(K.dimension()),
+  FlagSums(const SimplicialComplex& K, const Eigen::VectorXd& lengths, const Eigen::VectorXd& weights,
+           const detail::LocalFaces& local)
+      : K_(K), local_(local), frames_(K, lengths, weights, local), weights_(weights), verts_(K.top_simplex_faces(0)),
+        n_(K.dimension()),
         N_(static_cast<int>(K.positions().cols())), positions_(lengths.size() == 0), first_(n_ + 1), up_(n_ + 1),
         opposite_(n_ + 1), P_(n_ + 1), volume_(n_ + 1), bary_(n_ + 1), shape_(n_ + 1) {
     closed_form_ = positions_ && ((n_ == 3 && N_ == 3) || (n_ == 2 && (N_ == 2 || N_ == 3)));
@@ -308,6 +344,7 @@ class FlagSums {
     }
     coordinates_.resize(static_cast<std::size_t>(N_) * (n_ + 1));
     E_.resize(static_cast<std::size_t>(N_) * std::max(n_, 1));
+    dw_.resize(static_cast<std::size_t>(std::max(n_, 1)));
   }
   // Fills P for top simplex t; false when one of its faces is degenerate.
   bool compute(Index t) {
@@ -317,7 +354,7 @@ class FlagSums {
       for (int i = 0; i <= n_; ++i)
         for (int r = 0; r < N_; ++r) coordinates_[i * N_ + r] = X(verts_(t, i), r);
     }
-    if (closed_form_) {
+    if (closed_form_ && equal_weights(t)) {
       Vec3 p[4];
       for (int i = 0; i <= n_; ++i) p[i] = {coordinates_[i * N_], coordinates_[i * N_ + 1], N_ == 3 ? coordinates_[i * N_ + 2] : 0.0};
       if (n_ == 3 ? tetrahedron_flags(p, P_[0].data(), P_[1].data(), P_[2].data())
@@ -342,6 +379,13 @@ class FlagSums {
   const std::vector<double>& P(int j) const { return P_[j]; }
 
  private:
+  bool equal_weights(Index t) const {
+    if (weights_.size() == 0) return true;
+    for (int i = 1; i <= n_; ++i)
+      if (weights_[verts_(t, i)] != weights_[verts_(t, 0)]) return false;
+    return true;
+  }
+
   // Volume and circumcenter of every face of degree ≥ 1 of t, each from
   // its own frame; false when one is degenerate. With positions, each
   // face's edge vectors are differences of t's vertex coordinates.
@@ -360,7 +404,8 @@ class FlagSums {
           const double* x = &coordinates_[pos[m + 1] * N_];
           for (int r = 0; r < N_; ++r) E_[m * N_ + r] = x[r] - x0[r];
         }
-        if (!shape_[j](E_.data(), N_, j, volume, bary)) return false;
+        const double* dw = weight_differences(weights_, j, [&](int i) { return verts_(t, pos[i]); }, dw_.data());
+        if (!shape_[j](E_.data(), N_, j, dw, volume, bary)) return false;
       }
     return true;
   }
@@ -368,14 +413,35 @@ class FlagSums {
   const SimplicialComplex& K_;
   const detail::LocalFaces& local_;
   FrameBuilder frames_;
+  const Eigen::VectorXd& weights_;
   IndexMatrixView verts_;
   int n_, N_;
   bool positions_, closed_form_ = false;
   std::vector<std::vector<int>> first_, up_, opposite_;
   std::vector<std::vector<double>> P_, volume_, bary_;  // per local face of t
   std::vector<ShapeFunction> shape_;
-  std::vector<double> coordinates_, E_;
+  std::vector<double> coordinates_, E_, dw_;
 };
+
+}  // namespace
+
+namespace {
+
+// Vertex weights: none, or one finite weight per vertex of K.
+void require_vertex_weights(const SimplicialComplex& K, const Eigen::VectorXd& weights) {
+  if (weights.size() == 0) return;
+  if (weights.size() != K.num_vertices()) {
+    std::ostringstream msg;
+    msg << "geometry: " << weights.size() << " vertex weights for " << K.num_vertices() << " vertices";
+    throw InputError(msg.str());
+  }
+  for (Index v = 0; v < weights.size(); ++v)
+    if (!std::isfinite(weights[v])) {
+      std::ostringstream msg;
+      msg << "geometry: " << K.describe(0, v) << " has weight " << weights[v] << " (weights must be finite)";
+      throw InputError(msg.str());
+    }
+}
 
 }  // namespace
 
@@ -388,6 +454,7 @@ Geometry::Geometry(const SimplicialComplex& K, const GeometryOptions& options)
     msg << "geometry: a " << K.dimension() << "-dimensional complex cannot be embedded in R^" << K.ambient_dimension();
     throw InputError(msg.str());
   }
+  require_vertex_weights(K, options_.vertex_weights);
 }
 
 Geometry::Geometry(const SimplicialComplex& K, Eigen::VectorXd edge_lengths, const GeometryOptions& options)
@@ -404,6 +471,7 @@ Geometry::Geometry(const SimplicialComplex& K, Eigen::VectorXd edge_lengths, con
       msg << "geometry: " << K.describe(1, e) << " has length " << lengths_[e] << " (lengths must be positive and finite)";
       throw InputError(msg.str());
     }
+  require_vertex_weights(K, options_.vertex_weights);
 }
 
 Geometry::~Geometry() = default;
@@ -440,7 +508,8 @@ const Eigen::VectorXd& Geometry::volume(int k) const {
         visit(t, static_cast<int>(c), f);
       }
   };
-  FrameBuilder frames(K, lengths_, cache_->local);
+  const Eigen::VectorXd& weights = options_.vertex_weights;
+  FrameBuilder frames(K, lengths_, weights, cache_->local);
   auto shape_at = [&](Index t, int c, int f) {
     if (!frames.shape(t, k, cache_->local.positions(k, c), &(*volume)[f], &(*bary)(f, 0))) refuse(f);
   };
@@ -455,13 +524,14 @@ const Eigen::VectorXd& Geometry::volume(int k) const {
     const IndexMatrixView S = K.simplices(k);
     const int N = static_cast<int>(X.cols());
     const ShapeFunction shape = shape_function(N, k);
-    std::vector<double> E(static_cast<std::size_t>(N) * k);
+    std::vector<double> E(static_cast<std::size_t>(N) * k), dw(static_cast<std::size_t>(k));
     bool degenerate = false;
     for (Index f = 0; f < F && !degenerate; ++f) {
       const int v0 = S(f, 0);
       for (int j = 0; j < k; ++j)
         for (int r = 0; r < N; ++r) E[j * N + r] = X(S(f, j + 1), r) - X(v0, r);
-      degenerate = !shape(E.data(), N, k, &(*volume)[f], &(*bary)(f, 0));
+      const double* w = weight_differences(weights, k, [&](int i) { return S(f, i); }, dw.data());
+      degenerate = !shape(E.data(), N, k, w, &(*volume)[f], &(*bary)(f, 0));
     }
     if (degenerate) first_occurrences(shape_at);  // throws, naming the first
   } else {
@@ -539,7 +609,7 @@ std::vector<Eigen::VectorXd> Geometry::accumulate_dual_volumes(const Eigen::Vect
   }
   std::vector<double> inverse_factorial(n + 1);
   for (int j = 0; j <= n; ++j) inverse_factorial[j] = 1 / factorial(n - j);
-  FlagSums flags(K, lengths_, local);
+  FlagSums flags(K, lengths_, options_.vertex_weights, local);
   for (Index t = 0; t < K.num_top_simplices(); ++t) {
     if (!flags.compute(t)) {
       // A degenerate face: let volume(j) name it, lowest degree first,
@@ -762,7 +832,7 @@ Eigen::MatrixXd Geometry::gradient_inner_products(Index t) const {
   const int n = complex_->dimension();
   if (t < 0 || t >= complex_->num_top_simplices()) throw InputError("gradient_inner_products: no such top simplex");
   Eigen::MatrixXd R(n, n);
-  if (!FrameBuilder(*complex_, lengths_, cache_->local).build(t, n, cache_->local.positions(n, 0), R.data()) ||
+  if (!FrameBuilder(*complex_, lengths_, options_.vertex_weights, cache_->local).build(t, n, cache_->local.positions(n, 0), R.data()) ||
       R.diagonal().prod() == 0) {
     std::ostringstream msg;
     msg << "gradient_inner_products: " << complex_->describe(n, t) << " has zero volume";
@@ -805,7 +875,7 @@ std::vector<std::string> Geometry::computed_quantities() const {
   const int n = complex_->dimension();
   auto add = [&](const char* what, int k) { names.push_back(std::string(what) + "(" + std::to_string(k) + ")"); };
   for (int k = 0; k <= n; ++k)
-    if (cache_->volume[k]) add("volume", k), add("circumcenter", k);
+    if (cache_->volume[k]) add("volume", k), add(power_dual() ? "power_center" : "circumcenter", k);
   for (int k = 0; k <= n; ++k)
     if (cache_->dual[k]) add("dual_volume", k);
   for (int k = 0; k <= n; ++k)

@@ -25,6 +25,26 @@
 ///   the dual → primal star is (−1)^{k(n−k)} ⋆_k⁻¹.
 /// - Negative dual volumes (non-well-centered, non-Delaunay meshes) are
 ///   kept, never made absolute: `star_report()` counts them.
+/// - Weighted (orthogonal, power) duals: with `GeometryOptions::
+///   vertex_weights` w (one per vertex, units of length²), c(σ) is σ's
+///   *power centre*, the point x of its affine hull with equal power
+///   |x − v_i|² − w_i to all its vertices (Mullen, Memari, de Goes,
+///   Desbrun 2011, "HOT: Hodge-Optimized Triangulations", §3; de Goes,
+///   Memari, Mullen, Desbrun 2014, "Weighted Triangulations for Geometry
+///   Processing", §2–3; Glickenstein 2005). In the frame it solves
+///   Rᵀx = ½ (|r_j|² − (w_j − w_0)), the circumcentre's system with a
+///   shifted right-hand side: it exists and is unique for every
+///   nondegenerate simplex (it may lie outside σ). The power centre of
+///   σ^{j+1} projects orthogonally onto the hull of σ^j at σ^j's power
+///   centre, so the flag formula above, unchanged, gives the orthogonal
+///   dual volumes and diagonal stars. On a *regular* triangulation of the
+///   weighted points (the projection of the lower convex hull of the
+///   lifted points (v_i, |v_i|² − w_i)) the dual cells of interior
+///   simplices are the faces of the power diagram: no interior entry is
+///   negative, in any degree, where the circumcentric stars of the same
+///   mesh may be (docs/inner-products.md, "Weighted (orthogonal) duals").
+///   Weights that differ by a constant give the same duals; constant
+///   weights give the circumcentric ones bit for bit.
 ///
 /// Each quantity is computed on first request and cached;
 /// `computed_quantities()` lists what was built. The geometry refers to its
@@ -47,6 +67,18 @@ struct GeometryOptions {
   /// longest edge of the top simplices around σ (volumes from Gram
   /// determinants carry ~1e-10·h^{n−k} of noise).
   double zero_tolerance = 1e-8;
+  /// Power weights, one per vertex of the complex in its numbering
+  /// (`simplices(0)`; `input_vertex()` maps to the mesh's rows), in units
+  /// of length² (a weight is a squared radius: power |x − v|² − w).
+  /// Empty (the default): circumcentric duals. Given: power centres and
+  /// the weighted (orthogonal) dual, in every degree and for both
+  /// constructors (the power centre needs only lengths and weights). Not
+  /// to be confused with `weighted_hodge_star`'s material weights per top
+  /// simplex. Any finite values are accepted; whether they make the
+  /// triangulation regular is what `star_report` tells.
+  /// @throws InputError (from the constructor) on a size other than #V or
+  ///         a non-finite weight, naming the vertex.
+  Eigen::VectorXd vertex_weights;
 };
 
 /// Findings about one diagonal star ⋆_k.
@@ -74,14 +106,18 @@ class Geometry {
   const SimplicialComplex& complex() const { return *complex_; }
   bool from_positions() const { return lengths_.size() == 0; }
   const GeometryOptions& options() const { return options_; }
+  /// True when the duals are power duals (`options().vertex_weights` given).
+  bool power_dual() const { return options_.vertex_weights.size() > 0; }
 
   /// |σ^k| for every k-simplex (#F_k); 1 for vertices.
   /// @throws InputError naming a simplex of zero volume (or a violated
   ///         triangle inequality, for edge lengths).
   const Eigen::VectorXd& volume(int k) const;
-  /// Barycentric coordinates of each k-simplex's circumcenter (#F_k × (k+1)).
+  /// Barycentric coordinates of each k-simplex's circumcenter (#F_k × (k+1));
+  /// with vertex weights, of its power centre (the centre the dual uses).
   const BarycentricMatrix& circumcenter_barycentric(int k) const;
-  /// Circumcenters as points (#F_k × N); needs positions.
+  /// Circumcenters (power centres, with weights) as points (#F_k × N);
+  /// needs positions.
   Eigen::MatrixXd circumcenters(int k) const;
   /// Signed |⋆σ^k| (#F_k).
   const Eigen::VectorXd& dual_volume(int k) const;
@@ -151,9 +187,13 @@ class Geometry {
   /// @throws InputError for a bad t or a simplex of zero volume.
   Eigen::MatrixXd gradient_inner_products(Index t) const;
 
-  /// Well-centered: every circumcenter strictly inside its simplex.
+  /// Well-centered: every circumcenter (power centre, with weights)
+  /// strictly inside its simplex.
   bool well_centered() const;
-  /// Delaunay in the DEC sense: every dual edge length |⋆σ^{n−1}| ≥ 0.
+  /// Delaunay in the DEC sense: every dual edge length |⋆σ^{n−1}| ≥ 0,
+  /// boundary faces included (their truncated duals can be negative on a
+  /// Delaunay mesh); with vertex weights, the same test of the power dual
+  /// (weighted Delaunay in that sense).
   bool delaunay() const;
 
   std::vector<std::string> computed_quantities() const;
