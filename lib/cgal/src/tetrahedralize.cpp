@@ -292,18 +292,21 @@ void dihedral_angles(const Eigen::Vector3d p[4], double& lo, double& hi) {
 Mesh to_mesh(const C3t3& c3t3, MeshingStatistics& stats) {
   const Triangulation& tr = c3t3.triangulation();
   const auto bare = tr.geom_traits().construct_point_3_object();
+  const auto weight = tr.geom_traits().compute_weight_3_object();
   std::unordered_map<Triangulation::Vertex_handle, int> index;
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
     for (int i = 0; i < 4; ++i) index.emplace(c->vertex(i), -1);
   // Vertices in the triangulation's (deterministic) order.
   Mesh mesh;
   mesh.vertices.resize(static_cast<Index>(index.size()), 3);
+  stats.vertex_weights.resize(static_cast<Index>(index.size()));
   int next = 0;
   for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) {
     const auto it = index.find(v);
     if (it == index.end()) continue;
     it->second = next;
     const Point p = bare(v->point());
+    stats.vertex_weights[next] = weight(v->point());
     mesh.vertices.row(next++) << p.x(), p.y(), p.z();
   }
   auto position = [&](int row) { return Point(mesh.vertices(row, 0), mesh.vertices(row, 1), mesh.vertices(row, 2)); };

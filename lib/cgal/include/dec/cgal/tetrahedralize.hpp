@@ -131,6 +131,14 @@ struct MeshingStatistics {
   /// What CGAL warned about during the call, one line each (CGAL would
   /// print these on std::cerr; they are collected here instead).
   std::vector<std::string> warnings;
+  /// Mesh_3's weight of each output vertex, in the result's vertex order
+  /// (#V; length², the power |x − v|² − w): Mesh_3 refines a regular
+  /// triangulation, in which protecting balls of sharp features have
+  /// weight r² and the sliver exuder "pumps" weights; other vertices have
+  /// 0. The tetrahedra are a subcomplex of that regular triangulation, so
+  /// `GeometryOptions::vertex_weights` = these gives power duals with no
+  /// negative entry on interior simplices (docs/inner-products.md).
+  Eigen::VectorXd vertex_weights;
 };
 
 /// Tetrahedralises the region enclosed by `surface` (closed triangles in
