@@ -41,6 +41,7 @@ dec_add_test(test_sample_meshes test_sample_meshes.cpp)
 # The optional components' suites, when the component is built.
 if(TARGET dec::cgal)
   dec_add_test(test_cgal test_cgal.cpp LINK dec::cgal)
+  dec_add_test(test_cgal_weights test_cgal_weights.cpp LINK dec::cgal)
 endif()
 if(TARGET dec::assimp)
   dec_add_test(test_assimp test_assimp.cpp LINK dec::assimp)

@@ -1,0 +1,88 @@
+// Negative and zero entries of ⋆0..⋆3 on real tetrahedralisations,
+// circumcentric against the power dual with Mesh_3's own vertex weights
+// (MeshingStatistics::vertex_weights), interior and boundary simplices
+// apart: the table of docs/inner-products.md, "Weighted (orthogonal)
+// duals".
+//
+//   bench_weighted_duals SURFACE... [-- VOLUME.mesh...]
+//
+// Each surface is tetrahedralised twice, with the defaults (perturb,
+// exude) and with lloyd, perturb only (`dec tetrahedralize --optimize
+// lloyd,perturb`); volume meshes come without weights: circumcentric only.
+
+#include <dec/cgal/tetrahedralize.hpp>
+#include <dec/geometry.hpp>
+#include <dec/io/mesh_io.hpp>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using dec::Index;
+
+// "negative+zero" of ⋆_k on the interior or the boundary simplices.
+std::string counts(const dec::Geometry& G, int k, bool interior) {
+  const Eigen::VectorXd& s = G.hodge_star(k);
+  const Eigen::VectorXi zero = G.zero_star_entries(k);
+  std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
+  for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
+  const auto& boundary = G.complex().on_boundary(k);
+  Index negative = 0, zeros = 0;
+  for (Index f = 0; f < s.size(); ++f) {
+    if (boundary[f] == interior) continue;
+    zeros += is_zero[f];
+    negative += !is_zero[f] && s[f] < 0;
+  }
+  return std::to_string(negative) + "+" + std::to_string(zeros);
+}
+
+void row(const std::string& mesh, const std::string& route, const dec::Geometry& G) {
+  const dec::SimplicialComplex& K = G.complex();
+  std::printf("| %s | %s | %d / %d |", mesh.c_str(), route.c_str(), K.num_simplices(0), K.num_simplices(3));
+  for (const bool interior : {true, false})
+    for (int k = 0; k <= 3; ++k) std::printf(" %s |", counts(G, k, interior).c_str());
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+std::string base_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::printf("| mesh | duals | vertices / tets | interior ⋆0 | ⋆1 | ⋆2 | ⋆3 | boundary ⋆0 | ⋆1 | ⋆2 | ⋆3 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  bool volumes = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string path = argv[a];
+    if (path == "--") {
+      volumes = true;
+      continue;
+    }
+    const dec::Mesh input = dec::io::read_mesh(path);
+    if (volumes) {
+      const dec::SimplicialComplex K = input.complex();
+      row(base_name(path), "circumcentric", dec::Geometry(K));
+      continue;
+    }
+    for (const bool lloyd : {false, true}) {
+      dec::cgal::MeshingOptions options;
+      if (lloyd) options.lloyd.enabled = true, options.perturb.enabled = true, options.exude.enabled = false;
+      dec::cgal::MeshingStatistics stats;
+      const dec::Mesh mesh = dec::cgal::tetrahedralize(input, options, &stats);
+      const dec::SimplicialComplex K = mesh.complex();
+      const std::string name = base_name(path) + (lloyd ? " lloyd,perturb" : " defaults");
+      Index nonzero = 0;
+      for (Index v = 0; v < stats.vertex_weights.size(); ++v) nonzero += stats.vertex_weights[v] != 0;
+      std::fprintf(stderr, "%s: %d of %d weights nonzero, in [%g, %g] (size %g); %zu warnings\n", name.c_str(),
+                   nonzero, static_cast<int>(stats.vertex_weights.size()), stats.vertex_weights.minCoeff(),
+                   stats.vertex_weights.maxCoeff(), stats.options.size, stats.warnings.size());
+      row(name, "circumcentric", dec::Geometry(K));
+      dec::GeometryOptions weighted;
+      weighted.vertex_weights = stats.vertex_weights;
+      row(name, "power (Mesh_3 weights)", dec::Geometry(K, weighted));
+    }
+  }
+}
