@@ -12,23 +12,13 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <string>
 #include <vector>
 
 namespace dec {
 namespace {
-
-// Entries of ⋆_k below the zero classification on interior simplices.
-Index interior_negative(const Geometry& G, int k) {
-  const Eigen::VectorXd& s = G.hodge_star(k);
-  const Eigen::VectorXi zero = G.zero_star_entries(k);
-  std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
-  for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
-  const auto& boundary = G.complex().on_boundary(k);
-  Index count = 0;
-  for (Index f = 0; f < s.size(); ++f) count += !boundary[f] && !is_zero[f] && s[f] < 0;
-  return count;
-}
 
 struct Weighted {
   Index circumcentric = 0, power = 0, nonzero_weights = 0;
@@ -44,9 +34,9 @@ Weighted count(const Mesh& mesh, const cgal::MeshingStatistics& stats) {
   const Geometry circumcentric(K), power(K, options);
   Weighted w;
   for (int k = 0; k <= 3; ++k) {
-    w.circumcentric += interior_negative(circumcentric, k);
-    w.power += interior_negative(power, k);
-    EXPECT_EQ(interior_negative(power, k), 0) << mesh.source << ": power dual, degree " << k;
+    w.circumcentric += test::negative_star_entries(circumcentric, k, true);
+    w.power += test::negative_star_entries(power, k, true);
+    EXPECT_EQ(test::negative_star_entries(power, k, true), 0) << mesh.source << ": power dual, degree " << k;
   }
   for (Index v = 0; v < stats.vertex_weights.size(); ++v) w.nonzero_weights += stats.vertex_weights[v] != 0;
   return w;

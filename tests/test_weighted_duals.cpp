@@ -77,19 +77,6 @@ SimplicialComplex jittered_delaunay_grid(int n, std::uint32_t seed) {
   return SimplicialComplex(T, X);
 }
 
-// Entries of ⋆_k that are negative beyond the zero classification, on
-// interior simplices (on_boundary false) or boundary ones.
-Index negative_entries(const Geometry& G, int k, bool interior) {
-  const Eigen::VectorXd& s = G.hodge_star(k);
-  const Eigen::VectorXi zero = G.zero_star_entries(k);
-  std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
-  for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
-  const auto& boundary = G.complex().on_boundary(k);
-  Index count = 0;
-  for (Index f = 0; f < s.size(); ++f) count += !is_zero[f] && s[f] < 0 && boundary[f] != interior;
-  return count;
-}
-
 // Power centre of the points P (rows) with weights w, in their affine
 // hull, from its definition: |c − p_i|² − w_i = |c − p_0|² − w_0, i.e.
 // 2 (p_i − p_0)·(c − p_0) = |p_i − p_0|² − (w_i − w_0), plus c − p_0 in
@@ -347,8 +334,8 @@ RegularScene stretch(const SimplicialComplex& K, const Eigen::MatrixXd& A) {
 Index check_regular(const RegularScene& s) {
   const int n = s.delaunay->dimension();
   for (int k = 0; k < n; ++k) {
-    EXPECT_EQ(negative_entries(*s.voronoi, k, true), 0) << "the unstretched mesh is not Delaunay, degree " << k;
-    EXPECT_EQ(negative_entries(*s.power, k, true), 0) << "power dual, interior, degree " << k;
+    EXPECT_EQ(test::negative_star_entries(*s.voronoi, k, true), 0) << "the unstretched mesh is not Delaunay, degree " << k;
+    EXPECT_EQ(test::negative_star_entries(*s.power, k, true), 0) << "power dual, interior, degree " << k;
     const Eigen::VectorXd& power = s.power->hodge_star(k);
     const Eigen::VectorXd& voronoi = s.voronoi->hodge_star(k);
     const auto& boundary = s.stretched->on_boundary(k);
@@ -356,7 +343,7 @@ Index check_regular(const RegularScene& s) {
     for (Index f = 0; f < power.size(); ++f)
       if (!boundary[f]) EXPECT_NEAR(power[f], voronoi[f] / s.det, 1e-10 * scale) << "degree " << k << " simplex " << f;
   }
-  return negative_entries(*s.circumcentric, n - 1, true);
+  return test::negative_star_entries(*s.circumcentric, n - 1, true);
 }
 
 }  // namespace
@@ -371,7 +358,7 @@ TEST(WeightedDuals, RegularTriangulationHasNoNegativeInteriorPowerDualIn2D) {
   // Stretched, most interior cotan weights are negative (measured: see
   // the message), and the interior vertex areas some too.
   EXPECT_GT(circumcentric_negative, interior_edges / 4) << circumcentric_negative << " of " << interior_edges;
-  EXPECT_GT(negative_entries(*s.circumcentric, 0, true), 0);
+  EXPECT_GT(test::negative_star_entries(*s.circumcentric, 0, true), 0);
   EXPECT_FALSE(s.circumcentric->delaunay());
 }
 
@@ -385,7 +372,7 @@ TEST(WeightedDuals, RegularTriangulationHasNoNegativeInteriorPowerDualIn3D) {
   const Index interior_faces = K.num_simplices(2) - K.boundary_simplices(2).size();
   const Index circumcentric_negative = check_regular(s);
   EXPECT_GT(circumcentric_negative, interior_faces / 10) << circumcentric_negative << " of " << interior_faces;
-  EXPECT_GT(negative_entries(*s.circumcentric, 1, true), 0);
+  EXPECT_GT(test::negative_star_entries(*s.circumcentric, 1, true), 0);
   EXPECT_FALSE(s.circumcentric->delaunay());
 }
 
