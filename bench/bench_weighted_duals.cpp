@@ -22,27 +22,13 @@ namespace {
 
 using dec::Index;
 
-// "negative+zero" of ⋆_k on the interior or the boundary simplices.
-std::string counts(const dec::Geometry& G, int k, bool interior) {
-  const Eigen::VectorXd& s = G.hodge_star(k);
-  const Eigen::VectorXi zero = G.zero_star_entries(k);
-  std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
-  for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
-  const auto& boundary = G.complex().on_boundary(k);
-  Index negative = 0, zeros = 0;
-  for (Index f = 0; f < s.size(); ++f) {
-    if (boundary[f] == interior) continue;
-    zeros += is_zero[f];
-    negative += !is_zero[f] && s[f] < 0;
-  }
-  return std::to_string(negative) + "+" + std::to_string(zeros);
-}
-
 void row(const std::string& mesh, const std::string& route, const dec::Geometry& G) {
   const dec::SimplicialComplex& K = G.complex();
   std::printf("| %s | %s | %d / %d |", mesh.c_str(), route.c_str(), K.num_simplices(0), K.num_simplices(3));
-  for (const bool interior : {true, false})
-    for (int k = 0; k <= 3; ++k) std::printf(" %s |", counts(G, k, interior).c_str());
+  std::vector<dec::StarSigns> signs;
+  for (int k = 0; k <= 3; ++k) signs.push_back(dec::star_signs(G, k));
+  for (const dec::StarSigns& s : signs) std::printf(" %d+%d |", s.negative_interior, s.zero_interior);
+  for (const dec::StarSigns& s : signs) std::printf(" %d+%d |", s.negative_boundary, s.zero_boundary);
   std::printf("\n");
   std::fflush(stdout);
 }

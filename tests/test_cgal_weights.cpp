@@ -34,9 +34,9 @@ Weighted count(const Mesh& mesh, const cgal::MeshingStatistics& stats) {
   const Geometry circumcentric(K), power(K, options);
   Weighted w;
   for (int k = 0; k <= 3; ++k) {
-    w.circumcentric += test::negative_star_entries(circumcentric, k, true);
-    w.power += test::negative_star_entries(power, k, true);
-    EXPECT_EQ(test::negative_star_entries(power, k, true), 0) << mesh.source << ": power dual, degree " << k;
+    w.circumcentric += star_signs(circumcentric, k).negative_interior;
+    w.power += star_signs(power, k).negative_interior;
+    EXPECT_EQ(star_signs(power, k).negative_interior, 0) << mesh.source << ": power dual, degree " << k;
   }
   for (Index v = 0; v < stats.vertex_weights.size(); ++v) w.nonzero_weights += stats.vertex_weights[v] != 0;
   return w;

@@ -121,18 +121,4 @@ inline ::testing::AssertionResult throws_file_error(const std::function<void()>&
   return ::testing::AssertionFailure() << "did not throw";
 }
 
-/// Entries of ⋆_k negative beyond the zero classification
-/// (`zero_star_entries`), on the interior simplices (`on_boundary` false)
-/// or on the boundary ones.
-inline Index negative_star_entries(const Geometry& G, int k, bool interior) {
-  const Eigen::VectorXd& s = G.hodge_star(k);
-  const Eigen::VectorXi zero = G.zero_star_entries(k);
-  std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
-  for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
-  const auto& boundary = G.complex().on_boundary(k);
-  Index count = 0;
-  for (Index f = 0; f < s.size(); ++f) count += !is_zero[f] && s[f] < 0 && boundary[f] != interior;
-  return count;
-}
-
 }  // namespace dec::test

@@ -334,8 +334,8 @@ RegularScene stretch(const SimplicialComplex& K, const Eigen::MatrixXd& A) {
 Index check_regular(const RegularScene& s) {
   const int n = s.delaunay->dimension();
   for (int k = 0; k < n; ++k) {
-    EXPECT_EQ(test::negative_star_entries(*s.voronoi, k, true), 0) << "the unstretched mesh is not Delaunay, degree " << k;
-    EXPECT_EQ(test::negative_star_entries(*s.power, k, true), 0) << "power dual, interior, degree " << k;
+    EXPECT_EQ(star_signs(*s.voronoi, k).negative_interior, 0) << "the unstretched mesh is not Delaunay, degree " << k;
+    EXPECT_EQ(star_signs(*s.power, k).negative_interior, 0) << "power dual, interior, degree " << k;
     const Eigen::VectorXd& power = s.power->hodge_star(k);
     const Eigen::VectorXd& voronoi = s.voronoi->hodge_star(k);
     const auto& boundary = s.stretched->on_boundary(k);
@@ -343,7 +343,7 @@ Index check_regular(const RegularScene& s) {
     for (Index f = 0; f < power.size(); ++f)
       if (!boundary[f]) EXPECT_NEAR(power[f], voronoi[f] / s.det, 1e-10 * scale) << "degree " << k << " simplex " << f;
   }
-  return test::negative_star_entries(*s.circumcentric, n - 1, true);
+  return star_signs(*s.circumcentric, n - 1).negative_interior;
 }
 
 }  // namespace
@@ -358,7 +358,7 @@ TEST(WeightedDuals, RegularTriangulationHasNoNegativeInteriorPowerDualIn2D) {
   // Stretched, most interior cotan weights are negative (measured: see
   // the message), and the interior vertex areas some too.
   EXPECT_GT(circumcentric_negative, interior_edges / 4) << circumcentric_negative << " of " << interior_edges;
-  EXPECT_GT(test::negative_star_entries(*s.circumcentric, 0, true), 0);
+  EXPECT_GT(star_signs(*s.circumcentric, 0).negative_interior, 0);
   EXPECT_FALSE(s.circumcentric->delaunay());
 }
 
@@ -372,7 +372,7 @@ TEST(WeightedDuals, RegularTriangulationHasNoNegativeInteriorPowerDualIn3D) {
   const Index interior_faces = K.num_simplices(2) - K.boundary_simplices(2).size();
   const Index circumcentric_negative = check_regular(s);
   EXPECT_GT(circumcentric_negative, interior_faces / 10) << circumcentric_negative << " of " << interior_faces;
-  EXPECT_GT(test::negative_star_entries(*s.circumcentric, 1, true), 0);
+  EXPECT_GT(star_signs(*s.circumcentric, 1).negative_interior, 0);
   EXPECT_FALSE(s.circumcentric->delaunay());
 }
 
@@ -388,5 +388,21 @@ TEST(WeightedDuals, BadWeightsAreRefusedNamingTheVertex) {
     w[4] = bad;
     expect_input_error([&] { Geometry G(K, with_weights(w)); }, {K.describe(0, 4), "finite"});
     expect_input_error([&] { Geometry G(K, lengths, with_weights(w)); }, {K.describe(0, 4), "finite"});
+  }
+}
+
+TEST(WeightedDuals, StarSignsSplitTheStarReportsCounts) {
+  std::mt19937 rng(13);
+  for (const Mesh& mesh : test_meshes()) {
+    const SimplicialComplex K = mesh.complex();
+    const Geometry plain(K);
+    const Geometry G(K, with_weights(random_weights(plain, 0.7, rng)));
+    for (const Geometry* g : {&plain, &G})
+      for (int k = 0; k <= K.dimension(); ++k) {
+        const StarSigns s = star_signs(*g, k);
+        const StarReport r = g->star_report(k);
+        EXPECT_EQ(s.negative_interior + s.negative_boundary, r.negative) << mesh.source << " degree " << k;
+        EXPECT_EQ(s.zero_interior + s.zero_boundary, r.zero) << mesh.source << " degree " << k;
+      }
   }
 }

@@ -869,6 +869,24 @@ bool Geometry::delaunay() const {
   return true;
 }
 
+StarSigns star_signs(const Geometry& G, int k) {
+  const Eigen::VectorXd& s = G.hodge_star(k);
+  const Eigen::VectorXi zero = G.zero_star_entries(k);
+  std::vector<char> is_zero(static_cast<std::size_t>(s.size()), 0);
+  for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
+  const auto& boundary = G.complex().on_boundary(k);
+  StarSigns r;
+  for (Index f = 0; f < s.size(); ++f) {
+    Index& zeros = boundary[f] ? r.zero_boundary : r.zero_interior;
+    Index& negative = boundary[f] ? r.negative_boundary : r.negative_interior;
+    if (is_zero[f])
+      ++zeros;
+    else if (s[f] < 0)
+      ++negative;
+  }
+  return r;
+}
+
 std::vector<std::string> Geometry::computed_quantities() const {
   std::lock_guard<std::mutex> lock(cache_->mutex);
   std::vector<std::string> names;

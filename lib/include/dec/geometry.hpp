@@ -209,4 +209,15 @@ class Geometry {
   std::unique_ptr<Cache> cache_;
 };
 
+/// Negative and zero entries of ⋆_k, classified as `star_report` does,
+/// split between interior simplices and boundary ones
+/// (`SimplicialComplex::on_boundary(k)`), whose dual cells are truncated at
+/// the boundary. A Delaunay mesh's circumcentric stars and a regular
+/// triangulation's power-dual stars have no negative interior entry.
+struct StarSigns {
+  Index negative_interior = 0, zero_interior = 0;
+  Index negative_boundary = 0, zero_boundary = 0;
+};
+StarSigns star_signs(const Geometry& geometry, int k);
+
 }  // namespace dec
