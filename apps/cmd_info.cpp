@@ -8,6 +8,8 @@
 #include <dec/io/mesh_io.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -50,16 +52,44 @@ nlohmann::json describe_complex(const SimplicialComplex& K) {
 
 namespace {
 
+// Power weights from a text file, one per line in the order of the mesh's
+// vertex rows (blank lines skipped), mapped to the complex's vertices.
+// @throws InputError naming the file and line of a bad number, or a count
+//         other than the mesh's vertex rows.
+Eigen::VectorXd read_vertex_weights(const std::string& path, const Mesh& mesh, const SimplicialComplex& K) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the vertex weights");
+  std::vector<double> rows;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    char* end = nullptr;
+    const double w = std::strtod(line.c_str(), &end);
+    if (end == line.c_str() || std::string(end).find_first_not_of(" \t\r") != std::string::npos)
+      throw InputError(path + ":" + std::to_string(number) + ": '" + line + "' is not a number (one weight per line)");
+    rows.push_back(w);
+  }
+  if (static_cast<Index>(rows.size()) != mesh.vertices.rows())
+    throw InputError(path + ": " + std::to_string(rows.size()) + " vertex weights for " +
+                     std::to_string(mesh.vertices.rows()) + " vertices (one per line, in the mesh's vertex order)");
+  Eigen::VectorXd weights(K.num_vertices());
+  for (Index v = 0; v < weights.size(); ++v) weights[v] = rows[static_cast<std::size_t>(K.input_vertex()[v])];
+  return weights;
+}
+
 // The metric diagnostics of `info` ("geometry" key, docs/cli-json.md): the
 // Delaunay / well-centredness findings, a report of each diagonal star and
 // the most negative entry of the facet star (the worst non-Delaunay
 // facet). `source` prefixes the message of a geometry error (e.g. a
-// zero-volume simplex), which is bad input.
-nlohmann::json describe_geometry(const SimplicialComplex& K, const std::string& source) {
+// zero-volume simplex), which is bad input. With vertex weights, of the
+// power (orthogonal) dual.
+nlohmann::json describe_geometry(const SimplicialComplex& K, const std::string& source,
+                                 const GeometryOptions& options) {
   try {
-    const Geometry G(K);
+    const Geometry G(K, options);
     const int n = K.dimension();
     nlohmann::json j;
+    j["power_dual"] = G.power_dual();
     j["well_centered"] = G.well_centered();
     j["delaunay"] = G.delaunay();
     nlohmann::json stars = nlohmann::json::array();
@@ -69,6 +99,7 @@ nlohmann::json describe_geometry(const SimplicialComplex& K, const std::string& 
                        {"count", K.num_simplices(k)},
                        {"zero", r.zero},
                        {"negative", r.negative},
+                       {"negative_interior", star_signs(G, k).negative_interior},
                        {"min", r.min_ratio},
                        {"max", r.max_ratio},
                        {"argmin", r.argmin},
@@ -106,11 +137,12 @@ std::string number(double x) {
 }
 
 void print_geometry(const nlohmann::json& g) {
-  std::cout << "  geometry: " << (g["delaunay"].get<bool>() ? "Delaunay" : "not Delaunay") << ", "
+  std::cout << "  geometry" << (g["power_dual"].get<bool>() ? " (power dual of the vertex weights)" : "") << ": "
+            << (g["delaunay"].get<bool>() ? "Delaunay" : "not Delaunay") << ", "
             << (g["well_centered"].get<bool>() ? "well-centered" : "not well-centered") << "\n";
   for (const auto& s : g["stars"]) {
     std::cout << "    star " << s["degree"] << ": " << s["count"] << " entries, " << s["zero"] << " zero, "
-              << s["negative"] << " negative";
+              << s["negative"] << " negative (" << s["negative_interior"] << " interior)";
     if (!s["argmin_simplex"].is_null())
       std::cout << "; min " << number(s["min"].get<double>()) << " at " << s["argmin_simplex"].get<std::string>()
                 << ", max " << number(s["max"].get<double>()) << " at " << s["argmax_simplex"].get<std::string>();
@@ -154,10 +186,14 @@ Run add_info(CLI::App& app) {
   auto input = std::make_shared<MeshInput>();
   auto json = std::make_shared<bool>(false);
   auto topology_only = std::make_shared<bool>(false);
+  auto weights_path = std::make_shared<std::string>();
   add_mesh_input(cmd, *input);
   cmd->add_flag("--json", *json, "Print one JSON document (docs/cli-json.md)");
   cmd->add_flag("--topology-only", *topology_only,
                 "Skip the metric diagnostics (Hodge stars, Delaunay, well-centredness): compute no geometry");
+  cmd->add_option("--vertex-weights", *weights_path,
+                  "Power weights (length²), one per line in the mesh's vertex order: report the stars of the "
+                  "weighted (orthogonal) dual instead of the circumcentric one (docs/inner-products.md)");
   return [=] {
     const Mesh mesh = load_mesh(*input);
     const std::string& path = input->path;
@@ -165,7 +201,9 @@ Run add_info(CLI::App& app) {
     nlohmann::json c = describe_complex(K);
     // Metric diagnostics need positions (a combinatorial complex has none).
     std::optional<nlohmann::json> g;
-    if (!*topology_only && K.has_positions()) g = describe_geometry(K, path);
+    GeometryOptions options;
+    if (!weights_path->empty()) options.vertex_weights = read_vertex_weights(*weights_path, mesh, K);
+    if (!*topology_only && K.has_positions()) g = describe_geometry(K, path, options);
     if (*json) {
       nlohmann::json labels = nlohmann::json::array();
       for (const LabelBlock& block : mesh.label_blocks)

@@ -357,6 +357,39 @@ TEST(CliInfoGeometry, ZeroVolumeTetrahedronIsAnErrorUnlessTopologyOnly) {
   fs::remove(path);
 }
 
+TEST(CliInfoGeometry, VertexWeightsReportThePowerDualsStars) {
+  const TempMesh cube("kuhn_weights.mesh", {"cube", "--n", "2", "--split", "kuhn"});
+  const json plain = run_json({"info", cube.path, "--json"}, "info");
+  EXPECT_EQ(at(plain, "/geometry/power_dual"), false);
+  // Constant weights: the circumcentric stars, bit for bit.
+  std::string constant, varied;
+  for (int v = 0; v < 27; ++v) constant += "0.25\n", varied += std::to_string(0.1 * (v % 5)) + "\n";
+  const std::string constant_path = write_temp("constant.weights", constant);
+  const json same = run_json({"info", cube.path, "--vertex-weights", constant_path, "--json"}, "info");
+  EXPECT_EQ(at(same, "/geometry/power_dual"), true);
+  EXPECT_EQ(at(same, "/geometry/stars"), at(plain, "/geometry/stars"));
+  // Varied weights move the power centres: other stars, and the split.
+  const std::string varied_path = write_temp("varied.weights", varied);
+  const json other = run_json({"info", cube.path, "--vertex-weights", varied_path, "--json"}, "info");
+  EXPECT_NE(at(other, "/geometry/stars"), at(plain, "/geometry/stars"));
+  for (int k = 0; k <= 3; ++k)
+    EXPECT_LE(at(other, "/geometry/stars/" + std::to_string(k) + "/negative_interior").get<int>(),
+              at(other, "/geometry/stars/" + std::to_string(k) + "/negative").get<int>());
+  const Result text = run({"info", cube.path, "--vertex-weights", varied_path});
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("power dual of the vertex weights"), std::string::npos) << text.out;
+  // Bad files are one-line errors naming the file and what is wrong.
+  const std::string short_path = write_temp("short.weights", "1\n2\n");
+  expect_one_line_error({"info", cube.path, "--vertex-weights", short_path}, {short_path, "2 vertex weights for 27"});
+  const std::string word_path = write_temp("word.weights", "1\n2\nabc\n");
+  expect_one_line_error({"info", cube.path, "--vertex-weights", word_path}, {word_path + ":3", "'abc' is not a number"});
+  std::string with_nan = constant;
+  with_nan.replace(with_nan.find("0.25"), 4, "nan");
+  const std::string nan_path = write_temp("nan.weights", with_nan);
+  expect_one_line_error({"info", cube.path, "--vertex-weights", nan_path}, {"vertex 0", "finite"});
+  for (const std::string& p : {constant_path, varied_path, short_path, word_path, nan_path}) fs::remove(p);
+}
+
 // --- export -----------------------------------------------------------------
 
 namespace {
