@@ -6,15 +6,18 @@
 // saying why. Closed real surfaces are also tetrahedralised (CGAL) and the
 // volume demos run on the result.
 //
-// The hodge demo on the largest real mesh (ogre, 124k triangles) runs in
-// the "slow" build of this suite (test_cli_corpus_large).
+// The spectral harmonic bases on the largest real mesh (ogre, 124k
+// triangles: about a minute of Lanczos runs) are compared with the default
+// projected ones in the "slow" build of this suite (test_cli_corpus_large).
 
 #include "cli_support.hpp"
+#include "vtu_support.hpp"
 
 #include <dec/version.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,7 +30,7 @@ using nlohmann::json;
 struct MeshFile {
   std::string path;
   bool closed = false;  // no boundary
-  bool large = false;   // its hodge run belongs to the slow suite
+  bool large = false;   // its spectral hodge run belongs to the slow suite
   bool real = false;    // from DEC_REAL_MESHES
 };
 
@@ -55,12 +58,67 @@ void expect_passed(const json& doc, const std::string& what) {
   EXPECT_EQ(at(doc, "/passed"), true) << what << "\n" << at(doc, "/checks").dump(1);
 }
 
+// Poisson with -o: u, and where the solution is known u_exact and an error
+// field that is their difference, no larger than the run's max error.
+void check_poisson_output(const std::string& path) {
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_poisson.vtu");
+  const json doc = run_json({"harmonic", "poisson", path, "--json", "--quiet", "-o", out});
+  std::map<int, VtuFile> files = read_output(doc, out, 2);
+  ASSERT_EQ(files.size(), 1u);
+  const auto& p = files[0].point_data;
+  ASSERT_EQ(p.count("u"), 1u);
+  if (p.count("u_exact")) {
+    double worst = 0, largest = 0;
+    for (std::size_t v = 0; v < p.at("u").size(); ++v) {
+      if (std::isnan(p.at("u")[v])) continue;  // a row no simplex uses
+      worst = std::max(worst, std::abs(p.at("u")[v] - p.at("u_exact")[v] - p.at("error")[v]));
+      largest = std::max(largest, std::abs(p.at("error")[v]));
+    }
+    EXPECT_LE(worst, 1e-12 * std::max(1.0, largest));
+    EXPECT_LE(largest, at(doc, "/runs/0/error/max").get<double>() * (1 + 1e-12));
+  }
+  std::filesystem::remove(out);
+}
+
 // Spectrum: exactly b0 zero eigenvalues then a gap, on the inner product
 // the demo reports.
+// -o OUT.vtu: the file holds the fields the JSON document lists, one value
+// per point (degree 0), cell (degree n) or k-simplex (OUT.k-forms.vtu), all
+// finite; returns the main file and the k-form files by degree.
+std::map<int, VtuFile> read_output(const json& doc, const std::string& out, int n) {
+  std::map<int, VtuFile> files;
+  const json output = at(doc, "/output");
+  if (!output.is_object()) return files;
+  files[0] = read_vtu(out);
+  for (const json& f : at(output, "/fields")) {
+    const int k = f["degree"].get<int>();
+    const std::string name = f["name"].get<std::string>();
+    if (k > 0 && k < n && !files.count(k)) files[k] = read_vtu(vtu_form_path(out, k));
+    const VtuFile& file = files[k > 0 && k < n ? k : 0];
+    const auto& arrays = k == 0 ? file.point_data : file.cell_data;
+    const auto found = arrays.find(name);
+    if (found == arrays.end()) {
+      ADD_FAILURE() << out << ": no " << name << " (degree " << k << ")";
+      continue;
+    }
+    EXPECT_EQ(static_cast<long long>(found->second.size()), k == 0 ? file.points : file.cells) << name;
+    bool finite = true;
+    for (double v : found->second) finite = finite && std::isfinite(v);
+    EXPECT_TRUE(finite) << name;
+  }
+  return files;
+}
+
 void check_spectrum(const std::string& path) {
   SCOPED_TRACE(path);
-  const json doc = run_json({"harmonic", "spectrum", path, "--json", "--quiet"});
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_spectrum.vtu");
+  const json doc = run_json({"harmonic", "spectrum", path, "--json", "--quiet", "-o", out});
   expect_passed(doc, path);
+  std::map<int, VtuFile> files = read_output(doc, out, 2);
+  ASSERT_EQ(files.size(), 1u);
+  for (int i = 0; i < at(doc, "/modes").get<int>(); ++i)
+    EXPECT_EQ(files[0].point_data.count("mode_" + std::to_string(i)), 1u) << i;
+  std::filesystem::remove(out);
   const json spectrum = at(doc, "/spectra/0");
   EXPECT_TRUE(at(spectrum, "/inner_product").is_string());
   EXPECT_GE(at(spectrum, "/betti0").get<int>(), 1);
@@ -71,9 +129,26 @@ void check_spectrum(const std::string& path) {
 // (dirichlet), the decomposition reconstructs ω with W-orthogonal parts.
 json check_hodge(const std::string& path) {
   SCOPED_TRACE(path);
-  const json doc = run_json({"harmonic", "hodge", path, "--json", "--quiet"});
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_hodge.vtu");
+  const json doc = run_json({"harmonic", "hodge", path, "--json", "--quiet", "-o", out});
   expect_passed(doc, path);
   if (!doc.is_object()) return doc;
+  // The parts read back sum to ω on every edge (the 1-form file), to
+  // round-off of ω's size; the cell vectors are there.
+  std::map<int, VtuFile> files = read_output(doc, out, at(doc, "/levels/0/harmonic_forms").size() - 1);
+  ASSERT_EQ(files.count(1), 1u);
+  const auto& edges = files[1].cell_data;
+  ASSERT_EQ(edges.count("omega"), 1u);
+  double worst = 0, size = 0;
+  for (std::size_t e = 0; e < edges.at("omega").size(); ++e) {
+    const double w = edges.at("omega")[e];
+    worst = std::max(worst, std::abs(w - edges.at("exact")[e] - edges.at("coexact")[e] - edges.at("harmonic")[e]));
+    size = std::max(size, std::abs(w));
+  }
+  EXPECT_LE(worst, 1e-9 * size);
+  EXPECT_EQ(files[0].cell_data.count("omega_x"), 1u);
+  for (const std::string& f : {out, vtu_form_path(out, 1), vtu_form_path(out, 2), out.substr(0, out.size() - 4) + ".vtm"})
+    std::filesystem::remove(f);
   const json level = at(doc, "/levels/0");
   for (const json& degree : at(level, "/harmonic_forms")) {
     EXPECT_EQ(at(degree, "/natural/count"), at(degree, "/betti")) << degree.dump();
@@ -100,8 +175,13 @@ TEST(CliCorpus, SpectrumOnEverySurfaceAndVolume) {
 }
 
 TEST(CliCorpus, HodgeOnEverySurfaceAndVolume) {
-  for (const MeshFile& f : surfaces())
-    if (!f.large) EXPECT_TRUE(lefschetz_applicable(check_hodge(f.path))) << f.path;  // orientable surfaces
+  for (const MeshFile& f : surfaces()) {
+    // ogre is not a manifold: Lefschetz duality does not apply, and is
+    // reported so rather than passed; the other surfaces are orientable
+    // manifolds.
+    const bool manifold = f.path.find("ogre") == std::string::npos;
+    EXPECT_EQ(lefschetz_applicable(check_hodge(f.path)), manifold) << f.path;
+  }
   for (const std::string& v : volumes()) check_hodge(v);
 }
 
@@ -119,6 +199,7 @@ TEST(CliCorpus, PoissonWhereThereIsABoundaryAndARefusalWhereNot) {
       continue;
     }
     expect_passed(json_of({"harmonic", "poisson", f.path}, r), f.path);
+    check_poisson_output(f.path);
   }
   for (const std::string& v : volumes()) expect_passed(run_json({"harmonic", "poisson", v, "--json", "--quiet"}), v);
 }
@@ -160,14 +241,28 @@ TEST(CliCorpus, ClosedRealSurfacesTetrahedralisedRunTheVolumeDemos) {
 
 #else  // the slow build: what the default suite leaves out
 
-TEST(CliCorpusLarge, HodgeOnTheLargestRealMeshes) {
+TEST(CliCorpusLarge, SpectralHarmonicBasesAgreeWithTheProjectedOnesOnTheLargestRealMeshes) {
+  // The Lanczos route (--harmonic-method spectral) on ogre: the same exact
+  // counts and a reconstruction as good as the default's projected bases.
   bool any = false;
   for (const MeshFile& f : surfaces())
     if (f.large) {
       any = true;
-      // ogre is not a manifold: Lefschetz duality does not apply, and is
-      // reported so rather than passed.
-      EXPECT_FALSE(lefschetz_applicable(check_hodge(f.path)));
+      SCOPED_TRACE(f.path);
+      const json spectral =
+          run_json({"harmonic", "hodge", f.path, "--json", "--quiet", "--harmonic-method", "spectral"});
+      expect_passed(spectral, f.path);
+      const json projected = run_json({"harmonic", "hodge", f.path, "--json", "--quiet"});
+      expect_passed(projected, f.path);
+      const json a = at(spectral, "/levels/0/harmonic_forms"), b = at(projected, "/levels/0/harmonic_forms");
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t k = 0; k < a.size(); ++k)
+        for (const char* bc : {"natural", "dirichlet"}) {
+          EXPECT_EQ(a[k][bc]["count"], b[k][bc]["count"]) << k << " " << bc;
+          EXPECT_EQ(a[k][bc]["method"], "spectral");
+          EXPECT_EQ(b[k][bc]["method"], "projection");
+        }
+      EXPECT_LE(at(spectral, "/levels/0/decomposition/reconstruction_error").get<double>(), 1e-8);
     }
   if (!any) GTEST_SKIP() << "no large real mesh here: not applicable";
 }
