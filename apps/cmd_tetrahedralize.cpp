@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ struct TetrahedralizeOptions {
   std::vector<double> box;
   std::string output;
   double size = 0, cell_size = 0, facet_size = 0, facet_distance = 0, facet_angle = 25, radius_edge = 3,
-         edge_size = 0, feature_angle = 60, time_limit = 0;
+         edge_size = 0, feature_angle = 60, time_limit = 0, sliver_bound = 0;
   std::vector<std::string> optimize;
   std::uint32_t seed = 0;
   long long max_vertices = 0;
@@ -106,24 +107,48 @@ void print_surface(const std::string& name, const cgal::SurfaceReport& r) {
   }
 }
 
-nlohmann::json describe_options(const cgal::MeshingOptions& o) {
+// With the size field, `size` and the lengths that follow it are the
+// field's median at the surface (numbers, as in dec-cli/1 before the
+// field; the field itself is in "size_field").
+nlohmann::json describe_options(const cgal::MeshingOptions& o, const cgal::SizeFieldReport& field) {
   nlohmann::json optimisers = nlohmann::json::array();
+  nlohmann::json time_limits = nlohmann::json::object();
   for (const auto& [name, opt] : {std::pair{"odt", &o.odt}, {"lloyd", &o.lloyd}, {"perturb", &o.perturb},
-                                  {"exude", &o.exude}})
+                                  {"exude", &o.exude}}) {
     if (opt->enabled) optimisers.push_back(name);
-  return {{"size", o.size},
-          {"cell_size", o.cell_size},
-          {"facet_size", o.facet_size},
-          {"facet_distance", o.facet_distance},
+    time_limits[name] = opt->time_limit;
+  }
+  auto length = [&](double value, double factor) { return value > 0 ? value : factor * field.median; };
+  return {{"size", length(o.size, 1)},
+          {"size_field", field.kind},
+          {"cell_size", length(o.cell_size, 1)},
+          {"facet_size", length(o.facet_size, 1)},
+          {"facet_distance", length(o.facet_distance, 0.1)},
           {"facet_angle", o.facet_angle},
           {"cell_radius_edge_ratio", o.cell_radius_edge_ratio},
-          {"edge_size", o.edge_size},
+          {"edge_size", length(o.edge_size, 1)},
           {"feature_angle", o.feature_angle},
           {"manifold", o.manifold},
           {"max_vertices", o.max_vertices},
           {"optimize", optimisers},
           {"time_limit", o.perturb.time_limit},
+          {"time_limits", time_limits},
           {"seed", o.seed}};
+}
+
+nlohmann::json describe_size_field(const cgal::SizeFieldReport& r, const cgal::MeshingOptions& o) {
+  nlohmann::json doc{{"kind", r.kind}, {"min", r.min}, {"median", r.median}, {"max", r.max}};
+  if (r.kind == "uniform") return doc;
+  doc.update({{"min_size", r.min_size},
+              {"max_size", r.max_size},
+              {"lfs", {{"min", r.lfs_min}, {"median", r.lfs_median}, {"max", r.lfs_max}}},
+              {"lfs_factor", o.size_field.lfs_factor},
+              {"grading", o.size_field.grading},
+              {"vertex_budget", o.size_field.vertex_budget},
+              {"estimated_vertices", r.estimated_vertices},
+              {"samples", r.samples},
+              {"seconds", r.seconds}});
+  return doc;
 }
 
 cgal::MeshingOptions meshing_options(const TetrahedralizeOptions& t, const CLI::App* cmd) {
@@ -149,7 +174,11 @@ cgal::MeshingOptions meshing_options(const TetrahedralizeOptions& t, const CLI::
       if (name == "exude") o.exude.enabled = true;
     }
   }
-  for (cgal::OptimiserOptions* opt : {&o.odt, &o.lloyd, &o.perturb, &o.exude}) opt->time_limit = t.time_limit;
+  // Without --time-limit, the library's defaults (per optimiser).
+  if (cmd->get_option("--time-limit")->count() > 0)
+    for (cgal::OptimiserOptions* opt : {&o.odt, &o.lloyd, &o.perturb, &o.exude}) opt->time_limit = t.time_limit;
+  if (cmd->get_option("--sliver-bound")->count() > 0)
+    for (cgal::OptimiserOptions* opt : {&o.perturb, &o.exude}) opt->sliver_bound = t.sliver_bound;
   return o;
 }
 
@@ -158,7 +187,7 @@ cgal::MeshingOptions meshing_options(const TetrahedralizeOptions& t, const CLI::
 std::vector<std::string> meshing_flags_given(const CLI::App* cmd) {
   std::vector<std::string> given;
   for (const char* name : {"--size", "--cell-size", "--facet-size", "--facet-distance", "--facet-angle",
-                           "--radius-edge", "--edge-size", "--feature-angle", "--optimize", "--time-limit", "--seed",
+                           "--radius-edge", "--edge-size", "--feature-angle", "--optimize", "--time-limit", "--sliver-bound", "--seed",
                            "--max-vertices"})
     if (cmd->get_option(name)->count() > 0) given.push_back(name);
   return given;
@@ -228,7 +257,8 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
     doc["seconds"] = {{"total", stats.total_seconds}};
     if (!has_points) {
       doc["surface"] = describe_surface(stats.surface);
-      doc["options"] = describe_options(stats.options);
+      doc["options"] = describe_options(stats.options, stats.size_field);
+      doc["size_field"] = describe_size_field(stats.size_field, stats.options);
       doc["mesh"].update({{"boundary_triangles", stats.boundary_triangles},
                           {"feature_edges", stats.feature_edges},
                           {"corners", stats.corners},
@@ -249,9 +279,22 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
   if (has_surface) print_surface(t.input.path, stats.surface);
   if (!has_points) {
     const cgal::MeshingOptions& o = stats.options;
-    std::cout << "Mesh_3 (CGAL " << cgal::cgal_version() << "): size " << o.size << ", cell size " << o.cell_size
-              << ", facet size " << o.facet_size << ", facet distance " << o.facet_distance << ", facet angle "
-              << o.facet_angle << ", radius-edge " << o.cell_radius_edge_ratio << ", edge size " << o.edge_size
+    const cgal::SizeFieldReport& f = stats.size_field;
+    auto length = [&](double value, const char* field_text) {
+      std::ostringstream s;
+      if (value > 0) s << value; else s << field_text;
+      return s.str();
+    };
+    std::cout << "Mesh_3 (CGAL " << cgal::cgal_version() << "): size ";
+    if (f.kind == "uniform")
+      std::cout << o.size;
+    else
+      std::cout << "h(x) = " << f.kind << " field, " << f.min << " to " << f.max << " at the surface (median "
+                << f.median << ", clamp " << f.min_size << " to " << f.max_size << ", estimated "
+                << static_cast<long long>(f.estimated_vertices) << " vertices)";
+    std::cout << ", cell size " << length(o.cell_size, "h(x)") << ", facet size " << length(o.facet_size, "h(x)")
+              << ", facet distance " << length(o.facet_distance, "h(x)/10") << ", facet angle " << o.facet_angle
+              << ", radius-edge " << o.cell_radius_edge_ratio << ", edge size " << length(o.edge_size, "h(x)")
               << ", feature angle " << o.feature_angle << ", seed " << o.seed << "\n";
     std::cout << "  refine " << stats.refine_seconds << " s";
     for (const auto& r : stats.optimisers) std::cout << "; " << r.name << " " << r.result << " " << r.seconds << " s";
@@ -287,7 +330,9 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_flag("--check", t->check_only,
                 "Only check the surface (closed, manifold, oriented, no self-intersection); exit 1 if it cannot "
                 "be meshed");
-  cmd->add_option("--size", t->size, "Target edge length h (default: bounding-box diagonal / 10)")
+  cmd->add_option("--size", t->size,
+                  "Uniform target edge length h (default: a field from the surface's local feature size, "
+                  "between a tenth of the bounding-box diagonal and a vertex budget)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--cell-size", t->cell_size, "Upper bound on tetrahedra's circumradius (default h)")
       ->check(CLI::PositiveNumber);
@@ -311,8 +356,13 @@ Run add_tetrahedralize(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"odt", "lloyd", "perturb", "exude", "none"}));
   cmd->add_option("--time-limit", t->time_limit,
-                  "Time limit of each optimiser, seconds (default 0: none; a limit makes the mesh timing-dependent)")
+                  "Time limit of each optimiser, seconds; 0: none (default: odt, lloyd 20, perturb, exude 10; a "
+                  "limit reached makes the mesh timing-dependent, and is warned about)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sliver-bound", t->sliver_bound,
+                  "perturb and exude stop once every dihedral angle is at least this, degrees; 0: improve as far as "
+                  "they can (default 0)")
+      ->check(CLI::Range(0.0, 89.9));
   cmd->add_option("--seed", t->seed, "Seed of Mesh_3's random numbers (default 0): same seed, same mesh");
   cmd->add_option("--max-vertices", t->max_vertices, "Fail when the mesh would need more vertices (default 0: no limit)")
       ->check(CLI::NonNegativeNumber);

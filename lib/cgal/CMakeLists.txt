@@ -5,9 +5,10 @@
 # -frounding-math. It is linked PRIVATE: the public headers take and return
 # dec::Mesh and never include CGAL, so users of dec::cgal compile none of it.
 # CGAL is heavy to compile (the Mesh_3 translation unit takes minutes), so it
-# lives in three translation units, one per CGAL package family:
+# lives in a few translation units, one per CGAL package family:
 #   surface_check.cpp   Surface_mesh + Polygon_mesh_processing (checks)
 #   tetrahedralize.cpp  Mesh_3 (the only Mesh_3 TU)
+#   size_field.cpp      AABB_tree + Spatial_searching (the default sizing field)
 #   delaunay.cpp        Delaunay_triangulation_3 / _2
 #   version.cpp         CGAL's version string only
 if(NOT TARGET CGAL::CGAL)
@@ -17,6 +18,7 @@ endif()
 add_library(dec_cgal
   src/surface_check.cpp
   src/tetrahedralize.cpp
+  src/size_field.cpp
   src/delaunay.cpp
   src/version.cpp
 )

@@ -11,8 +11,11 @@
 //   ball). We add a few vertices of every component to them, and check
 //   afterwards that every component is in the mesh.
 // - Optimisers are called one by one, to time each and report its return
-//   code, and perturb and exude get no time limit by default (make_mesh_3
-//   gives them the refinement's running time: a timing-dependent result).
+//   code, with fixed default time limits (make_mesh_3 gives perturb and
+//   exude the refinement's running time, so that every result depends on
+//   the machine's speed; ours do only when a limit is reached, warned).
+// - The default size is a field (size_field.hpp), passed to Mesh_3 as
+//   sizing functors for edge, facet and cell size and facet distance.
 
 #include <dec/cgal/tetrahedralize.hpp>
 #include <dec/error.hpp>
@@ -46,6 +49,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -143,30 +147,27 @@ std::string number(double x) {
   return s.str();
 }
 
-// The options with the lengths derived from h filled in; refuses values
-// for which Mesh_3 is not guaranteed to terminate (its manual, "Mesh
-// criteria") or that make no sense.
-MeshingOptions resolve(const Mesh& surface, const MeshingOptions& given, const std::string& where) {
+// The options with the lengths derived from h filled in (with size 0, the
+// size field's, they stay 0); refuses values for which Mesh_3 is not
+// guaranteed to terminate (its manual, "Mesh criteria") or that make no
+// sense.
+MeshingOptions resolve(const MeshingOptions& given, const std::string& where) {
   MeshingOptions o = given;
   for (const auto& [value, name] :
        {std::pair{o.size, "size"}, {o.cell_size, "cell_size"}, {o.facet_size, "facet_size"},
         {o.facet_distance, "facet_distance"}, {o.edge_size, "edge_size"}, {o.facet_angle, "facet_angle"},
         {o.cell_radius_edge_ratio, "cell_radius_edge_ratio"}, {o.feature_angle, "feature_angle"}})
     require(std::isfinite(value), where, std::string(name) + " is not finite");
-  require(o.size >= 0, where, "size " + number(o.size) + " is negative");
-  if (o.size == 0) {
-    const Eigen::RowVector3d diagonal = surface.vertices.colwise().maxCoeff() - surface.vertices.colwise().minCoeff();
-    o.size = diagonal.norm() / 10;
-  }
-  const double h = o.size;
-  require(h > 0, where, "size is 0 (the surface's bounding box is a point)");
+  require(o.size >= 0, where, "size " + number(o.size) + " is negative (0: the size field)");
   for (const auto& [value, name] : {std::pair{o.cell_size, "cell_size"}, {o.facet_size, "facet_size"},
                                     {o.facet_distance, "facet_distance"}, {o.edge_size, "edge_size"}})
     require(value >= 0, where, std::string(name) + " " + number(value) + " is negative (0: derived from size)");
-  if (o.cell_size == 0) o.cell_size = h;
-  if (o.facet_size == 0) o.facet_size = h;
-  if (o.facet_distance == 0) o.facet_distance = h / 10;
-  if (o.edge_size == 0) o.edge_size = h;
+  if (const double h = o.size; h > 0) {
+    if (o.cell_size == 0) o.cell_size = h;
+    if (o.facet_size == 0) o.facet_size = h;
+    if (o.facet_distance == 0) o.facet_distance = h / 10;
+    if (o.edge_size == 0) o.edge_size = h;
+  }
   require(o.facet_angle >= 0 && o.facet_angle <= 30, where,
           "facet_angle " + number(o.facet_angle) +
               " is outside [0, 30] degrees (Mesh_3 is guaranteed to terminate up to 30; 0: no bound)");
@@ -231,7 +232,7 @@ void insert_initial_points(C3t3& c3t3, const Domain& domain, const Mesh& surface
 // boundary facet on one of its patches. @throws InputError naming the
 // first face of a component left out.
 void require_every_component(const Domain& domain, const Mesh& surface, const Eigen::VectorXi& component,
-                             Index num_components, const LabelBlock& boundary, double size) {
+                             Index num_components, const LabelBlock& boundary, const std::string& size) {
   const std::set<int> meshed(boundary.labels.data(), boundary.labels.data() + boundary.labels.size());
   const auto patch_of = get(CGAL::face_patch_id_t<int>(), domain.polyhedra().front());
   std::vector<char> reached(static_cast<std::size_t>(num_components), 0);
@@ -246,7 +247,7 @@ void require_every_component(const Domain& domain, const Mesh& surface, const Ei
     if (!reached[c])
       throw InputError(detail::prefix(surface) + "tetrahedralize: Mesh_3 left out the closed component of " +
                        detail::describe_face(surface, first_face[c]) + " (" + std::to_string(faces[c]) +
-                       " faces) at size " + number(size) + " (try a smaller size)");
+                       " faces) at size " + size + " (try a smaller size)");
 }
 
 // The surface as a CGAL::Surface_mesh, with the vertices the faces use.
@@ -370,6 +371,84 @@ Mesh to_mesh(const C3t3& c3t3, MeshingStatistics& stats) {
   return mesh;
 }
 
+// A length criterion of Mesh_3 (a "sizing field": FT(Point_3, dimension,
+// index), CGAL 5.5 Mesh_criteria_3) that is `factor` times the size field,
+// or `constant` where the user gave that length.
+struct FieldLength {
+  const SizeField* field;
+  double constant;
+  double factor;
+  template <class Index>
+  double operator()(const Point& p, int, const Index&) const {
+    return constant > 0 ? constant : factor * (*field)(Eigen::Vector3d(p.x(), p.y(), p.z()));
+  }
+};
+
+// The criteria: constants with a uniform size (as CGAL's own constant
+// criteria, so a given --size meshes exactly as before), functors with the
+// size field.
+Criteria make_criteria(const MeshingOptions& o, const SizeField* field) {
+  namespace params = CGAL::parameters;
+  // Facets with their vertices on one surface patch only: a facet across a
+  // sharp edge would cut the edge off (and change a box's volume).
+  if (!field)
+    return Criteria(params::edge_size = o.edge_size, params::facet_angle = o.facet_angle,
+                    params::facet_size = o.facet_size, params::facet_distance = o.facet_distance,
+                    params::facet_topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH,
+                    params::cell_radius_edge_ratio = o.cell_radius_edge_ratio, params::cell_size = o.cell_size);
+  // facet_distance follows the field at a tenth, the ratio of the uniform
+  // default (h / 10).
+  return Criteria(params::edge_size = FieldLength{field, o.edge_size, 1}, params::facet_angle = o.facet_angle,
+                  params::facet_size = FieldLength{field, o.facet_size, 1},
+                  params::facet_distance = FieldLength{field, o.facet_distance, 0.1},
+                  params::facet_topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH,
+                  params::cell_radius_edge_ratio = o.cell_radius_edge_ratio,
+                  params::cell_size = FieldLength{field, o.cell_size, 1});
+}
+
+// The median and largest of the finite values (0 for none).
+double median_of(const Eigen::VectorXd& values) {
+  std::vector<double> v;
+  for (const double x : values) if (std::isfinite(x)) v.push_back(x);
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+double finite_max(const Eigen::VectorXd& values) {
+  double largest = 0;
+  for (const double x : values) if (std::isfinite(x)) largest = std::max(largest, x);
+  return largest;
+}
+
+SizeFieldReport describe(const SizeField& field) {
+  SizeFieldReport r;
+  r.kind = "lfs";
+  r.min = field.sample_size().minCoeff();
+  r.median = median_of(field.sample_size());
+  r.max = field.sample_size().maxCoeff();
+  r.min_size = field.min_size();
+  r.max_size = field.max_size();
+  r.lfs_min = field.local_feature_size().minCoeff();
+  r.lfs_median = median_of(field.local_feature_size());
+  r.lfs_max = finite_max(field.local_feature_size());
+  r.estimated_vertices = field.estimated_vertices();
+  r.samples = static_cast<Index>(field.samples().rows());
+  return r;
+}
+
+// "0.2", or "lfs field 0.01..0.127" (the field's range at the surface).
+std::string size_text(const SizeFieldReport& r) {
+  return r.kind == "uniform" ? number(r.median) : r.kind + " field " + number(r.min) + ".." + number(r.max);
+}
+
+// A run with sharp features protected that went wrong in a way a run
+// without protection may not: on a scan, the size field's small sizes at
+// its many short noisy feature polylines make protection insert vertices
+// without end (cheburashka: over 30,000 in 5 s).
+struct FeatureProtectionFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // One Mesh_3 run with these options (the public tetrahedralize retries).
 Mesh tetrahedralize_once(const Mesh& surface, const MeshingOptions& options, MeshingStatistics* statistics) {
   const auto start = Clock::now();
@@ -377,8 +456,18 @@ Mesh tetrahedralize_once(const Mesh& surface, const MeshingOptions& options, Mes
   MeshingStatistics stats;
   stats.surface = check_surface(surface);
   require_closed_volume_boundary(surface, stats.surface);
-  const MeshingOptions o = resolve(surface, options, where);
+  const MeshingOptions o = resolve(options, where);
   stats.options = o;
+  std::optional<SizeField> field;
+  if (o.size == 0) {
+    const auto field_start = Clock::now();
+    field.emplace(surface, o.size_field);
+    stats.size_field = describe(*field);
+    stats.size_field.seconds = seconds_since(field_start);
+  } else {
+    stats.size_field.min = stats.size_field.median = stats.size_field.max = o.size;
+  }
+  const std::string size = size_text(stats.size_field);
 
   namespace params = CGAL::parameters;
   const CollectCgalWarnings collecting(stats.warnings);
@@ -388,16 +477,14 @@ Mesh tetrahedralize_once(const Mesh& surface, const MeshingOptions& options, Mes
   const auto refine_start = Clock::now();
   Domain domain(polyhedron(surface), &domain_random);
   if (o.feature_angle > 0) domain.detect_features(o.feature_angle);
-  // Facets with their vertices on one surface patch only: a facet across a
-  // sharp edge would cut the edge off (and change a box's volume).
-  const Criteria criteria(params::edge_size = o.edge_size, params::facet_angle = o.facet_angle,
-                          params::facet_size = o.facet_size, params::facet_distance = o.facet_distance,
-                          params::facet_topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH,
-                          params::cell_radius_edge_ratio = o.cell_radius_edge_ratio,
-                          params::cell_size = o.cell_size);
+  const Criteria criteria = make_criteria(o, field ? &*field : nullptr);
   CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
+  // The size field's own cap, where the user set none: twice its budget
+  // (its estimate is an overestimate on the meshes we measured).
+  const Index field_cap = field && o.max_vertices == 0 ? 2 * o.size_field.vertex_budget : 0;
+  const Index max_vertices = o.max_vertices > 0 ? o.max_vertices : field_cap;
   const auto mesh_options =
-      params::mesh_3_options(params::maximal_number_of_vertices = static_cast<std::size_t>(o.max_vertices),
+      params::mesh_3_options(params::maximal_number_of_vertices = static_cast<std::size_t>(max_vertices),
                              params::pointer_to_error_code = &error);
   // make_mesh_3_impl (CGAL 5.5 make_mesh_3.h) with initial points on every
   // component added between its initialisation (protecting balls on the
@@ -412,15 +499,25 @@ Mesh tetrahedralize_once(const Mesh& surface, const MeshingOptions& options, Mes
                       params::no_lloyd(), params::no_reset_c3t3(),
                       o.manifold ? params::manifold() : params::non_manifold(), mesh_options);
   stats.refine_seconds = seconds_since(refine_start);
+  if (error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED && field_cap > 0 && o.feature_angle > 0)
+    throw FeatureProtectionFailure("the mesh needed more than twice the size field's vertex budget (" +
+                                   std::to_string(field_cap) + " vertices)");
+  if (error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED && field_cap > 0)
+    throw InputError(where + "tetrahedralize: the mesh needs more than twice the size field's vertex budget (" +
+                     std::to_string(field_cap) + " vertices) at size " + size + " (give a --size)");
   if (error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED)
     throw InputError(where + "tetrahedralize: the mesh needs more than max_vertices = " +
-                     std::to_string(o.max_vertices) + " vertices at size " + number(o.size) +
+                     std::to_string(o.max_vertices) + " vertices at size " + size +
                      " (raise the limit or the size)");
 
   auto run = [&](const char* name, auto&& optimise) {
     const auto t0 = Clock::now();
     const CGAL::Mesh_optimization_return_code code = optimise();
     stats.optimisers.push_back({name, to_string(code), seconds_since(t0)});
+    if (code == CGAL::TIME_LIMIT_REACHED)
+      stats.warnings.push_back(std::string(name) + " stopped on its time limit (" +
+                               number(stats.optimisers.back().seconds) +
+                               " s): the mesh now depends on the machine's speed (a time limit of 0 is none)");
   };
   if (o.odt.enabled)
     run("odt", [&] {
@@ -443,14 +540,14 @@ Mesh tetrahedralize_once(const Mesh& surface, const MeshingOptions& options, Mes
                                 params::sliver_bound = o.exude.sliver_bound);
     });
   if (c3t3.number_of_cells_in_complex() == 0)
-    throw InputError(where + "tetrahedralize: Mesh_3 produced no tetrahedra at size " + number(o.size) +
+    throw InputError(where + "tetrahedralize: Mesh_3 produced no tetrahedra at size " + size +
                      " (try a smaller size)" + joined(stats.warnings));
 
   Mesh mesh = to_mesh(c3t3, stats);
   require_every_component(domain, surface, stats.surface.face_component, stats.surface.components,
-                          mesh.label_blocks.front(), o.size);
+                          mesh.label_blocks.front(), size);
   mesh.source = "tetrahedralize(" + (surface.source.empty() ? std::string("surface") : surface.source) +
-                ", size=" + number(o.size) + ")";
+                ", size=" + size + ")";
   stats.total_seconds = seconds_since(start);
   if (statistics) *statistics = std::move(stats);
   return mesh;
@@ -472,6 +569,7 @@ std::string first_line(const std::string& text) {
 // One tetrahedralisation, with the feature-protection fallback.
 Mesh mesh_with_fallback(const Mesh& surface, const MeshingOptions& options, MeshingStatistics* statistics) {
   const std::string where = detail::prefix(surface);
+  std::string reason;
   try {
     return tetrahedralize_once(surface, options, statistics);
   } catch (const CGAL::Failure_exception& e) {
@@ -480,26 +578,28 @@ Mesh mesh_with_fallback(const Mesh& surface, const MeshingOptions& options, Mesh
     // 5.5 failure is "A facet is not in conflict with its refinement
     // point" in Refine_facets_3.h. Without protection the same surface
     // meshes; that retry is announced, never silent.
-    const std::string reason = first_line(e.what());
-    if (!(options.feature_angle > 0) || !options.retry_without_features)
-      throw InputError(where + "tetrahedralize: CGAL Mesh_3 failed: " + reason +
-                       (options.feature_angle > 0 ? " (with sharp features protected at " +
-                                                        number(options.feature_angle) + "°: try --feature-angle 0)"
-                                                  : ""));
-    MeshingOptions plain = options;
-    plain.feature_angle = 0;
-    try {
-      Mesh mesh = tetrahedralize_once(surface, plain, statistics);
-      const std::string warning = "Mesh_3 failed while protecting sharp features at " +
-                                  number(options.feature_angle) + "° (" + reason +
-                                  "): meshed again without feature protection, so sharp edges are not kept exactly";
-      mesh.warnings.push_back(warning);
-      if (statistics) statistics->warnings.push_back(warning);
-      return mesh;
-    } catch (const CGAL::Failure_exception& again) {
-      throw InputError(where + "tetrahedralize: CGAL Mesh_3 failed: " + reason + ", and again without feature " +
-                       "protection: " + first_line(again.what()));
-    }
+    reason = first_line(e.what());
+  } catch (const FeatureProtectionFailure& e) {
+    reason = e.what();
+  }
+  if (!(options.feature_angle > 0) || !options.retry_without_features)
+    throw InputError(where + "tetrahedralize: CGAL Mesh_3 failed: " + reason +
+                     (options.feature_angle > 0 ? " (with sharp features protected at " +
+                                                      number(options.feature_angle) + "°: try --feature-angle 0)"
+                                                : ""));
+  MeshingOptions plain = options;
+  plain.feature_angle = 0;
+  try {
+    Mesh mesh = tetrahedralize_once(surface, plain, statistics);
+    const std::string warning = "Mesh_3 failed while protecting sharp features at " +
+                                number(options.feature_angle) + "° (" + reason +
+                                "): meshed again without feature protection, so sharp edges are not kept exactly";
+    mesh.warnings.push_back(warning);
+    if (statistics) statistics->warnings.push_back(warning);
+    return mesh;
+  } catch (const CGAL::Failure_exception& again) {
+    throw InputError(where + "tetrahedralize: CGAL Mesh_3 failed: " + reason + ", and again without feature " +
+                     "protection: " + first_line(again.what()));
   }
 }
 
@@ -529,6 +629,7 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
   // has the surface's topology, an optimiser moving boundary vertices did
   // (perturb and lloyd do on scans), and only exude is kept; otherwise the
   // size was too coarse, and it is halved. A right mesh costs one run.
+  const auto start = Clock::now();
   MeshingOptions o = options;
   std::vector<std::string> notes;
   for (int attempt = 0;; ++attempt) {
@@ -540,13 +641,14 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
         mesh.warnings.insert(mesh.warnings.begin(), *note);
         stats.warnings.insert(stats.warnings.begin(), *note);
       }
+      stats.total_seconds = seconds_since(start);
       if (statistics) *statistics = std::move(stats);
       return mesh;
     }
-    const double size = stats.options.size;
+    const std::string size = size_text(stats.size_field);
     const bool moving = o.odt.enabled || o.lloyd.enabled || o.perturb.enabled;
     std::ostringstream note;
-    note << "at size " << number(size) << " the mesh's boundary has Betti numbers " << betti_text(found)
+    note << "at size " << size << " the mesh's boundary has Betti numbers " << betti_text(found)
          << " where the surface has " << betti_text(expected);
     if (options.match_topology && moving) {
       MeshingOptions probe = o;
@@ -555,7 +657,6 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
         notes.push_back(note.str() + ", which the refinement alone had right: meshed again with exude only (odt, " +
                         "lloyd and perturb move boundary vertices)");
         o.odt.enabled = o.lloyd.enabled = o.perturb.enabled = false;
-        o.size = size;
         --attempt;  // not a change of size
         continue;
       }
@@ -563,8 +664,16 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
     note << " (parts closer than the size were fused)";
     if (!options.match_topology || attempt >= options.max_topology_retries)
       throw InputError(where + "tetrahedralize: " + note.str() + ": try a smaller --size");
-    notes.push_back(note.str() + ": meshed again at size " + number(size / 2));
-    o.size = size / 2;
+    if (o.size > 0) {
+      notes.push_back(note.str() + ": meshed again at size " + number(o.size / 2));
+      o.size /= 2;
+    } else {
+      // The whole field halved: its factor and both clamps.
+      notes.push_back(note.str() + ": meshed again with the size field halved");
+      o.size_field.lfs_factor /= 2;
+      o.size_field.max_size = stats.size_field.max_size / 2;
+      o.size_field.min_size = stats.size_field.min_size / 2;
+    }
   }
 }
 

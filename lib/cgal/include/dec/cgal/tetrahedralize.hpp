@@ -21,11 +21,15 @@
 /// Determinism: Mesh_3 draws random numbers (initial points, the
 /// perturber). `tetrahedralize` seeds every generator CGAL uses from
 /// `MeshingOptions::seed` (CGAL::get_default_random(), the domain's
-/// generator) and runs sequentially, so the same surface, options and CGAL
+/// generator) and runs sequentially, and the default size field is
+/// deterministic (size_field.hpp), so the same surface, options and CGAL
 /// version give the same mesh, bit for bit, as long as no optimiser stops
-/// on its time limit (a time limit makes the result depend on the
-/// machine's speed; the defaults set none).
+/// on its time limit. The defaults do set time limits (odt, lloyd 20 s;
+/// perturb, exude 10 s), as a bound on the running time: an optimiser that
+/// stops on one makes the result depend on the machine's speed, and that
+/// is said in the statistics' warnings. A time limit of 0 is none.
 
+#include <dec/cgal/size_field.hpp>
 #include <dec/cgal/surface_check.hpp>
 #include <dec/mesh.hpp>
 
@@ -41,7 +45,8 @@ namespace dec::cgal {
 /// "Optimization phase"): run in the order odt, lloyd, perturb, exude.
 struct OptimiserOptions {
   bool enabled = false;
-  /// Seconds; 0: no limit. A limit makes the result timing-dependent.
+  /// Seconds; 0: no limit. A limit that is reached makes the result
+  /// timing-dependent (and is warned about). MeshingOptions sets defaults.
   double time_limit = 0;
   /// odt, lloyd: iterations at most; 0: CGAL's limit (1000) or
   /// convergence. Ignored by perturb and exude.
@@ -56,16 +61,24 @@ struct OptimiserOptions {
 /// optimisers. Lengths are absolute. A length of 0 is "derived from `size`"
 /// as stated; the statistics return the values used.
 struct MeshingOptions {
-  /// The target edge length h. 0: a tenth of the surface's bounding-box
-  /// diagonal.
+  /// The target edge length h, uniform. 0: a sizing field from the
+  /// surface's local feature size (size_field.hpp, with `size_field`'s
+  /// constants): h(x) = clamp(0.5·lfs + 0.5·distance, h_min, h_max),
+  /// h_max a tenth of the bounding-box diagonal (the old uniform default),
+  /// h_min from a budget of 20,000 vertices. Each length below that is 0
+  /// then follows the field (h is h(x) at the point Mesh_3 asks about).
   double size = 0;
+  /// The sizing field's constants when `size` is 0.
+  SizeFieldOptions size_field;
   /// Upper bound on the circumradius of tetrahedra (cell_size); 0: h.
   double cell_size = 0;
   /// Upper bound on the radius of boundary facets' surface Delaunay balls
   /// (facet_size); 0: h.
   double facet_size = 0;
   /// Upper bound on the distance between a boundary facet's circumcentre
-  /// and the centre of its surface Delaunay ball (facet_distance); 0: h/10.
+  /// and the centre of its surface Delaunay ball (facet_distance); 0: h/10
+  /// (the field's h(x)/10 with `size` 0: the surface is followed as
+  /// closely, relative to the local size, as before).
   double facet_distance = 0;
   /// Lower bound (degrees) on boundary facets' angles (facet_angle);
   /// termination is guaranteed up to 30; 0: no bound.
@@ -86,7 +99,7 @@ struct MeshingOptions {
   bool retry_without_features = true;
   /// The boundary of the mesh must have the surface's Betti numbers
   /// (checked exactly): when it does not (the size fused parts of the
-  /// surface), halve the size and mesh again, at most max_topology_retries
+  /// surface), halve the size (or the whole size field) and mesh again, at most max_topology_retries
   /// times, each announced in the warnings; then, or with match_topology
   /// false, a mismatch is an error.
   bool match_topology = true;
@@ -97,10 +110,14 @@ struct MeshingOptions {
   bool manifold = true;
   /// Stop with an error when the mesh would need more vertices; 0: no limit.
   Index max_vertices = 0;
-  OptimiserOptions odt;
-  OptimiserOptions lloyd;
-  OptimiserOptions perturb{true};
-  OptimiserOptions exude{true};
+  /// The optimisers (perturb and exude on, CGAL's default) with default
+  /// time limits in seconds: bounds on the running time that the meshes
+  /// of docs/tetrahedralize.md stay well within (perturb took 5.3 s on a
+  /// 217-vertex torus and 24 s on a CAD part without a limit).
+  OptimiserOptions odt{false, 20};
+  OptimiserOptions lloyd{false, 20};
+  OptimiserOptions perturb{true, 10};
+  OptimiserOptions exude{true, 10};
   /// Seed of every random generator Mesh_3 uses.
   std::uint32_t seed = 0;
 };
@@ -109,6 +126,24 @@ struct MeshingOptions {
 struct OptimiserReport {
   std::string name;     ///< "odt", "lloyd", "perturb", "exude"
   std::string result;   ///< CGAL's return code, e.g. "BOUND_REACHED", "CONVERGENCE_REACHED"
+  double seconds = 0;
+};
+
+/// The size the mesh was made for.
+struct SizeFieldReport {
+  /// "uniform" (MeshingOptions::size given) or "lfs" (the sizing field).
+  std::string kind = "uniform";
+  /// The field h(x) at the surface samples (SizeField::samples); with
+  /// "uniform" all three are the size.
+  double min = 0, median = 0, max = 0;
+  /// "lfs": the clamp [h_min, h_max] and the local feature size estimate
+  /// at the samples (its finite values); Mesh_3's vertices that the field should give,
+  /// estimated (SizeField::estimated_vertices); the samples; the seconds
+  /// the field took to build. 0 with "uniform".
+  double min_size = 0, max_size = 0;
+  double lfs_min = 0, lfs_median = 0, lfs_max = 0;
+  double estimated_vertices = 0;
+  Index samples = 0;
   double seconds = 0;
 };
 
@@ -124,9 +159,13 @@ struct MeshingStatistics {
   double min_dihedral_angle = 0; ///< degrees, over all tetrahedra
   double max_dihedral_angle = 0; ///< degrees
   double refine_seconds = 0;     ///< domain set-up and Delaunay refinement
-  double total_seconds = 0;      ///< everything, checks and conversion included
+  double total_seconds = 0;      ///< everything, checks, retries and conversion included
   std::vector<OptimiserReport> optimisers;  ///< those that ran, in order
-  MeshingOptions options;        ///< the options used, derived lengths filled in
+  /// The options used, derived lengths filled in; with the size field
+  /// (`size_field.kind` "lfs"), `size` and the lengths that follow the
+  /// field stay 0.
+  MeshingOptions options;
+  SizeFieldReport size_field;    ///< the size used
   SurfaceReport surface;         ///< the input's checks
   /// What CGAL warned about during the call, one line each (CGAL would
   /// print these on std::cerr; they are collected here instead).
@@ -144,7 +183,7 @@ struct MeshingStatistics {
 /// sharp features, so at least one per closed component; all 1 when
 /// `feature_angle` ≤ 0); `element_name`
 /// "Tetrahedra", `index_base` 0, `source` "tetrahedralize(<surface source>,
-/// size=h)".
+/// size=h)" (with the size field "size=lfs field h_min..h_max").
 /// Every closed component of the surface gets initial points of its own
 /// (a few of its vertices), so none is left out; this is checked.
 /// @throws InputError naming the surface's source for an unmeshable
