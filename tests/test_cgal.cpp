@@ -3,6 +3,7 @@
 // so that the whole suite runs in well under a minute.
 
 #include <dec/cgal/delaunay.hpp>
+#include <dec/cgal/size_field.hpp>
 #include <dec/cgal/surface_check.hpp>
 #include <dec/cgal/tetrahedralize.hpp>
 #include <dec/cgal/version.hpp>
@@ -470,6 +471,131 @@ TEST(CgalTetrahedralize, MaxVerticesStopsWithAnError) {
   MeshingOptions o = sized(0.1);
   o.max_vertices = 50;
   expect_input_error([&] { cgal::tetrahedralize(icosphere(1), o); }, {"max_vertices = 50"});
+}
+
+// --- the default size field -----------------------------------------------------
+
+// Vertices of a tetrahedral mesh not on its boundary block.
+Index interior_vertices(const Mesh& m) {
+  const IndexMatrix& b = m.label_blocks.at(0).simplices;
+  const std::set<int> boundary(b.data(), b.data() + b.size());
+  return m.vertices.rows() - static_cast<Index>(boundary.size());
+}
+
+// The estimate at the sample nearest to x.
+double lfs_near(const cgal::SizeField& field, const Eigen::Vector3d& x) {
+  Index nearest = 0;
+  (field.samples().rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  return field.local_feature_size()[nearest];
+}
+
+TEST(CgalSizeField, ThinSlabGetsHalfItsThicknessAndASmallerSizeThanACube) {
+  const cgal::SizeField slab(cgal::box_surface({0, 0, 0}, {1, 1, 0.1}));
+  const cgal::SizeField cube(cgal::box_surface({0, 0, 0}, {1, 1, 1}));
+  // On the middle of the large faces: half the thickness, up to the 20°
+  // cone (1/cos 20° = 1.064).
+  EXPECT_GE(lfs_near(slab, {0.5, 0.5, 0.1}), 0.05 * (1 - 1e-9));
+  EXPECT_LE(lfs_near(slab, {0.5, 0.5, 0.1}), 0.05 * 1.07);
+  EXPECT_GE(lfs_near(cube, {0.5, 0.5, 1}), 0.5 * (1 - 1e-9));
+  // The field inside: 0.5 lfs + 0.5 × the distance to the faces across
+  // the slab (about 0.05), h_max = diagonal / 10 in the cube (its lfs is
+  // larger than that).
+  const Eigen::Vector3d slab_middle(0.5, 0.5, 0.05), cube_middle(0.5, 0.5, 0.5);
+  EXPECT_LE(slab(slab_middle), 0.06);
+  EXPECT_NEAR(cube(cube_middle), std::sqrt(3.0) / 10, 1e-12);
+  EXPECT_LT(slab(slab_middle), cube(cube_middle) / 2);
+  EXPECT_NEAR(slab.max_size(), std::sqrt(2.01) / 10, 1e-12);
+}
+
+TEST(CgalSizeField, ScalesWithTheSurfaceAndIsLipschitz) {
+  const Mesh slab = cgal::box_surface({0, 0, 0}, {1, 1, 0.1});
+  const cgal::SizeField field(slab);
+  for (const double scale : {1e-6, 1e6}) {
+    const cgal::SizeField scaled(transformed(slab, scale, Eigen::RowVector3d::Zero()));
+    ASSERT_EQ(scaled.samples().rows(), field.samples().rows());
+    for (Index s = 0; s < field.samples().rows(); ++s)
+      EXPECT_NEAR(scaled.sample_size()[s], scale * field.sample_size()[s], 1e-9 * scale * field.sample_size()[s]);
+  }
+  // Within the clamp everywhere, and at a sample its own graded value
+  // (its neighbours' values plus grading × distance are not smaller).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d x(u(rng), u(rng), 0.1 * u(rng));
+    EXPECT_GE(field(x), field.min_size());
+    EXPECT_LE(field(x), field.max_size());
+  }
+  for (Index s = 0; s < field.samples().rows(); s += 7)
+    EXPECT_EQ(field(field.samples().row(s).transpose()), field.sample_size()[s]) << "sample " << s;
+}
+
+TEST(CgalSizeField, SameSurfaceGivesTheSameField) {
+  const cgal::SizeField a(icosphere(2)), b(icosphere(2));
+  EXPECT_EQ(a.samples(), b.samples());
+  EXPECT_EQ(a.sample_size(), b.sample_size());  // bit for bit
+  EXPECT_EQ(a(Eigen::Vector3d(0.1, 0.2, 0.3)), b(Eigen::Vector3d(0.1, 0.2, 0.3)));
+}
+
+TEST(CgalTetrahedralize, DefaultSizeGivesAThinSlabInteriorVerticesWhereDiagonalOverTenGaveNone) {
+  const Mesh slab = cgal::box_surface({0, 0, 0}, {1, 1, 0.1});
+  MeshingStatistics uniform, field;
+  const Mesh old_default = cgal::tetrahedralize(slab, sized(std::sqrt(2.01) / 10), &uniform);
+  const Mesh m = cgal::tetrahedralize(slab, {}, &field);
+  EXPECT_EQ(uniform.size_field.kind, "uniform");
+  EXPECT_EQ(interior_vertices(old_default), 0);
+  EXPECT_EQ(field.size_field.kind, "lfs");
+  EXPECT_GT(interior_vertices(m), 50);
+  EXPECT_LE(field.size_field.min, field.size_field.median);
+  EXPECT_LE(field.size_field.median, field.size_field.max);
+  EXPECT_LE(field.size_field.max, field.size_field.max_size);
+  expect_sound_tetrahedral_mesh(m);
+  EXPECT_NEAR(mesh_volume(m), 0.1, 1e-9);  // corners and edges kept
+}
+
+TEST(CgalTetrahedralize, VertexBudgetBoundsTheDefaultMesh) {
+  MeshingOptions o;
+  o.size_field.vertex_budget = 800;
+  MeshingStatistics stats;
+  const Mesh m = cgal::tetrahedralize(cgal::box_surface({0, 0, 0}, {1, 1, 0.1}), o, &stats);
+  // The estimate fits the budget; the mesh stays within twice it (Mesh_3
+  // is stopped there), here 1,047 vertices.
+  EXPECT_LE(stats.size_field.estimated_vertices, 800 * (1 + 1e-9));
+  EXPECT_LE(m.vertices.rows(), 2 * 800);
+  // The budget raised h_min above what the slab's thickness asks for.
+  EXPECT_GT(stats.size_field.min_size, 0.5 * stats.size_field.lfs_min);
+  // The sphere's field is h_max everywhere: its mesh is the old default's.
+  MeshingStatistics sphere;
+  const Mesh ball = cgal::tetrahedralize(icosphere(3), {}, &sphere);
+  EXPECT_LE(ball.vertices.rows(), 400);
+  EXPECT_EQ(sphere.size_field.min, sphere.size_field.max_size);
+}
+
+TEST(CgalTetrahedralize, DefaultSizeFieldGivesTheSameMeshTwice) {
+  const Mesh slab = cgal::box_surface({0, 0, 0}, {1, 1, 0.1});
+  MeshingOptions o;
+  o.perturb.time_limit = o.exude.time_limit = 0;  // no timing in the result
+  const Mesh a = cgal::tetrahedralize(slab, o), b = cgal::tetrahedralize(slab, o);
+  EXPECT_EQ(a.vertices, b.vertices);  // bit for bit
+  EXPECT_EQ(a.simplices, b.simplices);
+}
+
+TEST(CgalTetrahedralize, DefaultTimeLimitsAndAReachedLimitIsAWarning) {
+  const MeshingOptions defaults;
+  EXPECT_EQ(defaults.perturb.time_limit, 10);
+  EXPECT_EQ(defaults.exude.time_limit, 10);
+  EXPECT_EQ(defaults.odt.time_limit, 20);
+  EXPECT_EQ(defaults.lloyd.time_limit, 20);
+  MeshingOptions o = sized(0.2);
+  o.perturb.time_limit = o.exude.time_limit = 1e-6;
+  MeshingStatistics stats;
+  cgal::tetrahedralize(icosphere(3), o, &stats);
+  ASSERT_EQ(stats.optimisers.size(), 2u);
+  int reached = 0;
+  for (const auto& r : stats.optimisers) reached += r.result == "TIME_LIMIT_REACHED";
+  EXPECT_GE(reached, 1);
+  int warned = 0;
+  for (const std::string& w : stats.warnings) warned += w.find("depends on the machine's speed") != std::string::npos;
+  EXPECT_EQ(warned, reached);
 }
 
 // --- Delaunay ---------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -104,6 +105,53 @@ TEST(CliTetrahedralize, SameSeedWritesTheSameFile) {
   EXPECT_FALSE(read_whole(a).empty());
   EXPECT_EQ(read_whole(a), read_whole(b));
   for (const auto& p : {surface, a, b}) fs::remove(p);
+}
+
+TEST(CliTetrahedralize, DefaultSizeIsALocalFeatureSizeFieldReportedInJson) {
+  const std::string surface = generated("sphere2.mesh", {"icosphere", "--level", "2"});
+  const std::string out = temp_path("ball_field.mesh");
+  const json doc = document({"tetrahedralize", surface, "-o", out, "--json"}, "tetrahedralize");
+  EXPECT_EQ(at(doc, "/options/size_field"), "lfs");
+  EXPECT_EQ(at(doc, "/size_field/kind"), "lfs");
+  const double min = at(doc, "/size_field/min"), median = at(doc, "/size_field/median"),
+               max = at(doc, "/size_field/max"), h_max = at(doc, "/size_field/max_size");
+  EXPECT_LE(at(doc, "/size_field/min_size").get<double>(), min);
+  EXPECT_LE(min, median);
+  EXPECT_LE(median, max);
+  EXPECT_LE(max, h_max);
+  EXPECT_NEAR(h_max, 2 * std::sqrt(3.0) / 10, 1e-3);  // a tenth of the unit sphere's box diagonal
+  EXPECT_EQ(at(doc, "/options/size"), median);
+  EXPECT_GT(at(doc, "/size_field/lfs/median").get<double>(), 0.8);  // the unit sphere: lfs 1
+  EXPECT_EQ(at(doc, "/size_field/vertex_budget"), 20000);
+  EXPECT_LE(at(doc, "/mesh/vertices").get<int>(), 2 * 20000);
+  for (const char* name : {"perturb", "exude"}) EXPECT_EQ(at(doc, std::string("/options/time_limits/") + name), 10.0);
+  for (const char* name : {"odt", "lloyd"}) EXPECT_EQ(at(doc, std::string("/options/time_limits/") + name), 20.0);
+  const json uniform = document({"tetrahedralize", surface, "-o", out, "--size", "0.3", "--json"}, "tetrahedralize");
+  EXPECT_EQ(at(uniform, "/options/size_field"), "uniform");
+  EXPECT_EQ(at(uniform, "/size_field"), json({{"kind", "uniform"}, {"min", 0.3}, {"median", 0.3}, {"max", 0.3}}));
+}
+
+TEST(CliTetrahedralize, TimeLimitZeroIsNoneAndAReachedLimitIsWarned) {
+  const std::string surface = generated("sphere3.mesh", {"icosphere", "--level", "3"});
+  const std::string out = temp_path("ball_limit.mesh");
+  const json none =
+      document({"tetrahedralize", surface, "-o", out, "--size", "0.3", "--time-limit", "0", "--json"}, "tetrahedralize");
+  for (const char* name : {"odt", "lloyd", "perturb", "exude"})
+    EXPECT_EQ(at(none, std::string("/options/time_limits/") + name), 0.0);
+  EXPECT_EQ(at(none, "/warnings"), json::array());
+  const std::vector<std::string> args{"tetrahedralize", surface, "-o", out, "--size", "0.2", "--time-limit", "1e-6"};
+  std::vector<std::string> with_json = args;
+  with_json.push_back("--json");
+  const json limited = document(with_json, "tetrahedralize");
+  bool reached = false;
+  for (const json& o : at(limited, "/optimisers")) reached = reached || o.at("result") == "TIME_LIMIT_REACHED";
+  EXPECT_TRUE(reached) << limited.dump(2);
+  const std::string warnings = at(limited, "/warnings").dump();
+  EXPECT_NE(warnings.find("depends on the machine's speed"), std::string::npos) << warnings;
+  const Result text = run(args);  // without --json: on stderr, after the mesh is written
+  EXPECT_EQ(text.status, 0) << show(args, text);
+  EXPECT_NE(text.err.find("dec: warning: "), std::string::npos) << show(args, text);
+  EXPECT_NE(text.err.find("depends on the machine's speed"), std::string::npos) << show(args, text);
 }
 
 TEST(CliTetrahedralize, BoxKeepsItsEightCornersAndVolume) {
