@@ -74,6 +74,10 @@ struct SizeFieldOptions {
   double min_size = 0;
   /// Vertices the mesh may have (estimated; see SizeField::
   /// estimated_vertices), used to choose h_min when `min_size` is 0.
+  /// `tetrahedralize` stops Mesh_3 at twice this many (unless
+  /// MeshingOptions::max_vertices is set): with sharp features protected
+  /// it then meshes again without protection (announced), else fails.
+  /// 20,000: Mesh_3's refinement of that many takes about a second here.
   Index vertex_budget = 20000;
 };
 
