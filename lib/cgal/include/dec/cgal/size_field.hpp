@@ -77,7 +77,7 @@ struct SizeFieldOptions {
   /// `tetrahedralize` stops Mesh_3 at twice this many (unless
   /// MeshingOptions::max_vertices is set): with sharp features protected
   /// it then meshes again without protection (announced), else fails.
-  /// 20,000: Mesh_3's refinement of that many takes about a second here.
+  /// 20,000: several times cheburashka's 4,808 (refined in 0.4–0.7 s here).
   Index vertex_budget = 20000;
 };
 
