@@ -115,14 +115,28 @@ Run add_demo(CLI::App& app) {
     // its refinement, error and time.
     nlohmann::json harmonic_json;
     std::vector<Check> harmonic_checks;
+    const auto solvers_start = std::chrono::steady_clock::now();
 #if DEC_WITH_SUITESPARSE
     harmonic_checks.push_back(harmonic::demo_poisson(o->n, parse_cube_split(o->split), harmonic_json));
 #endif
+    const double harmonic_time = seconds_since(solvers_start);
     // The cavity section: the first resonances of this box.
     nlohmann::json cavity_json;
     std::vector<Check> cavity_checks;
+    const auto cavity_start = std::chrono::steady_clock::now();
 #if DEC_WITH_SUITESPARSE
     cavity_checks = maxwell::demo_cavity(o->n, parse_cube_split(o->split), cavity_json);
+#endif
+    const double cavity_time = seconds_since(cavity_start), total_time = seconds_since(start);
+    // Sections a build without the solver component cannot run are named,
+    // not silently absent.
+    std::vector<std::string> skipped;
+#if !DEC_WITH_SUITESPARSE
+    skipped = {"harmonic", "cavity"};
+    const std::string skip_reason = "dec was built without the solver component (DEC_WITH_SUITESPARSE=OFF; "
+                                    "./scripts/dev demo installs libsuitesparse-dev and builds it)";
+#else
+    const std::string skip_reason;
 #endif
     bool all = true;
     for (const Check& c : checks) all = all && c.passed;
@@ -133,7 +147,9 @@ Run add_demo(CLI::App& app) {
                   {"homotopy", homotopy}, {"checks", to_json(checks)}, {"harmonic", harmonic_json},
                   {"harmonic_checks", to_json(harmonic_checks)}, {"cavity", cavity_json},
                   {"cavity_checks", to_json(cavity_checks)}, {"passed", all},
-                  {"seconds", {{"build", build}, {"verify", verify_time}}}});
+                  {"skipped", skipped},
+                  {"seconds", {{"build", build}, {"verify", verify_time}, {"harmonic", harmonic_time},
+                               {"cavity", cavity_time}, {"total", total_time}}}});
     } else {
       std::cout << "dec demo: " << mesh.source << ", " << K.num_vertices() << " vertices, "
                 << K.num_top_simplices() << " tetrahedra (built with all boundary operators in " << build << " s)\n";
@@ -146,7 +162,11 @@ Run add_demo(CLI::App& app) {
         std::cout << "cavity (dec maxwell cavity):\n";
         print_checks(cavity_checks);
       }
-      std::cout << (all ? "all checks passed" : "SOME CHECKS FAILED") << " in " << verify_time << " s\n";
+      for (const std::string& section : skipped) std::cout << section << " section skipped: " << skip_reason << "\n";
+      std::cout << (all ? "all checks passed" : "SOME CHECKS FAILED") << " in " << total_time << " s (calculus "
+                << verify_time << " s";
+      if (skipped.empty()) std::cout << ", harmonic " << harmonic_time << " s, cavity " << cavity_time << " s";
+      std::cout << ")\n";
     }
     return all ? 0 : 1;
   };

@@ -59,6 +59,7 @@ Run add_harmonic(CLI::App& app) {
     sub->add_option("--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
     sub->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
     sub->add_flag("--quiet", o->quiet, "No progress lines on stderr");
+    sub->add_flag("--progress", o->progress, "Progress lines on stderr also with --json");
     sub->add_option("--jitter", o->jitter, "Move interior vertices randomly by up to this fraction of their "
                                            "shortest edge")
         ->check(CLI::Range(0.0, 0.45));

@@ -68,6 +68,7 @@ Run add_maxwell(CLI::App& app) {
     sub->add_option("--slice", o->slice, "Write |E| of that field on a slice (3D: the middle of the last axis) as SVG");
     sub->add_flag("--json", b.json, "Print one JSON document (docs/cli-json.md)");
     sub->add_flag("--quiet", b.quiet, "No progress lines on stderr");
+    sub->add_flag("--progress", b.progress, "Progress lines on stderr also with --json");
     if (name == "cavity") {
       sub->add_option("--solver", b.solvers, "Factorisations of K - sigma M, comma separated: automatic, cholmod, "
                                              "umfpack, ldlt, or all (one curve each in the plot)")

@@ -31,6 +31,7 @@ struct Options {
   // The inner product (inner_product.hpp): automatic picks a positive one per mesh.
   InnerProduct star = InnerProduct::automatic;
   bool json = false, quiet = false;
+  bool progress = false;  // progress lines also under --json (which is otherwise silent on stderr)
   std::string csv, plot;
   std::string output;  // -o: the finest level's fields (write_output)
   bool ascii = false;  // -o OUT.vtu as text (default: raw appended binary)
@@ -74,6 +75,9 @@ void check_output(const Options& options, int n);
 /// {path, format, files, fields, left_out} for the JSON document and
 /// prints one line unless quiet or json.
 nlohmann::json write_output(const Options& options, const Mesh& mesh, std::vector<io::Field> fields);
+/// Whether to show progress on stderr: not with --quiet, and with --json
+/// only when --progress asks (docs/cli-json.md: stderr stays empty).
+inline bool show_progress(const Options& options) { return !options.quiet && (!options.json || options.progress); }
 /// Longest edge of a complex (the h of the error tables).
 double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.
@@ -81,6 +85,9 @@ std::vector<std::string> solver_names(const Options& options, const std::vector<
 /// Least-squares slope of log(error) against log(h) over the last three
 /// points (the finest meshes); nullopt with fewer than two usable points.
 std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error);
+/// Levels with fewer unknowns are left out of fitted orders: not yet in
+/// the asymptotic range (a 12-unknown mesh gave a per-level order of 7.08).
+constexpr long long asymptotic_unknowns = 1000;
 
 /// One run of a demo: a CSV row.
 struct Row {
@@ -100,10 +107,12 @@ struct Row {
 
 /// Orders against the previous level of the same solver.
 void fill_orders(std::vector<Row>& rows);
-/// The order fitted per solver over its finest three meshes (fitted_order
-/// of the ok rows' h and relative_l2): solver → order or null. With
-/// `checks`, each solver with at least three meshes adds the check
-/// "<check_name><solver> is about 2 (>= 1.8)".
+/// The order fitted per solver over its finest three meshes with at least
+/// asymptotic_unknowns unknowns (fitted_order of the ok rows' h and
+/// relative_l2): solver → order or null. With `checks`, each solver with at
+/// least three meshes adds the check "<check_name><solver> is about 2
+/// (>= 1.8)", naming the levels and h ratios fitted over — or, when fewer
+/// than two levels are in that range, the same check as not applicable.
 nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks);
 /// CSV, plot, JSON rows: the outputs every problem writes.
 /// `command` names the program's subcommand in the plot title ("harmonic", "maxwell").

@@ -30,21 +30,43 @@ double longest_edge(const SimplicialComplex& K) {
 }
 
 nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks) {
-  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> per_solver;
+  // Per solver: every level with an error, and those in the asymptotic
+  // range (at least asymptotic_unknowns unknowns).
+  struct Levels {
+    std::vector<double> h, error;
+    std::vector<long long> dofs;
+    int all = 0;
+  };
+  std::map<std::string, Levels> per_solver;
   for (const Row& r : rows)
     if (r.status == "ok" && r.relative_l2 >= 0) {
-      per_solver[r.solver].first.push_back(r.h);
-      per_solver[r.solver].second.push_back(r.relative_l2);
+      Levels& l = per_solver[r.solver];
+      ++l.all;
+      if (r.dofs < asymptotic_unknowns) continue;
+      l.h.push_back(r.h);
+      l.error.push_back(r.relative_l2);
+      l.dofs.push_back(r.dofs);
     }
   nlohmann::json orders = nlohmann::json::object();
-  for (const auto& [solver, data] : per_solver) {
-    const auto order = fitted_order(data.first, data.second);
+  for (const auto& [solver, l] : per_solver) {
+    const auto order = fitted_order(l.h, l.error);
     orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
-    if (checks && data.first.size() >= 3 && order) {
+    if (!checks || l.all < 3) continue;
+    const std::string name = check_name + solver + " is about 2 (>= 1.8)";
+    if (!order) {
       std::ostringstream d;
-      d << "fitted over the finest 3 of " << data.first.size() << " meshes: " << *order;
-      checks->push_back({check_name + solver + " is about 2 (>= 1.8)", *order >= 1.8, d.str()});
+      d << "not applicable: " << l.h.size() << " of " << l.all << " levels have >= " << asymptotic_unknowns
+        << " unknowns (the asymptotic range), too few to fit an order; refine further (--refine)";
+      checks->push_back({name, true, d.str(), false});
+      continue;
     }
+    const std::size_t first = l.h.size() > 3 ? l.h.size() - 3 : 0;
+    std::ostringstream d;
+    d << "fitted over the finest " << l.h.size() - first << " of " << l.all << " levels (those with >= "
+      << asymptotic_unknowns << " unknowns: " << l.dofs[first] << " to " << l.dofs.back() << "; h ratios";
+    for (std::size_t i = first + 1; i < l.h.size(); ++i) d << ' ' << l.h[i - 1] / l.h[i];
+    d << "): " << *order;
+    checks->push_back({name, *order >= 1.8, d.str()});
   }
   return orders;
 }

@@ -84,7 +84,7 @@ int run_hodge(const Options& o) {
   std::vector<Check> checks;
   nlohmann::json levels_json = nlohmann::json::array();
   nlohmann::json output;  // what -o wrote (null without -o)
-  Progress progress("hodge", levels * (static_cast<int>(names.size()) + 1), !o.quiet);
+  Progress progress("hodge", levels * (static_cast<int>(names.size()) + 1), show_progress(o));
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
     const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, "hodge");

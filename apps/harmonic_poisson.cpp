@@ -334,7 +334,7 @@ int run_poisson(const Options& o, bool laplace) {
   std::vector<Check> checks;
   std::vector<std::string> warnings;  // printed after the progress line is gone
   bool aligned = true;                // every mesh aligned with the layers (when layered)
-  Progress progress(problem, levels * static_cast<int>(names.size()), !o.quiet);
+  Progress progress(problem, levels * static_cast<int>(names.size()), show_progress(o));
   std::string solution;
   nlohmann::json inner_products = nlohmann::json::array();
   bool curved_run = false;

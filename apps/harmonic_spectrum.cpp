@@ -55,7 +55,7 @@ int run_spectrum(const Options& o) {
   std::vector<Row> rows;
   std::vector<Check> checks;
   nlohmann::json spectra = nlohmann::json::array();
-  Progress progress("spectrum", levels * static_cast<int>(names.size()), !o.quiet);
+  Progress progress("spectrum", levels * static_cast<int>(names.size()), show_progress(o));
   double radius = 0;
   int modes_used = o.modes;
   nlohmann::json output;  // what -o wrote (null without -o)

@@ -108,7 +108,7 @@ int run_cavity(const Options& o) {
   std::vector<Row> rows;
   std::vector<Check> checks;
   nlohmann::json spectra = nlohmann::json::array();
-  Progress progress("cavity", levels * static_cast<int>(names.size()), !b.quiet);
+  Progress progress("cavity", levels * static_cast<int>(names.size()), show_progress(b));
   std::string reference_name;
   int count = 0;
   bool yee_applies = false;

@@ -97,7 +97,7 @@ int run_pulse(const Options& o) {
   std::vector<Check> checks;
   nlohmann::json runs = nlohmann::json::array();
   nlohmann::json bounds = nlohmann::json::array();
-  Progress progress("pulse", levels * static_cast<int>(fractions.size()), !b.quiet);
+  Progress progress("pulse", levels * static_cast<int>(fractions.size()), show_progress(b));
   std::string reference_name;
   bool stopped = false;
   for (int level = 0; level < levels && !stopped; ++level) {
@@ -225,6 +225,7 @@ int run_pulse(const Options& o) {
         for (long long s = 0; s + 1 < chunk; ++s) advance(false);
         const double staggered = advance(true);
         taken += chunk;
+        progress.fraction(static_cast<double>(taken) / static_cast<double>(steps));
         const double naive = leapfrog.naive_energy();
         if (!std::isfinite(naive) || (reference_naive > 0 && naive > 1e6 * reference_naive)) {
           std::ostringstream message;

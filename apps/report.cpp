@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <initializer_list>
 #include <iostream>
 #include <locale>
@@ -471,22 +473,49 @@ std::size_t terminal_columns() {
 
 }  // namespace
 
-Progress::Progress(std::string task, int total, bool enabled)
-    : task_(std::move(task)), total_(total), enabled_(enabled), terminal_(enabled && stderr_is_terminal()) {}
+Progress::Progress(std::string task, int total, bool enabled, std::optional<bool> terminal, Clock clock)
+    : task_(std::move(task)),
+      total_(total),
+      enabled_(enabled),
+      terminal_(enabled && (terminal ? *terminal : stderr_is_terminal())),
+      clock_(clock ? std::move(clock) : Clock([] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+      })) {}
 
 Progress::~Progress() { done(); }
 
 void Progress::step(const std::string& what) {
   ++count_;
   if (!enabled_) return;
-  std::string line = "[" + std::to_string(count_) + (total_ > 0 ? "/" + std::to_string(total_) : "") + "] " + task_ +
-                     ": " + what;
+  line_ = "[" + std::to_string(count_) + (total_ > 0 ? "/" + std::to_string(total_) : "") + "] " + task_ + ": " + what;
+  step_start_ = clock_();
+  drawn_ = -1;
   if (!terminal_) {
-    std::cerr << line << '\n';
+    std::cerr << line_ << '\n';
     return;
   }
-  // Rewrite in place, padded with spaces over what is left of a longer
-  // previous step (spaces rather than an escape sequence: any terminal).
+  show(line_);
+}
+
+void Progress::fraction(double done) {
+  if (!terminal_ || count_ == 0) return;
+  const double now = clock_(), elapsed = now - step_start_;
+  if (elapsed < 2 || (drawn_ >= 0 && now - drawn_ < 0.2)) return;
+  drawn_ = now;
+  done = std::clamp(done, 0.0, 1.0);
+  constexpr int width = 20;
+  const int filled = static_cast<int>(std::lround(done * width));
+  std::ostringstream bar;
+  bar << line_ << "  [" << std::string(static_cast<std::size_t>(filled), '#')
+      << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << std::setw(3)
+      << static_cast<int>(std::lround(100 * done)) << "%";
+  if (done > 0) bar << "  ETA " << static_cast<long long>(std::lround(elapsed * (1 - done) / done)) << " s";
+  show(bar.str());
+}
+
+// Rewrite in place, padded with spaces over what is left of a longer
+// previous line (spaces rather than an escape sequence: any terminal).
+void Progress::show(std::string line) {
   line = utf8_prefix(line, terminal_columns() - 1);
   const std::size_t width = utf8_length(line);
   std::cerr << '\r' << line << std::string(shown_width_ > width ? shown_width_ - width : 0, ' ') << std::flush;

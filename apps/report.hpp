@@ -7,6 +7,7 @@
 // installed where the demo runs.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -110,10 +111,19 @@ std::string csv_number(Integer v) {
 /// otherwise (a log file, CI) each step is one line. Disabled (e.g. under
 /// --json or --quiet), it writes nothing. Nothing else should write to
 /// std::cerr between steps on a terminal, or it lands on the progress line.
+///
+/// Within a step, `fraction(f)` adds a bar, the percentage and the time
+/// left at the step's rate so far — "[3/7] pulse: box(4), 0.9 dt_max
+/// [#########...........]  45%  ETA 12 s" — on a terminal only, once the
+/// step has run 2 s (shorter steps need none), redrawn at most 5 times a
+/// second.
 class Progress {
  public:
+  /// Seconds on a monotonic clock (replaceable for tests).
+  using Clock = std::function<double()>;
   /// `total` <= 0 means unknown: steps are shown as "[3] task: what".
-  Progress(std::string task, int total, bool enabled);
+  /// `terminal`: whether stderr is one (default: isatty), for tests.
+  Progress(std::string task, int total, bool enabled, std::optional<bool> terminal = {}, Clock clock = {});
   /// Calls done(): an exception that unwinds past the progress does not
   /// leave a half line for its error message to be appended to.
   ~Progress();
@@ -122,6 +132,8 @@ class Progress {
 
   /// Counts one step and shows it.
   void step(const std::string& what);
+  /// The fraction (0..1) of the current step done (class comment).
+  void fraction(double done);
   /// Erases the line on a terminal; nothing otherwise. Idempotent.
   void done();
 
@@ -131,7 +143,11 @@ class Progress {
   int count_ = 0;
   bool enabled_;
   bool terminal_;
+  Clock clock_;
+  std::string line_;                // the current step's line, without a bar
+  double step_start_ = 0, drawn_ = -1;  // clock times: the step's start, the last bar drawn
   std::size_t shown_width_ = 0;  // of the line on the terminal; 0: none
+  void show(std::string line);
 };
 
 // --- Heat map ----------------------------------------------------------

@@ -58,30 +58,6 @@ void expect_passed(const json& doc, const std::string& what) {
   EXPECT_EQ(at(doc, "/passed"), true) << what << "\n" << at(doc, "/checks").dump(1);
 }
 
-// Poisson with -o: u, and where the solution is known u_exact and an error
-// field that is their difference, no larger than the run's max error.
-void check_poisson_output(const std::string& path) {
-  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_poisson.vtu");
-  const json doc = run_json({"harmonic", "poisson", path, "--json", "--quiet", "-o", out});
-  std::map<int, VtuFile> files = read_output(doc, out, 2);
-  ASSERT_EQ(files.size(), 1u);
-  const auto& p = files[0].point_data;
-  ASSERT_EQ(p.count("u"), 1u);
-  if (p.count("u_exact")) {
-    double worst = 0, largest = 0;
-    for (std::size_t v = 0; v < p.at("u").size(); ++v) {
-      if (std::isnan(p.at("u")[v])) continue;  // a row no simplex uses
-      worst = std::max(worst, std::abs(p.at("u")[v] - p.at("u_exact")[v] - p.at("error")[v]));
-      largest = std::max(largest, std::abs(p.at("error")[v]));
-    }
-    EXPECT_LE(worst, 1e-12 * std::max(1.0, largest));
-    EXPECT_LE(largest, at(doc, "/runs/0/error/max").get<double>() * (1 + 1e-12));
-  }
-  std::filesystem::remove(out);
-}
-
-// Spectrum: exactly b0 zero eigenvalues then a gap, on the inner product
-// the demo reports.
 // -o OUT.vtu: the file holds the fields the JSON document lists, one value
 // per point (degree 0), cell (degree n) or k-simplex (OUT.k-forms.vtu), all
 // finite; returns the main file and the k-form files by degree.
@@ -109,6 +85,30 @@ std::map<int, VtuFile> read_output(const json& doc, const std::string& out, int 
   return files;
 }
 
+// Poisson with -o: u, and where the solution is known u_exact and an error
+// field that is their difference, no larger than the run's max error.
+void check_poisson_output(const std::string& path) {
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_poisson.vtu");
+  const json doc = run_json({"harmonic", "poisson", path, "--json", "--quiet", "-o", out});
+  std::map<int, VtuFile> files = read_output(doc, out, 2);
+  ASSERT_EQ(files.size(), 1u);
+  const auto& p = files[0].point_data;
+  ASSERT_EQ(p.count("u"), 1u);
+  if (p.count("u_exact")) {
+    double worst = 0, largest = 0;
+    for (std::size_t v = 0; v < p.at("u").size(); ++v) {
+      if (std::isnan(p.at("u")[v])) continue;  // a row no simplex uses
+      worst = std::max(worst, std::abs(p.at("u")[v] - p.at("u_exact")[v] - p.at("error")[v]));
+      largest = std::max(largest, std::abs(p.at("error")[v]));
+    }
+    EXPECT_LE(worst, 1e-12 * std::max(1.0, largest));
+    EXPECT_LE(largest, at(doc, "/runs/0/error/max").get<double>() * (1 + 1e-12));
+  }
+  std::filesystem::remove(out);
+}
+
+// Spectrum: exactly b0 zero eigenvalues then a gap, on the inner product
+// the demo reports.
 void check_spectrum(const std::string& path) {
   SCOPED_TRACE(path);
   const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_spectrum.vtu");
@@ -135,10 +135,11 @@ json check_hodge(const std::string& path) {
   if (!doc.is_object()) return doc;
   // The parts read back sum to ω on every edge (the 1-form file), to
   // round-off of ω's size; the cell vectors are there.
-  std::map<int, VtuFile> files = read_output(doc, out, at(doc, "/levels/0/harmonic_forms").size() - 1);
-  ASSERT_EQ(files.count(1), 1u);
+  std::map<int, VtuFile> files = read_output(doc, out, static_cast<int>(at(doc, "/levels/0/harmonic_forms").size()) - 1);
+  EXPECT_EQ(files.count(1), 1u);
   const auto& edges = files[1].cell_data;
-  ASSERT_EQ(edges.count("omega"), 1u);
+  EXPECT_EQ(edges.count("omega"), 1u);
+  if (!edges.count("omega")) return doc;
   double worst = 0, size = 0;
   for (std::size_t e = 0; e < edges.at("omega").size(); ++e) {
     const double w = edges.at("omega")[e];

@@ -579,6 +579,12 @@ TEST(CliHarmonicDemo, DemoReportsPoissonAtOrderTwo) {
 TEST(CliHarmonicDemo, SmallDemoBoxStartsThePoissonSectionAtFourCubes) {
   const json doc = run_quiet_json({"demo", "--n", "2", "--json"});
   EXPECT_EQ(at(doc, "/passed"), true) << doc.dump(1);
+  // The closing time covers the solver sections, which this build runs.
+  EXPECT_EQ(at(doc, "/skipped"), json::array());
+  const double parts = at(doc, "/seconds/verify").get<double>() + at(doc, "/seconds/harmonic").get<double>() +
+                       at(doc, "/seconds/cavity").get<double>();
+  EXPECT_GE(at(doc, "/seconds/total").get<double>(), parts);
+  EXPECT_GT(at(doc, "/seconds/harmonic").get<double>(), 0);
   ASSERT_EQ(at(doc, "/harmonic/runs").size(), 2u);
   EXPECT_EQ(doc["harmonic"]["runs"][0]["n"], 4);
   EXPECT_EQ(doc["harmonic"]["runs"][1]["n"], 8);
@@ -608,6 +614,42 @@ TEST(CliHarmonicHodge, HarmonicMethodChoosesHowEachBasisIsFoundAndKeepsTheCounts
   const Result bad = run({"harmonic", "hodge", mesh, "--harmonic-method", "lanczos"});
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("lanczos"), std::string::npos) << bad.err;
+}
+
+TEST(CliHarmonicProgress, JsonKeepsStderrSilentUnlessProgressIsAsked) {
+  const std::string disk = std::string(DEC_SOURCE_DIR) + "/meshes/disk.off";
+  const Result silent = run({"harmonic", "poisson", disk, "--json"});
+  EXPECT_EQ(silent.status, 0) << silent.err;
+  EXPECT_EQ(silent.err, "");
+  const Result shown = run({"harmonic", "poisson", disk, "--json", "--progress"});
+  EXPECT_EQ(shown.status, 0) << shown.err;
+  EXPECT_NE(shown.err.find("[1/1] poisson: "), std::string::npos) << shown.err;
+  EXPECT_TRUE(nlohmann::json::parse(shown.out).is_object());
+  const Result text = run({"harmonic", "poisson", disk});
+  EXPECT_NE(text.err.find("[1/1] poisson: "), std::string::npos) << text.err;
+}
+
+TEST(CliHarmonicOrders, LevelsBelowAThousandUnknownsFitNoOrderAndTheCheckSaysNotApplicable) {
+  // disk.off (49 vertices) refined twice: every level has fewer than 1,000
+  // unknowns, where the per-level orders are not yet asymptotic; no "pass"
+  // may rest on them. Refined four times the finest levels qualify.
+  const std::string disk = std::string(DEC_SOURCE_DIR) + "/meshes/disk.off";
+  const auto order_check = [](const json& doc) {
+    for (const json& c : at(doc, "/checks"))
+      if (c.value("name", "").find("observed L2 order") != std::string::npos) return c;
+    return json();
+  };
+  const json coarse = run_quiet_json({"harmonic", "poisson", disk, "--refine", "2", "--json"});
+  const json c = order_check(coarse);
+  ASSERT_TRUE(c.is_object()) << at(coarse, "/checks").dump(1);
+  EXPECT_EQ(c.value("applicable", true), false) << c.dump();
+  EXPECT_NE(c["detail"].get<std::string>().find("0 of 3 levels"), std::string::npos) << c.dump();
+  EXPECT_TRUE(at(coarse, "/order_l2").begin()->is_null());
+  const json fine = run_quiet_json({"harmonic", "poisson", disk, "--refine", "4", "--json"});
+  const json f = order_check(fine);
+  ASSERT_TRUE(f.is_object());
+  EXPECT_EQ(f.value("applicable", true), true) << f.dump();
+  EXPECT_NE(f["detail"].get<std::string>().find("h ratios"), std::string::npos) << f.dump();
 }
 
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {

@@ -487,6 +487,46 @@ TEST(Progress, OffATerminalOneLinePerStep) {
   EXPECT_EQ(capture.text(), "[1/2] solve: cg\n[2/2] solve: ldlt\n[1] refine: level 1\n");
 }
 
+TEST(Progress, OnATerminalABarAndTheTimeLeftOnceAStepHasRunTwoSeconds) {
+  CaptureCerr capture;
+  double now = 100;
+  {
+    dec::cli::Progress progress("pulse", 3, true, true, [&] { return now; });
+    progress.step("box(4)");
+    now = 101.5;
+    progress.fraction(0.3);  // 1.5 s in: no bar yet
+    EXPECT_EQ(capture.text().find('%'), std::string::npos) << capture.text();
+    now = 104;
+    progress.fraction(0.4);  // 4 s for 40 %: 6 s left
+    EXPECT_NE(capture.text().find("[########............]  40%  ETA 6 s"), std::string::npos) << capture.text();
+    now = 104.1;
+    progress.fraction(0.9);  // within 0.2 s of the last drawing: not redrawn
+    EXPECT_EQ(capture.text().find("90%"), std::string::npos) << capture.text();
+    now = 105;
+    progress.fraction(0.5);
+    EXPECT_NE(capture.text().find(" 50%  ETA 5 s"), std::string::npos) << capture.text();
+    progress.step("box(8)");  // a new step starts its own clock
+    now = 106;
+    progress.fraction(0.5);
+    EXPECT_EQ(capture.text().find("box(8)  ["), std::string::npos) << capture.text();
+  }
+  // Every line was rewritten in place and the last one erased.
+  EXPECT_EQ(capture.text().find('\n'), std::string::npos);
+  EXPECT_EQ(capture.text().back(), '\r');
+}
+
+TEST(Progress, OffATerminalNoBarIsDrawn) {
+  CaptureCerr capture;
+  double now = 0;
+  {
+    dec::cli::Progress progress("pulse", 1, true, false, [&] { return now; });
+    progress.step("box(4)");
+    now = 10;
+    progress.fraction(0.5);
+  }
+  EXPECT_EQ(capture.text(), "[1/1] pulse: box(4)\n");
+}
+
 }  // namespace
 
 // --- heatmap_svg -----------------------------------------------------------
