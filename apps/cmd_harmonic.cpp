@@ -55,6 +55,10 @@ Run add_harmonic(CLI::App& app) {
                     "Write the finest level's fields on the mesh: .vtu (every degree, 1-forms also as cell "
                     "vectors), .ply or .obj (vertex values; ply also face values)");
     sub->add_flag("--ascii", o->ascii, "-o OUT.vtu as text with 17 digits (default: raw appended binary)");
+    if (std::string(p.name) == "poisson" || std::string(p.name) == "laplace" || std::string(p.name) == "spectrum")
+      sub->add_option("--render", o->render,
+                      "Draw the finest level's field on a triangle surface as SVG (poisson, laplace: u; spectrum: "
+                      "the first mode above the constants)");
     sub->add_option("--csv", o->csv, "Write one CSV row per run to this file");
     sub->add_option("--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
     sub->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");

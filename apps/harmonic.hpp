@@ -35,6 +35,7 @@ struct Options {
   std::string csv, plot;
   std::string output;  // -o: the finest level's fields (write_output)
   bool ascii = false;  // -o OUT.vtu as text (default: raw appended binary)
+  std::string render;  // --render: a picture of the finest level's field on a surface (SVG)
   // Mesh transformations, applied to every level (stiff and extreme cases).
   double jitter = 0;     // interior vertices moved by up to this fraction of the shortest edge
   unsigned seed = 1;
@@ -78,6 +79,12 @@ nlohmann::json write_output(const Options& options, const Mesh& mesh, std::vecto
 /// Whether to show progress on stderr: not with --quiet, and with --json
 /// only when --progress asks (docs/cli-json.md: stderr stays empty).
 inline bool show_progress(const Options& options) { return !options.quiet && (!options.json || options.progress); }
+/// --render FILE.svg: a picture of one vertex field (on mesh.complex()) of
+/// a triangle surface, drawn orthographically (surface_svg; a plane from
+/// above). `check_render` runs before any solve: a surface (n = 2) only.
+void check_render(const Options& options, int n);
+void write_render(const Options& options, const Mesh& mesh, const Eigen::VectorXd& values, const std::string& title,
+                  const std::string& label);
 /// Longest edge of a complex (the h of the error tables).
 double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.
@@ -114,6 +121,16 @@ void fill_orders(std::vector<Row>& rows);
 /// (>= 1.8)", naming the levels and h ratios fitted over — or, when fewer
 /// than two levels are in that range, the same check as not applicable.
 nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks);
+/// The plot of a spectrum without reference values (a user's own mesh,
+/// where the work-precision diagram would have no point): the computed
+/// eigenvalues λ_k against their index k = 1, 2, … on log axes, with
+/// Weyl's law λ_k ≈ (2π)² (k / (c ω_n |M|))^{2/n} (ω_n the volume of the
+/// unit n-ball, |M| the area or volume, c = 1 for the Laplacian, 2 for
+/// Maxwell's curl-curl in 3D: two polarisations), a straight line of slope
+/// 2/n. The first `kernel` eigenvalues (zero up to round-off: b0 for the
+/// Laplacian) are left out; the indices still count them.
+std::string weyl_plot_svg(const std::string& title, const std::vector<double>& eigenvalues, double measure, int n,
+                          double polarisations = 1, std::size_t kernel = 0);
 /// CSV, plot, JSON rows: the outputs every problem writes.
 /// `command` names the program's subcommand in the plot title ("harmonic", "maxwell").
 void write_outputs(const Options& options, const std::string& problem, const std::vector<Row>& rows,

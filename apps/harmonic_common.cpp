@@ -271,6 +271,50 @@ void write_outputs(const Options& o, const std::string& problem, const std::vect
   }
 }
 
+std::string weyl_plot_svg(const std::string& title, const std::vector<double>& eigenvalues, double measure, int n,
+                          double polarisations, std::size_t kernel) {
+  const double pi = 3.14159265358979323846;
+  const double ball = n == 1 ? 2 : n == 2 ? pi : 4 * pi / 3;  // ω_n
+  PlotSeries computed{"computed", {}, {}}, weyl{"Weyl's law", {}, {}};
+  for (std::size_t i = kernel; i < eigenvalues.size(); ++i) {
+    const double k = static_cast<double>(i + 1);
+    computed.x.push_back(k);
+    computed.y.push_back(eigenvalues[i]);  // a value ≤ 0 cannot go on log axes: left out, the image says how many
+    weyl.x.push_back(k);
+    weyl.y.push_back(4 * pi * pi * std::pow(k / (polarisations * ball * measure), 2.0 / n));
+  }
+  return loglog_svg({computed, weyl}, {title, "index k", "eigenvalue"});
+}
+
+void check_render(const Options& options, int n) {
+  if (options.render.empty()) return;
+  if (n != 2)
+    throw InputError("--render " + options.render + ": pictures are of triangle surfaces; this mesh is " +
+                     std::to_string(n) + "-dimensional (use -o OUT.vtu and ParaView)");
+  const std::filesystem::path parent = std::filesystem::path(options.render).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw InputError("--render " + options.render + ": the folder " + parent.string() + " does not exist");
+}
+
+void write_render(const Options& options, const Mesh& mesh, const Eigen::VectorXd& values, const std::string& title,
+                  const std::string& label) {
+  const SimplicialComplex K = mesh.complex();
+  SurfaceField field;
+  const PositionMatrix& x = K.positions();
+  field.positions.resize(static_cast<std::size_t>(K.num_vertices()));
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    for (int c = 0; c < 3; ++c) field.positions[static_cast<std::size_t>(v)][c] = c < x.cols() ? x(v, c) : 0.0;
+  const IndexMatrixView t = K.simplices(2);
+  field.triangles.resize(static_cast<std::size_t>(t.rows()));
+  for (Index i = 0; i < t.rows(); ++i) field.triangles[static_cast<std::size_t>(i)] = {t(i, 0), t(i, 1), t(i, 2)};
+  field.values.assign(values.data(), values.data() + values.size());
+  SurfaceRenderOptions r;
+  r.title = title;
+  r.colorbar_label = label;
+  if (x.cols() < 3) r.azimuth = -90, r.elevation = 90;  // a plane, from above: x right, y up
+  write_text_file(options.render, surface_svg(field, r));
+}
+
 void check_output(const Options& options, int n) {
   if (options.output.empty()) return;
   const std::string format = io::format_of(options.output);  // FileError for an unknown extension

@@ -345,7 +345,7 @@ int run_poisson(const Options& o, bool laplace) {
     const SimplicialComplex input = mesh.complex();
     const int n = input.dimension();
     if (n < 1) throw InputError(mesh.source + ": a " + problem + " problem needs edges");
-    if (level == 0) check_output(o, n);
+    if (level == 0) check_output(o, n), check_render(o, n);
     // The inner product (inner_product.hpp): ⋆0 is a mass, ⋆1 only a
     // stiffness weight. K is the complex solved on: the input's, or its
     // intrinsic Delaunay triangulation (the input's vertices first, then
@@ -564,6 +564,8 @@ int run_poisson(const Options& o, bool laplace) {
       }
       output = write_output(o, mesh, fields);
     }
+    if (level == levels - 1 && !o.render.empty() && first_solution)
+      write_render(o, mesh, D.to_input(0, *first_solution), problem + ": u on " + mesh.source, "u");
   }
   progress.done();
   if (!o.json)  // the JSON document lists them

@@ -59,6 +59,11 @@ int run_spectrum(const Options& o) {
   double radius = 0;
   int modes_used = o.modes;
   nlohmann::json output;  // what -o wrote (null without -o)
+  // The finest level's first eigenvalues and |M|, for the plot without a reference.
+  std::vector<double> finest_values;
+  double finest_measure = 0;
+  std::size_t finest_kernel = 0;  // b0: the zero eigenvalues, not drawn
+  int dimension = 2;
   for (int level = 0; level < levels; ++level) {
     const auto start = std::chrono::steady_clock::now();
     Mesh mesh;
@@ -77,7 +82,7 @@ int run_spectrum(const Options& o) {
     }
     const SimplicialComplex K = mesh.complex();
     if (K.dimension() < 1) throw InputError(mesh.source + ": a spectrum needs edges");
-    if (level == 0) check_output(o, K.dimension());
+    if (level == 0) check_output(o, K.dimension()), check_render(o, K.dimension());
     // The kernel is the constants of each component: b0 eigenvalues 0,
     // exactly b0 (no tolerance), then the spectrum proper.
     const Index b0 = K.vertex_components().count;
@@ -149,6 +154,17 @@ int run_spectrum(const Options& o) {
           }
           values.push_back(v);
         }
+        if (s == 0 && level == levels - 1) {
+          finest_values.assign(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
+          finest_kernel = static_cast<std::size_t>(b0);
+          dimension = C.dimension();
+          finest_measure = D.geometry().volume(dimension).sum();
+        }
+        if (s == 0 && level == levels - 1 && !o.render.empty()) {
+          std::ostringstream title;
+          title << "spectrum: mode " << b0 << ", lambda = " << r.eigenvalues[b0] << " (" << mesh.source << ")";
+          write_render(o, mesh, D.to_input(0, r.eigenvectors.col(b0)), title.str(), "mode " + std::to_string(b0));
+        }
         if (s == 0 && level == levels - 1 && !o.output.empty()) {
           // The eigenvectors on the user's mesh, W0-normalised, mode_i with
           // λ_i as in "eigenvalues" (split vertices dropped).
@@ -215,7 +231,17 @@ int run_spectrum(const Options& o) {
   const nlohmann::json orders = fitted_orders(rows, "observed order of the eigenvalue error of ", &checks);
   bool passed = true;
   for (const Check& c : checks) passed = passed && c.passed;
-  write_outputs(o, "spectrum", rows, "max eigenvalue error");
+  if (radius > 0 || o.plot.empty()) {
+    write_outputs(o, "spectrum", rows, "max eigenvalue error");
+  } else {
+    // No exact values: the plot shows the spectrum itself against Weyl's law.
+    Options without_plot = o;
+    without_plot.plot.clear();
+    write_outputs(without_plot, "spectrum", rows, "max eigenvalue error");
+    write_text_file(o.plot, weyl_plot_svg("dec harmonic spectrum: eigenvalues of " + rows.back().mesh +
+                                              " against their index, and Weyl's law",
+                                          finest_values, finest_measure, dimension, 1, finest_kernel));
+  }
   if (o.json) {
     nlohmann::json doc{{"schema", schema},  {"command", "harmonic"}, {"problem", "spectrum"},
                        {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"modes", modes_used},

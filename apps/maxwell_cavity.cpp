@@ -110,6 +110,10 @@ int run_cavity(const Options& o) {
   nlohmann::json spectra = nlohmann::json::array();
   Progress progress("cavity", levels * static_cast<int>(names.size()), show_progress(b));
   std::string reference_name;
+  // The finest level's resonances and |M|, for the plot without a reference.
+  std::vector<double> finest_values;
+  double finest_measure = 0;
+  int dimension = 3;
   int count = 0;
   bool yee_applies = false;
   for (int level = 0; level < levels; ++level) {
@@ -242,6 +246,9 @@ int run_cavity(const Options& o) {
                               "values closer than twice the error counted together)", m.passed, m.detail});
           }
           if (level == levels - 1) {
+            finest_values.assign(r.omega2.data(), r.omega2.data() + count);
+            finest_measure = G.volume(K.dimension()).sum();
+            dimension = K.dimension();
             std::ostringstream title;
             title << "|E| of the first mode, omega^2 = " << r.omega2[0] << " (" << mesh.source << ")";
             write_mode_pictures(o, mesh, K, system, r.modes.col(0), title.str());
@@ -266,7 +273,18 @@ int run_cavity(const Options& o) {
   const nlohmann::json orders = harmonic::fitted_orders(rows, "observed order of the eigenvalue error of ", &checks);
   bool passed = true;
   for (const Check& c : checks) passed = passed && c.passed;
-  harmonic::write_outputs(b, "cavity", rows, "max relative eigenvalue error", "maxwell");
+  if (!reference_name.empty() || b.plot.empty()) {
+    harmonic::write_outputs(b, "cavity", rows, "max relative eigenvalue error", "maxwell");
+  } else {
+    // No exact values: the plot shows the resonances against Weyl's law
+    // (two polarisations in 3D; in 2D the modes of one scalar field).
+    harmonic::Options without_plot = b;
+    without_plot.plot.clear();
+    harmonic::write_outputs(without_plot, "cavity", rows, "max relative eigenvalue error", "maxwell");
+    write_text_file(b.plot, harmonic::weyl_plot_svg("dec maxwell cavity: omega^2 of " + rows.back().mesh +
+                                                        " against their index, and Weyl's law",
+                                                    finest_values, finest_measure, dimension, dimension == 3 ? 2 : 1));
+  }
   if (b.json) {
     nlohmann::json doc{{"schema", schema},
                        {"command", "maxwell"},

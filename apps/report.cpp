@@ -943,4 +943,109 @@ std::string heatmap_svg(const HeatMap& map, const HeatMapOptions& options) {
   return svg.str();
 }
 
+// --- Surface render ----------------------------------------------------
+
+std::string surface_svg(const SurfaceField& field, const SurfaceRenderOptions& options) {
+  if (options.width < min_width || options.height < min_height)
+    throw InputError("render size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                     " is too small: it needs at least " + std::to_string(min_width) + "x" +
+                     std::to_string(min_height) + " pixels");
+  const std::size_t V = field.positions.size();
+  if (field.values.size() != V)
+    throw InputError("surface render: " + std::to_string(field.values.size()) + " values for " + std::to_string(V) +
+                     " vertices");
+  for (const auto& t : field.triangles)
+    for (int v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= V)
+        throw InputError("surface render: vertex index " + std::to_string(v) + " out of range 0.." +
+                         std::to_string(V) + " - 1");
+  const double pi = 3.14159265358979323846, az = options.azimuth * pi / 180, el = options.elevation * pi / 180;
+  // Screen axes u (right), v (up) and w (towards the viewer).
+  const std::array<double, 3> w{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+  std::array<double, 3> u{-std::sin(az), std::cos(az), 0};
+  std::array<double, 3> v{w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2], w[0] * u[1] - w[1] * u[0]};
+  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  std::vector<double> sx(V), sy(V);
+  double x_min = HUGE_VAL, x_max = -HUGE_VAL, y_min = HUGE_VAL, y_max = -HUGE_VAL;
+  for (std::size_t i = 0; i < V; ++i) {
+    sx[i] = dot(field.positions[i], u);
+    sy[i] = dot(field.positions[i], v);
+    x_min = std::min(x_min, sx[i]), x_max = std::max(x_max, sx[i]);
+    y_min = std::min(y_min, sy[i]), y_max = std::max(y_max, sy[i]);
+  }
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (double value : field.values)
+    if (std::isfinite(value)) lo = std::min(lo, value), hi = std::max(hi, value);
+
+  // The picture keeps the surface's aspect ratio in the frame left of the
+  // colour bar, below the title.
+  const double top = options.title.empty() ? 12.0 : 40.0, bar_width = 70;
+  const double frame_w = options.width - 24 - bar_width, frame_h = options.height - top - 12;
+  const double extent_x = std::max(x_max - x_min, 1e-300), extent_y = std::max(y_max - y_min, 1e-300);
+  const double scale = std::min(frame_w / extent_x, frame_h / extent_y);
+  const double offset_x = 12 + (frame_w - scale * extent_x) / 2, offset_y = top + (frame_h - scale * extent_y) / 2;
+  auto to_x = [&](std::size_t i) { return offset_x + (sx[i] - x_min) * scale; };
+  auto to_y = [&](std::size_t i) { return offset_y + (y_max - sy[i]) * scale; };
+
+  // Far to near.
+  std::vector<std::size_t> order(field.triangles.size());
+  std::vector<double> depth(field.triangles.size());
+  for (std::size_t t = 0; t < order.size(); ++t) {
+    order[t] = t;
+    const auto& tri = field.triangles[t];
+    depth[t] = dot(field.positions[tri[0]], w) + dot(field.positions[tri[1]], w) + dot(field.positions[tri[2]], w);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+
+  std::ostringstream svg = classic_stream();
+  open_svg(svg, options.width, options.height, options.title);
+  svg << "<g stroke-width=\"0.4\" stroke-linejoin=\"round\">\n";
+  for (std::size_t t : order) {
+    const auto& tri = field.triangles[t];
+    const auto& a = field.positions[tri[0]];
+    const auto& b = field.positions[tri[1]];
+    const auto& c = field.positions[tri[2]];
+    const std::array<double, 3> e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const std::array<double, 3> normal{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                       e1[0] * e2[1] - e1[1] * e2[0]};
+    const double length = std::sqrt(dot(normal, normal));
+    const double light = 0.35 + 0.65 * (length > 0 ? std::abs(dot(normal, w)) / length : 0);
+    const double mean = (field.values[tri[0]] + field.values[tri[1]] + field.values[tri[2]]) / 3;
+    std::uint32_t rgb = 0xaaaaaa;
+    if (std::isfinite(mean)) {
+      const double f = hi > lo ? (mean - lo) / (hi - lo) : 0.5;
+      rgb = viridis[static_cast<std::size_t>(std::clamp(static_cast<int>(f * 255 + 0.5), 0, 255))];
+    }
+    const auto shade = [&](int shift) {
+      return static_cast<std::uint32_t>(std::lround(((rgb >> shift) & 0xff) * light)) << shift;
+    };
+    const std::string colour = hex_colour(shade(16) | shade(8) | shade(0));
+    svg << "<polygon points=\"" << px(to_x(tri[0])) << ',' << px(to_y(tri[0])) << ' ' << px(to_x(tri[1])) << ','
+        << px(to_y(tri[1])) << ' ' << px(to_x(tri[2])) << ',' << px(to_y(tri[2])) << "\" fill=\"" << colour
+        << "\" stroke=\"" << colour << "\"/>\n";
+  }
+  svg << "</g>\n";
+  // The colour bar: the 256 levels as thin rectangles, the range's ends.
+  if (hi >= lo) {
+    const double bar_x = options.width - bar_width + 4, bar_top = top + 20, bar_h = frame_h - 40;
+    for (int l = 0; l < 256; ++l)
+      svg << "<rect x=\"" << px(bar_x) << "\" y=\"" << px(bar_top + bar_h * (255 - l) / 256.0) << "\" width=\"16\" height=\""
+          << px(bar_h / 256.0 + 0.5) << "\" fill=\"" << hex_colour(viridis[static_cast<std::size_t>(l)]) << "\"/>\n";
+    std::ostringstream top_label = classic_stream(), bottom_label = classic_stream();
+    top_label << std::setprecision(4) << hi;
+    bottom_label << std::setprecision(4) << lo;
+    svg << "<text x=\"" << px(bar_x + 20) << "\" y=\"" << px(bar_top + 4) << "\" font-size=\"11\">"
+        << xml_escape(top_label.str()) << "</text>\n"
+        << "<text x=\"" << px(bar_x + 20) << "\" y=\"" << px(bar_top + bar_h + 4) << "\" font-size=\"11\">"
+        << xml_escape(bottom_label.str()) << "</text>\n"
+        << "<text x=\"" << px(bar_x) << "\" y=\"" << px(bar_top - 8) << "\" font-size=\"11\">"
+        << xml_escape(options.colorbar_label) << "</text>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
 }  // namespace dec::cli
+

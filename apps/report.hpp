@@ -6,6 +6,7 @@
 // Standard library only, so that the output does not depend on what is
 // installed where the demo runs.
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -200,5 +201,33 @@ struct HeatMapOptions {
 /// wholly on its wrong side (lo above their maximum, hi below their
 /// minimum).
 std::string heatmap_svg(const HeatMap& map, const HeatMapOptions& options);
+
+// --- Surface render ----------------------------------------------------
+
+/// A triangle surface with one value per vertex, for `surface_svg`.
+struct SurfaceField {
+  std::vector<std::array<double, 3>> positions;  // per vertex (z = 0 for a plane)
+  std::vector<std::array<int, 3>> triangles;     // vertex indices
+  std::vector<double> values;                    // per vertex; NaN: no value (grey)
+};
+
+struct SurfaceRenderOptions {
+  std::string title, colorbar_label;
+  int width = 640, height = 560;
+  /// The view: from azimuth (about z, from +x) and elevation (above the xy
+  /// plane), in degrees; 90° elevation looks straight down on a plane.
+  double azimuth = 35, elevation = 25;
+};
+
+/// A standalone SVG 1.1 picture of `field` (no GPU): an orthographic view
+/// from the options' direction, the triangles drawn far to near (the
+/// painter's algorithm: right for a convex or star-shaped surface, an
+/// approximation where triangles interleave), each filled with the viridis
+/// colour of its mean vertex value (linear from the finite values' minimum
+/// to maximum) shaded by |cos| of its normal to the view (0.35 + 0.65|cos|:
+/// both sides lit), and a colour bar with the range's ends. Output is a
+/// function of the input only. Throws dec::InputError for an index out of
+/// range, a size mismatch, or an image below 200 x 150.
+std::string surface_svg(const SurfaceField& field, const SurfaceRenderOptions& options);
 
 }  // namespace dec::cli

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -650,6 +651,42 @@ TEST(CliHarmonicOrders, LevelsBelowAThousandUnknownsFitNoOrderAndTheCheckSaysNot
   ASSERT_TRUE(f.is_object());
   EXPECT_EQ(f.value("applicable", true), true) << f.dump();
   EXPECT_NE(f["detail"].get<std::string>().find("h ratios"), std::string::npos) << f.dump();
+}
+
+TEST(CliHarmonicSpectrum, WithoutReferenceValuesThePlotShowsTheSpectrumAgainstWeylsLaw) {
+  // torus.ply has no exact spectrum here: the work-precision diagram would
+  // be an empty frame; instead λ_k against k with Weyl's 4πk/|M|.
+  const std::string torus = std::string(DEC_SOURCE_DIR) + "/meshes/torus.ply";
+  const std::string plot = temp_path("weyl_" + std::to_string(::getpid()) + ".svg");
+  const json doc = run_quiet_json({"harmonic", "spectrum", torus, "--json", "--plot", plot});
+  EXPECT_EQ(at(doc, "/passed"), true);
+  std::ifstream in(plot);
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("Weyl"), std::string::npos);  // "Weyl's law", XML-escaped
+  EXPECT_NE(svg.find("against their index"), std::string::npos);
+  EXPECT_EQ(svg.find("no data to plot"), std::string::npos);
+  std::size_t polylines = 0;
+  for (std::size_t at = 0; (at = svg.find("<polyline", at)) != std::string::npos; ++at) ++polylines;
+  EXPECT_EQ(polylines, 2u);
+  std::filesystem::remove(plot);
+}
+
+TEST(CliHarmonicSpectrum, RenderDrawsTheFirstModeAboveTheConstantsOnTheSurface) {
+  const std::string torus = std::string(DEC_SOURCE_DIR) + "/meshes/torus.ply";  // 576 triangles
+  const std::string picture = temp_path("mode_" + std::to_string(::getpid()) + ".svg");
+  const json doc = run_quiet_json({"harmonic", "spectrum", torus, "--json", "--render", picture});
+  EXPECT_EQ(at(doc, "/passed"), true);
+  std::ifstream in(picture);
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t polygons = 0;
+  for (std::size_t at = 0; (at = svg.find("<polygon", at)) != std::string::npos; ++at) ++polygons;
+  EXPECT_EQ(polygons, 576u);
+  EXPECT_NE(svg.find("mode 1, lambda = "), std::string::npos);
+  std::filesystem::remove(picture);
+  const std::string cube = std::string(DEC_SOURCE_DIR) + "/meshes/cube.mesh";
+  const Result volume = run({"harmonic", "spectrum", cube, "--render", picture});
+  EXPECT_NE(volume.status, 0);
+  EXPECT_NE(volume.err.find("triangle surfaces"), std::string::npos) << volume.err;
 }
 
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {

@@ -13,6 +13,8 @@
 #include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 #include "test_support.hpp"
 
 #include <cmath>
@@ -274,7 +276,8 @@ TEST(Geometry, CodifferentialIsTheAdjointOfDOnClosedSurfaces) {
       EXPECT_LT((Eigen::MatrixXd(G.codifferential(k + 1)) - Eigen::MatrixXd(direct)).cwiseAbs().maxCoeff(), 1e-12);
     }
   }
-  EXPECT_EQ(Geometry(icosphere(2).complex()).zero_star_entries(1).size(), 0);
+  const SimplicialComplex sphere = icosphere(2).complex();
+  EXPECT_EQ(Geometry(sphere).zero_star_entries(1).size(), 0);
 }
 
 TEST(Geometry, LaplacianOfSquaredRadiusIsMinusTwoN) {
@@ -742,3 +745,12 @@ TEST(Geometry, DualVolumesNeedNoPerFaceTablesOfOtherDegrees) {
   for (const char* unbuilt : {"volume(2)", "volume(3)", "circumcenter(2)", "hodge_star(0)"})
     EXPECT_EQ(std::find(names.begin(), names.end(), unbuilt), names.end()) << unbuilt;
 }
+
+// A geometry or homotopy operator on a temporary complex would dangle: it
+// does not compile (both keep a reference to their complex).
+static_assert(!std::is_constructible_v<dec::Geometry, dec::SimplicialComplex&&>);
+static_assert(!std::is_constructible_v<dec::Geometry, dec::SimplicialComplex&&, Eigen::VectorXd>);
+static_assert(std::is_constructible_v<dec::Geometry, const dec::SimplicialComplex&>);
+static_assert(!std::is_constructible_v<dec::HomotopyOperator, dec::SimplicialComplex&&>);
+static_assert(std::is_constructible_v<dec::HomotopyOperator, dec::SimplicialComplex&>);
+

@@ -346,7 +346,8 @@ TEST(Homotopy, PaperExamplesGrowInTheirOwnOrder) {
     if (H.perfect()) expect_perfect_identities(K, H, rng);
   }
   // Example 46 is not contractible: one independent loop.
-  EXPECT_EQ(HomotopyOperator(example46().complex()).betti_numbers(), (std::vector<int>{1, 1, 0}));
+  const SimplicialComplex example = example46().complex();
+  EXPECT_EQ(HomotopyOperator(example).betti_numbers(), (std::vector<int>{1, 1, 0}));
 }
 
 TEST(Homotopy, RandomBallsCutFromAGrid) {

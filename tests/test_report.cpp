@@ -890,3 +890,59 @@ TEST(HeatmapSvg, UsesTheRequestedSize) {
 }
 
 }  // namespace
+
+// --- surface_svg -----------------------------------------------------------
+
+namespace {
+
+using dec::cli::surface_svg;
+using dec::cli::SurfaceField;
+using dec::cli::SurfaceRenderOptions;
+
+// A unit square of two triangles, values 0 at the origin to 3.
+SurfaceField square() {
+  SurfaceField f;
+  f.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  f.triangles = {{0, 1, 2}, {0, 2, 3}};
+  f.values = {0, 1, 3, 2};
+  return f;
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = 0; (at = text.find(what, at)) != std::string::npos; at += what.size()) ++n;
+  return n;
+}
+
+TEST(SurfaceSvg, OnePolygonPerTriangleColouredByItsMeanAndABar) {
+  SurfaceRenderOptions o;
+  o.title = "u on a square";
+  o.colorbar_label = "u";
+  o.azimuth = -90, o.elevation = 90;  // from above
+  const std::string svg = surface_svg(square(), o);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(count_of(svg, "<polygon"), 2u);
+  EXPECT_EQ(count_of(svg, "</svg>"), 1u);
+  // Seen from above, both triangles face the viewer: full light. Means 4/3
+  // and 5/3 of the range [0, 3]: viridis levels 114 and 142.
+  EXPECT_NE(svg.find("fill=\"#25838e\""), std::string::npos) << svg.substr(0, 2000);
+  EXPECT_NE(svg.find("fill=\"#1f9e89\""), std::string::npos);
+  EXPECT_NE(svg.find(">3</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">0</text>"), std::string::npos);
+  EXPECT_EQ(surface_svg(square(), o), svg);  // a function of the input
+}
+
+TEST(SurfaceSvg, BadFieldsAreRefused) {
+  SurfaceField f = square();
+  f.triangles.push_back({0, 1, 7});
+  EXPECT_THROW(surface_svg(f, {}), dec::InputError);
+  f = square();
+  f.values.pop_back();
+  EXPECT_THROW(surface_svg(f, {}), dec::InputError);
+  SurfaceRenderOptions tiny;
+  tiny.width = 50;
+  EXPECT_THROW(surface_svg(square(), tiny), dec::InputError);
+}
+
+}  // namespace
+

@@ -622,7 +622,8 @@ Mesh tetrahedralize(const Mesh& surface, const MeshingOptions& options, MeshingS
   // count on the volume is then wrong. The Betti numbers of the boundary
   // are compared with the surface's, exactly (HomotopyOperator); on a
   // mismatch the surface is meshed again (below), announced.
-  const std::vector<int> expected = HomotopyOperator(surface.complex()).betti_numbers();
+  const SimplicialComplex surface_complex = surface.complex();
+  const std::vector<int> expected = HomotopyOperator(surface_complex).betti_numbers();
   auto boundary_betti = [](const Mesh& mesh) {
     const std::optional<SimplicialComplex> boundary = mesh.complex().boundary_complex();
     return boundary ? HomotopyOperator(*boundary).betti_numbers() : std::vector<int>{};

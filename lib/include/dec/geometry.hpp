@@ -100,6 +100,10 @@ class Geometry {
   /// An intrinsic metric: one length per edge, in `simplices(1)` order.
   /// @throws InputError on a non-positive or non-finite length (naming the edge).
   Geometry(const SimplicialComplex& complex, Eigen::VectorXd edge_lengths, const GeometryOptions& options = {});
+  /// A geometry refers to its complex: one built on a temporary (e.g.
+  /// `Geometry G(mesh.complex())`) would dangle, so it does not compile.
+  Geometry(SimplicialComplex&&, const GeometryOptions& = {}) = delete;
+  Geometry(SimplicialComplex&&, Eigen::VectorXd, const GeometryOptions& = {}) = delete;
   ~Geometry();
   Geometry(Geometry&&) noexcept;
 

@@ -73,6 +73,9 @@ class HomotopyOperator {
   /// Finds the matching (in time linear in the size of the complex) and
   /// the Morse complex. @throws InputError for a bad root or growth order.
   explicit HomotopyOperator(const SimplicialComplex& complex, const MatchingOptions& options = {});
+  /// The operator refers to its complex: one built on a temporary would
+  /// dangle, so it does not compile.
+  HomotopyOperator(SimplicialComplex&&, const MatchingOptions& = {}) = delete;
 
   const SimplicialComplex& complex() const { return *complex_; }
   Index root() const { return root_; }
