@@ -20,6 +20,7 @@ add_library(dec
   src/io/mesh_io.cpp
   src/io/merge.cpp
   src/io/surface_support.cpp
+  src/io/ear_clipping.cpp
   src/io/surface_formats.cpp
   src/io/obj.cpp
   src/io/off.cpp

@@ -10,6 +10,8 @@
 
 #include "test_support.hpp"
 
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,6 +27,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -192,16 +195,16 @@ TEST(ObjRead, LinesBesideFacesAreIgnoredWithAWarning) {
   EXPECT_TRUE(has_warning(m, "ignored 1 line element (l): the file has faces")) << warnings_of(m);
 }
 
-TEST(ObjRead, PolygonsNeedTriangulateAndAreThenFanTriangulatedAndCounted) {
+TEST(ObjRead, PolygonsNeedTriangulateAndConvexOnesGiveTheFanFromTheFirstCorner) {
   const std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nf 1 2 3 4\nf 2 5 3\n";
   EXPECT_TRUE(read_fails(dec::io::read_obj, "q.obj", text,
-                         {"q.obj:6: face 1: a polygon of 4 corners", "ReadOptions::triangulate"}));
+                         {"q.obj:6: face 1: a polygon of 4 corners", "--triangulate (ReadOptions::triangulate)"}));
   ReadOptions options;
   options.triangulate = true;
   const Mesh m = obj(text, options);
   EXPECT_EQ(m.simplices, rows({{0, 1, 2}, {0, 2, 3}, {1, 4, 2}}));
   EXPECT_EQ(m.element_name, "triangle");
-  EXPECT_TRUE(has_warning(m, "fan-triangulated 1 polygon")) << warnings_of(m);
+  EXPECT_TRUE(has_warning(m, "triangulated 1 polygon (faces of more than 3 corners) by ear clipping")) << warnings_of(m);
   EXPECT_TRUE(has_warning(m, "3 triangles")) << warnings_of(m);
 }
 
@@ -333,12 +336,13 @@ TEST(OffRead, HeaderVariantsGiveTheirColumns) {
 
 TEST(OffRead, PolygonsNeedTriangulate) {
   const std::string text = "OFF\n5 1 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n5 0 1 2 3 4\n";
-  EXPECT_TRUE(read_fails(dec::io::read_off, "p.off", text, {"p.off:8: face 0: a polygon of 5 corners"}));
+  EXPECT_TRUE(read_fails(dec::io::read_off, "p.off", text,
+                         {"p.off:8: face 0: a polygon of 5 corners", "--triangulate (ReadOptions::triangulate)"}));
   ReadOptions options;
   options.triangulate = true;
   const Mesh m = off(text, options);
   EXPECT_EQ(m.simplices, rows({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
-  EXPECT_TRUE(has_warning(m, "fan-triangulated 1 polygon")) << warnings_of(m);
+  EXPECT_TRUE(has_warning(m, "triangulated 1 polygon")) << warnings_of(m);
 }
 
 TEST(OffReadErrors, EachNamesFileLineElementAndReason) {
@@ -382,6 +386,142 @@ TEST(OffReadErrors, EachNamesFileLineElementAndReason) {
   second.mesh_index = 1;
   EXPECT_TRUE(read_fails(dec::io::read_off, "b.off", head + "3 0 1 2\n",
                          {"mesh index 1 out of range: OFF holds one mesh"}, second));
+}
+
+// ============================================================================
+// Polygons (ReadOptions::triangulate): ear clipping in the best-fit plane
+// ============================================================================
+
+// An L of three unit squares, CCW about +z, non-convex at (1, 1), written
+// from the corner (2, 0) beside the notch: its fan from the first corner
+// would hold the inverted triangle (2,0) (1,1) (1,2).
+const char* const l_shape_obj = "v 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nv 0 0 0\nf 1 2 3 4 5 6\n";
+const char* const l_shape_off = "OFF\n6 1 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n0 0 0\n6 0 1 2 3 4 5\n";
+
+ReadOptions triangulating() {
+  ReadOptions options;
+  options.triangulate = true;
+  return options;
+}
+
+// The triangles of one polygon of k corners (the mesh's only face) tile
+// it: k − 2 triangles, each turning the polygon's way about `normal`,
+// their areas summing to the polygon's `area` (relative 1e-9), and the
+// complex a disk whose boundary is the polygon's k edges.
+::testing::AssertionResult tiles_polygon(const Mesh& m, int k, const Eigen::Vector3d& normal, double area) {
+  if (m.simplices.rows() != k - 2) return ::testing::AssertionFailure() << m.simplices.rows() << " triangles";
+  double sum = 0;
+  for (Eigen::Index t = 0; t < m.simplices.rows(); ++t) {
+    const Eigen::Vector3d a = m.vertices.row(m.simplices(t, 0)).transpose();
+    const Eigen::Vector3d b = m.vertices.row(m.simplices(t, 1)).transpose();
+    const Eigen::Vector3d c = m.vertices.row(m.simplices(t, 2)).transpose();
+    const double signed_area = 0.5 * (b - a).cross(c - a).dot(normal.normalized());
+    if (!(signed_area > 0)) return ::testing::AssertionFailure() << "triangle " << t << " is inverted or flat";
+    sum += signed_area;
+  }
+  if (std::abs(sum - area) > 1e-9 * area) return ::testing::AssertionFailure() << "areas sum to " << sum;
+  const dec::SimplicialComplex K = m.complex();  // duplicates would throw here
+  const auto boundary = K.boundary_complex();
+  if (K.euler_characteristic() != 1 || !boundary || boundary->num_simplices(1) != k) {
+    return ::testing::AssertionFailure() << "not a disk bounded by the polygon";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(PolygonTriangulation, ANonConvexPolygonGetsNoInvertedOrDuplicateTriangle) {
+  const Eigen::Vector3d up(0, 0, 1);
+  const Mesh from_obj = obj(l_shape_obj, triangulating());
+  EXPECT_TRUE(tiles_polygon(from_obj, 6, up, 3.0));
+  EXPECT_EQ(from_obj.element_name, "triangle");
+  EXPECT_TRUE(tiles_polygon(off(l_shape_off, triangulating()), 6, up, 3.0));
+  // The reported quad: a dart, from a corner beside its notch (the fan
+  // from it overlaps itself).
+  const Mesh dart = obj("v 4 0 0\nv 2 3 0\nv 0 0 0\nv 2 1 0\nf 1 2 3 4\n", triangulating());
+  EXPECT_TRUE(tiles_polygon(dart, 4, up, 4.0));
+  EXPECT_EQ(dart.simplices, rows({{1, 2, 3}, {1, 3, 0}}));
+  // Planar 2D positions (nOFF of dimension 2) take the same path.
+  const Mesh flat = off("nOFF\n2\n6 1 0\n2 0\n2 1\n1 1\n1 2\n0 2\n0 0\n6 0 1 2 3 4 5\n", triangulating());
+  EXPECT_EQ(flat.simplices.rows(), 4);
+}
+
+TEST(PolygonTriangulation, RandomStarShapedPolygonsInTiltedPlanesAreTiledAtEveryScale) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const double scale : {1.0, 1e8, 1e-8}) {
+    for (int trial = 0; trial < 60; ++trial) {
+      const int k = 4 + trial % 37;
+      // A random plane: an orthonormal frame from a random rotation.
+      const Eigen::Quaterniond q = Eigen::Quaterniond::UnitRandom();
+      const Eigen::Vector3d u = q * Eigen::Vector3d::UnitX(), v = q * Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d origin(unit(rng), unit(rng), unit(rng));
+      // Jittered angles: gaps below π, so the polygon is star-shaped about
+      // the origin, and simple.
+      std::vector<double> angles(static_cast<std::size_t>(k));
+      for (int i = 0; i < k; ++i) angles[i] = 2 * M_PI * (i + 0.8 * unit(rng)) / k;
+      std::string text, face = "f";
+      double area = 0;
+      std::vector<Eigen::Vector2d> planar;
+      for (int i = 0; i < k; ++i) {
+        const double r = 0.3 + 0.7 * unit(rng);
+        planar.emplace_back(r * std::cos(angles[i]), r * std::sin(angles[i]));
+      }
+      for (int i = 0; i < k; ++i) {
+        const Eigen::Vector2d& a = planar[i];
+        const Eigen::Vector2d& b = planar[(i + 1) % k];
+        area += 0.5 * (a.x() * b.y() - a.y() * b.x()) * scale * scale;
+        const Eigen::Vector3d p = scale * (origin + a.x() * u + a.y() * v);
+        char line[128];
+        std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+        text += line;
+        face += " " + std::to_string(i + 1);
+      }
+      const Mesh m = obj(text + face + "\n", triangulating());
+      EXPECT_TRUE(tiles_polygon(m, k, u.cross(v), area)) << "scale " << scale << ", trial " << trial << ", " << k
+                                                         << " corners";
+    }
+  }
+}
+
+TEST(PolygonReadErrors, NonSimpleOrDegeneratePolygonsNameTheLineAndThePolygon) {
+  // A pentagram: nonzero area, but its edges cross.
+  std::string star;
+  for (int i = 0; i < 5; ++i) {
+    const double angle = M_PI / 2 + 2 * M_PI * i / 5;
+    star += "v " + std::to_string(std::cos(angle)) + " " + std::to_string(std::sin(angle)) + " 0\n";
+  }
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "s.obj", star + "# a star\nf 1 3 5 2 4\n",
+                         {"s.obj:7: face 1: polygon [1 3 5 2 4]: it is not simple: its edges", "cross or touch"},
+                         triangulating()));
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "z.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n",
+                         {"z.obj:5: face 1: polygon [1 2 3 4]: zero area"}, triangulating()));
+  // A bow-tie, whose halves cancel: the fan made two overlapping triangles.
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "b.obj", "v 0 0 0\nv 1 1 0\nv 0 1 0\nv 1 0 0\nf 1 2 3 4\n",
+                         {"b.obj:5: face 1: polygon [1 2 3 4]: zero area"}, triangulating()));
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "d.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4 5\n",
+                         {"d.obj:6: face 1: polygon [1 2 3 4 5]: vertices 3–4 are at the same position"},
+                         triangulating()));
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "f.obj", "v 0 0 0\nv 2 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3 4\n",
+                         {"f.obj:5: face 1: polygon [1 2 3 4]: it folds back on itself at vertex 2"},
+                         triangulating()));
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "r.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3 1\n",
+                         {"r.obj:4: face 1: vertex 1 is corner 1 and corner 4 (a repeated corner)"}, triangulating()));
+  // OFF counts its lines too, comments included.
+  EXPECT_TRUE(read_fails(dec::io::read_off, "s.off",
+                         std::string("OFF\n# five corners\n5 2 0\n") +
+                             "0.0 1.0 0\n-0.95 0.31 0\n-0.59 -0.81 0\n0.59 -0.81 0\n0.95 0.31 0\n3 0 1 2\n"
+                             "5 0 2 4 1 3\n",
+                         {"s.off:10: face 1: polygon [0 2 4 1 3]: it is not simple"}, triangulating()));
+  // Polygons too long for the O(k²) checks are refused, not left to run.
+  std::string huge;
+  std::string face = "f";
+  const int k = 20001;
+  for (int i = 0; i < k; ++i) {
+    huge += "v " + std::to_string(std::cos(2 * M_PI * i / k)) + " " + std::to_string(std::sin(2 * M_PI * i / k)) + " 0\n";
+    face += " " + std::to_string(i + 1);
+  }
+  EXPECT_TRUE(read_fails(dec::io::read_obj, "h.obj", huge + face + "\n",
+                         {"h.obj:20002: face 1: polygon [1 2 3", "(20001 corners)]: a polygon of 20001 corners"},
+                         triangulating()));
 }
 
 // ============================================================================
@@ -540,6 +680,136 @@ TEST(PlyReadErrors, EachNamesFileLineElementAndReason) {
       "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty double x\nproperty double y\n"
       "property double z\nelement face 2000000000\nproperty list uchar int vertex_indices\nend_header\n\1\2\3",
       {"vertex 0 (byte", "unexpected end of file"}));
+}
+
+
+// --- triangle strips (element tristrips) -------------------------------------
+
+enum class Encoding { Ascii, LittleEndian, BigEndian };
+
+// A ladder of 8 vertices, v(2r) = (0, r) and v(2r+1) = (1, r), as element
+// tristrips: `lists` (−1 ends a strip). The default lists hold the ladder's 6
+// triangles: two strips stitched by repeated vertices (4 degenerate
+// triangles), a −1 after them, and a third strip after a leading −1.
+// `first_count` overrides the count of the first list.
+// `with_face` adds vertex 8 = (2, 0) and, before the strips, element face
+// with the triangle 1 8 3.
+std::string strips_ply(Encoding encoding, bool with_face = false,
+                       const std::vector<std::vector<int>>& lists = {{0, 1, 2, 3, 3, 4, 4, 5, 6, 7, -1},
+                                                                     {-1, 2, 3, 4, 5}},
+                       std::optional<long long> first_count = std::nullopt) {
+  const bool big = encoding == Encoding::BigEndian;
+  const char* format = encoding == Encoding::Ascii ? "ascii" : big ? "binary_big_endian" : "binary_little_endian";
+  const int vertices = with_face ? 9 : 8;
+  std::string out = std::string("ply\nformat ") + format + " 1.0\nelement vertex " + std::to_string(vertices) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (with_face) out += "element face 1\nproperty list uchar int vertex_indices\n";
+  out += "element tristrips " + std::to_string(lists.size()) + "\nproperty list int int vertex_indices\nend_header\n";
+  for (int v = 0; v < vertices; ++v) {
+    const float xyz[3] = {v == 8 ? 2.0f : static_cast<float>(v % 2), v == 8 ? 0.0f : static_cast<float>(v / 2), 0.0f};
+    for (int c = 0; c < 3; ++c) {
+      if (encoding == Encoding::Ascii) {
+        out += std::to_string(xyz[c]) + (c < 2 ? " " : "\n");
+      } else {
+        put(out, xyz[c], big);
+      }
+    }
+  }
+  if (with_face) {
+    if (encoding == Encoding::Ascii) {
+      out += "3 1 8 3\n";
+    } else {
+      put(out, static_cast<std::uint8_t>(3), big);
+      for (int v : {1, 8, 3}) put(out, static_cast<std::int32_t>(v), big);
+    }
+  }
+  for (std::size_t l = 0; l < lists.size(); ++l) {
+    const long long count = l == 0 && first_count ? *first_count : static_cast<long long>(lists[l].size());
+    if (encoding == Encoding::Ascii) {
+      out += std::to_string(count);
+      for (int v : lists[l]) out += " " + std::to_string(v);
+      out += "\n";
+    } else {
+      put(out, static_cast<std::int32_t>(count), big);
+      for (int v : lists[l]) put(out, static_cast<std::int32_t>(v), big);
+    }
+  }
+  return out;
+}
+
+// The ladder's triangles from the default lists, in list order.
+const dec::IndexMatrix ladder_triangles = rows({{0, 1, 2}, {2, 1, 3}, {4, 5, 6}, {6, 5, 7}, {2, 3, 4}, {4, 3, 5}});
+
+TEST(PlyTriangleStrips, StripsGiveTrianglesThatKeepTheStripsOrientation) {
+  const Mesh m = ply(strips_ply(Encoding::Ascii));
+  EXPECT_EQ(m.simplices, ladder_triangles);
+  EXPECT_EQ(m.element_name, "triangle");
+  EXPECT_TRUE(has_warning(m, "read element tristrips: 2 triangle strips gave 6 triangles; skipped 4 degenerate "
+                             "triangles (a repeated vertex, where strips are stitched together)"))
+      << warnings_of(m);
+  // Every triangle turns counterclockwise in the plane, as the first does.
+  for (Eigen::Index t = 0; t < m.simplices.rows(); ++t) {
+    const Eigen::RowVector3d a = m.vertices.row(m.simplices(t, 0)), b = m.vertices.row(m.simplices(t, 1)),
+                             c = m.vertices.row(m.simplices(t, 2));
+    EXPECT_GT((b - a).cross(c - a).z(), 0) << "triangle " << t;
+  }
+  const dec::SimplicialComplex K = m.complex();
+  EXPECT_EQ(K.euler_characteristic(), 1);  // the ladder is a disk
+  EXPECT_EQ(K.orientation().flipped, 0);
+}
+
+TEST(PlyTriangleStrips, BinaryOfEitherByteOrderReadsLikeAscii) {
+  for (const Encoding encoding : {Encoding::LittleEndian, Encoding::BigEndian}) {
+    const Mesh m = ply(strips_ply(encoding));
+    EXPECT_EQ(m.simplices, ladder_triangles);
+    EXPECT_EQ(m.vertices, ply(strips_ply(Encoding::Ascii)).vertices);
+  }
+}
+
+TEST(PlyTriangleStrips, FacesAndStripsInOneFileAreBothReadInFileOrder) {
+  for (const Encoding encoding : {Encoding::Ascii, Encoding::LittleEndian}) {
+    const Mesh m = ply(strips_ply(encoding, true));
+    ASSERT_EQ(m.simplices.rows(), 7);
+    EXPECT_EQ(m.simplices.row(0), rows({{1, 8, 3}}).row(0));
+    EXPECT_EQ(m.simplices.bottomRows(6), ladder_triangles);
+    EXPECT_EQ(m.complex().orientation().flipped, 0);
+  }
+}
+
+TEST(PlyTriangleStrips, MinusOnesOnlySeparateAndShortStripsAreCounted) {
+  const Mesh plain = ply(strips_ply(Encoding::Ascii, false, {{0, 1, 2, 3}}));
+  EXPECT_EQ(plain.simplices, rows({{0, 1, 2}, {2, 1, 3}}));
+  const Mesh padded = ply(strips_ply(Encoding::Ascii, false, {{-1, -1, 0, 1, 2, 3, -1}, {4, 5, -1}}));
+  EXPECT_EQ(padded.simplices, plain.simplices);
+  EXPECT_TRUE(has_warning(padded, "skipped 1 strip of fewer than 3 vertices")) << warnings_of(padded);
+}
+
+TEST(PlyTriangleStripErrors, EachNamesFileElementAndReason) {
+  // The first list is on line 18 (9 header lines, 8 vertices).
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::Ascii, false, {{0, 1, 9}}),
+                         {"s.ply:18: tristrips 0: vertex_indices item 2: vertex index 9 out of range 0..7"}));
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::Ascii, false, {{0, 1, 2}, {3, -2, 4}}),
+                         {"s.ply:19: tristrips 1: vertex_indices item 1: vertex index -2 out of range 0..7"}));
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::LittleEndian, false, {{0, 1, 2, 8}}),
+                         {"s.ply: tristrips 0 (byte", "vertex index 8 out of range 0..7"}));
+  // A huge count reads to the end of the data and stops there.
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::LittleEndian, false, {{0, 1, 2}}, 2000000000),
+                         {"s.ply: tristrips 0 (byte", "unexpected end of file in property vertex_indices"}));
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::Ascii, false, {{0, 1, 2}}, 2000000000),
+                         {"s.ply:18: tristrips 0: unexpected end of file in property vertex_indices"}));
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::BigEndian, false, {{0, 1, 2}}, -5),
+                         {"s.ply: tristrips 0 (byte", "list count -5 is negative"}));
+  // Strips of only degenerate triangles hold no mesh.
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", strips_ply(Encoding::Ascii, false, {{0, 0, 1, 1, -1, 2, 3}}),
+                         {"s.ply: no triangles", "skipped 2 degenerate triangles", "1 strip of fewer than 3"}));
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement tristrips ";
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", head + "1\nproperty list int int corners\nend_header\n",
+                         {"s.ply: element tristrips has no list property vertex_indices"}));
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", head + "1\nproperty int vertex_indices\nend_header\n",
+                         {"s.ply: element tristrips: vertex_indices is not a list of integers"}));
+  EXPECT_TRUE(read_fails(dec::io::read_ply, "s.ply", head + "0\nproperty list int int vertex_indices\nend_header\n",
+                         {"s.ply: element tristrips has count 0: empty mesh"}));
 }
 
 // ============================================================================
@@ -1013,7 +1283,12 @@ std::vector<std::pair<TextReader, std::string>> valid_files() {
   };
   return {
       {dec::io::read_obj, three_objects},
-      {dec::io::read_obj, "v 0 0 0 1\nv 1 0 0\nv 1 1 0 1 0 0\nv 0 1 0\nf 1/1/1 2//1 -2/1\nl 1 2 3\nf 1 3 4 2\n"},
+      {dec::io::read_obj, "v 0 0 0 1\nv 1 0 0\nv 1 1 0 1 0 0\nv 0 1 0\nf 1/1/1 2//1 -2/1\nl 1 2 3\nf 4 1 2 3\n"},
+      {dec::io::read_obj, l_shape_obj},
+      {dec::io::read_off, l_shape_off},
+      {dec::io::read_ply, strips_ply(Encoding::Ascii)},
+      {dec::io::read_ply, strips_ply(Encoding::LittleEndian)},
+      {dec::io::read_ply, strips_ply(Encoding::BigEndian)},
       {dec::io::read_obj, written(dec::io::write_obj, false)},
       {dec::io::read_off,
        "COFF\n# c\n4 2 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n1 1 0 1 1 1 1\n0 1 0 1 1 1 1\n4 0 1 2 3 255 0 0\n3 1 3 0\n"},

@@ -260,7 +260,7 @@ class ObjReader {
     element_kind_ = Element::Face;
     read_corners();
     if (!objects_.element()) return;
-    if (const FaceCheck check = faces_.add(corners_); check.kind != FaceCheck::Ok) {
+    if (const FaceCheck check = faces_.add(corners_, face_count_, tokens_.line()); check.kind != FaceCheck::Ok) {
       fail(current_element() + ": " + describe(check, corners_, 1));
     }
   }
@@ -303,6 +303,9 @@ class ObjReader {
                   " " + range_text(vertex_count(), 1));
     }
     objects_.require_found(name_);
+    faces_.triangulate_polygons(coordinates_, 3, 1, [&](const PendingPolygon& polygon, const std::string& reason) {
+      fail_at(name_, static_cast<int>(polygon.where), element_text(Element::Face, polygon.number) + ": " + reason);
+    });
     Mesh mesh;
     if (const std::string warning = objects_.selection_warning(); !warning.empty()) mesh.warnings.push_back(warning);
     if (weighted_ > 0) {

@@ -62,6 +62,9 @@ class OffReader {
       fail("data after the last of the " + count_text(num_faces_) + " faces (" + quote(token) +
            "): the counts line announces fewer faces than the file has");
     }
+    faces_.triangulate_polygons(coordinates_, dimension_, 0, [&](const PendingPolygon& polygon, const std::string& reason) {
+      fail_at(name_, static_cast<int>(polygon.where), "face " + std::to_string(polygon.number) + ": " + reason);
+    });
     Mesh mesh;
     if (extra_vertex_columns_ > 0) {
       const char* what = header_.colour || header_.normal || header_.texture
@@ -193,7 +196,7 @@ class OffReader {
       bool extra = false;
       while (!tokens_.next_in_line().empty()) extra = true;
       extra_face_columns_ += extra;
-      if (const FaceCheck check = faces_.add(corners_); check.kind != FaceCheck::Ok) {
+      if (const FaceCheck check = faces_.add(corners_, f, tokens_.line()); check.kind != FaceCheck::Ok) {
         fail(face + ": " + describe(check, corners_, 0));
       }
     }

@@ -1,6 +1,7 @@
 /// @file io/ply.cpp
 /// PLY reader and writer (docs/io-surface.md): ascii and binary
-/// bodies of either byte order, vertex and face properties as fields.
+/// bodies of either byte order, faces and triangle strips (element
+/// tristrips), vertex and face properties as fields.
 /// The shared pieces are surface_support.hpp's.
 
 #include <dec/error.hpp>
@@ -63,7 +64,7 @@ bool is_integer(PlyType type) { return type != PlyType::Float32 && type != PlyTy
 enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
 struct PlyProperty {
-  enum class Role { Skip, X, Y, Z, Corners };
+  enum class Role { Skip, X, Y, Z, Corners, Strips };
   std::string name;
   bool is_list = false;
   PlyType count_type = PlyType::UInt8;  // lists
@@ -91,6 +92,8 @@ class PlyAsciiData {
   }
   std::size_t remaining() const { return tokens_.remaining(); }
   static constexpr std::size_t min_value_bytes = 2;  // a digit and a separator
+  /// Where the current element is, for a message after the body: its line.
+  long long where() const { return tokens_.line(); }
 
   double coordinate(const PlyProperty& property) {
     const std::string_view token = next(property);
@@ -158,6 +161,7 @@ class PlyBinaryData {
   void at(const PlyElement& element, long long index) {
     element_ = &element;
     index_ = index;
+    start_ = p_ - begin_;
   }
   [[noreturn]] void fail(const std::string& what) const {
     fail_in(name_,
@@ -165,6 +169,8 @@ class PlyBinaryData {
   }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
   static constexpr std::size_t min_value_bytes = 1;
+  /// Where the current element is, for a message after the body: its first byte.
+  long long where() const { return start_; }
 
   double coordinate(const PlyProperty& property) {
     const double value = number(property.type, property);
@@ -264,6 +270,7 @@ class PlyBinaryData {
   const std::string& name_;
   const PlyElement* element_ = nullptr;
   long long index_ = 0;
+  long long start_ = 0;
 };
 
 class PlyReader {
@@ -281,13 +288,23 @@ class PlyReader {
                          format_ == PlyFormat::BinaryBigEndian, name_);
       read_body(data);
     }
+    faces_.triangulate_polygons(coordinates_, 3, 0, [&](const PendingPolygon& polygon, const std::string& reason) {
+      if (format_ == PlyFormat::Ascii) {
+        fail_at(name_, static_cast<int>(polygon.where), "face " + std::to_string(polygon.number) + ": " + reason);
+      }
+      fail_in(name_, "face " + std::to_string(polygon.number) + " (byte " + std::to_string(polygon.where) + "): " + reason);
+    });
+    if (faces_.rows() == 0) {
+      fail_in(name_, "no triangles: the faces and triangle strips are empty (" + strip_counts() + ")");
+    }
     Mesh mesh;
     if (!skipped_.empty()) mesh.warnings.push_back("ignored " + skipped_);
     if (const std::string warning = faces_.triangulation_warning(); !warning.empty()) mesh.warnings.push_back(warning);
+    if (strips_ != nullptr && strips_->count > 0) mesh.warnings.push_back("read element tristrips: " + strip_counts());
     mesh.vertices = positions_from(coordinates_, 3);
     mesh.simplices = simplices_from(faces_.triangles, 3);
     mesh.source = name_;
-    mesh.element_name = faces_.polygons > 0 ? "triangle" : "face";
+    mesh.element_name = faces_.polygons > 0 || strip_triangles_ > 0 ? "triangle" : "face";
     mesh.index_base = 0;
     return mesh;
   }
@@ -417,8 +434,11 @@ class PlyReader {
   void assign_roles() {
     vertex_ = find_element("vertex");
     face_ = find_element("face");
+    strips_ = find_element("tristrips");
     if (vertex_ == nullptr) fail_in(name_, "the header has no element vertex");
-    if (face_ == nullptr) fail_in(name_, "the header has no element face (the mesh would be empty)");
+    if (face_ == nullptr && strips_ == nullptr) {
+      fail_in(name_, "the header has no element face or tristrips (the mesh would be empty)");
+    }
     std::string ignored_properties, ignored_elements;
     bool has_axis[3] = {false, false, false};
     for (PlyElement& element : elements_) {
@@ -436,11 +456,18 @@ class PlyReader {
           if (has_corners_) fail_in(name_, "element face has both vertex_indices and vertex_index");
           property.role = PlyProperty::Role::Corners;
           has_corners_ = true;
+        } else if (&element == strips_ && (property.name == "vertex_indices" || property.name == "vertex_index")) {
+          if (!property.is_list || !is_integer(property.type)) {
+            fail_in(name_, "element tristrips: " + property.name + " is not a list of integers");
+          }
+          if (has_strip_indices_) fail_in(name_, "element tristrips has both vertex_indices and vertex_index");
+          property.role = PlyProperty::Role::Strips;
+          has_strip_indices_ = true;
         } else {
           skipped += " " + property.name;
         }
       }
-      if (&element != vertex_ && &element != face_) {
+      if (&element != vertex_ && &element != face_ && &element != strips_) {
         if (element.count > 0) {
           ignored_elements +=
               (ignored_elements.empty() ? "" : ", ") + element.name + " (" + count_text(element.count) + ")";
@@ -452,8 +479,14 @@ class PlyReader {
     for (int c = 0; c < 3; ++c) {
       if (!has_axis[c]) fail_in(name_, std::string("element vertex has no scalar property ") + "xyz"[c]);
     }
-    if (!has_corners_) fail_in(name_, "element face has no list property vertex_indices (or vertex_index)");
-    if (face_->count == 0) fail_in(name_, "element face has count 0: empty mesh");
+    if (face_ != nullptr && !has_corners_) {
+      fail_in(name_, "element face has no list property vertex_indices (or vertex_index)");
+    }
+    if (strips_ != nullptr && !has_strip_indices_) {
+      fail_in(name_, "element tristrips has no list property vertex_indices (or vertex_index)");
+    }
+    if (strips_ == nullptr && face_->count == 0) fail_in(name_, "element face has count 0: empty mesh");
+    if (face_ == nullptr && strips_->count == 0) fail_in(name_, "element tristrips has count 0: empty mesh");
     if (!ignored_properties.empty()) skipped_ = "properties: " + ignored_properties;
     if (!ignored_elements.empty()) {
       skipped_ += (skipped_.empty() ? "" : "; ") + std::string("elements: ") + ignored_elements;
@@ -485,12 +518,70 @@ class PlyReader {
     }
   }
 
+  // One list of element tristrips: strips of vertex indices separated by
+  // −1. Strip s0 s1 s2 s3 … gives (s0, s1, s2), (s2, s1, s3), (s2, s3, s4), …:
+  // every second triangle is flipped so that all keep the strip's
+  // orientation. Triangles with a repeated vertex (the usual stitching of
+  // strips into one list) are skipped and counted; strips of one or two
+  // vertices give none and are counted.
+  template <class Data>
+  void read_strips(Data& data, const PlyProperty& property) {
+    const long long count = list_count(data, property);
+    const long long num_vertices = vertex_->count;
+    int window[2] = {0, 0};
+    long long length = 0;  // vertices of the current strip so far
+    const auto end_strip = [&] {
+      if (length > 0) ++strips_read_;
+      if (length == 1 || length == 2) ++short_strips_;
+      length = 0;
+    };
+    for (long long j = 0; j < count; ++j) {
+      const long long index = data.integer(property.type, property, "vertex index");
+      if (index == -1) {
+        end_strip();
+        continue;
+      }
+      if (index < 0 || index >= num_vertices) {
+        data.fail(property.name + " item " + std::to_string(j) + ": vertex index " + std::to_string(index) + " " +
+                  range_text(num_vertices, 0) + " (or −1, which ends a strip)");
+      }
+      const int v = static_cast<int>(index);
+      if (length >= 2) {
+        const bool flipped = (length - 2) % 2 == 1;
+        const int a = flipped ? window[1] : window[0], b = flipped ? window[0] : window[1];
+        if (a == b || a == v || b == v) {
+          ++degenerate_strip_triangles_;
+        } else {
+          faces_.add_triangle(a, b, v);
+          ++strip_triangles_;
+        }
+      }
+      window[0] = window[1];
+      window[1] = v;
+      ++length;
+    }
+    end_strip();
+  }
+
+  std::string strip_counts() const {
+    std::string text = plural(strips_read_, "triangle strip", "triangle strips") + " gave " +
+                       plural(strip_triangles_, "triangle", "triangles");
+    if (degenerate_strip_triangles_ > 0) {
+      text += "; skipped " + plural(degenerate_strip_triangles_, "degenerate triangle", "degenerate triangles") +
+              " (a repeated vertex, where strips are stitched together)";
+    }
+    if (short_strips_ > 0) {
+      text += "; skipped " + plural(short_strips_, "strip", "strips") + " of fewer than 3 vertices";
+    }
+    return text + "; the triangles are numbered after the faces before them, in file order";
+  }
+
   template <class Data>
   void read_body(Data& data) {
     for (const PlyElement& element : elements_) {
       if (element.properties.empty() || element.count == 0) continue;
-      const bool vertex = &element == vertex_, face = &element == face_;
-      if (!vertex && !face && data.skip_element(element)) continue;
+      const bool vertex = &element == vertex_, face = &element == face_, strips = &element == strips_;
+      if (!vertex && !face && !strips && data.skip_element(element)) continue;
       const std::size_t min_record = element.properties.size() * Data::min_value_bytes;
       if (vertex) coordinates_.reserve(3 * bounded_reserve(element.count, data.remaining(), min_record));
       if (face) faces_.triangles.reserve(3 * bounded_reserve(element.count, data.remaining(), min_record));
@@ -511,6 +602,9 @@ class PlyReader {
             case PlyProperty::Role::Corners:
               read_corners(data, property);
               break;
+            case PlyProperty::Role::Strips:
+              read_strips(data, property);
+              break;
             case PlyProperty::Role::Skip:
               if (property.is_list) {
                 data.skip_items(property, list_count(data, property));
@@ -522,7 +616,7 @@ class PlyReader {
         }
         if (vertex) coordinates_.insert(coordinates_.end(), xyz, xyz + 3);
         if (face) {
-          if (const FaceCheck check = faces_.add(corners_); check.kind != FaceCheck::Ok) {
+          if (const FaceCheck check = faces_.add(corners_, i, data.where()); check.kind != FaceCheck::Ok) {
             data.fail(describe(check, corners_, 0));
           }
         }
@@ -539,7 +633,9 @@ class PlyReader {
   std::vector<PlyElement> elements_;
   PlyElement* vertex_ = nullptr;
   PlyElement* face_ = nullptr;
-  bool has_corners_ = false;
+  PlyElement* strips_ = nullptr;
+  bool has_corners_ = false, has_strip_indices_ = false;
+  long long strips_read_ = 0, strip_triangles_ = 0, degenerate_strip_triangles_ = 0, short_strips_ = 0;
   std::string skipped_;
   std::vector<double> coordinates_;
   std::vector<int> corners_;

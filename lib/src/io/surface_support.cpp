@@ -84,7 +84,9 @@ std::string describe(const FaceCheck& check, const std::vector<int>& corners, in
              std::to_string(check.first + 1) + " and corner " + std::to_string(check.second + 1) +
              " (a repeated corner)";
     case FaceCheck::Polygon:
-      return "a polygon of " + std::to_string(n) + " corners (ReadOptions::triangulate fan-triangulates polygons)";
+      return "a polygon of " + std::to_string(n) +
+             " corners, and only triangles are read: --triangulate (ReadOptions::triangulate) splits polygons "
+             "into triangles";
     case FaceCheck::Ok:
       break;
   }

@@ -2,7 +2,7 @@
 /// @file io/surface_support.hpp (internal)
 /// What the surface readers and writers (obj.cpp, off.cpp, ply.cpp,
 /// stl.cpp) share: messages naming the file and line, the checks of read
-/// options, the faces read so far (with fan triangulation), the matrices
+/// options, the faces read so far (polygons triangulated by ear clipping), the matrices
 /// of what was read, and the checks every writer makes of a mesh.
 ///
 /// The readers load the whole file and parse it with pointers (text_io.hpp)
@@ -14,6 +14,7 @@
 
 #include <dec/io/surface.hpp>
 
+#include "ear_clipping.hpp"
 #include "text_io.hpp"
 
 #include <algorithm>
@@ -67,41 +68,85 @@ struct FaceCheck {
   std::size_t first = 0, second = 0;  // Repeated: positions of the two equal corners
 };
 
-// The triangles of the faces read so far: triangles as they are, polygons
-// fan-triangulated from their first corner when the user asked for it.
+// A polygon whose triangles wait for the positions: OBJ may name vertices
+// defined later in the file, and PLY may put its vertices after its faces.
+struct PendingPolygon {
+  std::size_t triangle_row = 0;  // the row of its first triangle
+  std::size_t first_corner = 0;  // in Faces' pool of polygon corners
+  int corners = 0;
+  long long number = 0;  // the face's number in the file
+  long long where = 0;   // its line (text) or byte (binary data)
+};
+
+// The triangles of the faces read so far: triangles as they are; polygons,
+// when the user asked for it, get rows in place (so triangles keep the
+// order of their faces) that triangulate_polygons() fills by ear clipping
+// once the positions are known.
 class Faces {
  public:
   explicit Faces(bool triangulate) : triangulate_(triangulate) {}
 
-  /// Adds a face of 0-based vertex rows, or returns what is wrong with it.
-  FaceCheck add(const std::vector<int>& corners) {
+  /// Adds a face of 0-based vertex rows, the file's face `number` at line
+  /// or byte `where`, or returns what is wrong with it.
+  FaceCheck add(const std::vector<int>& corners, long long number = 0, long long where = 0) {
     const std::size_t n = corners.size();
     if (n < 3) return {FaceCheck::TooFew};
     if (const FaceCheck repeat = find_repeat(corners); repeat.kind != FaceCheck::Ok) return repeat;
     if (n > 3 && !triangulate_) return {FaceCheck::Polygon};
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      triangles.push_back(corners[0]);
-      triangles.push_back(corners[i]);
-      triangles.push_back(corners[i + 1]);
+    if (n == 3) {
+      triangles.insert(triangles.end(), corners.begin(), corners.end());
+      return {};
     }
-    if (n > 3) ++polygons;
+    pending_.push_back({rows(), polygon_corners_.size(), static_cast<int>(n), number, where});
+    polygon_corners_.insert(polygon_corners_.end(), corners.begin(), corners.end());
+    triangles.resize(triangles.size() + 3 * (n - 2), -1);
+    ++polygons;
     return {};
   }
 
+  /// A triangle that needs no checks (PLY's triangle strips check theirs).
+  void add_triangle(int a, int b, int c) { triangles.insert(triangles.end(), {a, b, c}); }
+
   std::size_t rows() const { return triangles.size() / 3; }
+
+  /// Fills the rows of the polygons (ear_clipping.hpp) from the positions
+  /// (row-major, `dimension` per vertex; every corner a valid row). Calls
+  /// `fail(polygon, reason)`, which must throw, for a polygon that is not
+  /// simple or has zero area; `base` numbers vertices in the reason.
+  template <class Fail>
+  void triangulate_polygons(const std::vector<double>& coordinates, int dimension, int base, Fail&& fail) {
+    EarClipper clipper;
+    for (const PendingPolygon& polygon : pending_) {
+      const int* corners = polygon_corners_.data() + polygon.first_corner;
+      const std::string problem = clipper.triangulate(corners, polygon.corners, coordinates.data(), dimension, base,
+                                                      triangles.data() + 3 * polygon.triangle_row);
+      if (!problem.empty()) fail(polygon, polygon_text(corners, polygon.corners, base) + ": " + problem);
+    }
+    pending_ = {};
+    polygon_corners_ = {};
+  }
 
   /// The warning of a triangulation, or empty.
   std::string triangulation_warning() const {
     if (polygons == 0) return {};
-    return "fan-triangulated " + plural(polygons, "polygon", "polygons") + " (faces of more than 3 corners); " +
-           "the mesh has " + plural(static_cast<long long>(rows()), "triangle", "triangles") +
-           ", numbered in the order of their faces";
+    return "triangulated " + plural(polygons, "polygon", "polygons") +
+           " (faces of more than 3 corners) by ear clipping in their best-fit planes; the mesh has " +
+           plural(static_cast<long long>(rows()), "triangle", "triangles") + ", numbered in the order of their faces";
   }
 
   std::vector<int> triangles;  // three rows per triangle
   long long polygons = 0;      // faces of more than three corners, triangulated
 
  private:
+  // "polygon [1 2 3 4]", at most 12 vertices shown.
+  static std::string polygon_text(const int* corners, int n, int base) {
+    std::string text = "polygon [";
+    for (int i = 0; i < n && i < 12; ++i) {
+      text += (i ? " " : "") + std::to_string(static_cast<long long>(corners[i]) + base);
+    }
+    return text + (n > 12 ? " ... (" + std::to_string(n) + " corners)]" : "]");
+  }
+
   FaceCheck find_repeat(const std::vector<int>& corners) {
     const std::size_t n = corners.size();
     if (n <= 16) {
@@ -126,6 +171,8 @@ class Faces {
 
   bool triangulate_;
   std::vector<std::pair<int, std::size_t>> sorted_;
+  std::vector<PendingPolygon> pending_;
+  std::vector<int> polygon_corners_;
 };
 
 /// The reason of a FaceCheck, with vertex numbers of the file (`base`).
