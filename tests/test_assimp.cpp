@@ -150,6 +150,47 @@ TEST(Assimp, PolygonsNeedTriangulationAndAreCounted) {
   EXPECT_TRUE(reported);
 }
 
+// A PLY of one triangle strip over a ladder of 6 vertices (4 triangles),
+// optionally after element face with one triangle.
+std::string strip_ply(bool with_face) {
+  std::string text = "ply\nformat ascii 1.0\ncomment a scan\nelement vertex 6\nproperty float x\nproperty float y\n"
+                     "property float z\n";
+  if (with_face) text += "element face 1\nproperty list uchar int vertex_indices\n";
+  text += "element tristrips 1\nproperty list int int vertex_indices\nend_header\n"
+          "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 2 0\n1 2 0\n";
+  if (with_face) text += "3 0 1 2\n";
+  return text + "6 0 1 2 3 4 5\n";
+}
+
+TEST(Assimp, FilesReadAsFewerFacesThanTheirHeaderDeclaresAreRefused) {
+  // assimp 5.2 reads a tristrips list as one triangle, and succeeds.
+  const fs::path strips = scratch("strips.ply");
+  write_text(strips, strip_ply(false));
+  dec::test::expect_input_error([&] { dec::assimp::read(strips.string()); },
+                                {strips.string(), "the header declares element tristrips 1", "assimp read 1 face",
+                                 "does not expand triangle strips", "dec's own reader"});
+  const fs::path both = scratch("both.ply");
+  write_text(both, strip_ply(true));
+  dec::test::expect_input_error([&] { dec::assimp::read(both.string()); },
+                                {both.string(), "element face 1, element tristrips 1"});
+  // The core reads both.
+  EXPECT_EQ(dec::io::read_mesh(strips.string()).simplices.rows(), 4);
+  // Files whose counts agree still read, with the header checked.
+  const fs::path off = scratch("quads.off");
+  write_text(off, "# two quads\nOFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n4 0 1 2 3\n4 1 4 5 2\n");
+  dec::io::ReadOptions triangulate;
+  triangulate.triangulate = true;
+  EXPECT_EQ(dec::assimp::read(off.string(), triangulate).simplices.rows(), 4);
+  const fs::path stl = scratch("sphere.stl");
+  dec::io::WriteOptions binary;
+  binary.binary = true;
+  dec::io::write_mesh(stl.string(), dec::icosphere(1), binary);
+  EXPECT_EQ(dec::assimp::read(stl.string()).simplices.rows(), 80);
+  const fs::path ply = scratch("sphere.ply");
+  dec::io::write_mesh(ply.string(), dec::icosphere(1));
+  EXPECT_EQ(dec::assimp::read(ply.string()).simplices.rows(), 80);
+}
+
 TEST(Assimp, BadFilesAreNamedWithTheReason) {
   dec::test::expect_input_error([] { dec::assimp::read("/nonexistent/x.gltf"); },
                                 {"/nonexistent/x.gltf", "No such file"});

@@ -13,7 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -24,6 +27,97 @@ std::string with_commas(long long n) {
   std::string digits = std::to_string(n < 0 ? -n : n);
   for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(static_cast<std::size_t>(i), ",");
   return (n < 0 ? "-" : "") + digits;
+}
+
+// What a file's own header declares, for the formats that have counts in
+// it (PLY, OFF, binary STL). assimp can read such a file as far fewer
+// faces than it holds and still succeed: 5.2 reads PLY `element
+// tristrips` as a single triangle. A read that returns fewer faces than
+// the header declares lost data, and is refused.
+struct Declared {
+  std::string text;          // "element face 2, element tristrips 1"
+  long long faces = 0;       // each gives at least one face
+  long long strip_lists = 0; // PLY tristrips: each list gives one or more triangles
+};
+
+std::optional<Declared> ply_header(std::istream& in) {
+  Declared declared;
+  std::string line;
+  // A header is text; 10,000 lines is more than any writer emits.
+  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword, name;
+    long long count = 0;
+    words >> keyword;
+    if (keyword == "end_header") return declared;
+    if (keyword != "element" || !(words >> name >> count) || count < 0) continue;
+    if (name == "face") declared.faces += count;
+    if (name == "tristrips") declared.strip_lists += count;
+    if (name == "face" || name == "tristrips") {
+      declared.text += (declared.text.empty() ? "" : ", ") + ("element " + name + " " + std::to_string(count));
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Declared> off_header(std::istream& in) {
+  std::string token;
+  const auto next = [&]() -> bool {
+    while (in >> token) {
+      if (token[0] != '#') return true;
+      std::getline(in, token);  // a comment, to the end of its line
+    }
+    return false;
+  };
+  if (!next() || token.size() < 3 || token.compare(token.size() - 3, 3, "OFF") != 0) return std::nullopt;
+  const bool has_dimension = token.find('n') != std::string::npos;
+  long long vertices = 0, faces = 0;
+  if (has_dimension && !next()) return std::nullopt;
+  if (!(in >> vertices >> faces) || faces < 0) return std::nullopt;
+  Declared declared;
+  declared.text = "OFF counts of " + std::to_string(faces) + " faces";
+  declared.faces = faces;
+  return declared;
+}
+
+std::optional<Declared> declared_by_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char start[84] = {};
+  in.read(start, sizeof start);
+  const std::streamsize got = in.gcount();
+  in.clear();
+  in.seekg(0);
+  if (got >= 4 && std::string(start, 3) == "ply" && (start[3] == '\n' || start[3] == '\r')) return ply_header(in);
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; });
+  if (got == 84 && extension == ".stl") {  // binary: 80 bytes, a count, 50 bytes per triangle
+    std::uint32_t count = 0;
+    for (int i = 3; i >= 0; --i) count = (count << 8) | static_cast<unsigned char>(start[80 + i]);
+    std::error_code error;
+    const auto size = std::filesystem::file_size(path, error);
+    if (!error && size == 84 + 50ull * count) {
+      return Declared{"a binary STL header of " + std::to_string(count) + " triangles", count, 0};
+    }
+  }
+  return off_header(in);
+}
+
+void check_against_header(const aiScene& scene, const std::string& path) {
+  const std::optional<Declared> declared = declared_by_header(path);
+  if (!declared) return;
+  long long faces = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) faces += scene.mMeshes[m]->mNumFaces;
+  // Every declared face is at least one of assimp's faces, and a strip list
+  // that gives only one triangle is rare enough to refuse as well.
+  const bool lost = faces < declared->faces ||
+                    (declared->strip_lists > 0 && faces <= declared->faces + declared->strip_lists);
+  if (!lost) return;
+  throw FileError(path + ": assimp read " + std::to_string(faces) + (faces == 1 ? " face" : " faces") +
+                  ", but the header declares " + declared->text +
+                  (declared->strip_lists > 0 ? " (assimp does not expand triangle strips)" : "") +
+                  ": it lost data; read it with dec's own reader (without --input-format assimp)");
 }
 
 struct Counts {
@@ -126,6 +220,7 @@ Mesh read(const std::string& path, const io::ReadOptions& options) {
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr) throw FileError(path + ": assimp cannot read it: " + importer.GetErrorString());
   if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) throw FileError(path + ": the scene has no meshes");
+  check_against_header(*scene, path);
   const std::vector<char> chosen = chosen_meshes(*scene, options, path);
 
   Collector first;
