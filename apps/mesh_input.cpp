@@ -16,7 +16,8 @@ void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& descript
   cmd->add_option("--input-format", input.options.format,
                   "Format of the mesh file, overriding its extension (dec formats lists them)");
   cmd->add_flag("--triangulate", input.options.triangulate,
-                "Fan-triangulate polygons with more than three corners (reported); otherwise they are an error");
+                "Split polygons with more than three corners into triangles by ear clipping (reported; a polygon "
+                "that is not simple is an error); otherwise polygons are an error");
   cmd->add_option("--merge-tolerance", input.options.merge_tolerance,
                   "STL/assimp: also merge vertices closer than this fraction of the bounding-box diagonal "
                   "(default 0: exactly equal positions only)")

@@ -28,8 +28,10 @@ struct ReadOptions {
   /// diagonal (reported with the count merged).
   double merge_tolerance = 0;
   /// Polygons with more than three corners are an error unless this is
-  /// set; then they are fan-triangulated from their first corner and the
-  /// count is reported.
+  /// set (CLI: --triangulate); then each is split into triangles by ear
+  /// clipping in its best-fit plane (a convex polygon gives the fan from
+  /// its first corner) and the count is reported. A polygon that is not
+  /// simple or has zero area is an error naming it.
   bool triangulate = false;
   /// Files holding several meshes (OBJ groups/objects, assimp scenes,
   /// Gmsh entities are not meshes): empty name and index −1 merge them

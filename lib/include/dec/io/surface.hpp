@@ -9,9 +9,11 @@
 /// simplices its faces in file order (`vertex_ids` stays empty), except
 /// - STL, which has no shared vertices: corners at equal positions are
 ///   merged into vertices numbered by first appearance (`renumbered`);
-/// - polygons fan-triangulated at the user's request
-///   (ReadOptions::triangulate): each polygon's triangles take its place,
-///   and `element_name` becomes "triangle".
+/// - polygons triangulated at the user's request
+///   (ReadOptions::triangulate, by ear clipping): each polygon's triangles
+///   take its place, and `element_name` becomes "triangle";
+/// - PLY triangle strips (element tristrips): their triangles follow
+///   the faces before them, and `element_name` is "triangle".
 /// `index_base` is 1 for OBJ (its indices are 1-based), 0 for the others;
 /// `element_name` is "face" (OBJ, OFF, PLY), "line" (an OBJ of `l`
 /// elements only) or "facet" (STL); `source` is the path or the name given.
