@@ -67,7 +67,11 @@ TEST(CliFiles, UnusedVerticesAreAWarningOnStderrAndInTheJson) {
 
 TEST(CliFiles, PolygonsAreAnErrorUnlessTriangulationIsAskedFor) {
   const std::string path = write_temp("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-  expect_one_line_error({"info", path}, {path, "triangulate"});
+  // The file, its line, the face and the flag that fixes it.
+  expect_one_line_error({"info", path}, {path + ":5: face 1: a polygon of 4 corners", "--triangulate"});
+  // A polygon that crosses itself is refused even then, naming its line.
+  const std::string bowtie = write_temp("bowtie.obj", "v 0 0 0\nv 1 1 0\nv 0 1 0\nv 1 0 0\n# crossed\nf 1 2 3 4\n");
+  expect_one_line_error({"info", bowtie, "--triangulate"}, {bowtie + ":6: face 1: polygon [1 2 3 4]: zero area"});
   const Result r = run({"info", path, "--triangulate", "--json"});
   ASSERT_EQ(r.status, 0) << show({"info", path, "--triangulate"}, r);
   EXPECT_NE(r.err.find("dec: warning: "), std::string::npos);
@@ -112,6 +116,14 @@ TEST(CliFiles, AssimpReadsWhatTheCoreDoesNotAndRenumbers) {
   const json doc = run_json({"info", path, "--input-format", "assimp", "--json", "--topology-only"});
   EXPECT_EQ(at(doc, "/input/renumbered"), true);
   EXPECT_EQ(at(doc, "/complex/simplex_counts/2"), 1);
+  // assimp reads a triangle strip as one triangle: refused, not exit 0.
+  const std::string strips = write_temp("strips.ply",
+                                        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                        "property float z\nelement tristrips 1\nproperty list int int vertex_indices\n"
+                                        "end_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n4 0 1 2 3\n");
+  expect_one_line_error({"info", strips, "--input-format", "assimp", "--topology-only"},
+                        {strips, "element tristrips 1", "assimp read 1 face", "dec's own reader"});
+  EXPECT_EQ(at(run_json({"info", strips, "--json", "--topology-only"}), "/complex/simplex_counts/2"), 2);
   const std::string dae = write_temp("broken.dae", "<COLLADA>not really</COLLADA>");
   expect_one_line_error({"info", dae}, {dae, "assimp"});
 }

@@ -449,20 +449,16 @@ class PlyReader {
           constexpr PlyProperty::Role roles[] = {PlyProperty::Role::X, PlyProperty::Role::Y, PlyProperty::Role::Z};
           property.role = roles[property.name[0] - 'x'];
           has_axis[property.name[0] - 'x'] = true;
-        } else if (&element == face_ && (property.name == "vertex_indices" || property.name == "vertex_index")) {
+        } else if ((&element == face_ || &element == strips_) &&
+                   (property.name == "vertex_indices" || property.name == "vertex_index")) {
+          const bool face = &element == face_;
+          bool& found = face ? has_corners_ : has_strip_indices_;
           if (!property.is_list || !is_integer(property.type)) {
-            fail_in(name_, "element face: " + property.name + " is not a list of integers");
+            fail_in(name_, "element " + element.name + ": " + property.name + " is not a list of integers");
           }
-          if (has_corners_) fail_in(name_, "element face has both vertex_indices and vertex_index");
-          property.role = PlyProperty::Role::Corners;
-          has_corners_ = true;
-        } else if (&element == strips_ && (property.name == "vertex_indices" || property.name == "vertex_index")) {
-          if (!property.is_list || !is_integer(property.type)) {
-            fail_in(name_, "element tristrips: " + property.name + " is not a list of integers");
-          }
-          if (has_strip_indices_) fail_in(name_, "element tristrips has both vertex_indices and vertex_index");
-          property.role = PlyProperty::Role::Strips;
-          has_strip_indices_ = true;
+          if (found) fail_in(name_, "element " + element.name + " has both vertex_indices and vertex_index");
+          property.role = face ? PlyProperty::Role::Corners : PlyProperty::Role::Strips;
+          found = true;
         } else {
           skipped += " " + property.name;
         }
