@@ -1,12 +1,13 @@
-// Fuzzing the mesh readers. Every reader must turn any byte string into
-// either a Mesh or a dec::InputError (FileError) naming the file: never a
+// Fuzzing the mesh readers. Every reader must turn any byte string (read
+// with and without ReadOptions::triangulate) into either a Mesh or a dec::InputError (FileError) naming the file: never a
 // crash, a hang, another exception, or a read out of bounds. Built twice:
 //
 // - as a test (label "asan"): a deterministic mutation driver over seed
 //   files of every format, compiled with the library under
 //   AddressSanitizer and UndefinedBehaviorSanitizer;
 // - with -DDEC_BUILD_FUZZERS=ON and clang, as a libFuzzer target
-//   (LLVMFuzzerTestOneInput; the first byte picks the format).
+//   (LLVMFuzzerTestOneInput; the first byte picks the format and whether
+//   to triangulate).
 
 #include <dec/error.hpp>
 #include <dec/examples.hpp>
@@ -91,6 +92,49 @@ $Elements
 $EndElements
 )";
 
+// Polygons (read with and without triangulation): a non-convex L, a
+// square and a triangle in OBJ; a pentagon, a quad and a triangle in OFF.
+const char* const obj_polygons =
+    "v 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nv 0 0 0\nv 3 0 0\nv 3 1 0\n"
+    "f 1 2 3 4 5 6\nf 1 7 8 2\nf 2 8 -5\n";
+const char* const off_polygons = "OFF\n7 3 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n3 0 0\n3 2 0\n"
+                                 "5 0 1 2 3 4\n4 1 5 6 2\n3 0 4 6\n";
+
+// PLY triangle strips, ascii and binary, after a face: a ladder, two
+// strips stitched by repeated vertices, −1 separators.
+std::string ply_strips(bool binary) {
+  std::string out = std::string("ply\nformat ") + (binary ? "binary_little_endian" : "ascii") +
+                    " 1.0\nelement vertex 9\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\n"
+                    "element tristrips 2\nproperty list int int vertex_indices\nend_header\n";
+  const auto put = [&](auto value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  for (int v = 0; v < 9; ++v) {
+    const float xyz[3] = {v == 8 ? 2.0f : static_cast<float>(v % 2), v == 8 ? 0.0f : static_cast<float>(v / 2), 0};
+    for (const float c : xyz) {
+      if (binary) {
+        put(c);
+      } else {
+        out += std::to_string(c) + " ";
+      }
+    }
+    if (!binary) out += "\n";
+  }
+  // Each list with its count first; the face's count is a uchar.
+  const std::vector<std::vector<int>> lists = {{3, 1, 8, 3}, {11, 0, 1, 2, 3, 3, 4, 4, 5, 6, 7, -1}, {5, -1, 2, 3, 4, 5}};
+  for (std::size_t l = 0; l < lists.size(); ++l) {
+    for (std::size_t i = 0; i < lists[l].size(); ++i) {
+      if (!binary) {
+        out += std::to_string(lists[l][i]) + (i + 1 < lists[l].size() ? " " : "\n");
+      } else if (l == 0 && i == 0) {
+        put(static_cast<std::uint8_t>(lists[l][i]));
+      } else {
+        put(static_cast<std::int32_t>(lists[l][i]));  // little-endian hosts, as the format line says
+      }
+    }
+  }
+  return out;
+}
+
 const char* const tetgen_node = "5 3 0 1\n0 0 0 0 1\n1 1 0 0 1\n2 0 1 0 1\n3 0 0 1 1\n4 1 1 1 0\n";
 const char* const tetgen_ele = "2 4 1\n0 0 1 2 3 1\n1 1 2 3 4 2\n";
 
@@ -136,6 +180,10 @@ std::vector<Seed> seeds(const fs::path& dir) {
       return false;
     }
   };
+  out.push_back({"obj", obj_polygons});
+  out.push_back({"off", off_polygons});
+  out.push_back({"ply", ply_strips(false)});
+  out.push_back({"ply", ply_strips(true)});
   if (readable("msh")) {
     out.push_back({"msh", gmsh22});
     out.push_back({"msh", gmsh41});
@@ -144,16 +192,19 @@ std::vector<Seed> seeds(const fs::path& dir) {
   return out;
 }
 
-// Reads `bytes` as a file of `extension`; false when something other than
-// a mesh or an InputError came out.
-bool read_once(const fs::path& dir, const std::string& extension, const std::string& bytes) {
+// Reads `bytes` as a file of `extension`, splitting polygons into
+// triangles if `triangulate`; false when something other than a mesh or an
+// InputError came out.
+bool read_once(const fs::path& dir, const std::string& extension, const std::string& bytes, bool triangulate) {
   const fs::path path = dir / ("input." + extension);
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (extension == "node") {  // the .ele beside it stays valid
     std::ofstream(dir / "input.ele", std::ios::binary | std::ios::trunc) << tetgen_ele;
   }
   try {
-    const dec::Mesh mesh = dec::io::read_mesh(path.string());
+    dec::io::ReadOptions options;
+    options.triangulate = triangulate;
+    const dec::Mesh mesh = dec::io::read_mesh(path.string(), options);
     mesh.complex();  // what every user does next
     return true;
   } catch (const dec::InputError& e) {
@@ -208,7 +259,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return d;
   }();
   const std::string extension = extensions[data[0] % std::size(extensions)];
-  if (!read_once(dir, extension, std::string(reinterpret_cast<const char*>(data) + 1, size - 1))) std::abort();
+  const bool triangulate = (data[0] / std::size(extensions)) % 2 == 1;
+  if (!read_once(dir, extension, std::string(reinterpret_cast<const char*>(data) + 1, size - 1), triangulate)) {
+    std::abort();
+  }
   return 0;
 }
 #else
@@ -223,10 +277,12 @@ int main(int argc, char** argv) {
     // Every truncation of small seeds, then random mutations.
     if (seed.bytes.size() <= 2048) {
       for (std::size_t n = 0; n < seed.bytes.size(); ++n, ++inputs) {
-        failures += !read_once(dir, seed.extension, seed.bytes.substr(0, n));
+        failures += !read_once(dir, seed.extension, seed.bytes.substr(0, n), n % 2 == 1);
       }
     }
-    for (int r = 0; r < rounds; ++r, ++inputs) failures += !read_once(dir, seed.extension, mutate(seed.bytes, rng));
+    for (int r = 0; r < rounds; ++r, ++inputs) {
+      failures += !read_once(dir, seed.extension, mutate(seed.bytes, rng), r % 2 == 1);
+    }
   }
   std::cout << "fuzz_readers: " << corpus.size() << " seeds, " << inputs << " inputs, " << failures << " failures\n";
   if (corpus.size() < 2) {
