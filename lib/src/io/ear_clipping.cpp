@@ -106,6 +106,17 @@ std::string EarClipper::triangulate(const int* corners, int k, const double* coo
     prev_[i] = (i + k - 1) % k;
     next_[i] = (i + 1) % k;
   }
+  // Only a corner that is not strictly convex can lie in a candidate ear
+  // (Eberly, section 2): those are the ones is_ear() looks at.
+  reflex_.assign(static_cast<std::size_t>(k), 0);
+  reflex_list_.clear();
+  stale_ = 0;
+  for (int i = 0; i < k; ++i) {
+    if (!(orient(prev_[i], i, next_[i]) > tolerance_)) {
+      reflex_[i] = 1;
+      reflex_list_.push_back(i);
+    }
+  }
   ear_.resize(static_cast<std::size_t>(k));
   for (int i = 0; i < k; ++i) ear_[i] = is_ear(i);
   int* out = triangles;
@@ -124,7 +135,10 @@ std::string EarClipper::triangulate(const int* corners, int k, const double* coo
     const int before = prev_[cursor], after = next_[cursor];
     next_[before] = after;
     prev_[after] = before;
+    reflex_[cursor] = 0;  // cut off: no longer in the polygon
     cursor = after;
+    update_reflex(before);
+    update_reflex(after);
     ear_[before] = is_ear(before);
     ear_[after] = is_ear(after);
   }
@@ -135,12 +149,25 @@ std::string EarClipper::triangulate(const int* corners, int k, const double* coo
   return {};
 }
 
+// Cutting an ear can make its neighbours convex, never reflex. The list
+// keeps stale entries (reflex_ cleared) until they are half of it.
+void EarClipper::update_reflex(int i) {
+  if (!reflex_[i] || !(orient(prev_[i], i, next_[i]) > tolerance_)) return;
+  reflex_[i] = 0;
+  if (++stale_ * 2 > reflex_list_.size()) {
+    reflex_list_.erase(std::remove_if(reflex_list_.begin(), reflex_list_.end(), [&](int r) { return !reflex_[r]; }),
+                       reflex_list_.end());
+    stale_ = 0;
+  }
+}
+
 // Whether corner i with its neighbours in the ring is a strictly convex
 // triangle holding no other remaining corner, even on its boundary.
 bool EarClipper::is_ear(int i) const {
   const int a = prev_[i], c = next_[i];
   if (!(orient(a, i, c) > tolerance_)) return false;
-  for (int r = next_[c]; r != a; r = next_[r]) {
+  for (const int r : reflex_list_) {
+    if (!reflex_[r] || r == a || r == i || r == c) continue;
     if (orient(a, i, r) >= -tolerance_ && orient(i, c, r) >= -tolerance_ && orient(c, a, r) >= -tolerance_) {
       return false;
     }

@@ -33,18 +33,22 @@ class EarClipper {
   std::string triangulate(const int* corners, int k, const double* coordinates, int dimension, int base,
                           int* triangles);
   /// Polygons of more corners than this are refused: the check that the
-  /// polygon is simple takes O(k²) (about a second at this size).
+  /// polygon is simple takes O(k²): 1.2–1.4 s for a convex polygon of
+  /// this size on the 2-core development VM.
   static constexpr int max_corners = 20000;
 
  private:
   double orient(int a, int b, int c) const;  // twice the signed area of (a, b, c) in the plane
   std::string check_simple(int k, const int* corners, int base) const;
   bool is_ear(int corner) const;
+  void update_reflex(int corner);
 
   std::vector<double> bivector_, centre_, axes_;  // scratch, kept between polygons
   std::vector<double> x_, y_;                     // the corners in the plane
   std::vector<int> prev_, next_;                  // the polygon left to cut, as a ring
-  std::vector<char> ear_;
+  std::vector<char> ear_, reflex_;                // reflex_: not strictly convex, still in the ring
+  std::vector<int> reflex_list_;                  // the reflex corners, and stale entries
+  std::size_t stale_ = 0;
   double tolerance_ = 0;                          // |orient| below this is 0
 };
 
