@@ -58,7 +58,11 @@ struct Options {
 
 // --- shared by the problems -------------------------------------------------
 
-/// One mesh of the sequence: level 0 is the mesh as read or generated.
+/// Radius of a sphere centred at the origin through every vertex of a
+/// triangle surface in R³ (to 1e-9 relative), or 0.
+double sphere_radius(const SimplicialComplex& complex);
+/// One mesh of the sequence: level 0 is the mesh as read or generated; a
+/// file mesh's refinements keep a sphere centred at the origin on it.
 Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level, const std::string& problem);
 /// "--star NAME" parsed straight into the kind (CLI11 transform); `allowed`
 /// lists the names a command takes.

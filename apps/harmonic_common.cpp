@@ -99,10 +99,24 @@ void jitter_vertices(Mesh& mesh, double jitter, unsigned seed) {
 
 }  // namespace
 
+double sphere_radius(const SimplicialComplex& K) {
+  if (K.dimension() != 2 || K.ambient_dimension() != 3) return 0;
+  const Eigen::VectorXd r = K.positions().rowwise().norm();
+  const double mean = r.mean();
+  return mean > 0 && (r.array() - mean).abs().maxCoeff() <= 1e-9 * mean ? mean : 0;
+}
+
 Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level, const std::string& problem) {
   Mesh mesh;
   if (file_mesh) {
-    mesh = level == 0 ? *file_mesh : refine(*file_mesh, level);
+    if (level == 0) {
+      mesh = *file_mesh;
+    } else {  // a sphere stays a sphere: new vertices are projected onto it
+      RefineOptions r;
+      r.radius = sphere_radius(file_mesh->complex());
+      r.project_to_sphere = r.radius > 0;
+      mesh = refine(*file_mesh, level, r);
+    }
   } else if (problem == "spectrum") {
     mesh = icosphere((o.n > 0 ? o.n : 2) + level);
   } else if (problem == "hodge") {

@@ -358,7 +358,10 @@ int run_poisson(const Options& o, bool laplace) {
     // A curved surface has no manufactured solution here: by default it
     // solves −∇²u = 1 with u = 0 on the boundary instead (no exact solution;
     // the discrete maximum principle u ≥ 0 is checked).
-    const bool curved_default = !laplace && !files && box.axes.size() != static_cast<std::size_t>(n);
+    // A closed surface (no boundary): the mean-zero problem −∇²u = f − f̄,
+    // ∫u = 0, instead of Dirichlet data it has nowhere to put.
+    const bool closed = !laplace && K.boundary_simplices(n - 1).size() == 0;
+    const bool curved_default = !laplace && !closed && !files && box.axes.size() != static_cast<std::size_t>(n);
     const std::string source = curved_default ? "one" : o.source, boundary_data = curved_default ? "zero" : o.boundary_data;
     const bool value_files = source != "manufactured" || boundary_data != "manufactured";
 
@@ -395,7 +398,36 @@ int run_poisson(const Options& o, bool laplace) {
     std::vector<Index> constrained;
     Eigen::VectorXd g, b = Eigen::VectorXd::Zero(K.num_vertices());
     std::optional<Eigen::VectorXd> exact;
-    if (!laplace) {
+    if (closed) {
+      const Components parts = K.vertex_components();
+      if (parts.count != 1)
+        throw InputError(mesh.source + ": a closed mesh of " + std::to_string(parts.count) +
+                         " connected components: poisson on a closed surface solves the mean-zero problem of one "
+                         "connected surface (its kernel is the constants); pick one (--mesh) or give it a boundary");
+      if (o.boundary_data != "manufactured")
+        throw InputError(mesh.source + ": --boundary-data: the mesh is closed (no boundary vertex to put u = g on); "
+                                       "it solves the mean-zero problem instead");
+      // By default f = the last coordinate ζ; on a sphere centred at the
+      // origin ζ is a degree-1 spherical harmonic, −Δ_S ζ = 2ζ/r², so
+      // u = r² ζ / 2 (mean zero) is the exact solution.
+      const int axis = static_cast<int>(K.positions().cols()) - 1;
+      Eigen::VectorXd f(K.num_vertices());
+      if (o.source == "manufactured") {
+        for (Index v = 0; v < K.num_vertices(); ++v) f[v] = K.positions()(v, axis);
+      } else {
+        const Eigen::VectorXd rowsv = read_values(o.source, mesh, "source");
+        Eigen::VectorXd out(input.num_vertices());
+        for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rowsv[input.input_vertex()[v]];
+        f = D.transfer(0, out);
+      }
+      b = galerkin0 ? Eigen::VectorXd(whitney_mass_matrix(G, 0) * f) : Eigen::VectorXd(G.hodge_star(0).cwiseProduct(f));
+      const double r = sphere_radius(K);
+      const bool sphere = o.source == "manufactured" && r > 0;
+      if (sphere) exact = 0.5 * r * r * K.positions().col(axis);
+      solution = "closed surface: -lap u = f - mean(f) with mean(u) = 0, f = " +
+                 std::string(o.source == "manufactured" ? "the last coordinate" : "--source " + o.source) +
+                 (sphere ? "; on this sphere u = r^2 z / 2 exactly" : ": no exact solution");
+    } else if (!laplace) {
       if (box.axes.size() != static_cast<std::size_t>(n) && !value_files)
         throw InputError(mesh.source + ": the manufactured solution needs a flat mesh (a " + std::to_string(n) +
                          "-dimensional mesh spanning " + std::to_string(box.axes.size()) +
@@ -483,6 +515,9 @@ int run_poisson(const Options& o, bool laplace) {
     curved_run = curved_run || curved_default;
     const double build = seconds_since(start);
     const Eigen::VectorXd weights = lumped_volumes(G);
+    // Closed: the solve removes u's weighted mean; so does the comparison
+    // (the exact u's discrete mean is 0 only up to the mesh's asymmetry).
+    if (closed && exact) exact->array() -= exact->dot(weights) / weights.sum();
     // What the circumcentric ⋆1 looks like here (the diagonal star's
     // behaviour depends on it; the Galerkin star does not).
     std::string star_note;
@@ -516,6 +551,10 @@ int run_poisson(const Options& o, bool laplace) {
       try {
         solvers::DirichletOptions d;
         d.solver = solver_options(name);
+        if (closed) {  // the L² mean (lumped weights) of u is 0
+          d.constant_kernel = solvers::ConstantKernel::mean_zero;
+          d.mean_weights = weights;
+        }
         const auto factor_start = std::chrono::steady_clock::now();
         solvers::DirichletProblem dirichlet(A, constrained, d);
         row.factor_s = seconds_since(factor_start);

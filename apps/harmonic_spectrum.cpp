@@ -25,15 +25,6 @@
 namespace dec::cli::harmonic {
 namespace {
 
-// Radius of a sphere centred at the origin through every vertex (to 1e-9
-// relative), or 0.
-double sphere_radius(const SimplicialComplex& K) {
-  if (K.dimension() != 2 || K.ambient_dimension() != 3) return 0;
-  const Eigen::VectorXd r = K.positions().rowwise().norm();
-  const double mean = r.mean();
-  return mean > 0 && (r.array() - mean).abs().maxCoeff() <= 1e-9 * mean ? mean : 0;
-}
-
 // l of the exact eigenvalue of rank i (0-based): l² ≤ i < (l+1)².
 int degree_of_rank(Index i) {
   int l = 0;

@@ -186,11 +186,13 @@ TEST(CliCorpus, HodgeOnEverySurfaceAndVolume) {
   for (const std::string& v : volumes()) check_hodge(v);
 }
 
-TEST(CliCorpus, PoissonWhereThereIsABoundaryAndARefusalWhereNot) {
+TEST(CliCorpus, PoissonWithDirichletDataOrMeanZeroOnClosedSurfaces) {
   for (const MeshFile& f : surfaces()) {
     SCOPED_TRACE(f.path);
-    if (f.closed) {
-      expect_one_line_error({"harmonic", "poisson", f.path, "--quiet"}, {"no boundary"});
+    if (f.closed) {  // the mean-zero problem
+      const json doc = run_json({"harmonic", "poisson", f.path, "--json", "--quiet"});
+      expect_passed(doc, f.path);
+      EXPECT_NE(at(doc, "/solution").get<std::string>().find("mean(u) = 0"), std::string::npos);
       continue;
     }
     const Result r = run({"harmonic", "poisson", f.path, "--json", "--quiet"});

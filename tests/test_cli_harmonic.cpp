@@ -451,15 +451,22 @@ TEST(CliHarmonicLaplace, UnknownOrMissingLabelsAreErrorsListingTheMeshLabels) {
 
 // --- 6. bad input ----------------------------------------------------------------
 
-TEST(CliHarmonicErrors, PoissonOnAClosedSurfaceHasNoBoundary) {
+TEST(CliHarmonicPoisson, ClosedSphereSolvesTheMeanZeroProblemAtOrderTwo) {
+  // No boundary: −∇²u = f − f̄ with mean(u) = 0. f = z on the sphere of
+  // radius 1 centred at the origin has u = z/2 exactly (−Δ_S z = 2z).
   const std::string sphere = std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj";
-  // Data given, so the manufactured solution's flatness test does not
-  // come first: the closed surface then has no vertex to put u = g on.
-  expect_one_line_error({"harmonic", "poisson", sphere, "--source", "one", "--boundary-data", "zero"},
-                        {sphere, "no boundary"});
-  // By default a curved surface solves −∇²u = 1, u = 0 on the boundary,
-  // which the closed sphere has not either.
-  expect_one_line_error({"harmonic", "poisson", sphere}, {sphere, "no boundary"});
+  const json doc = run_quiet_json({"harmonic", "poisson", sphere, "--refine", "2", "--json"});
+  EXPECT_EQ(at(doc, "/passed"), true) << at(doc, "/checks").dump(1);
+  EXPECT_NE(at(doc, "/solution").get<std::string>().find("mean(u) = 0"), std::string::npos);
+  const json runs = at(doc, "/runs");
+  ASSERT_EQ(runs.size(), 3u);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    EXPECT_GT(runs[i]["order"]["l2"].get<double>(), 1.8) << runs[i].dump();
+    EXPECT_LT(runs[i]["error"]["relative_l2"].get<double>(), runs[i - 1]["error"]["relative_l2"].get<double>());
+  }
+  // Dirichlet data has nowhere to go on a closed surface; several closed
+  // components have a kernel of several constants.
+  expect_one_line_error({"harmonic", "poisson", sphere, "--boundary-data", "zero"}, {sphere, "closed"});
 }
 
 TEST(CliHarmonicErrors, SourceFilesAreCheckedAgainstTheMesh) {
