@@ -183,6 +183,19 @@ void write_simplices(const std::string& path, const SimplicialComplex& K, int k)
   out.close();
 }
 
+// One value per line: integers, or reals with %.17g (an exact round trip).
+template <class Values>
+void write_column(const std::string& path, const Values& values, bool integer) {
+  File out(path);
+  for (Index i = 0; i < static_cast<Index>(values.size()); ++i) {
+    if (integer)
+      std::fprintf(out.f, "%lld\n", static_cast<long long>(values[i]));
+    else
+      std::fprintf(out.f, "%.17g\n", static_cast<double>(values[i]));
+  }
+  out.close();
+}
+
 std::string describe_op(const Op& op, int n) {
   const int i = op.index;
   std::ostringstream s;
@@ -223,6 +236,7 @@ Run add_export(CLI::App& app) {
   struct Options {
     MeshInput input;
     std::string ops, format = "mtx", directory;
+    std::vector<std::string> with;  // positions, vertex-map, boundary
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -230,7 +244,13 @@ Run add_export(CLI::App& app) {
   cmd->add_option("--ops", o->ops,
                   "Comma-separated operators: d0.., star0.., star0inv.., dualstar0.., duald0.., codif1.., "
                   "laplacian0.., weaklaplacian0..")
-      ->required();
+;
+  cmd->add_option("--with", o->with,
+                  "Also write, comma separated: positions (positions.txt: a complex vertex a row), vertex-map "
+                  "(vertex_map.txt: each complex vertex's number in the mesh file), boundary (boundary<k>.txt: 1 "
+                  "for each k-simplex on the boundary, else 0)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"positions", "vertex-map", "boundary"}));
   cmd->add_option("--format", o->format, "Output format: mtx (Matrix Market, default)")->check(CLI::IsMember({"mtx"}));
   cmd->add_option("-o,--output", o->directory, "Output directory (created if missing)")->required();
   cmd->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
@@ -238,7 +258,12 @@ Run add_export(CLI::App& app) {
     const Mesh mesh = load_mesh(o->input);
     const SimplicialComplex K = mesh.complex();
     const int n = K.dimension();
-    const std::vector<Op> ops = parse_ops(o->ops, n);
+    if (o->ops.empty() && o->with.empty())
+      throw InputError("export: nothing to write: give --ops NAME,... and/or --with positions,vertex-map,boundary");
+    const std::vector<Op> ops = o->ops.empty() ? std::vector<Op>{} : parse_ops(o->ops, n);
+    const std::set<std::string> with(o->with.begin(), o->with.end());
+    if (with.count("positions") && !K.has_positions())
+      throw InputError(o->input.path + ": --with positions: the mesh has no vertex positions");
 
     // Only what was asked is computed: no geometry for d and duald alone.
     bool metric = false;
@@ -286,6 +311,48 @@ Run add_export(CLI::App& app) {
       write_simplices(file, K, k);
       simplices.push_back({{"degree", k}, {"file", file}, {"count", K.num_simplices(k)}});
     }
+    // The file ↔ complex correspondence: rows of the complex's vertices,
+    // numbered as in the file (Mesh::vertex_ids, else row + index_base).
+    nlohmann::json extras = nlohmann::json::array();
+    if (with.count("positions")) {
+      const std::string file = (dir / "positions.txt").string();
+      File out(file);
+      const PositionMatrix& x = K.positions();
+      for (Index v = 0; v < x.rows(); ++v) {
+        for (Index c = 0; c < x.cols(); ++c) std::fprintf(out.f, c ? " %.17g" : "%.17g", x(v, c));
+        std::fputc('\n', out.f);
+      }
+      out.close();
+      extras.push_back({{"name", "positions"}, {"file", file}, {"rows", x.rows()}, {"columns", x.cols()}});
+    }
+    if (with.count("vertex-map")) {
+      const std::string file = (dir / "vertex_map.txt").string();
+      std::vector<long long> number(static_cast<std::size_t>(K.num_vertices()));
+      for (Index v = 0; v < K.num_vertices(); ++v) {
+        const Index row = K.input_vertex()[v];
+        number[static_cast<std::size_t>(v)] =
+            mesh.vertex_ids.size() ? mesh.vertex_ids[row] : static_cast<long long>(row) + mesh.index_base;
+      }
+      write_column(file, number, true);
+      extras.push_back({{"name", "vertex-map"}, {"file", file}, {"rows", K.num_vertices()}});
+    }
+    if (with.count("boundary"))
+      for (int k = 0; k < n; ++k) {
+        const std::string file = (dir / ("boundary" + std::to_string(k) + ".txt")).string();
+        const auto& mask = K.on_boundary(k);
+        std::vector<int> values(static_cast<std::size_t>(mask.size()));
+        Index count = 0;
+        for (Index i = 0; i < mask.size(); ++i) count += values[static_cast<std::size_t>(i)] = mask[i] ? 1 : 0;
+        write_column(file, values, true);
+        extras.push_back({{"name", "boundary"}, {"degree", k}, {"file", file}, {"rows", mask.size()}, {"on_boundary", count}});
+        degrees.insert(k);  // its simplex list gives the order
+      }
+    for (const int k : degrees)
+      if (std::none_of(simplices.begin(), simplices.end(), [&](const nlohmann::json& j) { return j["degree"] == k; })) {
+        const std::string file = (dir / ("simplices" + std::to_string(k) + ".txt")).string();
+        write_simplices(file, K, k);
+        simplices.push_back({{"degree", k}, {"file", file}, {"count", K.num_simplices(k)}});
+      }
     if (o->json) {
       print_json({{"schema", schema},
                   {"command", "export"},
@@ -293,7 +360,8 @@ Run add_export(CLI::App& app) {
                   {"input", describe_input(o->input, mesh)},
                   {"directory", o->directory},
                   {"operators", operators},
-                  {"simplices", simplices}});
+                  {"simplices", simplices},
+                  {"with", extras}});
     } else {
       for (const auto& op : operators)
         std::cout << "wrote " << op["file"].get<std::string>() << ": " << op["rows"] << " x " << op["cols"] << ", "
@@ -301,6 +369,9 @@ Run add_export(CLI::App& app) {
       for (const auto& s : simplices)
         std::cout << "wrote " << s["file"].get<std::string>() << ": " << s["count"] << " " << s["degree"]
                   << "-simplices\n";
+      for (const auto& e : extras)
+        std::cout << "wrote " << e["file"].get<std::string>() << ": " << e["rows"] << " rows ("
+                  << e["name"].get<std::string>() << ")\n";
     }
     return 0;
   };

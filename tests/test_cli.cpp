@@ -438,6 +438,38 @@ std::vector<std::vector<int>> read_simplices(const std::string& path) {
 
 }  // namespace
 
+TEST(CliExport, WithPositionsVertexMapAndBoundaryMasksInTheFilesNumbering) {
+  // An OBJ with an unused vertex row (3): the complex has 4 vertices, and
+  // the map gives each one's number in the file (1-based for OBJ).
+  const std::string obj = write_temp("export_map.obj",
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\nv 1 1 0\nf 1 2 3\nf 2 5 3\n");
+  const std::string dir = temp_path("export_with");
+  fs::remove_all(dir);
+  const Result r = run({"export", obj, "--with", "positions,vertex-map,boundary", "-o", dir, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("used by no element"), std::string::npos) << r.err;  // the reader's warning, not an error
+  const json doc = json::parse(r.out);
+  ASSERT_EQ(at(doc, "/with").size(), 4u) << doc.dump(1);  // positions, vertex-map, boundary0, boundary1
+  EXPECT_EQ(at(doc, "/operators").size(), 0u);
+  const auto lines = [](const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  EXPECT_EQ(lines(dir + "/vertex_map.txt"), (std::vector<std::string>{"1", "2", "3", "5"}));
+  EXPECT_EQ(lines(dir + "/positions.txt"), (std::vector<std::string>{"0 0 0", "1 0 0", "0 1 0", "1 1 0"}));
+  // A square of two triangles: every vertex, and 4 of its 5 edges, on the boundary.
+  EXPECT_EQ(lines(dir + "/boundary0.txt"), (std::vector<std::string>{"1", "1", "1", "1"}));
+  const std::vector<std::string> edges = lines(dir + "/boundary1.txt");
+  ASSERT_EQ(edges.size(), 5u);
+  EXPECT_EQ(std::count(edges.begin(), edges.end(), "1"), 4);
+  EXPECT_TRUE(fs::exists(dir + "/simplices1.txt"));
+  const std::string square = write_temp("export_square.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+  expect_one_line_error({"export", square, "-o", dir}, {"nothing to write"});
+  fs::remove_all(dir);
+}
+
 TEST(CliExport, D0D1Star1WritesMatrixMarketFilesAndSimplexLists) {
   const TempMesh cube("kuhn_export.mesh", {"cube", "--n", "2", "--split", "kuhn"});
   const std::string dir = temp_path("export_dir") + "/nested";
