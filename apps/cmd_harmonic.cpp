@@ -92,6 +92,12 @@ Run add_harmonic(CLI::App& app) {
                                                                    "included (default 16, or b0 + 15)")->check(CLI::Range(1, 400));
     if (name == "hodge") {
       sub->add_option("--degree", o->degree, "Degree of the decomposed form")->check(CLI::Range(0, 3));
+      sub->add_option("--field", o->field,
+                      "Decompose the form of this vector field instead of the sampled F: a file of N numbers per "
+                      "vertex row of the mesh file");
+      sub->add_option("--form", o->form,
+                      "Decompose this k-form: a file of one value per k-simplex, in the order of dec export's "
+                      "simplices<k>.txt");
       sub->add_option("--harmonic-method", o->harmonic_method,
                       "How the harmonic bases are found: projection (exact cocycle representatives made co-closed; "
                       "degrees 0, 1 and n), spectral (the kernel of a Laplacian by Lanczos), or automatic "

@@ -54,10 +54,18 @@ struct Options {
   int degree = 1;
   /// hodge: how the harmonic bases are found (solvers::HarmonicMethod).
   std::string harmonic_method = "automatic";
+  /// hodge: the user's form instead of the sampled F: a vector per vertex
+  /// row of the mesh file (`field`), or a value per k-simplex in the order
+  /// of `dec export`'s simplices<k>.txt (`form`).
+  std::string field, form;
 };
 
 // --- shared by the problems -------------------------------------------------
 
+/// `count` finite numbers, whitespace separated, from a text file (the
+/// value files of --source, --field, --form); the error names the file,
+/// the value, and `layout` (what the numbers are for).
+Eigen::VectorXd read_numbers(const std::string& path, Index count, const std::string& what, const std::string& layout);
 /// Radius of a sphere centred at the origin through every vertex of a
 /// triangle surface in R³ (to 1e-9 relative), or 0.
 double sphere_radius(const SimplicialComplex& complex);

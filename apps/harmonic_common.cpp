@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -98,6 +99,33 @@ void jitter_vertices(Mesh& mesh, double jitter, unsigned seed) {
 }
 
 }  // namespace
+
+Eigen::VectorXd read_numbers(const std::string& path, Index count, const std::string& what,
+                             const std::string& layout) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the " + what + " file");
+  std::vector<double> values;
+  std::string token;
+  while (in >> token) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != token.size() || !std::isfinite(v))
+      throw InputError(path + ": value " + std::to_string(values.size() + 1) + " of the " + what + " is '" + token +
+                       "', not a finite number");
+    values.push_back(v);
+    if (static_cast<Index>(values.size()) > count) break;  // too many: said below, without reading on
+  }
+  if (static_cast<Index>(values.size()) != count)
+    throw InputError(path + ": " + (static_cast<Index>(values.size()) > count ? "more than " : "") +
+                     std::to_string(std::min<Index>(static_cast<Index>(values.size()), count)) + " " + what +
+                     " values " + layout + ", where " + std::to_string(count) + " are needed");
+  return Eigen::Map<Eigen::VectorXd>(values.data(), count);
+}
 
 double sphere_radius(const SimplicialComplex& K) {
   if (K.dimension() != 2 || K.ambient_dimension() != 3) return 0;

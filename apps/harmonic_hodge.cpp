@@ -56,6 +56,39 @@ Eigen::VectorXd sample_form(const SimplicialComplex& K, int k) {
   return omega;
 }
 
+// The user's k-form on the input complex: --form (a value per k-simplex,
+// in the order of `dec export`'s simplices<k>.txt) or --field (a vector
+// per vertex row of the mesh file, N numbers a row: ω(edge) = the mean of
+// its ends' vectors · the edge vector, ω(triangle) = the mean of its
+// corners' · its area vector, in R³), else the sampled F.
+Eigen::VectorXd user_form(const Options& o, const Mesh& mesh, const SimplicialComplex& K, int k) {
+  if (!o.form.empty())
+    return read_numbers(o.form, K.num_simplices(k), std::to_string(k) + "-form",
+                        "for the " + std::to_string(K.num_simplices(k)) + " " + std::to_string(k) + "-simplices of " +
+                            mesh.source + " (one a line, in the order of dec export's simplices" +
+                            std::to_string(k) + ".txt)");
+  if (o.field.empty()) return sample_form(K, k);
+  const Index N = K.ambient_dimension(), rows = mesh.vertices.rows();
+  if (k == 2 && N != 3) throw InputError("--field: a 2-form from a vector field needs positions in R^3");
+  const Eigen::VectorXd flat = read_numbers(o.field, rows * N, "vector field",
+                                            "for the " + std::to_string(rows) + " vertices of " + mesh.source + " (" +
+                                                std::to_string(N) + " numbers a vertex, in the file's vertex order)");
+  const auto F = [&](Index v) { return Eigen::VectorXd(flat.segment(K.input_vertex()[v] * N, N)); };
+  const IndexMatrixView s = K.simplices(k);
+  Eigen::VectorXd omega(s.rows());
+  for (Index i = 0; i < s.rows(); ++i) {
+    const Eigen::VectorXd a = K.positions().row(s(i, 0)).transpose(), b = K.positions().row(s(i, 1)).transpose();
+    if (k == 1) {
+      omega[i] = (0.5 * (F(s(i, 0)) + F(s(i, 1)))).dot(b - a);
+    } else {
+      const Eigen::Vector3d c = K.positions().row(s(i, 2)).transpose();
+      const Eigen::Vector3d area = 0.5 * Eigen::Vector3d(b - a).cross(c - Eigen::Vector3d(a));
+      omega[i] = ((F(s(i, 0)) + F(s(i, 1)) + F(s(i, 2))) / 3).dot(area);
+    }
+  }
+  return omega;
+}
+
 }  // namespace
 
 int run_hodge(const Options& o) {
@@ -69,6 +102,10 @@ int run_hodge(const Options& o) {
       throw InputError("hodge: --solver " + s + ": the decomposition's normal equations are singular (consistent): "
                        "use cg, spqr or automatic");
   if (o.degree != 1 && o.degree != 2) throw InputError("hodge: --degree must be 1 or 2 (the sampled field F)");
+  if (!o.field.empty() && !o.form.empty()) throw InputError("hodge: --field and --form are two ways to give the form: one only");
+  if ((!o.field.empty() || !o.form.empty()) && (!from_file || levels > 1))
+    throw InputError(std::string("hodge: ") + (o.field.empty() ? "--form" : "--field") +
+                     " holds values of the mesh file as read: it needs MESH, and no --refine");
   // The kind each degree's W_k is built from on the discretization's
   // geometry: automatic resolves per degree and boundary condition (the
   // diagonal star where positive on the unknowns, else the Whitney mass).
@@ -199,7 +236,7 @@ int run_hodge(const Options& o) {
                         true, duality.str(), false});
 
     // The decomposition, once per solver, on the discretization's complex.
-    const Eigen::VectorXd omega = D.transfer(o.degree, sample_form(input, o.degree));
+    const Eigen::VectorXd omega = D.transfer(o.degree, user_form(o, mesh, input, o.degree));
     const solvers::StarKind used = solvers::resolve_star(G, o.degree, star, solvers::BoundaryCondition::natural);
     const SparseMatrix W = used == solvers::StarKind::galerkin ? whitney_mass_matrix(G, o.degree)
                                                                 : G.hodge_star_matrix(o.degree);
@@ -325,7 +362,11 @@ int run_hodge(const Options& o) {
     print_json(doc);
   } else {
     std::cout << "dec harmonic hodge: " << o.degree
-              << "-form of F = (-y + xz, x + y^2, z + xy) = exact + coexact + harmonic; star " << to_string(o.star) << "\n";
+              << "-form of "
+              << (!o.form.empty() ? "--form " + o.form
+                  : !o.field.empty() ? "--field " + o.field
+                                     : std::string("F = (-y + xz, x + y^2, z + xy)"))
+              << " = exact + coexact + harmonic; star " << to_string(o.star) << "\n";
     if (!levels_json.empty())
       std::cout << "  inner product: " << levels_json.back()["inner_product_summary"].get<std::string>() << "\n";
     print_rows(rows, "recon_err");

@@ -82,28 +82,9 @@ struct Manufactured {
 
 // One value per vertex row of the mesh file, whitespace separated.
 Eigen::VectorXd read_values(const std::string& path, const Mesh& mesh, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the " + what + " file");
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(v))
-      throw InputError(path + ": value " + std::to_string(values.size() + 1) + " of the " + what + " is '" + token +
-                       "', not a finite number");
-    values.push_back(v);
-  }
-  if (static_cast<Index>(values.size()) != mesh.vertices.rows())
-    throw InputError(path + ": " + std::to_string(values.size()) + " " + what + " values for the " +
-                     std::to_string(mesh.vertices.rows()) + " vertices of " + mesh.source +
-                     " (one value per vertex, in the file's vertex order)");
-  return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Index>(values.size()));
+  return read_numbers(path, mesh.vertices.rows(), what,
+                      "for the " + std::to_string(mesh.vertices.rows()) + " vertices of " + mesh.source +
+                          " (one value per vertex, in the file's vertex order)");
 }
 
 // Complex vertex ids of the mesh rows (−1: left out of the complex).

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 #include <string>
@@ -694,6 +695,53 @@ TEST(CliHarmonicSpectrum, RenderDrawsTheFirstModeAboveTheConstantsOnTheSurface) 
   const Result volume = run({"harmonic", "spectrum", cube, "--render", picture});
   EXPECT_NE(volume.status, 0);
   EXPECT_NE(volume.err.find("triangle surfaces"), std::string::npos) << volume.err;
+}
+
+TEST(CliHarmonicHodge, TheUsersFieldOrFormIsDecomposed) {
+  // On the solid torus (b1 = 1): the gradient of x² is exact, so its
+  // decomposition has no coexact or harmonic part; the circulating field
+  // (−y, x, 0) has a harmonic part. The same 1-form given as values per
+  // edge (--form, in simplices1.txt order) decomposes as the field does.
+  const std::string mesh = std::string(DEC_SOURCE_DIR) + "/meshes/solid-torus.mesh";
+  const json info = run_json({"info", mesh, "--json", "--topology-only"});
+  const long long V = at(info, "/complex/simplex_counts/0").get<long long>();
+  const std::string dir = temp_path("hodge_user_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // Positions and edges, as dec export writes them (no unused rows here).
+  ASSERT_EQ(run({"export", mesh, "--ops", "d0", "--with", "positions", "-o", dir}).status, 0);
+  std::ifstream positions(dir + "/positions.txt");
+  std::vector<std::array<double, 3>> x;
+  for (std::array<double, 3> p; positions >> p[0] >> p[1] >> p[2];) x.push_back(p);
+  ASSERT_EQ(static_cast<long long>(x.size()), V);
+  std::ofstream gradient(dir + "/gradient.txt"), circulation(dir + "/circulation.txt");
+  for (const auto& p : x) {
+    gradient << 2 * p[0] << " 0 0\n";
+    circulation << -p[1] << ' ' << p[0] << " 0\n";
+  }
+  gradient.close();
+  circulation.close();
+  const auto shares = [](const json& doc) { return at(doc, "/levels/0/decomposition/energy_share"); };
+  const json exact = run_quiet_json({"harmonic", "hodge", mesh, "--json", "--field", dir + "/gradient.txt"});
+  EXPECT_EQ(at(exact, "/passed"), true);
+  EXPECT_GT(shares(exact)["exact"].get<double>(), 1 - 1e-10);
+  EXPECT_LT(shares(exact)["harmonic"].get<double>(), 1e-10);
+  const json circulating = run_quiet_json({"harmonic", "hodge", mesh, "--json", "--field", dir + "/circulation.txt"});
+  EXPECT_EQ(at(circulating, "/passed"), true);
+  EXPECT_GT(shares(circulating)["harmonic"].get<double>(), 0.1);
+  // The same form per edge: ω(e) = the mean of the ends' vectors · (x_b − x_a).
+  std::ifstream edge_list(dir + "/simplices1.txt");
+  std::ofstream form(dir + "/form.txt");
+  for (int a, b; edge_list >> a >> b;) {
+    const double mx = 0.5 * (-x[a][1] - x[b][1]), my = 0.5 * (x[a][0] + x[b][0]);
+    form << std::setprecision(17) << mx * (x[b][0] - x[a][0]) + my * (x[b][1] - x[a][1]) << "\n";
+  }
+  form.close();
+  const json given = run_quiet_json({"harmonic", "hodge", mesh, "--json", "--form", dir + "/form.txt"});
+  EXPECT_NEAR(shares(given)["harmonic"].get<double>(), shares(circulating)["harmonic"].get<double>(), 1e-9);
+  const Result wrong = run({"harmonic", "hodge", mesh, "--form", dir + "/gradient.txt"});
+  EXPECT_NE(wrong.status, 0);
+  EXPECT_NE(wrong.err.find("simplices1.txt"), std::string::npos) << wrong.err;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {
