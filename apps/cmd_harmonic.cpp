@@ -88,6 +88,11 @@ Run add_harmonic(CLI::App& app) {
       sub->add_option("--dirichlet", o->dirichlet,
                       "PART=VALUE, repeatable: PART is xmin..zmax, boundary, label:N or name:NAME (the last "
                       "part listed wins where parts meet)");
+    if (name == "spectrum")
+      sub->add_option("--boundary", o->boundary,
+                      "natural (default: zero normal derivative, the Neumann spectrum) or dirichlet (u = 0 on the "
+                      "boundary vertices)")
+          ->check(CLI::IsMember({"natural", "dirichlet"}));
     if (name == "spectrum") sub->add_option("--modes", o->modes, "Eigenvalues to compute, the b0 zero ones (one per component) "
                                                                    "included (default 16, or b0 + 15)")->check(CLI::Range(1, 400));
     if (name == "hodge") {

@@ -50,6 +50,7 @@ struct Options {
   double contrast = 1e6;
   // spectrum
   int modes = 0;  // 0: 16, or b0 + 15 on a mesh of more components
+  std::string boundary = "natural";  // spectrum: natural (Neumann) or dirichlet (u = 0 on the boundary)
   // hodge
   int degree = 1;
   /// hodge: how the harmonic bases are found (solvers::HarmonicMethod).

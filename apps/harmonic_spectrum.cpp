@@ -75,16 +75,29 @@ int run_spectrum(const Options& o) {
     if (K.dimension() < 1) throw InputError(mesh.source + ": a spectrum needs edges");
     if (level == 0) check_output(o, K.dimension()), check_render(o, K.dimension());
     // The kernel is the constants of each component: b0 eigenvalues 0,
-    // exactly b0 (no tolerance), then the spectrum proper.
-    const Index b0 = K.vertex_components().count;
+    // exactly b0 (no tolerance), then the spectrum proper. Dirichlet
+    // (u = 0 on the boundary vertices): the constants of the components
+    // without boundary only.
+    const bool dirichlet = o.boundary == "dirichlet";
+    Index b0 = K.vertex_components().count;
+    if (dirichlet) {
+      const Components parts = K.vertex_components();
+      std::vector<char> bounded(static_cast<std::size_t>(parts.count), 0);
+      for (Index v = 0; v < K.num_vertices(); ++v)
+        if (K.on_boundary(0)[v]) bounded[static_cast<std::size_t>(parts.label[v])] = 1;
+      b0 = std::count(bounded.begin(), bounded.end(), 0);
+    }
+    Index interior = 0;
+    for (Index v = 0; v < K.num_vertices(); ++v) interior += dirichlet ? !K.on_boundary(0)[v] : 1;
     const int modes = o.modes > 0 ? o.modes : static_cast<int>(std::max<Index>(16, b0 + 15));
     if (modes <= b0)
       throw InputError("--modes " + std::to_string(modes) + ": " + mesh.source + " has " + std::to_string(b0) +
-                       " connected components, so its first " + std::to_string(b0) +
-                       " eigenvalues are 0 (the constants of each): ask for more than " + std::to_string(b0));
-    if (modes >= K.num_vertices())
+                       " connected components" + (dirichlet ? " without boundary" : "") + ", so its first " +
+                       std::to_string(b0) + " eigenvalues are 0 (the constants of each): ask for more than " +
+                       std::to_string(b0));
+    if (modes >= interior)
       throw InputError("--modes " + std::to_string(modes) + ": " + mesh.source + " has only " +
-                       std::to_string(K.num_vertices()) + " vertices, so fewer eigenvalues");
+                       std::to_string(interior) + (dirichlet ? " interior" : "") + " vertices, so fewer eigenvalues");
     modes_used = modes;
     radius = sphere_radius(K);
     // d0ᵀ W1 d0 u = λ W0 u: W0 a mass (positive definite), W1 a stiffness
@@ -104,8 +117,24 @@ int run_spectrum(const Options& o) {
     }
     const SimplicialComplex& C = D.complex();
     const SparseMatrix d0 = C.coboundary(0);
-    const SparseMatrix stiffness = SparseMatrix(d0.transpose()) * D.mass_matrix(1) * d0;
-    const SparseMatrix mass = D.mass_matrix(0);
+    SparseMatrix stiffness = SparseMatrix(d0.transpose()) * D.mass_matrix(1) * d0;
+    SparseMatrix mass = D.mass_matrix(0);
+    // Dirichlet: the rows and columns of the interior vertices of the
+    // complex computed on (its boundary split vertices are boundary too);
+    // eigenvectors are extended by 0 on the boundary.
+    SparseMatrix extend;  // #V × unknowns
+    if (dirichlet) {
+      std::vector<Eigen::Triplet<double>> t;
+      Index unknowns = 0;
+      for (Index v = 0; v < C.num_vertices(); ++v)
+        if (!C.on_boundary(0)[v]) t.emplace_back(v, unknowns++, 1.0);
+      extend.resize(C.num_vertices(), unknowns);
+      extend.setFromTriplets(t.begin(), t.end());
+      const SparseMatrix restrict_ = SparseMatrix(extend.transpose());
+      stiffness = restrict_ * stiffness * extend;
+      mass = restrict_ * mass * extend;
+    }
+    const auto full = [&](const Eigen::VectorXd& u) { return dirichlet ? Eigen::VectorXd(extend * u) : u; };
     const double build = seconds_since(start);
     const double h = longest_edge(K);
     for (std::size_t s = 0; s < names.size(); ++s) {
@@ -116,7 +145,8 @@ int run_spectrum(const Options& o) {
       row.solver = names[s];
       row.level = level;
       row.h = h;
-      row.vertices = row.dofs = C.num_vertices();
+      row.vertices = C.num_vertices();
+      row.dofs = stiffness.rows();
       row.build_s = build;
       try {
         solvers::EigenOptions e;
@@ -154,19 +184,19 @@ int run_spectrum(const Options& o) {
         if (s == 0 && level == levels - 1 && !o.render.empty()) {
           std::ostringstream title;
           title << "spectrum: mode " << b0 << ", lambda = " << r.eigenvalues[b0] << " (" << mesh.source << ")";
-          write_render(o, mesh, D.to_input(0, r.eigenvectors.col(b0)), title.str(), "mode " + std::to_string(b0));
+          write_render(o, mesh, D.to_input(0, full(r.eigenvectors.col(b0))), title.str(), "mode " + std::to_string(b0));
         }
         if (s == 0 && level == levels - 1 && !o.output.empty()) {
           // The eigenvectors on the user's mesh, W0-normalised, mode_i with
           // λ_i as in "eigenvalues" (split vertices dropped).
           std::vector<io::Field> fields;
           for (Index i = 0; i < r.eigenvectors.cols(); ++i)
-            fields.push_back({"mode_" + std::to_string(i), 0, D.to_input(0, r.eigenvectors.col(i))});
+            fields.push_back({"mode_" + std::to_string(i), 0, D.to_input(0, full(r.eigenvectors.col(i)))});
           output = write_output(o, mesh, fields);
         }
         if (radius > 0 && modes > 1) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
         // The kernel: the first b0 values against the first one above them.
-        const double kernel = r.eigenvalues.head(b0).cwiseAbs().maxCoeff(), above = r.eigenvalues[b0];
+        const double kernel = b0 > 0 ? r.eigenvalues.head(b0).cwiseAbs().maxCoeff() : 0.0, above = r.eigenvalues[b0];
         const double gap = above > 0 ? kernel / above : std::numeric_limits<double>::infinity();
         std::ostringstream note;
         note << (r.verified ? "deflation check passed" : "deflation check NOT passed") << ", "
@@ -179,11 +209,12 @@ int run_spectrum(const Options& o) {
                            {"inner_product", D.name()},
                            {"inner_product_summary", D.summary()},
                            {"betti0", b0},
+                           {"boundary", dirichlet ? "dirichlet" : "natural"},
                            {"kernel_gap", gap}});
         if (s == 0) {
           std::ostringstream kd;
-          kd << "b0 = " << b0 << " (components): max |lambda| over the kernel " << kernel << ", first above " << above
-             << ", ratio " << gap;
+          kd << "b0 = " << b0 << (dirichlet ? " (components without boundary; u = 0 on the boundary)" : " (components)")
+             << ": max |lambda| over the kernel " << kernel << ", first above " << above << ", ratio " << gap;
           checks.push_back({"level " + std::to_string(level) + ": exactly b0 zero eigenvalues, then a gap (ratio <= 1e-8)",
                             gap <= 1e-8, kd.str()});
         }
@@ -235,7 +266,7 @@ int run_spectrum(const Options& o) {
   }
   if (o.json) {
     nlohmann::json doc{{"schema", schema},  {"command", "harmonic"}, {"problem", "spectrum"},
-                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"modes", modes_used},
+                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"modes", modes_used}, {"boundary", o.boundary},
                        {"sphere_radius", radius > 0 ? nlohmann::json(radius) : nlohmann::json()},
                        {"runs", rows_json(rows)}, {"spectra", spectra}, {"order", orders},
                        {"checks", to_json(checks)}, {"passed", passed}};

@@ -744,12 +744,43 @@ TEST(CliHarmonicHodge, TheUsersFieldOrFormIsDecomposed) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CliHarmonicSpectrum, DirichletSpectrumHasNoKernelOnABoundedDiskAndDominatesTheNeumannOne) {
+  const std::string disk = std::string(DEC_SOURCE_DIR) + "/meshes/disk.off";
+  const json neumann = run_quiet_json({"harmonic", "spectrum", disk, "--refine", "2", "--json"});
+  const json dirichlet = run_quiet_json({"harmonic", "spectrum", disk, "--refine", "2", "--json", "--boundary", "dirichlet"});
+  ASSERT_EQ(at(neumann, "/passed"), true);
+  ASSERT_EQ(at(dirichlet, "/passed"), true) << at(dirichlet, "/checks").dump(1);
+  EXPECT_EQ(at(dirichlet, "/boundary"), "dirichlet");
+  const json n = at(neumann, "/spectra"), d = at(dirichlet, "/spectra");
+  ASSERT_EQ(n.size(), 3u);
+  ASSERT_EQ(d.size(), 3u);
+  for (std::size_t level = 0; level < 3; ++level) {
+    EXPECT_EQ(n[level]["betti0"], 1);
+    EXPECT_EQ(d[level]["betti0"], 0);  // u = 0 on the boundary: no constant
+    const double first = d[level]["eigenvalues"][0]["value"].get<double>();
+    EXPECT_GT(first, 0);
+    // Friedlander: λ_{k+1} (Neumann) <= λ_k (Dirichlet) on a planar domain.
+    for (int k = 0; k + 1 < 8; ++k)
+      EXPECT_LE(n[level]["eigenvalues"][k + 1]["value"].get<double>(), d[level]["eigenvalues"][k]["value"].get<double>())
+          << level << " " << k;
+  }
+  // Converging: the first eigenvalue moves less at each refinement.
+  const auto lambda1 = [&](std::size_t level) { return d[level]["eigenvalues"][0]["value"].get<double>(); };
+  EXPECT_LT(std::abs(lambda1(2) - lambda1(1)), std::abs(lambda1(1) - lambda1(0)));
+  // A closed surface has no boundary: the two spectra agree.
+  const std::string sphere = std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj";
+  const json a = run_quiet_json({"harmonic", "spectrum", sphere, "--json"});
+  const json b = run_quiet_json({"harmonic", "spectrum", sphere, "--json", "--boundary", "dirichlet"});
+  EXPECT_EQ(at(b, "/spectra/0/betti0"), 1);
+  EXPECT_EQ(at(a, "/spectra/0/eigenvalues"), at(b, "/spectra/0/eigenvalues"));
+}
+
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
       {"poisson", {"--refine", "--solver", "--star", "--csv", "--plot", "--json", "--source", "--boundary-data",
                    "--coefficient"}},
       {"laplace", {"--refine", "--solver", "--dirichlet", "--coefficient", "--contrast"}},
-      {"spectrum", {"--refine", "--solver", "--modes"}},
+      {"spectrum", {"--refine", "--solver", "--modes", "--boundary", "--render"}},
       {"hodge", {"--degree", "--harmonic-method", "--star"}},
   };
   for (const auto& [name, options] : expected) {
