@@ -193,17 +193,23 @@ TEST(Homotopy, ProjectionRankEqualsCriticalCountPerDegree) {
   }
 }
 
+// A deliberately bad growth order: the top simplices shuffled (extra
+// critical cells, a nonzero Morse differential).
+MatchingOptions shuffled_growth_order(const SimplicialComplex& K, std::mt19937& rng) {
+  MatchingOptions o;
+  o.growth_order.resize(K.num_top_simplices());
+  std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
+  std::shuffle(o.growth_order.begin(), o.growth_order.end(), rng);
+  return o;
+}
+
 TEST(Homotopy, PrimitiveIsCorrectEvenWithABadGrowthOrder) {
   // A deliberately bad order (top simplices shuffled) forces extra critical
   // cells on a contractible box; plain Hα is then wrong, the corrected
   // primitive is not.
   std::mt19937 rng(7);
   const SimplicialComplex K = box(3).complex();
-  MatchingOptions o;
-  o.growth_order.resize(K.num_top_simplices());
-  std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
-  std::shuffle(o.growth_order.begin(), o.growth_order.end(), rng);
-  const HomotopyOperator H(K, o);
+  const HomotopyOperator H(K, shuffled_growth_order(K, rng));
   EXPECT_FALSE(H.perfect());
   EXPECT_TRUE(H.acyclic());
   double plain_worst = 0;
@@ -294,11 +300,7 @@ TEST(Homotopy, CocycleAndCycleBasesPairPerfectly) {
   }
   std::mt19937 rng(7);
   const SimplicialComplex K = box(3).complex();
-  MatchingOptions o;
-  o.growth_order.resize(K.num_top_simplices());
-  std::iota(o.growth_order.begin(), o.growth_order.end(), 0);
-  std::shuffle(o.growth_order.begin(), o.growth_order.end(), rng);
-  const HomotopyOperator bad(K, o);
+  const HomotopyOperator bad(K, shuffled_growth_order(K, rng));
   ASSERT_FALSE(bad.perfect());
   for (int k = 0; k < 3; ++k) nonzero_morse += bad.morse_coboundary(k).size() > 0 && !bad.morse_coboundary(k).isZero();
   expect_homology_bases(K, bad, "box, shuffled growth order");
