@@ -284,8 +284,10 @@ Run add_export(CLI::App& app) {
         throw InputError(o->input.path + ": " + op.name + ": " + e.what());
       }
     }
-    std::set<int> degrees;
+    std::set<int> degrees;  // the simplex lists to write: rows and columns of the operators, the masks' order
     for (const Op& op : ops) degrees.insert({op.row_degree, op.col_degree});
+    if (with.count("boundary"))
+      for (int k = 0; k < n; ++k) degrees.insert(k);
 
     const fs::path dir(o->directory);
     std::error_code ec;
@@ -345,13 +347,6 @@ Run add_export(CLI::App& app) {
         for (Index i = 0; i < mask.size(); ++i) count += values[static_cast<std::size_t>(i)] = mask[i] ? 1 : 0;
         write_column(file, values, true);
         extras.push_back({{"name", "boundary"}, {"degree", k}, {"file", file}, {"rows", mask.size()}, {"on_boundary", count}});
-        degrees.insert(k);  // its simplex list gives the order
-      }
-    for (const int k : degrees)
-      if (std::none_of(simplices.begin(), simplices.end(), [&](const nlohmann::json& j) { return j["degree"] == k; })) {
-        const std::string file = (dir / ("simplices" + std::to_string(k) + ".txt")).string();
-        write_simplices(file, K, k);
-        simplices.push_back({{"degree", k}, {"file", file}, {"count", K.num_simplices(k)}});
       }
     if (o->json) {
       print_json({{"schema", schema},

@@ -83,21 +83,23 @@ CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vecto
 /// fields (vtu: every degree; ply: 0-forms on vertices, n-forms on faces;
 /// obj: 0-forms; surfaces only for ply and obj) and the folder must exist.
 void check_output(const Options& options, int n);
-/// Writes `fields` (cochains of mesh.complex()): in VTU also each 1-form as
+/// Writes `fields` (cochains of `mesh_complex` = mesh.complex(), which the
+/// caller has built already): in VTU also each 1-form as
 /// per-cell vectors NAME_x, NAME_y, NAME_z (whitney_sharp); fields of a
 /// degree the format cannot hold are left out and named. Returns
 /// {path, format, files, fields, left_out} for the JSON document and
 /// prints one line unless quiet or json.
-nlohmann::json write_output(const Options& options, const Mesh& mesh, std::vector<io::Field> fields);
+nlohmann::json write_output(const Options& options, const Mesh& mesh, const SimplicialComplex& mesh_complex,
+                            std::vector<io::Field> fields);
 /// Whether to show progress on stderr: not with --quiet, and with --json
 /// only when --progress asks (docs/cli-json.md: stderr stays empty).
 inline bool show_progress(const Options& options) { return !options.quiet && (!options.json || options.progress); }
-/// --render FILE.svg: a picture of one vertex field (on mesh.complex()) of
+/// --render FILE.svg: a picture of one vertex field (on the mesh's complex) of
 /// a triangle surface, drawn orthographically (surface_svg; a plane from
 /// above). `check_render` runs before any solve: a surface (n = 2) only.
 void check_render(const Options& options, int n);
-void write_render(const Options& options, const Mesh& mesh, const Eigen::VectorXd& values, const std::string& title,
-                  const std::string& label);
+void write_render(const Options& options, const SimplicialComplex& mesh_complex, const Eigen::VectorXd& values,
+                  const std::string& title, const std::string& label);
 /// Longest edge of a complex (the h of the error tables).
 double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.

@@ -338,9 +338,8 @@ void check_render(const Options& options, int n) {
     throw InputError("--render " + options.render + ": the folder " + parent.string() + " does not exist");
 }
 
-void write_render(const Options& options, const Mesh& mesh, const Eigen::VectorXd& values, const std::string& title,
-                  const std::string& label) {
-  const SimplicialComplex K = mesh.complex();
+void write_render(const Options& options, const SimplicialComplex& K, const Eigen::VectorXd& values,
+                  const std::string& title, const std::string& label) {
   SurfaceField field;
   const PositionMatrix& x = K.positions();
   field.positions.resize(static_cast<std::size_t>(K.num_vertices()));
@@ -372,9 +371,9 @@ void check_output(const Options& options, int n) {
     throw InputError(what + "the folder " + parent.string() + " does not exist");
 }
 
-nlohmann::json write_output(const Options& options, const Mesh& mesh, std::vector<io::Field> fields) {
+nlohmann::json write_output(const Options& options, const Mesh& mesh, const SimplicialComplex& K,
+                            std::vector<io::Field> fields) {
   const std::string format = io::format_of(options.output);
-  const SimplicialComplex K = mesh.complex();
   const int n = K.dimension();
   std::vector<io::Field> kept;
   std::vector<std::string> left_out;

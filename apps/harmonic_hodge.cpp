@@ -324,7 +324,7 @@ int run_hodge(const Options& o) {
       row.total_s = row.build_s + row.factor_s + row.solve_s;
       rows.push_back(row);
     }
-    if (!fields.empty()) output = write_output(o, mesh, fields);
+    if (!fields.empty()) output = write_output(o, mesh, input, fields);
     levels_json.push_back({{"level", level},
                            {"mesh", mesh.source},
                            {"inner_product", D.name()},

@@ -582,10 +582,10 @@ int run_poisson(const Options& o, bool laplace) {
         fields.push_back({"u_exact", 0, D.to_input(0, *exact)});
         fields.push_back({"error", 0, D.to_input(0, *first_solution - *exact)});
       }
-      output = write_output(o, mesh, fields);
+      output = write_output(o, mesh, input, fields);
     }
     if (level == levels - 1 && !o.render.empty() && first_solution)
-      write_render(o, mesh, D.to_input(0, *first_solution), problem + ": u on " + mesh.source, "u");
+      write_render(o, input, D.to_input(0, *first_solution), problem + ": u on " + mesh.source, "u");
   }
   progress.done();
   if (!o.json)  // the JSON document lists them

@@ -184,7 +184,7 @@ int run_spectrum(const Options& o) {
         if (s == 0 && level == levels - 1 && !o.render.empty()) {
           std::ostringstream title;
           title << "spectrum: mode " << b0 << ", lambda = " << r.eigenvalues[b0] << " (" << mesh.source << ")";
-          write_render(o, mesh, D.to_input(0, full(r.eigenvectors.col(b0))), title.str(), "mode " + std::to_string(b0));
+          write_render(o, K, D.to_input(0, full(r.eigenvectors.col(b0))), title.str(), "mode " + std::to_string(b0));
         }
         if (s == 0 && level == levels - 1 && !o.output.empty()) {
           // The eigenvectors on the user's mesh, W0-normalised, mode_i with
@@ -192,7 +192,7 @@ int run_spectrum(const Options& o) {
           std::vector<io::Field> fields;
           for (Index i = 0; i < r.eigenvectors.cols(); ++i)
             fields.push_back({"mode_" + std::to_string(i), 0, D.to_input(0, full(r.eigenvectors.col(i)))});
-          output = write_output(o, mesh, fields);
+          output = write_output(o, mesh, K, fields);
         }
         if (radius > 0 && modes > 1) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
         // The kernel: the first b0 values against the first one above them.

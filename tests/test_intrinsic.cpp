@@ -58,6 +58,30 @@ IntrinsicDelaunayOptions flips_only() {
   return options;
 }
 
+// The de Rham map of the constant 1-form 2dx − 3dy, and the integrals of
+// dx∧dy over the triangles in their sorted orientation: what Whitney forms
+// reproduce on a flat mesh.
+Eigen::VectorXd constant_form(const SimplicialComplex& C) {
+  Eigen::VectorXd values(C.num_simplices(1));
+  const auto edges = C.simplices(1);
+  for (Index e = 0; e < edges.rows(); ++e) {
+    const Eigen::RowVectorXd t = C.positions().row(edges(e, 1)) - C.positions().row(edges(e, 0));
+    values[e] = 2 * t[0] - 3 * t[1];
+  }
+  return values;
+}
+
+Eigen::VectorXd signed_areas(const SimplicialComplex& C) {
+  Eigen::VectorXd values(C.num_top_simplices());
+  const auto tri = C.simplices(2);
+  for (Index t = 0; t < tri.rows(); ++t) {
+    const Eigen::RowVectorXd u = C.positions().row(tri(t, 1)) - C.positions().row(tri(t, 0));
+    const Eigen::RowVectorXd v = C.positions().row(tri(t, 2)) - C.positions().row(tri(t, 0));
+    values[t] = 0.5 * (u[0] * v[1] - u[1] * v[0]);
+  }
+  return values;
+}
+
 TEST(IntrinsicDelaunay, FlipsTheNonDelaunayDiagonalOfAFlatQuad) {
   const SimplicialComplex K = flat_quad().complex();
   const IntrinsicTriangulation T(K, flips_only());
@@ -81,29 +105,10 @@ TEST(IntrinsicDelaunay, TransferIsExactForAConstantFormOnAFlatQuad) {
   // exact integral, and the 2-form dx∧dy's integrals are the new areas.
   const SimplicialComplex K = flat_quad().complex();
   const IntrinsicTriangulation T(K, flips_only());
-  auto constant_form = [](const SimplicialComplex& C) {
-    Eigen::VectorXd values(C.num_simplices(1));
-    const auto edges = C.simplices(1);
-    for (Index e = 0; e < edges.rows(); ++e) {
-      const Eigen::RowVectorXd t = C.positions().row(edges(e, 1)) - C.positions().row(edges(e, 0));
-      values[e] = 2 * t[0] - 3 * t[1];
-    }
-    return values;
-  };
   const Eigen::VectorXd moved = T.transfer(1, constant_form(K));
   const Eigen::VectorXd direct = constant_form(T.complex());
   EXPECT_LT((moved - direct).lpNorm<Eigen::Infinity>(), 1e-14 * 10);
 
-  auto signed_areas = [](const SimplicialComplex& C) {
-    Eigen::VectorXd values(C.num_top_simplices());
-    const auto tri = C.simplices(2);
-    for (Index t = 0; t < tri.rows(); ++t) {
-      const Eigen::RowVectorXd u = C.positions().row(tri(t, 1)) - C.positions().row(tri(t, 0));
-      const Eigen::RowVectorXd v = C.positions().row(tri(t, 2)) - C.positions().row(tri(t, 0));
-      values[t] = 0.5 * (u[0] * v[1] - u[1] * v[0]);  // dx∧dy on the sorted orientation
-    }
-    return values;
-  };
   const Eigen::VectorXd areas = T.transfer(2, signed_areas(K));
   EXPECT_LT((areas - signed_areas(T.complex())).lpNorm<Eigen::Infinity>(), 1e-14 * 10);
 }
@@ -173,26 +178,7 @@ TEST(IntrinsicDelaunay, BackToTheInputIsExactForConstantFormsAndKeepsCommonValue
   ASSERT_GT(T.report().flips, 0);
   ASSERT_GT(T.report().boundary_splits, 0);
   const SimplicialComplex& I = T.complex();
-  auto constant_form = [](const SimplicialComplex& C) {
-    Eigen::VectorXd values(C.num_simplices(1));
-    const auto edges = C.simplices(1);
-    for (Index e = 0; e < edges.rows(); ++e) {
-      const Eigen::RowVectorXd t = C.positions().row(edges(e, 1)) - C.positions().row(edges(e, 0));
-      values[e] = 2 * t[0] - 3 * t[1];
-    }
-    return values;
-  };
   EXPECT_LT((T.to_input(1, constant_form(I)) - constant_form(K)).lpNorm<Eigen::Infinity>(), 1e-13);
-  auto signed_areas = [](const SimplicialComplex& C) {
-    Eigen::VectorXd values(C.num_top_simplices());
-    const auto tri = C.simplices(2);
-    for (Index t = 0; t < tri.rows(); ++t) {
-      const Eigen::RowVectorXd u = C.positions().row(tri(t, 1)) - C.positions().row(tri(t, 0));
-      const Eigen::RowVectorXd v = C.positions().row(tri(t, 2)) - C.positions().row(tri(t, 0));
-      values[t] = 0.5 * (u[0] * v[1] - u[1] * v[0]);
-    }
-    return values;
-  };
   EXPECT_LT((T.to_input(2, signed_areas(I)) - signed_areas(K)).lpNorm<Eigen::Infinity>(), 1e-13);
   std::mt19937 rng(3);
   std::normal_distribution<double> normal;

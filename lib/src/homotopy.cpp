@@ -13,6 +13,8 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 namespace dec {
 namespace {
@@ -38,23 +40,27 @@ struct Cofaces {
   }
 };
 
-// d_k and ∂_k on integer vectors: (d_k x)(τ) = Σ_{ρ ∈ ∂τ} [τ:ρ] x(ρ) from
-// ∂_{k+1}, and (∂_k y)(ρ) = Σ_{τ ≻ ρ} [τ:ρ] y(τ) from ∂_k.
-LongVector integer_coboundary(const SimplicialComplex& K, int k, const LongVector& x) {
+// d_k and ∂_k on vectors of integers or doubles: (d_k x)(τ) = Σ_{ρ ∈ ∂τ}
+// [τ:ρ] x(ρ) from ∂_{k+1}, and (∂_k y)(ρ) = Σ_{τ ≻ ρ} [τ:ρ] y(τ) from ∂_k.
+template <class S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> coboundary_of(const SimplicialComplex& K, int k,
+                                                  const Eigen::Matrix<S, Eigen::Dynamic, 1>& x) {
   const SparseMatrix& B = K.boundary(k + 1);
-  LongVector y = LongVector::Zero(B.cols());
+  Eigen::Matrix<S, Eigen::Dynamic, 1> y = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(B.cols());
   for (Index c = 0; c < B.cols(); ++c)
     for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i)
-      y[c] += static_cast<long long>(B.valuePtr()[i]) * x[B.innerIndexPtr()[i]];
+      y[c] += static_cast<S>(B.valuePtr()[i]) * x[B.innerIndexPtr()[i]];
   return y;
 }
 
-LongVector integer_boundary(const SimplicialComplex& K, int k, const LongVector& y) {
+template <class S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> boundary_of(const SimplicialComplex& K, int k,
+                                                const Eigen::Matrix<S, Eigen::Dynamic, 1>& y) {
   const SparseMatrix& B = K.boundary(k);
-  LongVector x = LongVector::Zero(B.rows());
+  Eigen::Matrix<S, Eigen::Dynamic, 1> x = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(B.rows());
   for (Index c = 0; c < B.cols(); ++c)
     for (Index i = B.outerIndexPtr()[c]; i < B.outerIndexPtr()[c + 1]; ++i)
-      x[B.innerIndexPtr()[i]] += static_cast<long long>(B.valuePtr()[i]) * y[c];
+      x[B.innerIndexPtr()[i]] += static_cast<S>(B.valuePtr()[i]) * y[c];
   return x;
 }
 
@@ -487,7 +493,7 @@ bool HomotopyOperator::acyclic() const {
 
 void HomotopyOperator::build_morse_complex() {
   const SimplicialComplex& K = *complex_;
-  auto d = [&](int k, const LongVector& x) { return integer_coboundary(K, k, x); };
+  auto d = [&](int k, const LongVector& x) { return coboundary_of<long long>(K, k, x); };
   morse_.assign(n_ + 1, LongMatrix());
   for (int k = 0; k < n_; ++k) {
     LongMatrix D(static_cast<Index>(critical_[k + 1].size()), static_cast<Index>(critical_[k].size()));
@@ -551,79 +557,58 @@ Eigen::MatrixXd morse_classes(const Eigen::MatrixXd& cocycle, const Eigen::Matri
 
 }  // namespace
 
-Eigen::MatrixXd HomotopyOperator::cocycle_basis(int k) const {
+Eigen::MatrixXd HomotopyOperator::cocycle_basis(int k) const { return class_basis(k, false); }
+
+Eigen::MatrixXd HomotopyOperator::cycle_basis(int k) const { return class_basis(k, true); }
+
+Eigen::MatrixXd HomotopyOperator::class_basis(int k, bool homology) const {
   const SimplicialComplex& K = *complex_;
-  if (k < 0 || k > n_) throw InputError("cocycle_basis: degree " + std::to_string(k) + " outside 0.." + std::to_string(n_));
+  const std::string who = homology ? "cycle_basis" : "cocycle_basis";
+  if (k < 0 || k > n_) throw InputError(who + ": degree " + std::to_string(k) + " outside 0.." + std::to_string(n_));
   const auto& cells = critical_[static_cast<std::size_t>(k)];
   const Index c = static_cast<Index>(cells.size()), size = K.num_simplices(k);
+  // π e = e − H(de) − d(He) on cochains; πᵀ e = e − p(∂e) − ∂(pe) on chains
+  // (H = pᵀ), in integers or doubles.
+  const auto project = [&](const auto& e) {
+    using S = typename std::decay_t<decltype(e)>::Scalar;
+    Eigen::Matrix<S, Eigen::Dynamic, 1> x = e;
+    if (homology) {
+      if (k > 0) x -= sweep_cone<S>(k - 1, boundary_of<S>(K, k, e));
+      if (k < n_) x -= boundary_of<S>(K, k + 1, sweep_cone<S>(k, e));
+    } else {
+      if (k < n_) x -= sweep_cocone<S>(k, coboundary_of<S>(K, k, e));
+      if (k > 0) x -= coboundary_of<S>(K, k - 1, sweep_cocone<S>(k - 1, e));
+    }
+    return x;
+  };
   const bool zero_above = k == n_ || morse_[k].size() == 0 || morse_[k].isZero();
   const bool zero_below = k == 0 || morse_[k - 1].size() == 0 || morse_[k - 1].isZero();
-  Eigen::MatrixXd Z(size, 0);
+  Eigen::MatrixXd basis(size, 0);
   if (zero_above && zero_below) {  // every critical k-cell is a class: integers throughout
-    Z.resize(size, c);
+    basis.resize(size, c);
     for (Index j = 0; j < c; ++j) {
       LongVector e = LongVector::Zero(size);
       e[cells[static_cast<std::size_t>(j)]] = 1;
-      LongVector z = e;
-      if (k < n_) z -= sweep_cocone<long long>(k, integer_coboundary(K, k, e));
-      if (k > 0) z -= integer_coboundary(K, k - 1, sweep_cocone<long long>(k - 1, e));
-      Z.col(j) = z.cast<double>();
+      basis.col(j) = project(e).template cast<double>();
     }
   } else {
+    // Cohomology of the Morse complex: ker d_M^k modulo im d_M^{k−1};
+    // homology: ker ∂_M modulo im ∂_M with ∂_M = d_Mᵀ.
     const Eigen::MatrixXd above = k < n_ ? Eigen::MatrixXd(morse_[k].cast<double>()) : Eigen::MatrixXd(0, c);
     const Eigen::MatrixXd below = k > 0 ? Eigen::MatrixXd(morse_[k - 1].cast<double>()) : Eigen::MatrixXd(c, 0);
-    const Eigen::MatrixXd mu = morse_classes(above, below, c);
-    Z.resize(size, mu.cols());
+    const Eigen::MatrixXd mu = homology ? morse_classes(below.transpose(), above.transpose(), c)
+                                        : morse_classes(above, below, c);
+    basis.resize(size, mu.cols());
     for (Index j = 0; j < mu.cols(); ++j) {
       Eigen::VectorXd e = Eigen::VectorXd::Zero(size);
       for (Index i = 0; i < c; ++i) e[cells[static_cast<std::size_t>(i)]] = mu(i, j);
-      Z.col(j) = projection(k, e);
+      basis.col(j) = project(e);
     }
   }
-  if (Z.cols() != betti_[static_cast<std::size_t>(k)])
-    throw std::logic_error("cocycle_basis: " + std::to_string(Z.cols()) + " classes for b_" + std::to_string(k) +
+  if (basis.cols() != betti_[static_cast<std::size_t>(k)])
+    throw std::logic_error(who + ": " + std::to_string(basis.cols()) + " classes for b_" + std::to_string(k) +
                            " = " + std::to_string(betti_[static_cast<std::size_t>(k)]));
-  return Z;
-}
-
-Eigen::MatrixXd HomotopyOperator::cycle_basis(int k) const {
-  const SimplicialComplex& K = *complex_;
-  if (k < 0 || k > n_) throw InputError("cycle_basis: degree " + std::to_string(k) + " outside 0.." + std::to_string(n_));
-  const auto& cells = critical_[static_cast<std::size_t>(k)];
-  const Index c = static_cast<Index>(cells.size()), size = K.num_simplices(k);
-  // Homology of the Morse complex: the boundary ∂_M = d_Mᵀ.
-  const bool zero_above = k == n_ || morse_[k].size() == 0 || morse_[k].isZero();
-  const bool zero_below = k == 0 || morse_[k - 1].size() == 0 || morse_[k - 1].isZero();
-  Eigen::MatrixXd C(size, 0);
-  if (zero_above && zero_below) {
-    C.resize(size, c);
-    for (Index j = 0; j < c; ++j) {
-      LongVector e = LongVector::Zero(size);
-      e[cells[static_cast<std::size_t>(j)]] = 1;
-      // πᵀ e = e − p(∂e) − ∂(p e), p = cone.
-      LongVector x = e;
-      if (k > 0) x -= sweep_cone<long long>(k - 1, integer_boundary(K, k, e));
-      if (k < n_) x -= integer_boundary(K, k + 1, sweep_cone<long long>(k, e));
-      C.col(j) = x.cast<double>();
-    }
-  } else {
-    const Eigen::MatrixXd cycles = k > 0 ? Eigen::MatrixXd(morse_[k - 1].cast<double>().transpose()) : Eigen::MatrixXd(0, c);
-    const Eigen::MatrixXd bounds = k < n_ ? Eigen::MatrixXd(morse_[k].cast<double>().transpose()) : Eigen::MatrixXd(c, 0);
-    const Eigen::MatrixXd mu = morse_classes(cycles, bounds, c);
-    C.resize(size, mu.cols());
-    for (Index j = 0; j < mu.cols(); ++j) {
-      Eigen::VectorXd e = Eigen::VectorXd::Zero(size);
-      for (Index i = 0; i < c; ++i) e[cells[static_cast<std::size_t>(i)]] = mu(i, j);
-      Eigen::VectorXd x = e;
-      if (k > 0) x -= sweep_cone<double>(k - 1, K.boundary(k) * e);
-      if (k < n_) x -= K.boundary(k + 1) * sweep_cone<double>(k, e);
-      C.col(j) = x;
-    }
-  }
-  if (C.cols() != betti_[static_cast<std::size_t>(k)])
-    throw std::logic_error("cycle_basis: " + std::to_string(C.cols()) + " classes for b_" + std::to_string(k) +
-                           " = " + std::to_string(betti_[static_cast<std::size_t>(k)]));
-  return C;
+  return basis;
 }
 
 Primitive HomotopyOperator::primitive(const Cochain& alpha) const {

@@ -100,26 +100,31 @@ SparseMatrix Discretization::mass_matrix(int k) const {
   return geometry().hodge_star_matrix(k);
 }
 
-Eigen::VectorXd Discretization::transfer(int k, const Eigen::VectorXd& input_cochain) const {
-  if (intrinsic_) return intrinsic_->transfer(k, input_cochain);
-  if (k < 0 || k > input_.dimension() || input_cochain.size() != input_.num_simplices(k)) {
+namespace {
+
+// Without an intrinsic triangulation transfer and to_input are the
+// identity on the input's k-cochains, which are checked.
+const Eigen::VectorXd& identity_on(const SimplicialComplex& input, int k, const Eigen::VectorXd& cochain,
+                                   const char* who) {
+  if (k < 0 || k > input.dimension() || cochain.size() != input.num_simplices(k)) {
     std::ostringstream message;
-    message << "Discretization::transfer: a " << k << "-cochain needs " << (k >= 0 && k <= input_.dimension() ? input_.num_simplices(k) : 0)
-            << " values, not " << input_cochain.size();
+    message << "Discretization::" << who << ": a " << k << "-cochain needs "
+            << (k >= 0 && k <= input.dimension() ? input.num_simplices(k) : 0) << " values, not " << cochain.size();
     throw InputError(message.str());
   }
-  return input_cochain;
+  return cochain;
+}
+
+}  // namespace
+
+Eigen::VectorXd Discretization::transfer(int k, const Eigen::VectorXd& input_cochain) const {
+  if (intrinsic_) return intrinsic_->transfer(k, input_cochain);
+  return identity_on(input_, k, input_cochain, "transfer");
 }
 
 Eigen::VectorXd Discretization::to_input(int k, const Eigen::VectorXd& cochain) const {
   if (intrinsic_) return intrinsic_->to_input(k, cochain);
-  if (k < 0 || k > input_.dimension() || cochain.size() != input_.num_simplices(k)) {
-    std::ostringstream message;
-    message << "Discretization::to_input: a " << k << "-cochain needs "
-            << (k >= 0 && k <= input_.dimension() ? input_.num_simplices(k) : 0) << " values, not " << cochain.size();
-    throw InputError(message.str());
-  }
-  return cochain;
+  return identity_on(input_, k, cochain, "to_input");
 }
 
 Index Discretization::input_failures(int k) const {

@@ -150,6 +150,7 @@ class HomotopyOperator {
  private:
   void match(Index root, const MatchingOptions& options, std::uint32_t seed);
   void build_morse_complex();
+  Eigen::MatrixXd class_basis(int k, bool homology) const;  // cocycle_basis, cycle_basis
   template <class S>
   Eigen::Matrix<S, Eigen::Dynamic, 1> sweep_cocone(int k, const Eigen::Matrix<S, Eigen::Dynamic, 1>& a) const;
   template <class S>

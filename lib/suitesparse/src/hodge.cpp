@@ -407,8 +407,8 @@ bool direct_factor_fits(Index rows, long long nnz, int dimension, const SolverOp
 // iterative refinement bring the residual to the CG floor where round-off
 // of the factor leaves it above; the kernel component is then removed
 // (remove_kernel), so x is the minimum-norm solution. Throws SolverError
-// when CHOLMOD refuses (definiteness lost to round-off).
-// The grounded system factored once, for any number of right-hand sides.
+// when CHOLMOD refuses (definiteness lost to round-off). GroundedSystem
+// factors once for any number of right-hand sides; solve_grounded is one.
 class GroundedSystem {
  public:
   GroundedSystem(const SparseMatrix& A, const SignedGraphKernel& kernel) : A_(A), kernel_(kernel) {
@@ -953,7 +953,17 @@ Eigen::MatrixXd project_cocycles(const Geometry& geometry, int k, const Eigen::M
     const bool direct = kernel.known && A.rows() > kernel.dimension() &&
                         direct_factor_fits(A.rows() - kernel.dimension(), A.nonZeros(), n, solver_options);
     std::optional<GroundedSystem> grounded;
-    if (direct) grounded.emplace(A, kernel);
+    SolverOptions fallback = solver_options;
+    if (direct) {
+      try {
+        grounded.emplace(A, kernel);
+      } catch (const SolverError&) {
+        // As in solve_normal_equations: CHOLMOD's "not positive definite"
+        // on the grounded matrix is definiteness lost to round-off (a
+        // near-zero weight); CG needs only semidefiniteness on the range.
+        fallback.method = Method::cg;
+      }
+    }
     for (Index j = 0; j < b; ++j) {
       const Eigen::VectorXd z = H.col(j);
       const Eigen::VectorXd rhs = op.d_lower_transpose * (op.W * z);
@@ -961,7 +971,7 @@ Eigen::MatrixXd project_cocycles(const Geometry& geometry, int k, const Eigen::M
       SolveReport report;
       const Eigen::VectorXd a =
           grounded ? grounded->solve(rhs, tolerance * terms, report)
-                   : solve_normal_equations(A, op.d_lower, rhs, terms, n, solver_options, who,
+                   : solve_normal_equations(A, op.d_lower, rhs, terms, n, fallback, who,
                                             "the exact part of a cocycle representative", report);
       H.col(j) = z - op.d_lower * a;
     }
