@@ -18,21 +18,6 @@ namespace dec::cli {
 
 using LongVector = Eigen::Matrix<long long, Eigen::Dynamic, 1>;
 
-nlohmann::json to_json(const std::vector<Check>& checks) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Check& c : checks) {
-    nlohmann::json entry{{"name", c.name}, {"passed", c.passed}, {"detail", c.detail}};
-    if (!c.applicable) entry["applicable"] = false;
-    list.push_back(entry);
-  }
-  return list;
-}
-
-void print_checks(const std::vector<Check>& checks) {
-  for (const Check& c : checks)
-    std::cout << (!c.applicable ? "  n/a   " : c.passed ? "  ok    " : "  FAIL  ") << c.name << "  (" << c.detail << ")\n";
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

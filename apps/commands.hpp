@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ struct Check {
 nlohmann::json to_json(const std::vector<Check>& checks);
 /// "  ok    name  (detail)" lines ("FAIL", "n/a" for the others).
 void print_checks(const std::vector<Check>& checks);
+void print_checks(std::ostream& out, const std::vector<Check>& checks);
 
 double seconds_since(std::chrono::steady_clock::time_point start);
 

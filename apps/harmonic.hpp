@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "mesh_input.hpp"
+#include "study.hpp"
 
 #include <dec/generators.hpp>
 #include <dec/inner_product.hpp>
@@ -67,12 +68,11 @@ struct Options {
 /// value files of --source, --field, --form); the error names the file,
 /// the value, and `layout` (what the numbers are for).
 Eigen::VectorXd read_numbers(const std::string& path, Index count, const std::string& what, const std::string& layout);
-/// Radius of a sphere centred at the origin through every vertex of a
-/// triangle surface in R³ (to 1e-9 relative), or 0.
-double sphere_radius(const SimplicialComplex& complex);
-/// One mesh of the sequence: level 0 is the mesh as read or generated; a
-/// file mesh's refinements keep a sphere centred at the origin on it.
-Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level, const std::string& problem);
+/// The options' mesh sequence: the file (when given) or `builtin`, with
+/// --refine levels after the first (default `default_refine`) and the
+/// transformations --stretch, --jitter/--seed, --scale, --translate.
+study::MeshSequence mesh_sequence(const Options& options, std::optional<Mesh> file, int default_refine,
+                                  study::MeshSequence::Builtin builtin);
 /// "--star NAME" parsed straight into the kind (CLI11 transform); `allowed`
 /// lists the names a command takes.
 CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vector<InnerProduct>& allowed,
@@ -100,42 +100,17 @@ inline bool show_progress(const Options& options) { return !options.quiet && (!o
 void check_render(const Options& options, int n);
 void write_render(const Options& options, const SimplicialComplex& mesh_complex, const Eigen::VectorXd& values,
                   const std::string& title, const std::string& label);
-/// Longest edge of a complex (the h of the error tables).
-double longest_edge(const SimplicialComplex& complex);
 /// Method names to run: the --solver list ("all" expanded), or {"automatic"}.
 std::vector<std::string> solver_names(const Options& options, const std::vector<std::string>& all);
-/// Least-squares slope of log(error) against log(h) over the last three
-/// points (the finest meshes); nullopt with fewer than two usable points.
-std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error);
-/// Levels with fewer unknowns are left out of fitted orders: not yet in
-/// the asymptotic range (a 12-unknown mesh gave a per-level order of 7.08).
-constexpr long long asymptotic_unknowns = 1000;
+using study::asymptotic_unknowns;
+using study::fill_orders;
+using study::fitted_order;
+using study::fitted_orders;
+using study::longest_edge;
+using study::Row;
+using study::rows_json;
+using study::sphere_radius;
 
-/// One run of a demo: a CSV row.
-struct Row {
-  std::string problem, mesh, solver, status = "ok";
-  int level = 0;
-  double h = 0;
-  long long vertices = 0, dofs = 0;
-  double build_s = 0, factor_s = 0, solve_s = 0, total_s = 0;
-  double error_l2 = -1, error_max = -1;  // < 0: not known (no exact solution)
-  double relative_l2 = -1, relative_max = -1;
-  // Against the previous level of the same solver; NaN: none.
-  double order_l2 = std::numeric_limits<double>::quiet_NaN(), order_max = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;
-  double residual = 0;
-  std::string note;
-};
-
-/// Orders against the previous level of the same solver.
-void fill_orders(std::vector<Row>& rows);
-/// The order fitted per solver over its finest three meshes with at least
-/// asymptotic_unknowns unknowns (fitted_order of the ok rows' h and
-/// relative_l2): solver → order or null. With `checks`, each solver with at
-/// least three meshes adds the check "<check_name><solver> is about 2
-/// (>= 1.8)", naming the levels and h ratios fitted over — or, when fewer
-/// than two levels are in that range, the same check as not applicable.
-nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks);
 /// The plot of a spectrum without reference values (a user's own mesh,
 /// where the work-precision diagram would have no point): the computed
 /// eigenvalues λ_k against their index k = 1, 2, … on log axes, with
@@ -150,8 +125,6 @@ std::string weyl_plot_svg(const std::string& title, const std::vector<double>& e
 /// `command` names the program's subcommand in the plot title ("harmonic", "maxwell").
 void write_outputs(const Options& options, const std::string& problem, const std::vector<Row>& rows,
                    const std::string& error_name, const std::string& command = "harmonic");
-nlohmann::json rows_json(const std::vector<Row>& rows);
-void print_rows(const std::vector<Row>& rows, const std::string& error_name);
 
 int run_poisson(const Options& options, bool laplace);
 int run_spectrum(const Options& options);

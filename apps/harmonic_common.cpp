@@ -1,5 +1,6 @@
-// What the harmonic demos share: the mesh sequence and its transformations,
-// the observed order, and the outputs (table, JSON, CSV, work-precision SVG).
+// What the harmonic demos share beyond the study framework (study.hpp):
+// their options' mesh sequence, value files, and the outputs (fields, CSV,
+// work-precision SVG, pictures).
 
 #include "harmonic.hpp"
 #include "report.hpp"
@@ -21,84 +22,6 @@
 #include <sstream>
 
 namespace dec::cli::harmonic {
-
-double longest_edge(const SimplicialComplex& K) {
-  if (K.dimension() < 1) return 0;
-  const IndexMatrixView e = K.simplices(1);
-  double h = 0;
-  for (Index i = 0; i < e.rows(); ++i) h = std::max(h, (K.positions().row(e(i, 0)) - K.positions().row(e(i, 1))).norm());
-  return h;
-}
-
-nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks) {
-  // Per solver: every level with an error, and those in the asymptotic
-  // range (at least asymptotic_unknowns unknowns).
-  struct Levels {
-    std::vector<double> h, error;
-    std::vector<long long> dofs;
-    int all = 0;
-  };
-  std::map<std::string, Levels> per_solver;
-  for (const Row& r : rows)
-    if (r.status == "ok" && r.relative_l2 >= 0) {
-      Levels& l = per_solver[r.solver];
-      ++l.all;
-      if (r.dofs < asymptotic_unknowns) continue;
-      l.h.push_back(r.h);
-      l.error.push_back(r.relative_l2);
-      l.dofs.push_back(r.dofs);
-    }
-  nlohmann::json orders = nlohmann::json::object();
-  for (const auto& [solver, l] : per_solver) {
-    const auto order = fitted_order(l.h, l.error);
-    orders[solver] = order ? nlohmann::json(*order) : nlohmann::json();
-    if (!checks || l.all < 3) continue;
-    const std::string name = check_name + solver + " is about 2 (>= 1.8)";
-    if (!order) {
-      std::ostringstream d;
-      d << "not applicable: " << l.h.size() << " of " << l.all << " levels have >= " << asymptotic_unknowns
-        << " unknowns (the asymptotic range), too few to fit an order; refine further (--refine)";
-      checks->push_back({name, true, d.str(), false});
-      continue;
-    }
-    const std::size_t first = l.h.size() > 3 ? l.h.size() - 3 : 0;
-    std::ostringstream d;
-    d << "fitted over the finest " << l.h.size() - first << " of " << l.all << " levels (those with >= "
-      << asymptotic_unknowns << " unknowns: " << l.dofs[first] << " to " << l.dofs.back() << "; h ratios";
-    for (std::size_t i = first + 1; i < l.h.size(); ++i) d << ' ' << l.h[i - 1] / l.h[i];
-    d << "): " << *order;
-    checks->push_back({name, *order >= 1.8, d.str()});
-  }
-  return orders;
-}
-
-namespace {
-
-// Interior vertices moved uniformly within a cube of half-width
-// jitter · (shortest edge at the vertex) / √N: a jitter below 1/2 keeps
-// every simplex positively oriented on the boxes (a vertex cannot cross
-// the plane of an opposite face). Boundary vertices stay, so the domain
-// does not change.
-void jitter_vertices(Mesh& mesh, double jitter, unsigned seed) {
-  const SimplicialComplex K = mesh.complex();
-  const int N = static_cast<int>(mesh.vertices.cols());
-  Eigen::VectorXd shortest = Eigen::VectorXd::Constant(K.num_vertices(), std::numeric_limits<double>::infinity());
-  const IndexMatrixView e = K.simplices(1);
-  for (Index i = 0; i < e.rows(); ++i) {
-    const double l = (K.positions().row(e(i, 0)) - K.positions().row(e(i, 1))).norm();
-    for (int j = 0; j < 2; ++j) shortest[e(i, j)] = std::min(shortest[e(i, j)], l);
-  }
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const auto& boundary = K.on_boundary(0);
-  for (Index v = 0; v < K.num_vertices(); ++v) {
-    if (boundary[v]) continue;
-    const double a = jitter * shortest[v] / std::sqrt(static_cast<double>(N));
-    for (int c = 0; c < N; ++c) mesh.vertices(K.input_vertex()[v], c) += a * u(rng);
-  }
-}
-
-}  // namespace
 
 Eigen::VectorXd read_numbers(const std::string& path, Index count, const std::string& what,
                              const std::string& layout) {
@@ -127,59 +50,11 @@ Eigen::VectorXd read_numbers(const std::string& path, Index count, const std::st
   return Eigen::Map<Eigen::VectorXd>(values.data(), count);
 }
 
-double sphere_radius(const SimplicialComplex& K) {
-  if (K.dimension() != 2 || K.ambient_dimension() != 3) return 0;
-  const Eigen::VectorXd r = K.positions().rowwise().norm();
-  const double mean = r.mean();
-  return mean > 0 && (r.array() - mean).abs().maxCoeff() <= 1e-9 * mean ? mean : 0;
-}
-
-Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level, const std::string& problem) {
-  Mesh mesh;
-  if (file_mesh) {
-    if (level == 0) {
-      mesh = *file_mesh;
-    } else {  // a sphere stays a sphere: new vertices are projected onto it
-      RefineOptions r;
-      r.radius = sphere_radius(file_mesh->complex());
-      r.project_to_sphere = r.radius > 0;
-      mesh = refine(*file_mesh, level, r);
-    }
-  } else if (problem == "spectrum") {
-    mesh = icosphere((o.n > 0 ? o.n : 2) + level);
-  } else if (problem == "hodge") {
-    const int m = (o.n > 0 ? o.n : 24) << level;
-    mesh = torus_surface_staggered(m, m / 2);
-  } else {
-    mesh = box((o.n > 0 ? o.n : 4) << level, parse_cube_split(o.split));
-  }
-  std::ostringstream name;
-  name << mesh.source;
-  if (!o.stretch.empty()) {
-    if (static_cast<Index>(o.stretch.size()) != mesh.vertices.cols())
-      throw InputError("--stretch needs one factor per coordinate (" + std::to_string(mesh.vertices.cols()) + ")");
-    for (Index c = 0; c < mesh.vertices.cols(); ++c) {
-      if (!(o.stretch[c] > 0) || !std::isfinite(o.stretch[c])) throw InputError("--stretch factors must be positive");
-      mesh.vertices.col(c) *= o.stretch[c];
-    }
-    name << " stretched";
-    for (double s : o.stretch) name << " " << s;
-  }
-  if (o.jitter > 0) {
-    jitter_vertices(mesh, o.jitter, o.seed + static_cast<unsigned>(level));
-    name << " jittered " << o.jitter;
-  }
-  if (o.scale != 1) {
-    if (!(o.scale > 0) || !std::isfinite(o.scale)) throw InputError("--scale must be positive and finite");
-    mesh.vertices *= o.scale;
-    name << " scaled " << o.scale;
-  }
-  if (o.translate != 0) {
-    mesh.vertices.array() += o.translate;
-    name << " translated " << o.translate;
-  }
-  mesh.source = name.str();
-  return mesh;
+study::MeshSequence mesh_sequence(const Options& o, std::optional<Mesh> file, int default_refine,
+                                  study::MeshSequence::Builtin builtin) {
+  const int levels = 1 + (o.refine >= 0 ? o.refine : default_refine);
+  return study::MeshSequence(std::move(file), std::move(builtin), levels,
+                             {o.stretch, o.jitter, o.seed, o.scale, o.translate});
 }
 
 CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vector<InnerProduct>& allowed,
@@ -199,87 +74,12 @@ std::vector<std::string> solver_names(const Options& o, const std::vector<std::s
   return names;
 }
 
-std::optional<double> fitted_order(const std::vector<double>& h, const std::vector<double>& error) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int m = 0;
-  // The finest three meshes: the coarsest ones (a box with one unknown)
-  // are not yet in the asymptotic regime.
-  for (std::size_t i = h.size() > 3 ? h.size() - 3 : 0; i < h.size(); ++i) {
-    if (!(h[i] > 0) || !(error[i] > 0)) continue;
-    const double x = std::log(h[i]), y = std::log(error[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y, ++m;
-  }
-  if (m < 2 || sxx * m - sx * sx <= 0) return std::nullopt;
-  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-}
-
-void fill_orders(std::vector<Row>& rows) {
-  std::map<std::string, const Row*> previous;
-  for (Row& r : rows) {
-    auto it = previous.find(r.solver);
-    if (it != previous.end() && r.status == "ok" && it->second->status == "ok" && it->second->h > r.h) {
-      const Row& p = *it->second;
-      const double ratio = std::log(p.h / r.h);
-      if (p.error_l2 > 0 && r.error_l2 > 0) r.order_l2 = std::log(p.error_l2 / r.error_l2) / ratio;
-      if (p.error_max > 0 && r.error_max > 0) r.order_max = std::log(p.error_max / r.error_max) / ratio;
-    }
-    if (r.status == "ok") previous[r.solver] = &r;
-  }
-}
-
 namespace {
 
 std::string number_or_empty(double v) { return v < 0 ? "" : csv_number(v); }
 std::string order_or_empty(double v) { return std::isnan(v) ? "" : csv_number(v); }
 
 }  // namespace
-
-nlohmann::json rows_json(const std::vector<Row>& rows) {
-  nlohmann::json list = nlohmann::json::array();
-  const auto known = [](double v) { return v < 0 ? nlohmann::json() : nlohmann::json(v); };
-  const auto order = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  for (const Row& r : rows)
-    list.push_back({{"level", r.level},
-                    {"mesh", r.mesh},
-                    {"solver", r.solver},
-                    {"status", r.status},
-                    {"h", r.h},
-                    {"vertices", r.vertices},
-                    {"dofs", r.dofs},
-                    {"seconds", {{"build", r.build_s}, {"factor", r.factor_s}, {"solve", r.solve_s}, {"total", r.total_s}}},
-                    {"error", {{"l2", known(r.error_l2)}, {"max", known(r.error_max)},
-                               {"relative_l2", known(r.relative_l2)}, {"relative_max", known(r.relative_max)}}},
-                    {"order", {{"l2", order(r.order_l2)}, {"max", order(r.order_max)}}},
-                    {"iterations", r.iterations},
-                    {"residual", r.residual},
-                    {"note", r.note}});
-  return list;
-}
-
-void print_rows(const std::vector<Row>& rows, const std::string& error_name) {
-  std::cout << "  level  solver        dofs        h          build_s   factor_s  solve_s   " << std::left
-            << std::setw(11) << error_name << std::setw(11) << "rel_max" << "order  status\n";
-  for (const Row& r : rows) {
-    std::ostringstream line;
-    line << std::left << "  " << std::setw(7) << r.level << std::setw(14) << r.solver << std::setw(12) << r.dofs
-         << std::setprecision(3) << std::setw(11) << r.h << std::setw(10) << r.build_s << std::setw(10) << r.factor_s
-         << std::setw(10) << r.solve_s;
-    const auto cell = [&](double v) {
-      std::ostringstream c;
-      if (v < 0) c << "-";
-      else c << std::setprecision(3) << v;
-      line << std::setw(11) << c.str();
-    };
-    cell(r.relative_l2);
-    cell(r.relative_max);
-    std::ostringstream order;
-    if (std::isnan(r.order_l2)) order << "-";
-    else order << std::fixed << std::setprecision(2) << r.order_l2;
-    line << std::setw(7) << order.str() << r.status;
-    if (!r.note.empty()) line << "  " << r.note;
-    std::cout << line.str() << "\n";
-  }
-}
 
 void write_outputs(const Options& o, const std::string& problem, const std::vector<Row>& rows,
                    const std::string& error_name, const std::string& command) {

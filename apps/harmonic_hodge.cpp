@@ -12,9 +12,11 @@
 // ω(triangle) = F(centroid)·(area vector) for k = 2 in R³.
 
 #include "harmonic.hpp"
+#include "study_runner.hpp"
 #include "report.hpp"
 
 #include <dec/error.hpp>
+#include <dec/examples.hpp>
 #include <dec/geometry.hpp>
 #include <dec/inner_product.hpp>
 #include <dec/solvers/hodge.hpp>
@@ -91,11 +93,141 @@ Eigen::VectorXd user_form(const Options& o, const Mesh& mesh, const SimplicialCo
 
 }  // namespace
 
+namespace {
+
+// One harmonic basis of the table: what harmonic_forms reported, or why it failed.
+struct BasisReport {
+  int expected = 0;
+  std::string error;  // non-empty: it failed, and nothing else is set
+  Index count = 0;
+  int betti = 0;
+  std::string star, method, diagnostic;
+  std::optional<double> gap;  // spectral only
+  bool reliable = false;
+  double closed_residual = 0, coclosed_residual = 0, hodge_laplacian = 0, seconds = 0;
+
+  nlohmann::json to_json() const {
+    if (!error.empty()) return {{"error", error}, {"expected", expected}};
+    nlohmann::json j{{"count", count},
+                     {"expected", expected},
+                     {"betti", betti},
+                     {"star", star},
+                     {"method", method},
+                     {"gap", gap ? nlohmann::json(*gap) : nlohmann::json(nullptr)},
+                     {"reliable", reliable},
+                     {"closed_residual", closed_residual},
+                     {"coclosed_residual", coclosed_residual},
+                     {"hodge_laplacian", hodge_laplacian},
+                     {"seconds", seconds}};
+    if (!reliable) j["diagnostic"] = diagnostic;
+    return j;
+  }
+  std::string count_text() const { return error.empty() ? std::to_string(count) : "?"; }
+};
+
+struct DegreeReport {
+  int degree = 0, betti = 0, relative_betti = 0;
+  BasisReport natural, dirichlet;
+};
+
+// The decomposition of one solver: the JSON "decomposition" of a level.
+struct DecompositionReport {
+  std::string solver, star;
+  double reconstruction_error = 0;
+  double exact_coexact = 0, exact_harmonic = 0, coexact_harmonic = 0;  // orthogonality
+  double share_exact = 0, share_coexact = 0, share_harmonic = 0;
+  std::vector<double> harmonic_coefficients;
+
+  nlohmann::json to_json() const {
+    return {{"solver", solver},
+            {"star", star},
+            {"reconstruction_error", reconstruction_error},
+            {"orthogonality",
+             {{"exact_coexact", exact_coexact}, {"exact_harmonic", exact_harmonic}, {"coexact_harmonic", coexact_harmonic}}},
+            {"energy_share", {{"exact", share_exact}, {"coexact", share_coexact}, {"harmonic", share_harmonic}}},
+            {"harmonic_coefficients", harmonic_coefficients}};
+  }
+};
+
+struct HodgeLevelReport {
+  int level = 0;
+  std::string mesh, inner_product, inner_product_summary;
+  std::vector<DegreeReport> degrees;
+  std::optional<DecompositionReport> decomposition;  // the last solver's that succeeded
+
+  nlohmann::json to_json() const {
+    nlohmann::json counts = nlohmann::json::array();
+    for (const DegreeReport& d : degrees)
+      counts.push_back({{"degree", d.degree},
+                        {"betti", d.betti},
+                        {"relative_betti", d.relative_betti},
+                        {"natural", d.natural.to_json()},
+                        {"dirichlet", d.dirichlet.to_json()}});
+    return {{"level", level},
+            {"mesh", mesh},
+            {"inner_product", inner_product},
+            {"inner_product_summary", inner_product_summary},
+            {"harmonic_forms", counts},
+            {"decomposition", decomposition ? decomposition->to_json() : nlohmann::json()}};
+  }
+};
+
+// The result of a hodge study; JSON and text are its views.
+struct HodgeResult {
+  study::Study study;
+  InnerProduct star = InnerProduct::automatic;
+  int degree = 1;
+  std::string form;  // what was decomposed, in words
+  std::vector<HodgeLevelReport> levels;
+
+  nlohmann::json to_json() const {
+    nlohmann::json doc = study.to_json();
+    nlohmann::json list = nlohmann::json::array();
+    for (const HodgeLevelReport& l : levels) list.push_back(l.to_json());
+    doc["star"] = dec::to_string(star);
+    doc["degree"] = degree;
+    doc["levels"] = list;
+    return doc;
+  }
+
+  void print(std::ostream& out) const {
+    out << "dec harmonic hodge: " << degree << "-form of " << form << " = exact + coexact + harmonic; star "
+        << dec::to_string(star) << "\n";
+    if (!levels.empty()) out << "  inner product: " << levels.back().inner_product_summary << "\n";
+    study.print_runs(out, "recon_err");
+    for (const HodgeLevelReport& l : levels) {
+      out << "  level " << l.level << ", harmonic forms by degree (natural | dirichlet):";
+      for (const DegreeReport& d : l.degrees)
+        out << "  " << d.degree << ": " << d.natural.count_text() << " | " << d.dirichlet.count_text();
+      out << "\n";
+    }
+    study.print_checks(out);
+  }
+};
+
+// What the decompositions of one level share.
+struct HodgeLevel {
+  HodgeLevel(const Mesh& m, const SimplicialComplex& K, InnerProduct kind, int degree)
+      : mesh(m), input(K), D(K, kind, {degree}) {}
+  Row row;
+  Mesh mesh;
+  SimplicialComplex input;
+  Discretization D;
+  std::optional<solvers::HarmonicForms> decomposed_basis;  // natural, degree o.degree: the decomposition reuses it
+  Eigen::MatrixXd dirichlet_basis;                         // dirichlet, degree o.degree: for -o
+  Eigen::VectorXd omega;
+  InnerProduct used = InnerProduct::diagonal;
+  SparseMatrix W;
+  std::vector<io::Field> fields;  // the first decomposition's, on the user's mesh: for -o
+};
+
+}  // namespace
+
 int run_hodge(const Options& o) {
   const bool from_file = !o.input.path.empty();
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(o.input, o.json);
-  const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file ? 0 : 2));
+  const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file ? 0 : 2));  // as mesh_sequence counts them
   const std::vector<std::string> names = solver_names(o, {"cg", "spqr"});
   for (const std::string& s : names)
     if (s != "automatic" && s != "cg" && s != "spqr")
@@ -109,23 +241,34 @@ int run_hodge(const Options& o) {
   // The kind each degree's W_k is built from on the discretization's
   // geometry: automatic resolves per degree and boundary condition (the
   // diagonal star where positive on the unknowns, else the Whitney mass).
-  const solvers::StarKind star = o.star == InnerProduct::galerkin  ? solvers::StarKind::galerkin
-                                 : o.star == InnerProduct::automatic ? solvers::StarKind::automatic
-                                                                     : solvers::StarKind::diagonal;
+  // (intrinsic: the discretization is the intrinsic triangulation, whose
+  // diagonal stars are used.)
+  const InnerProduct star = o.star == InnerProduct::intrinsic ? InnerProduct::diagonal : o.star;
 
   // An explicit projection applies to degrees 0, 1 and n only: the
   // others then take the spectrum, as automatic does.
   const solvers::HarmonicMethod requested = solvers::harmonic_method_from_name(o.harmonic_method);
 
-  std::vector<Row> rows;
-  std::vector<Check> checks;
-  nlohmann::json levels_json = nlohmann::json::array();
-  nlohmann::json output;  // what -o wrote (null without -o)
+  HodgeResult result;
+  result.star = o.star;
+  result.degree = o.degree;
+  result.form = !o.form.empty()    ? "--form " + o.form
+                : !o.field.empty() ? "--field " + o.field
+                                   : std::string("F = (-y + xz, x + y^2, z + xy)");
+  study::Study& study = result.study;
+  study.command = "harmonic";
+  study.problem = "hodge";
+  if (file_mesh) study.input = describe_input(o.input, *file_mesh);
+  const study::MeshSequence sequence = mesh_sequence(o, std::move(file_mesh), from_file ? 0 : 2, [&](int level) {
+    const int m = (o.n > 0 ? o.n : 24) << level;
+    return torus_surface_staggered(m, m / 2);
+  });
+  std::vector<Check>& checks = study.checks;
   Progress progress("hodge", levels * (static_cast<int>(names.size()) + 1), show_progress(o));
-  for (int level = 0; level < levels; ++level) {
+
+  const auto prepare = [&](int level, const Mesh& mesh) {
     const auto start = std::chrono::steady_clock::now();
-    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, "hodge");
-    const SimplicialComplex input = mesh.complex();
+    SimplicialComplex input = mesh.complex();
     const int n = input.dimension();
     if (o.degree > n) throw InputError("hodge: --degree " + std::to_string(o.degree) + " on a " + std::to_string(n) + "-dimensional mesh");
     if (level == 0) check_output(o, n);
@@ -134,7 +277,8 @@ int run_hodge(const Options& o) {
     // On a surface whose stars are not positive, automatic computes on its
     // intrinsic Delaunay triangulation (the same surface, so the same Betti
     // numbers); ω moves there by the Whitney transfer.
-    const Discretization D(input, o.star, {o.degree});
+    HodgeLevel L(mesh, input, o.star, o.degree);
+    const Discretization& D = L.D;
     const SimplicialComplex& K = D.complex();
     const Geometry& G = D.geometry();
     const double build = seconds_since(start);
@@ -151,9 +295,11 @@ int run_hodge(const Options& o) {
     const bool has_boundary = K.boundary_simplices(n - 1).size() > 0;
     const OrientationReport& orientation = K.orientation();
     const bool manifold = orientation.pseudomanifold && orientation.non_manifold_vertices == 0;
-    nlohmann::json counts = nlohmann::json::array();
-    std::optional<solvers::HarmonicForms> decomposed_basis;  // natural, degree o.degree: the decomposition reuses it
-    Eigen::MatrixXd dirichlet_basis;                         // dirichlet, degree o.degree: for -o
+    HodgeLevelReport report;
+    report.level = level;
+    report.mesh = mesh.source;
+    report.inner_product = D.name();
+    report.inner_product_summary = D.summary();
     std::ostringstream natural, dirichlet, unreliable;
     bool all_reliable = true, solved = true;
     int spectral = 0, projected = 0;  // bases by method
@@ -163,39 +309,42 @@ int run_hodge(const Options& o) {
           requested == solvers::HarmonicMethod::projection && !(k == 0 || k == 1 || k == n)
               ? solvers::HarmonicMethod::spectral
               : requested;
-      nlohmann::json entry{{"degree", k}, {"betti", betti[k]}, {"relative_betti", relative[k]}};
+      DegreeReport entry;
+      entry.degree = k;
+      entry.betti = betti[k];
+      entry.relative_betti = relative[k];
       for (const auto bc : {solvers::BoundaryCondition::natural, solvers::BoundaryCondition::dirichlet}) {
         solvers::HarmonicOptions h;
         h.boundary = bc;
         h.star = star;
         h.method = method;
         const bool is_natural = bc == solvers::BoundaryCondition::natural;
+        BasisReport& basis = is_natural ? entry.natural : entry.dirichlet;
+        basis.expected = is_natural ? betti[k] : relative[k];
         try {
           solvers::HarmonicForms f = solvers::harmonic_forms(G, k, h);
           worst_residual = std::max({worst_residual, f.closed_residual, f.coclosed_residual});
-          entry[to_string(bc)] = {{"count", f.count()},
-                                  {"expected", is_natural ? betti[k] : relative[k]},
-                                  {"betti", f.betti},
-                                  {"star", solvers::to_string(f.star)},
-                                  {"method", solvers::to_string(f.method)},
-                                  {"gap", f.method == solvers::HarmonicMethod::spectral ? nlohmann::json(f.gap)
-                                                                                        : nlohmann::json(nullptr)},
-                                  {"reliable", f.reliable},
-                                  {"closed_residual", f.closed_residual},
-                                  {"coclosed_residual", f.coclosed_residual},
-                                  {"hodge_laplacian", f.hodge_laplacian},
-                                  {"seconds", f.seconds}};
+          basis.count = f.count();
+          basis.betti = f.betti;
+          basis.star = dec::to_string(f.star);
+          basis.method = solvers::to_string(f.method);
+          if (f.method == solvers::HarmonicMethod::spectral) basis.gap = f.gap;
+          basis.reliable = f.reliable;
+          basis.closed_residual = f.closed_residual;
+          basis.coclosed_residual = f.coclosed_residual;
+          basis.hodge_laplacian = f.hodge_laplacian;
+          basis.seconds = f.seconds;
           ++(f.method == solvers::HarmonicMethod::spectral ? spectral : projected);
           if (!f.reliable) {
-            entry[to_string(bc)]["diagnostic"] = f.diagnostic;
+            basis.diagnostic = f.diagnostic;
             unreliable << (all_reliable ? "" : "; ") << k << "-forms (" << to_string(bc) << "): " << f.diagnostic;
             all_reliable = false;
           }
           (is_natural ? natural : dirichlet) << (k ? "," : "") << f.count();
-          if (!is_natural && k == o.degree && !o.output.empty()) dirichlet_basis = f.forms;
-          if (is_natural && k == o.degree) decomposed_basis = std::move(f);
+          if (!is_natural && k == o.degree && !o.output.empty()) L.dirichlet_basis = f.forms;
+          if (is_natural && k == o.degree) L.decomposed_basis = std::move(f);
         } catch (const std::exception& e) {
-          entry[to_string(bc)] = {{"error", e.what()}, {"expected", is_natural ? betti[k] : relative[k]}};
+          basis.error = e.what();
           (is_natural ? natural : dirichlet) << (k ? "," : "") << "?";
           solved = false;
           checks.push_back({"level " + std::to_string(level) + ": harmonic " + std::to_string(k) + "-forms (" +
@@ -203,8 +352,9 @@ int run_hodge(const Options& o) {
                             false, e.what()});
         }
       }
-      counts.push_back(entry);
+      report.degrees.push_back(entry);
     }
+    result.levels.push_back(std::move(report));
     const std::string prefix = "level " + std::to_string(level) + ": ";
     std::ostringstream residuals;
     residuals << "counts (natural " << natural.str() << " | dirichlet " << dirichlet.str()
@@ -236,107 +386,101 @@ int run_hodge(const Options& o) {
                         true, duality.str(), false});
 
     // The decomposition, once per solver, on the discretization's complex.
-    const Eigen::VectorXd omega = D.transfer(o.degree, user_form(o, mesh, input, o.degree));
-    const solvers::StarKind used = solvers::resolve_star(G, o.degree, star, solvers::BoundaryCondition::natural);
-    const SparseMatrix W = used == solvers::StarKind::galerkin ? whitney_mass_matrix(G, o.degree)
-                                                                : G.hodge_star_matrix(o.degree);
-    nlohmann::json decomposition;
-    std::vector<io::Field> fields;  // the first decomposition's, on the user's mesh: for -o
-    for (const std::string& name : names) {
-      progress.step(mesh.source + ": decomposition, " + name);
-      Row row;
-      row.problem = "hodge";
-      row.mesh = mesh.source;
-      row.solver = name;
-      row.level = level;
-      row.h = longest_edge(K);
-      row.vertices = K.num_vertices();
-      row.dofs = K.num_simplices(o.degree);
-      row.build_s = build;
-      try {
-        solvers::HodgeOptions options;
-        options.star = star;
-        options.method = requested == solvers::HarmonicMethod::projection && !(o.degree == 1 || o.degree == n)
-                             ? solvers::HarmonicMethod::spectral
-                             : requested;
-        if (name != "automatic") options.solver.method = solvers::method_from_name(name);
-        // The basis of the table above, not computed twice (its Lanczos run is
-        // most of a large surface's decomposition).
-        const solvers::HodgeDecomposition d =
-            decomposed_basis ? solvers::hodge_decomposition(G, o.degree, omega, *decomposed_basis, options)
-                             : solvers::hodge_decomposition(G, o.degree, omega, options);
-        row.factor_s = d.harmonic_basis.seconds;
-        row.solve_s = decomposed_basis ? d.seconds : d.seconds - d.harmonic_basis.seconds;
-        const double orthogonality = std::max({d.orthogonality_exact_coexact, d.orthogonality_exact_harmonic,
-                                               d.orthogonality_coexact_harmonic});
-        row.error_l2 = row.relative_l2 = d.reconstruction_error;
-        row.error_max = row.relative_max = orthogonality;
-        row.iterations = d.exact_solve.iterations + d.coexact_solve.iterations;
-        // A right-hand side at round-off level is not solved (its part is 0):
-        // its report says 0 iterations and residual 1, which is no failure.
-        const auto residual = [](const solvers::SolveReport& r) {
-          return r.iterations == 0 && r.relative_residual == 1 ? 0.0 : r.relative_residual;
-        };
-        row.residual = std::max(residual(d.exact_solve), residual(d.coexact_solve));
-        // ‖part‖²_W / ‖ω‖²_W: the parts are W-orthogonal, so the shares sum to 1.
-        const double total = omega.dot(W * omega);
-        const auto share = [&](const Eigen::VectorXd& part) { return total > 0 ? part.dot(W * part) / total : 0.0; };
-        std::ostringstream note;
-        note << "energy shares exact " << share(d.exact) << ", coexact " << share(d.coexact) << ", harmonic "
-             << share(d.harmonic) << " (" << d.harmonic_basis.count() << " harmonic forms, W = "
-             << (used == solvers::StarKind::galerkin ? "Whitney mass" : "diagonal star") << ")";
-        row.note = note.str();
-        decomposition = {{"solver", name},
-                         {"star", solvers::to_string(used)},
-                         {"reconstruction_error", d.reconstruction_error},
-                         {"orthogonality", {{"exact_coexact", d.orthogonality_exact_coexact},
-                                            {"exact_harmonic", d.orthogonality_exact_harmonic},
-                                            {"coexact_harmonic", d.orthogonality_coexact_harmonic}}},
-                         {"energy_share", {{"exact", share(d.exact)}, {"coexact", share(d.coexact)},
-                                           {"harmonic", share(d.harmonic)}}},
-                         {"harmonic_coefficients", std::vector<double>(d.harmonic_coefficients.data(),
-                                                                       d.harmonic_coefficients.data() +
-                                                                           d.harmonic_coefficients.size())}};
-        if (fields.empty() && level == levels - 1 && !o.output.empty()) {
-          // Everything back on the input complex (intrinsic: by the reverse
-          // Whitney transfer; the identity otherwise).
-          const int k = o.degree;
-          const auto back = [&](int degree, const Eigen::VectorXd& x) { return D.to_input(degree, x); };
-          fields = {{"omega", k, back(k, omega)},       {"exact", k, back(k, d.exact)},
+    L.omega = D.transfer(o.degree, user_form(o, mesh, input, o.degree));
+    L.used = solvers::resolve_star(G, o.degree, star, solvers::BoundaryCondition::natural);
+    L.W = mass_matrix(G, o.degree, L.used);
+    study.levels.push_back(study::describe_level(level, mesh, K));
+    L.row.problem = "hodge";
+    L.row.mesh = mesh.source;
+    L.row.level = level;
+    L.row.h = study.levels.back().h;
+    L.row.vertices = K.num_vertices();
+    L.row.dofs = K.num_simplices(o.degree);
+    L.row.build_s = build;
+    return L;
+  };
+
+  const auto solve = [&](HodgeLevel& L, const std::string& name, Row& row) {
+    const Discretization& D = L.D;
+    const int n = D.complex().dimension();
+    try {
+      solvers::HodgeOptions options;
+      options.star = star;
+      options.method = requested == solvers::HarmonicMethod::projection && !(o.degree == 1 || o.degree == n)
+                           ? solvers::HarmonicMethod::spectral
+                           : requested;
+      if (name != "automatic") options.solver.method = solvers::method_from_name(name);
+      // The basis of the table above, not computed twice (its Lanczos run is
+      // most of a large surface's decomposition).
+      const solvers::HodgeDecomposition d =
+          L.decomposed_basis ? solvers::hodge_decomposition(D.geometry(), o.degree, L.omega, *L.decomposed_basis, options)
+                             : solvers::hodge_decomposition(D.geometry(), o.degree, L.omega, options);
+      row.factor_s = d.harmonic_basis.seconds;
+      row.solve_s = L.decomposed_basis ? d.seconds : d.seconds - d.harmonic_basis.seconds;
+      const double orthogonality = std::max({d.orthogonality_exact_coexact, d.orthogonality_exact_harmonic,
+                                             d.orthogonality_coexact_harmonic});
+      row.error_l2 = row.relative_l2 = d.reconstruction_error;
+      row.error_max = row.relative_max = orthogonality;
+      row.iterations = d.exact_solve.iterations + d.coexact_solve.iterations;
+      // A right-hand side at round-off level is not solved (its part is 0):
+      // its report says 0 iterations and residual 1, which is no failure.
+      const auto residual = [](const solvers::SolveReport& r) {
+        return r.iterations == 0 && r.relative_residual == 1 ? 0.0 : r.relative_residual;
+      };
+      row.residual = std::max(residual(d.exact_solve), residual(d.coexact_solve));
+      // ‖part‖²_W / ‖ω‖²_W: the parts are W-orthogonal, so the shares sum to 1.
+      const double total = L.omega.dot(L.W * L.omega);
+      const auto share = [&](const Eigen::VectorXd& part) { return total > 0 ? part.dot(L.W * part) / total : 0.0; };
+      std::ostringstream note;
+      note << "energy shares exact " << share(d.exact) << ", coexact " << share(d.coexact) << ", harmonic "
+           << share(d.harmonic) << " (" << d.harmonic_basis.count() << " harmonic forms, W = "
+           << (L.used == InnerProduct::galerkin ? "Whitney mass" : "diagonal star") << ")";
+      row.note = note.str();
+      result.levels.back().decomposition = DecompositionReport{
+          name,
+          dec::to_string(L.used),
+          d.reconstruction_error,
+          d.orthogonality_exact_coexact,
+          d.orthogonality_exact_harmonic,
+          d.orthogonality_coexact_harmonic,
+          share(d.exact),
+          share(d.coexact),
+          share(d.harmonic),
+          std::vector<double>(d.harmonic_coefficients.data(),
+                              d.harmonic_coefficients.data() + d.harmonic_coefficients.size())};
+      if (L.fields.empty() && row.level == levels - 1 && !o.output.empty()) {
+        // Everything back on the input complex (intrinsic: by the reverse
+        // Whitney transfer; the identity otherwise).
+        const int k = o.degree;
+        const auto back = [&](int degree, const Eigen::VectorXd& x) { return D.to_input(degree, x); };
+        L.fields = {{"omega", k, back(k, L.omega)},     {"exact", k, back(k, d.exact)},
                     {"coexact", k, back(k, d.coexact)}, {"harmonic", k, back(k, d.harmonic)},
                     {"potential", k - 1, back(k - 1, d.potential)}};
-          // The copotential b (coexact = W⁻¹ d_kᵀ b) is no cochain the
-          // transfer keeps that relation for: written on the input's own
-          // complex only.
-          if (k < n && !D.intrinsic()) fields.push_back({"copotential", k + 1, d.copotential});
-          for (Index j = 0; j < d.harmonic_basis.count(); ++j)
-            fields.push_back({"harmonic_natural_" + std::to_string(j), k, back(k, d.harmonic_basis.forms.col(j))});
-          for (Index j = 0; j < dirichlet_basis.cols(); ++j)
-            fields.push_back({"harmonic_dirichlet_" + std::to_string(j), k, back(k, dirichlet_basis.col(j))});
-        }
-      } catch (const solvers::SolverError& e) {
-        row.status = "failed";
-        row.note = e.what();
-      } catch (const InputError& e) {
-        row.status = "refused";
-        row.note = e.what();
+        // The copotential b (coexact = W⁻¹ d_kᵀ b) is no cochain the
+        // transfer keeps that relation for: written on the input's own
+        // complex only.
+        if (k < n && !D.intrinsic()) L.fields.push_back({"copotential", k + 1, d.copotential});
+        for (Index j = 0; j < d.harmonic_basis.count(); ++j)
+          L.fields.push_back({"harmonic_natural_" + std::to_string(j), k, back(k, d.harmonic_basis.forms.col(j))});
+        for (Index j = 0; j < L.dirichlet_basis.cols(); ++j)
+          L.fields.push_back({"harmonic_dirichlet_" + std::to_string(j), k, back(k, L.dirichlet_basis.col(j))});
       }
-      row.total_s = row.build_s + row.factor_s + row.solve_s;
-      rows.push_back(row);
+    } catch (const InputError& e) {
+      row.status = "refused";
+      row.note = e.what();
     }
-    if (!fields.empty()) output = write_output(o, mesh, input, fields);
-    levels_json.push_back({{"level", level},
-                           {"mesh", mesh.source},
-                           {"inner_product", D.name()},
-                           {"inner_product_summary", D.summary()},
-                           {"harmonic_forms", counts},
-                           {"decomposition", decomposition}});
-  }
+  };
+
+  const auto finish = [&](HodgeLevel& L, int) {
+    if (!L.fields.empty()) study.output = write_output(o, L.mesh, L.input, L.fields);
+  };
+
+  study::run_levels(sequence, names, progress, study.rows, prepare, solve, finish);
   progress.done();
 
   bool all_ok = true, any_decomposition = false;
   double worst_reconstruction = 0, worst_orthogonality = 0;
-  for (const Row& r : rows) {
+  for (const Row& r : study.rows) {
     if (r.status == "skipped") continue;
     any_decomposition = true;
     all_ok = all_ok && r.status == "ok";
@@ -349,40 +493,10 @@ int run_hodge(const Options& o) {
   if (any_decomposition)
     checks.push_back({"decomposition reconstructs the form and its parts are orthogonal (<= 1e-8)",
                       all_ok && worst_reconstruction <= 1e-8 && worst_orthogonality <= 1e-8, d.str()});
-  bool passed = true;
-  for (const Check& c : checks) passed = passed && c.passed;
-  write_outputs(o, "hodge", rows, "reconstruction error");
-  if (o.json) {
-    nlohmann::json doc{{"schema", schema},   {"command", "harmonic"}, {"problem", "hodge"},
-                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"degree", o.degree},
-                       {"runs", rows_json(rows)}, {"levels", levels_json}, {"checks", to_json(checks)},
-                       {"passed", passed}};
-    if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
-    if (!output.is_null()) doc["output"] = output;
-    print_json(doc);
-  } else {
-    std::cout << "dec harmonic hodge: " << o.degree
-              << "-form of "
-              << (!o.form.empty() ? "--form " + o.form
-                  : !o.field.empty() ? "--field " + o.field
-                                     : std::string("F = (-y + xz, x + y^2, z + xy)"))
-              << " = exact + coexact + harmonic; star " << to_string(o.star) << "\n";
-    if (!levels_json.empty())
-      std::cout << "  inner product: " << levels_json.back()["inner_product_summary"].get<std::string>() << "\n";
-    print_rows(rows, "recon_err");
-    for (const auto& l : levels_json) {
-      std::cout << "  level " << l["level"].get<int>() << ", harmonic forms by degree (natural | dirichlet):";
-      for (const auto& c : l["harmonic_forms"]) {
-        const auto count = [](const nlohmann::json& e) {
-          return e.contains("count") ? std::to_string(e["count"].get<long long>()) : std::string("?");
-        };
-        std::cout << "  " << c["degree"].get<int>() << ": " << count(c["natural"]) << " | " << count(c["dirichlet"]);
-      }
-      std::cout << "\n";
-    }
-    print_checks(checks);
-  }
-  return passed ? 0 : 1;
+  write_outputs(o, "hodge", study.rows, "reconstruction error");
+  if (o.json) print_json(result.to_json());
+  else result.print(std::cout);
+  return study.passed() ? 0 : 1;
 }
 
 }  // namespace dec::cli::harmonic

@@ -24,6 +24,7 @@
 
 #include "harmonic.hpp"
 #include "report.hpp"
+#include "study_runner.hpp"
 
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
@@ -290,14 +291,80 @@ Check demo_poisson(int n, CubeSplit split, nlohmann::json& json) {
           order >= 1.8 && coarse.residual <= 1e-8 && fine.residual <= 1e-8, d.str()};
 }
 
+namespace {
+
+// What every solver of one level shares: the system, its data, and the
+// exact solution when one is known.
+struct PoissonLevel {
+  PoissonLevel(const Mesh& m, const SimplicialComplex& K, InnerProduct kind)
+      : mesh(m), input(K), D(K, kind, {0}, {1}) {}
+  Row row;  // what each run of the level starts from
+  Mesh mesh;
+  SimplicialComplex input;  // mesh.complex(): fields go back to it
+  Discretization D;         // the complex solved on: the input's, or its intrinsic Delaunay triangulation
+  SparseMatrix A;
+  std::vector<Index> constrained;
+  Eigen::VectorXd g, b, weights;
+  std::optional<Eigen::VectorXd> exact;
+  bool closed = false, curved_default = false;
+  std::optional<Eigen::VectorXd> first_solution;  // of the first solver that succeeded: for -o
+};
+
+struct InnerProductUse {
+  int level = 0;
+  std::string name, summary;
+};
+
+// The result of a poisson or laplace study; JSON and text are its views.
+struct PoissonResult {
+  study::Study study;
+  bool laplace = false;
+  std::string solution;  // the problem solved, in words
+  InnerProduct star = InnerProduct::automatic;
+  std::string coefficient = "none";
+  double contrast = 0;
+  std::vector<InnerProductUse> inner_products;
+  study::Orders orders;
+
+  nlohmann::json to_json() const {
+    nlohmann::json doc = study.to_json();
+    nlohmann::json uses = nlohmann::json::array();
+    for (const InnerProductUse& u : inner_products)
+      uses.push_back({{"level", u.level}, {"inner_product", u.name}, {"summary", u.summary}});
+    doc["star"] = dec::to_string(star);
+    doc["coefficient"] = coefficient;
+    doc["inner_products"] = uses;
+    doc["solution"] = solution;
+    doc["order_l2"] = study::to_json(orders);
+    if (coefficient == "layered") doc["contrast"] = contrast;
+    return doc;
+  }
+
+  void print(std::ostream& out) const {
+    out << "dec harmonic " << study.problem << ": " << (laplace ? "div(k grad u) = 0" : "-lap u = f") << ", "
+        << solution << "; star " << dec::to_string(star);
+    if (coefficient == "layered") out << ", layered coefficient, contrast " << contrast;
+    out << "\n";
+    if (!inner_products.empty()) out << "  inner product: " << inner_products.back().summary << "\n";
+    study.print_runs(out, "rel_L2");
+    if (!laplace)
+      for (const auto& [solver, order] : orders)
+        if (order) out << "  fitted L2 order, " << solver << ": " << *order << "\n";
+    study.print_checks(out);
+  }
+};
+
+}  // namespace
+
 int run_poisson(const Options& o, bool laplace) {
   const std::string problem = laplace ? "laplace" : "poisson";
   const bool from_file = !o.input.path.empty();
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(o.input, o.json);
-  const int levels = 1 + (o.refine >= 0 ? o.refine : (from_file || laplace ? 0 : 3));
+  const int refine_default = from_file || laplace ? 0 : 3;
   const bool files = o.source != "manufactured" || o.boundary_data != "manufactured";
-  if (files && levels > 1) throw InputError("--source/--boundary-data files hold values of the mesh as read: not with --refine");
+  if (files && (o.refine >= 0 ? o.refine : refine_default) > 0)
+    throw InputError("--source/--boundary-data files hold values of the mesh as read: not with --refine");
   const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "cg", "cg-ic", "ldlt", "spqr"});
   for (const std::string& s : names) solver_options(s);  // unknown names fail before any work
   const bool default_laplace = laplace && o.dirichlet.empty() && !from_file;
@@ -310,20 +377,25 @@ int run_poisson(const Options& o, bool laplace) {
   if (o.coefficient != "none" && o.coefficient != "layered") throw InputError("--coefficient must be none or layered");
   if (!(o.contrast > 0) || !std::isfinite(o.contrast)) throw InputError("--contrast must be positive and finite");
 
-  std::vector<Row> rows;
-  nlohmann::json output;  // what -o wrote (null without -o)
-  std::vector<Check> checks;
-  std::vector<std::string> warnings;  // printed after the progress line is gone
-  bool aligned = true;                // every mesh aligned with the layers (when layered)
-  Progress progress(problem, levels * static_cast<int>(names.size()), show_progress(o));
-  std::string solution;
-  nlohmann::json inner_products = nlohmann::json::array();
+  PoissonResult result;
+  result.laplace = laplace;
+  result.star = o.star;
+  result.coefficient = o.coefficient;
+  result.contrast = o.contrast;
+  study::Study& study = result.study;
+  study.command = "harmonic";
+  study.problem = problem;
+  if (file_mesh) study.input = describe_input(o.input, *file_mesh);
+  const study::MeshSequence sequence =
+      mesh_sequence(o, std::move(file_mesh), refine_default, [&](int level) { return box((o.n > 0 ? o.n : 4) << level, parse_cube_split(o.split)); });
+  bool aligned = true;     // every mesh aligned with the layers (when layered)
   bool curved_run = false;
   double max_principle_low = 0;  // min u / max u over the curved default's solves (−∇²u = 1, u = 0 on ∂)
-  for (int level = 0; level < levels; ++level) {
+  Progress progress(problem, sequence.levels() * static_cast<int>(names.size()), show_progress(o));
+
+  const auto prepare = [&](int level, const Mesh& mesh) {
     const auto start = std::chrono::steady_clock::now();
-    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level, problem);
-    const SimplicialComplex input = mesh.complex();
+    SimplicialComplex input = mesh.complex();
     const int n = input.dimension();
     if (n < 1) throw InputError(mesh.source + ": a " + problem + " problem needs edges");
     if (level == 0) check_output(o, n), check_render(o, n);
@@ -331,24 +403,25 @@ int run_poisson(const Options& o, bool laplace) {
     // stiffness weight. K is the complex solved on: the input's, or its
     // intrinsic Delaunay triangulation (the input's vertices first, then
     // boundary split vertices), with the same positions.
-    const Discretization D(input, o.star, {0}, {1});
+    PoissonLevel L(mesh, input, o.star);
+    const Discretization& D = L.D;
     const SimplicialComplex& K = D.complex();
     const Geometry& G = D.geometry();
-    const bool galerkin0 = D.galerkin(0), galerkin1 = D.galerkin(1);
     const Box box(K.positions());
     // A curved surface has no manufactured solution here: by default it
     // solves −∇²u = 1 with u = 0 on the boundary instead (no exact solution;
     // the discrete maximum principle u ≥ 0 is checked).
     // A closed surface (no boundary): the mean-zero problem −∇²u = f − f̄,
     // ∫u = 0, instead of Dirichlet data it has nowhere to put.
-    const bool closed = !laplace && K.boundary_simplices(n - 1).size() == 0;
-    const bool curved_default = !laplace && !closed && !files && box.axes.size() != static_cast<std::size_t>(n);
+    const bool closed = L.closed = !laplace && K.boundary_simplices(n - 1).size() == 0;
+    const bool curved_default = L.curved_default =
+        !laplace && !closed && !files && box.axes.size() != static_cast<std::size_t>(n);
     const std::string source = curved_default ? "one" : o.source, boundary_data = curved_default ? "zero" : o.boundary_data;
     const bool value_files = source != "manufactured" || boundary_data != "manufactured";
 
     // Material: κ = 1 below the middle of the box in its last axis,
     // `contrast` above (layers aligned with the built-in boxes' planes).
-    std::optional<Eigen::VectorXd> kappa;
+    Eigen::VectorXd kappa;  // empty: none
     if (o.coefficient == "layered") {
       kappa = Eigen::VectorXd::Ones(K.num_top_simplices());
       const IndexMatrixView top = K.simplices(n);
@@ -356,15 +429,14 @@ int run_poisson(const Options& o, bool laplace) {
       for (Index t = 0; t < top.rows(); ++t) {
         double c = 0;
         for (int i = 0; i <= n; ++i) c += K.positions()(top(t, i), axis) / (n + 1);
-        if ((c - box.lower[axis]) / box.extent[axis] > 0.5) (*kappa)[t] = o.contrast;
+        if ((c - box.lower[axis]) / box.extent[axis] > 0.5) kappa[t] = o.contrast;
       }
     }
+    // A = d0ᵀ W1^κ d0 (the P1 stiffness for the Whitney mass, assembled
+    // directly when there is no material: the same matrix, fewer products).
     const SparseMatrix d0 = K.coboundary(0);
-    SparseMatrix A;
-    if (galerkin1) A = kappa ? SparseMatrix(d0.transpose() * whitney_mass_matrix(G, 1, *kappa) * d0) : p1_stiffness(G);
-    else if (kappa) A = d0.transpose() * G.weighted_hodge_star(1, *kappa).asDiagonal() * d0;
-    else A = G.weak_laplacian(0);
-    if (!galerkin0) {
+    L.A = D.galerkin(1) && !kappa.size() ? p1_stiffness(G) : SparseMatrix(d0.transpose() * D.mass_matrix(1, kappa) * d0);
+    if (!D.galerkin(0)) {
       const NonPositiveEntries bad = nonpositive_star_entries(G, 0);
       if (bad.count > 0) {
         std::ostringstream message;
@@ -374,11 +446,22 @@ int run_poisson(const Options& o, bool laplace) {
         throw InputError(message.str());
       }
     }
+    const SparseMatrix W0 = D.mass_matrix(0);
+    // A value per vertex of the file, on K (split vertices interpolate).
+    const auto per_vertex = [&](const std::string& spec, const std::string& what) {
+      if (spec == "zero") return Eigen::VectorXd(Eigen::VectorXd::Zero(K.num_vertices()));
+      if (spec == "one") return Eigen::VectorXd(Eigen::VectorXd::Ones(K.num_vertices()));
+      const Eigen::VectorXd rows = read_values(spec, mesh, what);
+      Eigen::VectorXd out(input.num_vertices());
+      for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rows[input.input_vertex()[v]];
+      return D.transfer(0, out);
+    };
 
     // Boundary vertices, data, load, and the exact solution when known.
-    std::vector<Index> constrained;
-    Eigen::VectorXd g, b = Eigen::VectorXd::Zero(K.num_vertices());
-    std::optional<Eigen::VectorXd> exact;
+    std::vector<Index>& constrained = L.constrained;
+    Eigen::VectorXd& g = L.g;
+    L.b = Eigen::VectorXd::Zero(K.num_vertices());
+    std::optional<Eigen::VectorXd>& exact = L.exact;
     if (closed) {
       const Components parts = K.vertex_components();
       if (parts.count != 1)
@@ -392,22 +475,15 @@ int run_poisson(const Options& o, bool laplace) {
       // origin ζ is a degree-1 spherical harmonic, −Δ_S ζ = 2ζ/r², so
       // u = r² ζ / 2 (mean zero) is the exact solution.
       const int axis = static_cast<int>(K.positions().cols()) - 1;
-      Eigen::VectorXd f(K.num_vertices());
-      if (o.source == "manufactured") {
-        for (Index v = 0; v < K.num_vertices(); ++v) f[v] = K.positions()(v, axis);
-      } else {
-        const Eigen::VectorXd rowsv = read_values(o.source, mesh, "source");
-        Eigen::VectorXd out(input.num_vertices());
-        for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rowsv[input.input_vertex()[v]];
-        f = D.transfer(0, out);
-      }
-      b = galerkin0 ? Eigen::VectorXd(whitney_mass_matrix(G, 0) * f) : Eigen::VectorXd(G.hodge_star(0).cwiseProduct(f));
+      const Eigen::VectorXd f =
+          o.source == "manufactured" ? Eigen::VectorXd(K.positions().col(axis)) : per_vertex(o.source, "source");
+      L.b = W0 * f;
       const double r = sphere_radius(K);
       const bool sphere = o.source == "manufactured" && r > 0;
       if (sphere) exact = 0.5 * r * r * K.positions().col(axis);
-      solution = "closed surface: -lap u = f - mean(f) with mean(u) = 0, f = " +
-                 std::string(o.source == "manufactured" ? "the last coordinate" : "--source " + o.source) +
-                 (sphere ? "; on this sphere u = r^2 z / 2 exactly" : ": no exact solution");
+      result.solution = "closed surface: -lap u = f - mean(f) with mean(u) = 0, f = " +
+                        std::string(o.source == "manufactured" ? "the last coordinate" : "--source " + o.source) +
+                        (sphere ? "; on this sphere u = r^2 z / 2 exactly" : ": no exact solution");
     } else if (!laplace) {
       if (box.axes.size() != static_cast<std::size_t>(n) && !value_files)
         throw InputError(mesh.source + ": the manufactured solution needs a flat mesh (a " + std::to_string(n) +
@@ -425,12 +501,12 @@ int run_poisson(const Options& o, bool laplace) {
       const Components parts = K.vertex_components();
       std::vector<char> held(static_cast<std::size_t>(parts.count), 0);
       for (Index v : constrained) held[static_cast<std::size_t>(parts.label[v])] = 1;
-      Index closed = 0, example = -1;
+      Index unheld = 0, example = -1;
       for (Index v = 0; v < K.num_vertices(); ++v)
         if (!held[static_cast<std::size_t>(parts.label[v])] && example < 0) example = v;
-      for (char h : held) closed += !h;
-      if (closed > 0)
-        throw InputError(mesh.source + ": " + std::to_string(closed) + " of its " + std::to_string(parts.count) +
+      for (char h : held) unheld += !h;
+      if (unheld > 0)
+        throw InputError(mesh.source + ": " + std::to_string(unheld) + " of its " + std::to_string(parts.count) +
                          " connected components have no boundary (e.g. the one of vertex " +
                          std::to_string(input.input_vertex()[example] + mesh.index_base) +
                          " of the file), where u = g on the boundary fixes nothing: poisson needs every component "
@@ -439,25 +515,17 @@ int run_poisson(const Options& o, bool laplace) {
       Eigen::VectorXd f(K.num_vertices()), u(K.num_vertices());
       if (source == "manufactured" || boundary_data == "manufactured")
         for (Index v = 0; v < K.num_vertices(); ++v) f[v] = m.f(K.positions(), v), u[v] = m.u(K.positions(), v);
-      const auto per_vertex = [&](const std::string& spec, const std::string& what) {
-        if (spec == "zero") return Eigen::VectorXd(Eigen::VectorXd::Zero(K.num_vertices()));
-        if (spec == "one") return Eigen::VectorXd(Eigen::VectorXd::Ones(K.num_vertices()));
-        const Eigen::VectorXd rowsv = read_values(spec, mesh, what);
-        Eigen::VectorXd out(input.num_vertices());
-        for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rowsv[input.input_vertex()[v]];
-        return D.transfer(0, out);  // split vertices interpolate
-      };
       if (source != "manufactured") f = per_vertex(source, "source");
       if (boundary_data != "manufactured") u = per_vertex(boundary_data, "boundary data");
-      b = galerkin0 ? Eigen::VectorXd(whitney_mass_matrix(G, 0) * f) : Eigen::VectorXd(G.hodge_star(0).cwiseProduct(f));
+      L.b = W0 * f;
       g.resize(static_cast<Index>(constrained.size()));
       for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = u[constrained[i]];
       if (!value_files) exact = u;
-      solution = curved_default ? std::string("f = 1, u = 0 on the boundary (the manufactured solution needs a flat "
-                                              "mesh): no exact solution; u >= 0 by the maximum principle")
-               : value_files ? "source " + source + ", boundary data " + boundary_data
-                       : (n == 3 ? "u = e^x sin(pi y) (z - z^2)" : "u = e^x sin(pi y)") +
-                             std::string(" on the bounding box mapped to the unit box");
+      result.solution = curved_default ? std::string("f = 1, u = 0 on the boundary (the manufactured solution needs a "
+                                                     "flat mesh): no exact solution; u >= 0 by the maximum principle")
+                        : value_files ? "source " + source + ", boundary data " + boundary_data
+                                      : (n == 3 ? "u = e^x sin(pi y) (z - z^2)" : "u = e^x sin(pi y)") +
+                                            std::string(" on the bounding box mapped to the unit box");
     } else {
       std::vector<std::string> specs = o.dirichlet;
       if (default_laplace) specs = {"zmin=0", "zmax=1"};
@@ -474,15 +542,15 @@ int run_poisson(const Options& o, bool laplace) {
         if (set_K[v] >= 1 - 1e-12) constrained.push_back(v);
       g.resize(static_cast<Index>(constrained.size()));
       for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = value_K[constrained[i]];
-      if (default_laplace && kappa && !layers_aligned(K, box)) {
+      if (default_laplace && kappa.size() && !layers_aligned(K, box)) {
         aligned = false;
-        warnings.push_back(mesh.source + ": the layers' interface cuts through elements, so the piecewise-linear "
-                                         "solution is not in the discrete space: its error is a discretisation error");
+        study.warnings.push_back(mesh.source + ": the layers' interface cuts through elements, so the piecewise-linear "
+                                               "solution is not in the discrete space: its error is a discretisation error");
       }
       if (default_laplace) {
         // Piecewise linear in the normalised last axis ζ, flux κu' continuous:
         // u = q ζ (ζ ≤ ½), q(½ + (ζ − ½)/c) above, q = 2/(1 + 1/c).
-        const double c = kappa ? o.contrast : 1.0, q = 2 / (1 + 1 / c);
+        const double c = kappa.size() ? o.contrast : 1.0, q = 2 / (1 + 1 / c);
         const int axis = static_cast<int>(box.axes.size()) - 1;
         exact = Eigen::VectorXd(K.num_vertices());
         for (Index v = 0; v < K.num_vertices(); ++v) {
@@ -490,110 +558,109 @@ int run_poisson(const Options& o, bool laplace) {
           (*exact)[v] = z <= 0.5 ? q * z : q * (0.5 + (z - 0.5) / c);
         }
       }
-      solution = default_laplace ? std::string(kappa ? "piecewise linear across the layers" : "u linear")
-                                 : "harmonic with the given Dirichlet parts, zero flux elsewhere";
+      result.solution = default_laplace ? std::string(kappa.size() ? "piecewise linear across the layers" : "u linear")
+                                        : "harmonic with the given Dirichlet parts, zero flux elsewhere";
     }
     curved_run = curved_run || curved_default;
-    const double build = seconds_since(start);
-    const Eigen::VectorXd weights = lumped_volumes(G);
+    L.weights = lumped_volumes(G);
     // Closed: the solve removes u's weighted mean; so does the comparison
     // (the exact u's discrete mean is 0 only up to the mesh's asymmetry).
-    if (closed && exact) exact->array() -= exact->dot(weights) / weights.sum();
+    if (closed && exact) exact->array() -= exact->dot(L.weights) / L.weights.sum();
     // What the circumcentric ⋆1 looks like here (the diagonal star's
     // behaviour depends on it; the Galerkin star does not).
-    std::string star_note;
-    inner_products.push_back({{"level", level}, {"inner_product", D.name()}, {"summary", D.summary()}});
-    if (!galerkin1) {
+    Row& row = L.row;
+    result.inner_products.push_back({level, D.name(), D.summary()});
+    study.levels.push_back(study::describe_level(level, mesh, K));
+    if (!D.galerkin(1)) {
       const StarReport s1 = G.star_report(1);
       if (s1.negative > 0 || s1.zero > 0)
-        star_note = "star1: " + std::to_string(s1.negative) + " negative, " + std::to_string(s1.zero) + " zero of " +
-                    std::to_string(K.num_simplices(1));
+        row.note = "star1: " + std::to_string(s1.negative) + " negative, " + std::to_string(s1.zero) + " zero of " +
+                   std::to_string(K.num_simplices(1));
       if (s1.negative > 0)
-        warnings.push_back(mesh.source + ": star1 has " + std::to_string(s1.negative) + " negative entries of " +
-                           std::to_string(K.num_simplices(1)) +
-                           " (not Delaunay): d0^T star1 d0 may be indefinite, and its error is not controlled on "
-                           "such meshes; --star automatic or galerkin is the safe alternative (docs/harmonic.md)");
+        study.warnings.push_back(mesh.source + ": star1 has " + std::to_string(s1.negative) + " negative entries of " +
+                                 std::to_string(K.num_simplices(1)) +
+                                 " (not Delaunay): d0^T star1 d0 may be indefinite, and its error is not controlled on "
+                                 "such meshes; --star automatic or galerkin is the safe alternative (docs/harmonic.md)");
     }
-    const double h = longest_edge(K);
+    row.problem = problem;
+    row.mesh = mesh.source;
+    row.level = level;
+    row.h = study.levels.back().h;
+    row.vertices = K.num_vertices();
+    row.dofs = K.num_vertices() - static_cast<long long>(constrained.size());
+    row.build_s = seconds_since(start);
+    return L;
+  };
 
-    std::optional<Eigen::VectorXd> first_solution;  // of the first solver that succeeded: for -o
-    for (const std::string& name : names) {
-      progress.step(mesh.source + " (" + std::to_string(K.num_vertices()) + " vertices), " + name);
-      Row row;
-      row.problem = problem;
-      row.mesh = mesh.source;
-      row.solver = name;
-      row.level = level;
-      row.h = h;
-      row.vertices = K.num_vertices();
-      row.dofs = K.num_vertices() - static_cast<long long>(constrained.size());
-      row.build_s = build;
-      row.note = star_note;
-      try {
-        solvers::DirichletOptions d;
-        d.solver = solver_options(name);
-        if (closed) {  // the L² mean (lumped weights) of u is 0
-          d.constant_kernel = solvers::ConstantKernel::mean_zero;
-          d.mean_weights = weights;
-        }
-        const auto factor_start = std::chrono::steady_clock::now();
-        solvers::DirichletProblem dirichlet(A, constrained, d);
-        row.factor_s = seconds_since(factor_start);
-        const auto solve_start = std::chrono::steady_clock::now();
-        const Eigen::VectorXd x = dirichlet.solve(b, g);
-        row.solve_s = seconds_since(solve_start);
-        row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
-        row.iterations = dirichlet.report().iterations;
-        row.residual = dirichlet.report().relative_residual;
-        if (!first_solution) first_solution = x;
-        if (exact) {
-          const Eigen::VectorXd e = x - *exact;
-          row.error_l2 = std::sqrt(e.cwiseAbs2().dot(weights));
-          row.error_max = e.cwiseAbs().maxCoeff();
-          const double norm_l2 = std::sqrt(exact->cwiseAbs2().dot(weights)), norm_max = exact->cwiseAbs().maxCoeff();
-          row.relative_l2 = norm_l2 > 0 ? row.error_l2 / norm_l2 : row.error_l2;
-          row.relative_max = norm_max > 0 ? row.error_max / norm_max : row.error_max;
-        } else if (!laplace) {
-          std::ostringstream note;
-          note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "]";
-          row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
-          if (curved_default) max_principle_low = std::min(max_principle_low, x.minCoeff() / std::max(x.maxCoeff(), 1e-300));
-        } else {
-          // No exact solution: the discrete maximum principle (f = 0; holds
-          // when the stiffness is an M-matrix, e.g. non-negative stars).
-          const double lo = g.size() ? g.minCoeff() : 0, hi = g.size() ? g.maxCoeff() : 0;
-          const double over = std::max(x.maxCoeff() - hi, lo - x.minCoeff());
-          std::ostringstream note;
-          note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "], data in [" << lo << ", " << hi << "]";
-          if (over > 1e-12 * std::max(1.0, hi - lo)) note << ": outside the data by " << over;
-          row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
-        }
-      } catch (const solvers::SolverError& e) {
-        row.status = "failed";
-        row.note = e.what() + (star_note.empty() ? std::string() : "; " + star_note);
-      }
-      row.total_s = row.build_s + row.factor_s + row.solve_s;
-      rows.push_back(row);
+  const auto solve = [&](PoissonLevel& L, const std::string& name, Row& row) {
+    const std::string star_note = row.note;
+    solvers::DirichletOptions d;
+    d.solver = solver_options(name);
+    if (L.closed) {  // the L² mean (lumped weights) of u is 0
+      d.constant_kernel = solvers::ConstantKernel::mean_zero;
+      d.mean_weights = L.weights;
     }
-    if (level == levels - 1 && !o.output.empty() && first_solution) {
+    const auto factor_start = std::chrono::steady_clock::now();
+    solvers::DirichletProblem dirichlet(L.A, L.constrained, d);
+    row.factor_s = seconds_since(factor_start);
+    const auto solve_start = std::chrono::steady_clock::now();
+    const Eigen::VectorXd x = dirichlet.solve(L.b, L.g);
+    row.solve_s = seconds_since(solve_start);
+    row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
+    row.iterations = dirichlet.report().iterations;
+    row.residual = dirichlet.report().relative_residual;
+    if (!L.first_solution) L.first_solution = x;
+    if (L.exact) {
+      const Eigen::VectorXd& exact = *L.exact;
+      const Eigen::VectorXd e = x - exact;
+      row.error_l2 = std::sqrt(e.cwiseAbs2().dot(L.weights));
+      row.error_max = e.cwiseAbs().maxCoeff();
+      const double norm_l2 = std::sqrt(exact.cwiseAbs2().dot(L.weights)), norm_max = exact.cwiseAbs().maxCoeff();
+      row.relative_l2 = norm_l2 > 0 ? row.error_l2 / norm_l2 : row.error_l2;
+      row.relative_max = norm_max > 0 ? row.error_max / norm_max : row.error_max;
+    } else if (!laplace) {
+      std::ostringstream note;
+      note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "]";
+      row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
+      if (L.curved_default) max_principle_low = std::min(max_principle_low, x.minCoeff() / std::max(x.maxCoeff(), 1e-300));
+    } else {
+      // No exact solution: the discrete maximum principle (f = 0; holds
+      // when the stiffness is an M-matrix, e.g. non-negative stars).
+      const double lo = L.g.size() ? L.g.minCoeff() : 0, hi = L.g.size() ? L.g.maxCoeff() : 0;
+      const double over = std::max(x.maxCoeff() - hi, lo - x.minCoeff());
+      std::ostringstream note;
+      note << "u in [" << x.minCoeff() << ", " << x.maxCoeff() << "], data in [" << lo << ", " << hi << "]";
+      if (over > 1e-12 * std::max(1.0, hi - lo)) note << ": outside the data by " << over;
+      row.note = note.str() + (star_note.empty() ? "" : "; " + star_note);
+    }
+  };
+
+  const auto finish = [&](PoissonLevel& L, int level) {
+    if (level != sequence.levels() - 1 || !L.first_solution) return;
+    const Discretization& D = L.D;
+    if (!o.output.empty()) {
       // On the user's mesh: the input's vertices (split vertices dropped).
-      std::vector<io::Field> fields{{"u", 0, D.to_input(0, *first_solution)}};
-      if (exact) {
-        fields.push_back({"u_exact", 0, D.to_input(0, *exact)});
-        fields.push_back({"error", 0, D.to_input(0, *first_solution - *exact)});
+      std::vector<io::Field> fields{{"u", 0, D.to_input(0, *L.first_solution)}};
+      if (L.exact) {
+        fields.push_back({"u_exact", 0, D.to_input(0, *L.exact)});
+        fields.push_back({"error", 0, D.to_input(0, *L.first_solution - *L.exact)});
       }
-      output = write_output(o, mesh, input, fields);
+      study.output = write_output(o, L.mesh, L.input, fields);
     }
-    if (level == levels - 1 && !o.render.empty() && first_solution)
-      write_render(o, input, D.to_input(0, *first_solution), problem + ": u on " + mesh.source, "u");
-  }
+    if (!o.render.empty())
+      write_render(o, L.input, D.to_input(0, *L.first_solution), problem + ": u on " + L.mesh.source, "u");
+  };
+
+  study::run_levels(sequence, names, progress, study.rows, prepare, solve, finish);
   progress.done();
   if (!o.json)  // the JSON document lists them
-    for (const std::string& w : warnings) std::cerr << "dec: warning: " << w << "\n";
+    for (const std::string& w : study.warnings) std::cerr << "dec: warning: " << w << "\n";
+  std::vector<Row>& rows = study.rows;
   fill_orders(rows);
 
   // Checks: every solve succeeded with a small residual; the observed
   // order over the sequence; round-off reproduction where it must hold.
+  std::vector<Check>& checks = study.checks;
   bool all_ok = true;
   double worst_residual = 0;
   for (const Row& r : rows) {
@@ -613,46 +680,22 @@ int run_poisson(const Options& o, bool laplace) {
     checks.push_back({"the solution of -lap u = 1, u = 0 on the boundary is >= 0 (maximum principle, to 1e-12)",
                       max_principle_low >= -1e-12, d.str()});
   }
-  const nlohmann::json orders = fitted_orders(rows, "observed L2 order of ", laplace ? nullptr : &checks);
-  if (default_laplace) {
+  result.orders = fitted_orders(rows, "observed L2 order of ", laplace ? nullptr : &checks);
+  if (round_off_case) {
     double worst = 0;
     for (const Row& r : rows)
       if (r.status == "ok") worst = std::max(worst, r.relative_max);
     std::ostringstream d;
     d << "largest relative max error " << worst;
-    if (round_off_case)
-      checks.push_back({std::string("the ") + (o.coefficient == "layered" ? "piecewise-linear layered" : "linear") +
-                            " solution is reproduced to round-off (<= 1e-8)",
-                        worst <= 1e-8, d.str()});
+    checks.push_back({std::string("the ") + (o.coefficient == "layered" ? "piecewise-linear layered" : "linear") +
+                          " solution is reproduced to round-off (<= 1e-8)",
+                      worst <= 1e-8, d.str()});
   }
-  bool passed = true;
-  for (const Check& c : checks) passed = passed && c.passed;
 
   write_outputs(o, problem, rows, "L2 error");
-  if (o.json) {
-    nlohmann::json doc{{"schema", schema},       {"command", "harmonic"}, {"problem", problem},
-                       {"mesh", rows.front().mesh}, {"star", to_string(o.star)}, {"coefficient", o.coefficient},
-                       {"inner_products", inner_products},
-                       {"solution", solution},   {"runs", rows_json(rows)}, {"order_l2", orders},
-                       {"checks", to_json(checks)}, {"passed", passed},
-                       {"warnings", warnings}};
-    if (o.coefficient == "layered") doc["contrast"] = o.contrast;
-    if (file_mesh) doc["input"] = describe_input(o.input, *file_mesh);
-    if (!output.is_null()) doc["output"] = output;
-    print_json(doc);
-  } else {
-    std::cout << "dec harmonic " << problem << ": " << (laplace ? "div(k grad u) = 0" : "-lap u = f") << ", "
-              << solution << "; star " << to_string(o.star);
-    if (o.coefficient == "layered") std::cout << ", layered coefficient, contrast " << o.contrast;
-    std::cout << "\n";
-    if (!inner_products.empty())
-      std::cout << "  inner product: " << inner_products.back()["summary"].get<std::string>() << "\n";
-    print_rows(rows, "rel_L2");
-    for (const auto& [solver, order] : orders.items())
-      if (!order.is_null() && !laplace) std::cout << "  fitted L2 order, " << solver << ": " << order.get<double>() << "\n";
-    print_checks(checks);
-  }
-  return passed ? 0 : 1;
+  if (o.json) print_json(result.to_json());
+  else result.print(std::cout);
+  return study.passed() ? 0 : 1;
 }
 
 }  // namespace dec::cli::harmonic

@@ -38,22 +38,15 @@ struct Options {
   int threads = 1;                   ///< MaxwellLeapfrog::set_threads
 };
 
-/// The mesh of one level: the file (refined `level` times), or the
-/// built-in cube (box(n·2^level)) or square (kuhn_grid(2, n·2^level)).
-Mesh level_mesh(const Options& options, const Mesh* file_mesh, int level);
+/// The levels: the file (refined), or the built-in cube (box(n·2^level))
+/// or square (kuhn_grid(2, n·2^level)), with the transformations of
+/// harmonic::mesh_sequence.
+study::MeshSequence mesh_sequence(const Options& options, std::optional<Mesh> file, int default_refine);
 /// Cells per side of the built-in mesh at `level` (0 for a file).
 int grid_cells(const Options& options, bool from_file, int level);
 /// ε per top simplex of the material option (centroids in the bounding
 /// box mapped to the unit cube); empty for "none".
 Eigen::VectorXd permittivity(const Options& options, const SimplicialComplex& complex);
-/// Entries of ⋆1 on unknown (non-wall) edges and ⋆2 on interior faces
-/// that are negative (not classified zero): the count and the first, e.g.
-/// "⋆2 = -0.012 on simplex 17 [3 5 8]".
-struct NegativeStar {
-  Index count = 0;
-  std::string example;
-};
-NegativeStar negative_cavity_star(const Geometry& geometry);
 /// The cavity of one mesh with the options' star and materials (both
 /// validated). Library input errors get the mesh's name in front; the
 /// diagonal star with negative ⋆1 entries is refused naming the first one,

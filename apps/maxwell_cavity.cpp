@@ -7,11 +7,13 @@
 
 #include "maxwell.hpp"
 #include "report.hpp"
+#include "study_runner.hpp"
 
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 
 #include <cmath>
+#include <memory>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -20,7 +22,8 @@
 namespace dec::cli::maxwell {
 namespace {
 
-using harmonic::Row;
+using study::Row;
+using study::fill_orders;
 
 // Distinct exact values (relative gap > 1e-9) and their multiplicities.
 struct Group {
@@ -93,6 +96,135 @@ MultiplicityCheck multiplicities(const Eigen::VectorXd& computed, const std::vec
   return check;
 }
 
+// One computed resonance, against the reference and Yee's values where known.
+struct CavityMode {
+  double omega2 = 0;
+  std::optional<ExactMode> exact;
+  double relative_error = 0;
+  std::optional<double> yee;
+};
+
+// One eigensolve: the JSON "spectra" entry.
+struct CavitySpectrum {
+  int level = 0;
+  std::string solver, mesh, inner_product;
+  Index unknowns = 0, condensed = 0, removed = 0, wall = 0, negative_star1 = 0, null_space = 0, harmonic = 0;
+  std::vector<CavityMode> modes;
+  double max_divergence = 0;
+  bool deflation_verified = false;
+  long long operator_applications = 0;
+  int restarts = 0, deflation_rounds = 0;
+  double factor_seconds = 0, solve_seconds = 0, total_seconds = 0, projector_seconds = 0;
+  std::optional<solvers::CavityModes::InertiaCheck> inertia;  // the level's first solver only
+  nlohmann::json multiplicities;                               // the finest level's, or null
+
+  nlohmann::json to_json() const {
+    nlohmann::json values = nlohmann::json::array();
+    for (const CavityMode& m : modes) {
+      nlohmann::json v{{"omega2", m.omega2}, {"omega", std::sqrt(m.omega2)}};
+      if (m.exact) {
+        v["exact"] = m.exact->omega2;
+        v["index"] = m.exact->index;
+        v["relative_error"] = m.relative_error;
+      }
+      if (m.yee) v["yee"] = *m.yee;
+      values.push_back(v);
+    }
+    nlohmann::json j{{"level", level},
+                     {"solver", solver},
+                     {"mesh", mesh},
+                     {"unknowns", unknowns},
+                     {"condensed_edges", condensed},
+                     {"removed_edges", removed},
+                     {"wall_edges", wall},
+                     {"negative_star1", negative_star1},
+                     {"inner_product", inner_product},
+                     {"null_space", null_space},
+                     {"harmonic_fields", harmonic},
+                     {"modes", values},
+                     {"max_divergence", max_divergence},
+                     {"deflation_verified", deflation_verified},
+                     {"lanczos", {{"operator_applications", operator_applications},
+                                  {"restarts", restarts},
+                                  {"deflation_rounds", deflation_rounds},
+                                  {"factor_seconds", factor_seconds},
+                                  {"solve_seconds", solve_seconds},
+                                  {"total_seconds", total_seconds},
+                                  {"projector_seconds", projector_seconds}}}};
+    if (inertia) {
+      const auto& in = *inertia;
+      j["inertia"] = {{"done", in.done},           {"shift", in.shift},
+                      {"negative_pivots", in.negative}, {"null_space", in.null_space},
+                      {"counted_below", in.counted_below()}, {"computed_below", in.computed_below},
+                      {"passed", in.passed()},     {"note", in.note},
+                      {"seconds", in.seconds},     {"nnz_factor", in.nnz_factor}};
+    }
+    if (!multiplicities.is_null()) j["multiplicities"] = multiplicities;
+    return j;
+  }
+};
+
+// The result of a cavity study; JSON and text are its views.
+struct CavityResult {
+  study::Study study;
+  InnerProduct star = InnerProduct::automatic;
+  int modes = 0;
+  std::string material, reference;  // reference: its name, or empty
+  double permittivity = 1;
+  std::vector<CavitySpectrum> spectra;
+  study::Orders orders;
+
+  nlohmann::json to_json() const {
+    nlohmann::json doc = study.to_json();
+    nlohmann::json list = nlohmann::json::array();
+    for (const CavitySpectrum& s : spectra) list.push_back(s.to_json());
+    doc["star"] = dec::to_string(star);
+    doc["modes"] = modes;
+    doc["material"] = material;
+    doc["reference"] = reference.empty() ? nlohmann::json() : nlohmann::json(reference);
+    doc["spectra"] = list;
+    doc["order"] = study::to_json(orders);
+    if (material != "none") doc["permittivity"] = permittivity;
+    return doc;
+  }
+
+  void print(std::ostream& out) const {
+    out << "dec maxwell cavity: d1^T star2 d1 e = omega^2 star1 e, " << modes << " smallest nonzero; star "
+        << dec::to_string(star);
+    if (material != "none") out << "; material " << material << " eps = " << permittivity;
+    if (!reference.empty()) out << "; " << reference;
+    out << "\n";
+    study.print_runs(out, "rel_err");
+    if (!spectra.empty()) {
+      const CavitySpectrum& last = spectra.back();
+      out << "  finest mesh (" << last.solver << "): " << last.unknowns << " unknowns, " << last.condensed
+          << " condensed and " << last.removed << " removed zero-star1 edges, null space " << last.null_space << " ("
+          << last.harmonic << " harmonic)\n";
+      out << "    mode  omega^2            exact              rel_err\n";
+      int i = 0;
+      for (const CavityMode& m : last.modes) {
+        out << "    " << std::setw(4) << ++i << "  " << std::setw(17) << std::setprecision(12) << m.omega2;
+        if (m.exact)
+          out << "  " << std::setw(17) << m.exact->omega2 << "  " << std::setprecision(3) << m.relative_error;
+        out << std::setprecision(6) << "\n";
+      }
+    }
+    study.print_checks(out);
+  }
+};
+
+// What the solvers of one level share.
+struct CavityLevel {
+  Row row;
+  Mesh mesh;
+  // On the heap, as the geometry refers to the complex: the level moves.
+  std::unique_ptr<const SimplicialComplex> complex;
+  std::unique_ptr<Geometry> G;
+  solvers::MaxwellSystem system;
+  std::vector<ExactMode> reference, yee;
+  int cells = 0;
+};
+
 }  // namespace
 
 int run_cavity(const Options& o) {
@@ -100,32 +232,40 @@ int run_cavity(const Options& o) {
   const bool from_file = !b.input.path.empty();
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(b.input, b.json);
-  const int levels = 1 + (b.refine >= 0 ? b.refine : (from_file ? 0 : 2));
   const std::vector<std::string> names = harmonic::solver_names(b, {"cholmod", "umfpack", "ldlt"});
-  std::vector<solvers::Method> methods;
-  for (const std::string& s : names) methods.push_back(solvers::method_from_name(s));
+  std::map<std::string, solvers::Method> methods;
+  for (const std::string& s : names) methods[s] = solvers::method_from_name(s);
 
-  std::vector<Row> rows;
-  std::vector<Check> checks;
-  nlohmann::json spectra = nlohmann::json::array();
+  CavityResult result;
+  result.star = b.star;
+  result.material = o.material;
+  result.permittivity = o.permittivity;
+  study::Study& study = result.study;
+  study.command = "maxwell";
+  study.problem = "cavity";
+  if (file_mesh) study.input = describe_input(b.input, *file_mesh);
+  const study::MeshSequence sequence = mesh_sequence(o, std::move(file_mesh), from_file ? 0 : 2);
+  const int levels = sequence.levels();
+  std::vector<Check> checks;  // after "every eigensolve converged"
   Progress progress("cavity", levels * static_cast<int>(names.size()), show_progress(b));
-  std::string reference_name;
   // The finest level's resonances and |M|, for the plot without a reference.
   std::vector<double> finest_values;
   double finest_measure = 0;
   int dimension = 3;
-  int count = 0;
-  bool yee_applies = false;
-  for (int level = 0; level < levels; ++level) {
+
+  const auto prepare = [&](int level, const Mesh& mesh) {
     const auto start = std::chrono::steady_clock::now();
-    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level);
-    const SimplicialComplex K = mesh.complex();
-    const Geometry G(K);
-    const solvers::MaxwellSystem system = cavity_system(
-        o, mesh, G, ", so the diagonal star's mass matrix is not positive definite and the cavity has no guaranteed "
-                    "real spectrum");
+    CavityLevel L;
+    L.mesh = mesh;
+    L.complex = std::make_unique<const SimplicialComplex>(mesh.complex());
+    L.G = std::make_unique<Geometry>(*L.complex);
+    const SimplicialComplex& K = *L.complex;
+    L.system = cavity_system(o, mesh, *L.G,
+                             ", so the diagonal star's mass matrix is not positive definite and the cavity has no "
+                             "guaranteed real spectrum");
+    const solvers::MaxwellSystem& system = L.system;
     const double build = seconds_since(start);
-    count = default_modes(o, K.dimension());
+    const int count = result.modes = default_modes(o, K.dimension());
     const Index nonzero = system.unknowns.size() - system.null_space_dimension();
     if (count > nonzero - 1) {
       std::ostringstream message;
@@ -135,145 +275,134 @@ int run_cavity(const Options& o) {
               << ": ask for fewer or refine the mesh";
       throw InputError(message.str());
     }
-    const std::vector<ExactMode> reference = reference_modes(o, K, static_cast<std::size_t>(count), reference_name);
+    L.reference = reference_modes(o, K, static_cast<std::size_t>(count), result.reference);
     // The structured grids are Yee's scheme: exact to roundoff against its values.
-    const int cells = grid_cells(o, from_file, level);
-    yee_applies = cells > 0 && system.diagonal_mass() && b.jitter == 0 &&
-                  (o.material == "none" || o.material == "uniform");
-    std::vector<ExactMode> yee;
+    L.cells = grid_cells(o, from_file, level);
+    const bool yee_applies = L.cells > 0 && system.diagonal_mass() && b.jitter == 0 &&
+                             (o.material == "none" || o.material == "uniform");
     if (yee_applies) {
-      yee = yee_modes(K.dimension(), cells, static_cast<std::size_t>(count));
+      L.yee = yee_modes(K.dimension(), L.cells, static_cast<std::size_t>(count));
       const double scale = (o.material == "uniform" ? o.permittivity : 1.0) * o.permeability;
-      for (ExactMode& m : yee) m.omega2 /= scale;
+      for (ExactMode& m : L.yee) m.omega2 /= scale;
     }
-    const double h = harmonic::longest_edge(K);
-    for (std::size_t s = 0; s < names.size(); ++s) {
-      progress.step(mesh.source + " (" + std::to_string(system.unknowns.size()) + " unknowns), " + names[s]);
-      Row row;
-      row.problem = "cavity";
-      row.mesh = mesh.source;
-      row.solver = names[s];
-      row.level = level;
-      row.h = h;
-      row.vertices = K.num_vertices();
-      row.dofs = system.unknowns.size();
-      row.build_s = build;
-      try {
-        solvers::CavityOptions c;
-        c.eigen.method = methods[s];
-        c.inertia_check = s == 0;  // the same pencil for every solver
-        const solvers::CavityModes r = solvers::cavity_modes(system, count, c);
-        row.factor_s = r.eigen.factor_seconds + r.projector_seconds;
-        row.solve_s = r.total_seconds - row.factor_s;
-        row.iterations = static_cast<int>(r.eigen.operator_applications);
-        row.residual = r.relative_residuals.maxCoeff();
-        if (names[s] == "automatic") row.solver = std::string("auto:") + solvers::to_string(r.eigen.factorization.method);
-        nlohmann::json values = nlohmann::json::array();
-        double worst = 0, worst_yee = 0;
-        for (Index i = 0; i < count; ++i) {
-          nlohmann::json v{{"omega2", r.omega2[i]}, {"omega", std::sqrt(r.omega2[i])}};
-          if (!reference.empty()) {
-            const ExactMode& e = reference[static_cast<std::size_t>(i)];
-            const double error = std::abs(r.omega2[i] - e.omega2) / e.omega2;
-            v["exact"] = e.omega2;
-            v["index"] = e.index;
-            v["relative_error"] = error;
-            worst = std::max(worst, error);
-          }
-          if (!yee.empty()) {
-            const double d = std::abs(r.omega2[i] - yee[static_cast<std::size_t>(i)].omega2) / yee[static_cast<std::size_t>(i)].omega2;
-            v["yee"] = yee[static_cast<std::size_t>(i)].omega2;
-            worst_yee = std::max(worst_yee, d);
-          }
-          values.push_back(v);
-        }
-        if (!reference.empty()) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
-        nlohmann::json spectrum{{"level", level},
-                                {"solver", row.solver},
-                                {"mesh", mesh.source},
-                                {"unknowns", system.unknowns.size()},
-                                {"condensed_edges", system.condensed.size()},
-                                {"removed_edges", system.removed.size()},
-                                {"wall_edges", system.pec.size()},
-                                {"negative_star1", system.negative_mass},
-                                {"inner_product", system.diagonal_mass() ? "diagonal" : "galerkin"},
-                                {"null_space", system.null_space_dimension()},
-                                {"harmonic_fields", system.harmonic_dimension},
-                                {"modes", values},
-                                {"max_divergence", r.divergence.maxCoeff()},
-                                {"deflation_verified", r.eigen.verified},
-                                {"lanczos", {{"operator_applications", r.eigen.operator_applications},
-                                             {"restarts", r.eigen.iterations},
-                                             {"deflation_rounds", r.eigen.deflation_rounds},
-                                             {"factor_seconds", r.eigen.factor_seconds},
-                                             {"solve_seconds", r.eigen.solve_seconds},
-                                             {"total_seconds", r.eigen.total_seconds},
-                                             {"projector_seconds", r.projector_seconds}}}};
-        std::ostringstream note;
-        if (s == 0) {
-          const auto& in = r.inertia;
-          spectrum["inertia"] = {{"done", in.done},           {"shift", in.shift},
-                                 {"negative_pivots", in.negative}, {"null_space", in.null_space},
-                                 {"counted_below", in.counted_below()}, {"computed_below", in.computed_below},
-                                 {"passed", in.passed()},     {"note", in.note},
-                                 {"seconds", in.seconds},     {"nnz_factor", in.nnz_factor}};
-          std::ostringstream d;
-          if (in.done)
-            d << in.negative << " negative pivots of LDL^T(K - sigma M), sigma = " << in.shift << ", less the null space "
-              << in.null_space << " = " << in.counted_below() << " modes below sigma; computed " << in.computed_below;
-          else
-            d << in.note;
-          checks.push_back({"level " + std::to_string(level) + ": no spurious or missed mode below the last one "
-                            "(Sylvester inertia)", in.passed(), d.str()});
-          note << "inertia " << (in.passed() ? "ok" : "FAILED") << "; ";
-          std::ostringstream div;
-          div << "max |G^T M e| / (|G| |M e|) = " << r.divergence.maxCoeff();
-          checks.push_back({"level " + std::to_string(level) + ": modes are discretely divergence-free (<= 1e-8)",
-                            r.divergence.maxCoeff() <= 1e-8, div.str()});
-          if (!yee.empty()) {
-            std::ostringstream y;
-            y << "max relative difference " << worst_yee << " (" << cells << " cells per side)";
-            checks.push_back({"level " + std::to_string(level) + ": condensed DEC reproduces the Yee values to "
-                              "roundoff (<= 1e-10)", worst_yee <= 1e-10, y.str()});
-          }
-          if (!reference.empty() && level == levels - 1) {
-            std::vector<ExactMode> beyond =
-                reference_modes(o, K, static_cast<std::size_t>(count) + 12, reference_name);
-            beyond.erase(beyond.begin(), beyond.begin() + count);
-            const MultiplicityCheck m = multiplicities(r.omega2, reference, beyond, 2 * worst);
-            spectrum["multiplicities"] = m.json;
-            checks.push_back({"finest mesh: multiplicity of every complete exact eigenvalue (exact omega^2: found/expected; "
-                              "values closer than twice the error counted together)", m.passed, m.detail});
-          }
-          if (level == levels - 1) {
-            finest_values.assign(r.omega2.data(), r.omega2.data() + count);
-            finest_measure = G.volume(K.dimension()).sum();
-            dimension = K.dimension();
-            std::ostringstream title;
-            title << "|E| of the first mode, omega^2 = " << r.omega2[0] << " (" << mesh.source << ")";
-            write_mode_pictures(o, mesh, K, system, r.modes.col(0), title.str());
-          }
-        }
-        note << system.condensed.size() << " condensed, " << system.removed.size() << " removed edges";
-        row.note = note.str();
-        spectra.push_back(spectrum);
-      } catch (const solvers::SolverError& e) {
-        row.status = "failed";
-        row.note = e.what();
+    study.levels.push_back(study::describe_level(level, mesh, K));
+    L.row.problem = "cavity";
+    L.row.mesh = mesh.source;
+    L.row.level = level;
+    L.row.h = study.levels.back().h;
+    L.row.vertices = K.num_vertices();
+    L.row.dofs = system.unknowns.size();
+    L.row.build_s = build;
+    return L;
+  };
+
+  const auto solve = [&](CavityLevel& L, const std::string& name, Row& row) {
+    const solvers::MaxwellSystem& system = L.system;
+    const SimplicialComplex& K = *L.complex;
+    const int level = row.level, count = result.modes;
+    // The level's first solve does the checks (the same pencil for every solver).
+    const bool first = result.spectra.empty() || result.spectra.back().level != level;
+    solvers::CavityOptions c;
+    c.eigen.method = methods.at(name);
+    c.inertia_check = first;
+    const solvers::CavityModes r = solvers::cavity_modes(system, count, c);
+    row.factor_s = r.eigen.factor_seconds + r.projector_seconds;
+    row.solve_s = r.total_seconds - row.factor_s;
+    row.iterations = static_cast<int>(r.eigen.operator_applications);
+    row.residual = r.relative_residuals.maxCoeff();
+    if (name == "automatic") row.solver = std::string("auto:") + solvers::to_string(r.eigen.factorization.method);
+    CavitySpectrum spectrum;
+    double worst = 0, worst_yee = 0;
+    for (Index i = 0; i < count; ++i) {
+      CavityMode m;
+      m.omega2 = r.omega2[i];
+      if (!L.reference.empty()) {
+        m.exact = L.reference[static_cast<std::size_t>(i)];
+        m.relative_error = std::abs(r.omega2[i] - m.exact->omega2) / m.exact->omega2;
+        worst = std::max(worst, m.relative_error);
       }
-      row.total_s = row.build_s + row.factor_s + row.solve_s;
-      rows.push_back(row);
+      if (!L.yee.empty()) {
+        m.yee = L.yee[static_cast<std::size_t>(i)].omega2;
+        worst_yee = std::max(worst_yee, std::abs(r.omega2[i] - *m.yee) / *m.yee);
+      }
+      spectrum.modes.push_back(std::move(m));
     }
-  }
+    if (!L.reference.empty()) row.error_l2 = row.error_max = row.relative_l2 = row.relative_max = worst;
+    spectrum.level = level;
+    spectrum.solver = row.solver;
+    spectrum.mesh = L.mesh.source;
+    spectrum.unknowns = system.unknowns.size();
+    spectrum.condensed = system.condensed.size();
+    spectrum.removed = system.removed.size();
+    spectrum.wall = system.pec.size();
+    spectrum.negative_star1 = system.negative_mass;
+    spectrum.inner_product = dec::to_string(system.star);
+    spectrum.null_space = system.null_space_dimension();
+    spectrum.harmonic = system.harmonic_dimension;
+    spectrum.max_divergence = r.divergence.maxCoeff();
+    spectrum.deflation_verified = r.eigen.verified;
+    spectrum.operator_applications = r.eigen.operator_applications;
+    spectrum.restarts = r.eigen.iterations;
+    spectrum.deflation_rounds = r.eigen.deflation_rounds;
+    spectrum.factor_seconds = r.eigen.factor_seconds;
+    spectrum.solve_seconds = r.eigen.solve_seconds;
+    spectrum.total_seconds = r.eigen.total_seconds;
+    spectrum.projector_seconds = r.projector_seconds;
+    std::ostringstream note;
+    if (first) {
+      const auto& in = r.inertia;
+      spectrum.inertia = in;
+      std::ostringstream d;
+      if (in.done)
+        d << in.negative << " negative pivots of LDL^T(K - sigma M), sigma = " << in.shift << ", less the null space "
+          << in.null_space << " = " << in.counted_below() << " modes below sigma; computed " << in.computed_below;
+      else
+        d << in.note;
+      checks.push_back({"level " + std::to_string(level) + ": no spurious or missed mode below the last one "
+                        "(Sylvester inertia)", in.passed(), d.str()});
+      note << "inertia " << (in.passed() ? "ok" : "FAILED") << "; ";
+      std::ostringstream div;
+      div << "max |G^T M e| / (|G| |M e|) = " << r.divergence.maxCoeff();
+      checks.push_back({"level " + std::to_string(level) + ": modes are discretely divergence-free (<= 1e-8)",
+                        r.divergence.maxCoeff() <= 1e-8, div.str()});
+      if (!L.yee.empty()) {
+        std::ostringstream y;
+        y << "max relative difference " << worst_yee << " (" << L.cells << " cells per side)";
+        checks.push_back({"level " + std::to_string(level) + ": condensed DEC reproduces the Yee values to "
+                          "roundoff (<= 1e-10)", worst_yee <= 1e-10, y.str()});
+      }
+      if (!L.reference.empty() && level == levels - 1) {
+        std::vector<ExactMode> beyond = reference_modes(o, K, static_cast<std::size_t>(count) + 12, result.reference);
+        beyond.erase(beyond.begin(), beyond.begin() + count);
+        const MultiplicityCheck m = multiplicities(r.omega2, L.reference, beyond, 2 * worst);
+        spectrum.multiplicities = m.json;
+        checks.push_back({"finest mesh: multiplicity of every complete exact eigenvalue (exact omega^2: found/expected; "
+                          "values closer than twice the error counted together)", m.passed, m.detail});
+      }
+      if (level == levels - 1) {
+        finest_values.assign(r.omega2.data(), r.omega2.data() + count);
+        finest_measure = L.G->volume(K.dimension()).sum();
+        dimension = K.dimension();
+        std::ostringstream title;
+        title << "|E| of the first mode, omega^2 = " << r.omega2[0] << " (" << L.mesh.source << ")";
+        write_mode_pictures(o, L.mesh, K, system, r.modes.col(0), title.str());
+      }
+    }
+    note << system.condensed.size() << " condensed, " << system.removed.size() << " removed edges";
+    row.note = note.str();
+    result.spectra.push_back(std::move(spectrum));
+  };
+
+  study::run_levels(sequence, names, progress, study.rows, prepare, solve, [](CavityLevel&, int) {});
   progress.done();
-  harmonic::fill_orders(rows);
+  std::vector<Row>& rows = study.rows;
+  fill_orders(rows);
   bool all_ok = true;
   for (const Row& r : rows) all_ok = all_ok && r.status == "ok";
-  checks.insert(checks.begin(), Check{"every eigensolve converged", all_ok, std::to_string(rows.size()) + " runs"});
-  const nlohmann::json orders = harmonic::fitted_orders(rows, "observed order of the eigenvalue error of ", &checks);
-  bool passed = true;
-  for (const Check& c : checks) passed = passed && c.passed;
-  if (!reference_name.empty() || b.plot.empty()) {
+  study.checks.push_back({"every eigensolve converged", all_ok, std::to_string(rows.size()) + " runs"});
+  study.checks.insert(study.checks.end(), checks.begin(), checks.end());
+  result.orders = study::fitted_orders(rows, "observed order of the eigenvalue error of ", &study.checks);
+  if (!result.reference.empty() || b.plot.empty()) {
     harmonic::write_outputs(b, "cavity", rows, "max relative eigenvalue error", "maxwell");
   } else {
     // No exact values: the plot shows the resonances against Weyl's law
@@ -285,48 +414,9 @@ int run_cavity(const Options& o) {
                                                         " against their index, and Weyl's law",
                                                     finest_values, finest_measure, dimension, dimension == 3 ? 2 : 1));
   }
-  if (b.json) {
-    nlohmann::json doc{{"schema", schema},
-                       {"command", "maxwell"},
-                       {"problem", "cavity"},
-                       {"mesh", rows.front().mesh},
-                       {"star", to_string(b.star)},
-                       {"modes", count},
-                       {"material", o.material},
-                       {"reference", reference_name.empty() ? nlohmann::json() : nlohmann::json(reference_name)},
-                       {"runs", harmonic::rows_json(rows)},
-                       {"spectra", spectra},
-                       {"order", orders},
-                       {"checks", to_json(checks)},
-                       {"passed", passed}};
-    if (o.material != "none") doc["permittivity"] = o.permittivity;
-    if (file_mesh) doc["input"] = describe_input(b.input, *file_mesh);
-    print_json(doc);
-  } else {
-    std::cout << "dec maxwell cavity: d1^T star2 d1 e = omega^2 star1 e, " << count << " smallest nonzero; star "
-              << to_string(b.star);
-    if (o.material != "none") std::cout << "; material " << o.material << " eps = " << o.permittivity;
-    if (!reference_name.empty()) std::cout << "; " << reference_name;
-    std::cout << "\n";
-    harmonic::print_rows(rows, "rel_err");
-    if (!spectra.empty()) {
-      const nlohmann::json& last = spectra.front().is_null() ? spectra.back() : spectra.back();
-      std::cout << "  finest mesh (" << last["solver"].get<std::string>() << "): " << last["unknowns"] << " unknowns, "
-                << last["condensed_edges"] << " condensed and " << last["removed_edges"] << " removed zero-star1 edges, "
-                << "null space " << last["null_space"] << " (" << last["harmonic_fields"] << " harmonic)\n";
-      std::cout << "    mode  omega^2            exact              rel_err\n";
-      int i = 0;
-      for (const auto& v : last["modes"]) {
-        std::cout << "    " << std::setw(4) << ++i << "  " << std::setw(17) << std::setprecision(12) << v["omega2"].get<double>();
-        if (v.contains("exact"))
-          std::cout << "  " << std::setw(17) << v["exact"].get<double>() << "  " << std::setprecision(3)
-                    << v["relative_error"].get<double>();
-        std::cout << std::setprecision(6) << "\n";
-      }
-    }
-    print_checks(checks);
-  }
-  return passed ? 0 : 1;
+  if (b.json) print_json(result.to_json());
+  else result.print(std::cout);
+  return study.passed() ? 0 : 1;
 }
 
 }  // namespace dec::cli::maxwell

@@ -43,21 +43,14 @@ int grid_cells(const Options& o, bool from_file, int level) {
   return (o.base.n > 0 ? o.base.n : 4) << level;
 }
 
-Mesh level_mesh(const Options& o, const Mesh* file_mesh, int level) {
-  if (file_mesh) return harmonic::level_mesh(o.base, file_mesh, level, "cavity");
-  const int cells = grid_cells(o, false, level);
-  if (o.domain == "square") {
-    if (o.base.split != "kuhn")
-      throw InputError("--domain square: the built-in square is the right-triangle (Kuhn) grid; --split ex42 is "
-                       "for the cube");
-    harmonic::Options plain = o.base;
-    plain.input.path.clear();
-    const Mesh grid = kuhn_grid(2, cells);
-    return harmonic::level_mesh(plain, &grid, 0, "cavity");
-  }
-  harmonic::Options plain = o.base;
-  plain.n = cells;
-  return harmonic::level_mesh(plain, nullptr, 0, "cavity");
+study::MeshSequence mesh_sequence(const Options& o, std::optional<Mesh> file, int default_refine) {
+  if (!file && o.domain == "square" && o.base.split != "kuhn")
+    throw InputError("--domain square: the built-in square is the right-triangle (Kuhn) grid; --split ex42 is "
+                     "for the cube");
+  return harmonic::mesh_sequence(o.base, std::move(file), default_refine, [&o](int level) {
+    const int cells = grid_cells(o, false, level);
+    return o.domain == "square" ? kuhn_grid(2, cells) : box(cells, parse_cube_split(o.base.split));
+  });
 }
 
 Eigen::VectorXd permittivity(const Options& o, const SimplicialComplex& K) {
@@ -85,25 +78,6 @@ Eigen::VectorXd permittivity(const Options& o, const SimplicialComplex& K) {
   return eps;
 }
 
-NegativeStar negative_cavity_star(const Geometry& geometry) {
-  const SimplicialComplex& K = geometry.complex();
-  NegativeStar found;
-  for (int k : {1, 2}) {
-    const Eigen::VectorXd& star = geometry.hodge_star(k);
-    const auto& on_wall = K.on_boundary(k);
-    const Eigen::VectorXi zero = geometry.zero_star_entries(k);
-    for (Index i = 0; i < star.size(); ++i) {
-      if (on_wall[i] || !(star[i] < 0) || std::binary_search(zero.data(), zero.data() + zero.size(), i)) continue;
-      if (found.count++ == 0) {
-        std::ostringstream example;
-        example << "negative ⋆" << k << " = " << star[i] << " on " << K.describe(k, i);
-        found.example = example.str();
-      }
-    }
-  }
-  return found;
-}
-
 solvers::MaxwellSystem cavity_system(const Options& o, const Mesh& mesh, const Geometry& geometry,
                                      const std::string& consequence) {
   const SimplicialComplex& K = geometry.complex();
@@ -113,19 +87,17 @@ solvers::MaxwellSystem cavity_system(const Options& o, const Mesh& mesh, const G
     throw InputError(message.str());
   }
   solvers::MaxwellOptions options;
-  // automatic: the diagonal stars unless one of them is negative where the
-  // cavity uses it (⋆1 on an unknown edge is its mass, ⋆2 on an interior
-  // face its curl-curl weight), then the Whitney/Nédélec mass matrices.
-  // (--star galerkin needs no diagonal star at all: none is computed.)
-  const NegativeStar negative =
-      o.base.star == InnerProduct::galerkin ? NegativeStar{} : negative_cavity_star(geometry);
-  const bool galerkin = o.base.star == InnerProduct::galerkin ||
-                        (o.base.star == InnerProduct::automatic && negative.count > 0);
-  options.star = galerkin ? solvers::MaxwellStar::galerkin : solvers::MaxwellStar::diagonal;
-  if (!galerkin && negative.count > 0)
-    throw InputError(mesh.source + ": " + std::to_string(negative.count) + " entries of the diagonal stars are " +
-                     "negative where the cavity uses them (the first: " + negative.example + ")" + consequence +
-                     "; use --star galerkin (or automatic, which does so)");
+  // automatic resolves in maxwell_system (negative_cavity_stars); an
+  // explicit diagonal star with negative entries is refused here, naming
+  // one. (--star galerkin needs no diagonal star at all: none is computed.)
+  options.star = o.base.star;
+  if (o.base.star == InnerProduct::diagonal) {
+    const solvers::NegativeCavityStars negative = solvers::negative_cavity_stars(geometry);
+    if (negative.count > 0)
+      throw InputError(mesh.source + ": " + std::to_string(negative.count) + " entries of the diagonal stars are " +
+                       "negative where the cavity uses them (the first: " + negative.example + ")" + consequence +
+                       "; use --star galerkin (or automatic, which does so)");
+  }
   options.permittivity = permittivity(o, K);
   if (o.permeability != 1) options.permeability = Eigen::VectorXd::Constant(K.num_top_simplices(), o.permeability);
   solvers::MaxwellSystem system;

@@ -75,6 +75,39 @@ Eigen::VectorXd current_source(const SimplicialComplex& K, const solvers::Maxwel
   return j;
 }
 
+// The certified stability bound of one level: the JSON "stability" entry
+// and its text line.
+struct StabilityReport {
+  int level = 0;
+  std::string mesh;
+  solvers::StabilityBound bound;
+  std::string dt_max_set_by, inner_product;
+  std::string order_in_dt;  // why the order in Δt was not checked, or empty
+
+  nlohmann::json to_json() const {
+    nlohmann::json j{{"level", level},
+            {"mesh", mesh},
+            {"ritz_value", bound.ritz_value},
+            {"residual", bound.residual},
+            {"lambda_max_upper_bound", bound.upper_bound},
+            {"gershgorin", bound.gershgorin},
+            {"certificate", bound.certificate},
+            {"dt_max", bound.dt_max()},
+            {"dt_max_set_by", dt_max_set_by},
+            {"dt_max_set_by_share", bound.dominant_share},
+            {"inner_product", inner_product}};
+    if (!order_in_dt.empty()) j["order_in_dt"] = order_in_dt;
+    return j;
+  }
+  std::string str() const {
+    std::ostringstream out;
+    out << "level " << level << ": lambda_max <= " << bound.upper_bound << " (Ritz " << bound.ritz_value
+        << " + residual " << bound.residual << ", certified by " << bound.certificate << "), dt_max = " << bound.dt_max()
+        << ", set by the fastest mode's largest share (" << bound.dominant_share << ") on " << dt_max_set_by;
+    return out.str();
+  }
+};
+
 }  // namespace
 
 int run_pulse(const Options& o) {
@@ -93,33 +126,38 @@ int run_pulse(const Options& o) {
   const double largest_fraction = *std::max_element(fractions.begin(), fractions.end());
   if (o.steps < 64) throw InputError("--steps " + std::to_string(o.steps) + ": at least 64 steps are needed for a spectrum");
 
-  std::vector<Row> rows;
-  std::vector<Check> checks;
+  // The runs are time steps, not solvers: the level × step loop is the
+  // pulse's own (a run that grows stops the study); the sequence and the
+  // shared result are the framework's.
+  study::Study study;
+  study.command = "maxwell";
+  study.problem = "pulse";
+  if (file_mesh) study.input = describe_input(b.input, *file_mesh);
+  const study::MeshSequence sequence = mesh_sequence(o, std::move(file_mesh), 0);
+  std::vector<Row>& rows = study.rows;
+  std::vector<Check>& checks = study.checks;
   nlohmann::json runs = nlohmann::json::array();
-  nlohmann::json bounds = nlohmann::json::array();
+  std::vector<StabilityReport> bounds;
   Progress progress("pulse", levels * static_cast<int>(fractions.size()), show_progress(b));
   std::string reference_name;
   bool stopped = false;
   for (int level = 0; level < levels && !stopped; ++level) {
     const auto start = std::chrono::steady_clock::now();
-    const Mesh mesh = level_mesh(o, file_mesh ? &*file_mesh : nullptr, level);
+    const Mesh mesh = sequence.level(level);
     const SimplicialComplex K = mesh.complex();
     const Geometry G(K);
+    study.levels.push_back(study::describe_level(level, mesh, K));
     const solvers::MaxwellSystem system = cavity_system(
         o, mesh, G, ": M⁻¹S can then have negative eigenvalues (imaginary frequencies) and the leapfrog then grows "
                     "at any time step");
     const solvers::StabilityBound bound = solvers::stability_bound(system);
-    bounds.push_back({{"level", level},
-                      {"mesh", mesh.source},
-                      {"ritz_value", bound.ritz_value},
-                      {"residual", bound.residual},
-                      {"lambda_max_upper_bound", bound.upper_bound},
-                      {"gershgorin", bound.gershgorin},
-                      {"certificate", bound.certificate},
-                      {"dt_max", bound.dt_max()},
-                      {"dt_max_set_by", bound.dominant_edge >= 0 ? K.describe(1, bound.dominant_edge) : std::string()},
-                      {"dt_max_set_by_share", bound.dominant_share},
-                      {"inner_product", system.diagonal_mass() ? "diagonal" : "galerkin"}});
+    StabilityReport report;
+    report.level = level;
+    report.mesh = mesh.source;
+    report.bound = bound;
+    report.dt_max_set_by = bound.dominant_edge >= 0 ? K.describe(1, bound.dominant_edge) : std::string();
+    report.inner_product = dec::to_string(system.star);
+    bounds.push_back(report);
     // The discrete frequencies the leapfrog should show, from the
     // eigenproblem on the same mesh.
     const int count = default_modes(o, K.dimension());
@@ -372,7 +410,7 @@ int run_pulse(const Options& o) {
       std::ostringstream d;
       d << "not checked: the smallest predicted dispersion shift " << smallest_shift
         << " (relative) is below 10 times the largest peak mismatch " << largest_mismatch;
-      bounds.back()["order_in_dt"] = d.str();
+      bounds.back().order_in_dt = d.str();
     } else if (!stopped && steps_used.size() >= 2) {
       // fitted_order fits the last three points: the smallest steps last.
       std::vector<std::size_t> order_of(steps_used.size());
@@ -390,29 +428,24 @@ int run_pulse(const Options& o) {
     }
   }
   progress.done();
-  bool passed = true;
-  for (const Check& c : checks) passed = passed && c.passed;
   harmonic::write_outputs(b, "pulse", rows, "max relative frequency error from time stepping", "maxwell");
   if (b.json) {
-    nlohmann::json doc{{"schema", schema},         {"command", "maxwell"},       {"problem", "pulse"},
-                       {"mesh", rows.front().mesh}, {"star", to_string(b.star)},             {"material", o.material},
-                       {"stability", bounds},       {"runs", harmonic::rows_json(rows)}, {"leapfrog", runs},
-                       {"reference", reference_name.empty() ? nlohmann::json() : nlohmann::json(reference_name)},
-                       {"checks", to_json(checks)}, {"passed", passed}};
-    if (file_mesh) doc["input"] = describe_input(b.input, *file_mesh);
+    nlohmann::json doc = study.to_json();
+    nlohmann::json stability = nlohmann::json::array();
+    for (const StabilityReport& s : bounds) stability.push_back(s.to_json());
+    doc["star"] = dec::to_string(b.star);
+    doc["material"] = o.material;
+    doc["stability"] = stability;
+    doc["leapfrog"] = runs;
+    doc["reference"] = reference_name.empty() ? nlohmann::json() : nlohmann::json(reference_name);
     print_json(doc);
   } else {
-    std::cout << "dec maxwell pulse: leapfrog b -= dt C e, e += dt M^-1 C^T star2 b; star " << to_string(b.star) << "\n";
-    for (const auto& s : bounds)
-      std::cout << "  level " << s["level"].get<int>() << ": lambda_max <= " << s["lambda_max_upper_bound"].get<double>()
-                << " (Ritz " << s["ritz_value"].get<double>() << " + residual " << s["residual"].get<double>()
-                << ", certified by " << s["certificate"].get<std::string>() << "), dt_max = " << s["dt_max"].get<double>()
-                << ", set by the fastest mode's largest share (" << s["dt_max_set_by_share"].get<double>() << ") on "
-                << s["dt_max_set_by"].get<std::string>() << "\n";
-    harmonic::print_rows(rows, "dt_err");
-    print_checks(checks);
+    std::cout << "dec maxwell pulse: leapfrog b -= dt C e, e += dt M^-1 C^T star2 b; star " << dec::to_string(b.star) << "\n";
+    for (const StabilityReport& s : bounds) std::cout << "  " << s.str() << "\n";
+    study.print_runs(std::cout, "dt_err");
+    study.print_checks(std::cout);
   }
-  return passed ? 0 : 1;
+  return study.passed() ? 0 : 1;
 }
 
 }  // namespace dec::cli::maxwell

@@ -127,7 +127,7 @@ struct CavityRun {  // POD: crosses the pipe from the child
   long peak_kb = 0;
 };
 
-CavityRun cavity(int n, MaxwellStar star) {
+CavityRun cavity(int n, InnerProduct star) {
   CavityRun r;
   r.n = n;
   const auto t0 = Clock::now();
@@ -182,7 +182,7 @@ CavityRun cavity(int n, MaxwellStar star) {
 
 // Runs cavity(n, star) in a forked child; stops it (SIGKILL to its pid)
 // after `limit_s`. timed_out tells the caller.
-CavityRun cavity_in_child(int n, MaxwellStar star, double limit_s, bool& timed_out) {
+CavityRun cavity_in_child(int n, InnerProduct star, double limit_s, bool& timed_out) {
   timed_out = false;
   int fds[2];
   if (pipe(fds) != 0) std::exit(2);
@@ -331,15 +331,15 @@ int main(int argc, char** argv) {
   if (cavity_n > 0) {
     std::printf("\n1. Cavity: the first %d modes of the unit PEC cube (each run in a forked child)\n", kModes);
     bool timed_out = false;
-    const CavityRun diagonal = cavity_in_child(cavity_n, MaxwellStar::diagonal, 1e6, timed_out);
+    const CavityRun diagonal = cavity_in_child(cavity_n, InnerProduct::diagonal, 1e6, timed_out);
     print_cavity(diagonal, "diagonal");
     const auto galerkin_start = Clock::now();
-    CavityRun galerkin = cavity_in_child(cavity_n, MaxwellStar::galerkin, galerkin_limit, timed_out);
+    CavityRun galerkin = cavity_in_child(cavity_n, InnerProduct::galerkin, galerkin_limit, timed_out);
     if (timed_out) {
       std::printf("  galerkin star, box(%d): did not finish within %.0f s (stopped after %.0f s); on box(16) "
                   "instead:\n",
                   cavity_n, galerkin_limit, since(galerkin_start));
-      galerkin = cavity_in_child(16, MaxwellStar::galerkin, 1e6, timed_out);
+      galerkin = cavity_in_child(16, InnerProduct::galerkin, 1e6, timed_out);
     }
     print_cavity(galerkin, "galerkin");
     std::fflush(stdout);

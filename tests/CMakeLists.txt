@@ -56,11 +56,15 @@ endif()
 # White-box test of an internal piece of the library.
 dec_add_test(test_face_sort test_face_sort.cpp)
 target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
-# The demo applications' reports (apps/report.cpp is not in a library).
-dec_add_test(test_report test_report.cpp ${PROJECT_SOURCE_DIR}/apps/report.cpp)
-target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/apps)
-dec_add_test(test_maxwell_reference test_maxwell_reference.cpp ${PROJECT_SOURCE_DIR}/apps/maxwell_reference.cpp)
-target_include_directories(test_maxwell_reference PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+# The demo applications' study library (apps/CMakeLists.txt: dec_study).
+if(TARGET dec_study)
+  dec_add_test(test_report test_report.cpp LINK dec_study)
+  dec_add_test(test_maxwell_reference test_maxwell_reference.cpp LINK dec_study)
+  dec_add_test(test_study test_study.cpp LINK dec_study)
+  if(TARGET dec::suitesparse)
+    target_link_libraries(test_study PRIVATE dec::suitesparse)  # the runner's SolverError
+  endif()
+endif()
 
 # The dec program as a subprocess (tests/test_cli.cpp, docs/cli-json.md).
 if(TARGET dec_cli)

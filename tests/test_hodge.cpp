@@ -18,7 +18,7 @@
 //   decomposition apply in every degree;
 // - meshes/solid-torus.mesh, generated boxes and hollow cubes (cube splits):
 //   zeros in ⋆_1 and ⋆_2; meshes/hollow-ball.mesh (CGAL): negative entries
-//   in ⋆_1 and ⋆_2. These use StarKind::galerkin.
+//   in ⋆_1 and ⋆_2. These use InnerProduct::galerkin.
 
 #include <dec/error.hpp>
 #include <dec/examples.hpp>
@@ -192,9 +192,7 @@ const Scene& bcc_solid_torus() {
 
 std::string path(const char* name) { return std::string(DEC_SOURCE_DIR) + "/meshes/" + name; }
 
-SparseMatrix inner_product(const Geometry& geometry, int k, StarKind star) {
-  return star == StarKind::diagonal ? geometry.hodge_star_matrix(k) : whitney_mass_matrix(geometry, k);
-}
+SparseMatrix inner_product(const Geometry& geometry, int k, InnerProduct star) { return mass_matrix(geometry, k, star); }
 
 bool diagonal_star_positive(const Geometry& geometry, int k) {
   const StarReport report = geometry.star_report(k);
@@ -235,7 +233,7 @@ void expect_harmonic_basis(const Scene& scene, const HarmonicForms& h, const std
   EXPECT_EQ(h.gap_simplex, -1) << label;
   EXPECT_TRUE(h.diagnostic.empty()) << label;
   EXPECT_EQ(h.betti, h.count()) << label;
-  EXPECT_NE(h.star, StarKind::automatic) << label;
+  EXPECT_NE(h.star, InnerProduct::automatic) << label;
 }
 
 // b_k for every k, checking each basis; prints the measurements.
@@ -260,7 +258,7 @@ std::vector<int> harmonic_counts(const Scene& scene, const HarmonicOptions& opti
 std::vector<int> betti(const Scene& scene) { return HomotopyOperator(scene.complex).betti_numbers(); }
 std::vector<int> reversed(std::vector<int> b) { return {b.rbegin(), b.rend()}; }
 
-HarmonicOptions with(StarKind star, BoundaryCondition boundary,
+HarmonicOptions with(InnerProduct star, BoundaryCondition boundary,
                      HarmonicMethod method = HarmonicMethod::automatic) {
   HarmonicOptions options;
   options.star = star;
@@ -322,8 +320,8 @@ void expect_decomposition(const Scene& scene, int k, const Eigen::VectorXd& omeg
                           std::array<bool, 3> nonzero, const std::string& label) {
   const SimplicialComplex& complex = scene.complex;
   const int n = complex.dimension();
-  const StarKind star = h.harmonic_basis.star;
-  ASSERT_NE(star, StarKind::automatic) << label;
+  const InnerProduct star = h.harmonic_basis.star;
+  ASSERT_NE(star, InnerProduct::automatic) << label;
   const bool dirichlet = h.harmonic_basis.boundary == BoundaryCondition::dirichlet;
   const SparseMatrix W = inner_product(scene.geometry, k, star);
   // ⟨·,·⟩_W of relative cochains: boundary values are 0, so the full W serves.
@@ -370,7 +368,7 @@ void expect_decomposition(const Scene& scene, int k, const Eigen::VectorXd& omeg
       for (Index i = 0; i < h.coexact.size(); ++i)
         if (complex.on_boundary(k)[i]) ASSERT_EQ(h.coexact[i], 0.0) << label << " boundary row " << i;
     }
-    if (star == StarKind::diagonal)
+    if (star == InnerProduct::diagonal)
       EXPECT_LT((Wc - load).cwiseAbs().maxCoeff(), 1e-12 * terms.maxCoeff() + 1e-300) << label;
     else  // to the accuracy of the Cholesky solve with M_k (ε·κ(M_k))
       EXPECT_LT((Wc - load).cwiseAbs().maxCoeff(), 1e-9 * terms.maxCoeff() + 1e-300) << label;
@@ -400,7 +398,7 @@ void expect_solver_error(const std::function<void()>& call, const std::vector<st
 
 // Natural counts = the Betti numbers, dirichlet counts = their Lefschetz
 // duals b_{n−k} (an orientable manifold with boundary).
-void expect_betti_numbers_and_duals(const Scene& scene, StarKind star, const std::string& label) {
+void expect_betti_numbers_and_duals(const Scene& scene, InnerProduct star, const std::string& label) {
   ASSERT_TRUE(scene.complex.orientation().orientable) << label;
   ASSERT_TRUE(scene.complex.boundary_complex().has_value()) << label;
   const std::vector<int> b = betti(scene);
@@ -415,11 +413,11 @@ void expect_betti_numbers_and_duals(const Scene& scene, StarKind star, const std
 TEST(HodgeNames, RoundTripAndUnknownNamesListTheNames) {
   for (BoundaryCondition b : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
     EXPECT_EQ(boundary_condition_from_name(to_string(b)), b);
-  for (StarKind s : {StarKind::diagonal, StarKind::galerkin, StarKind::automatic})
-    EXPECT_EQ(star_kind_from_name(to_string(s)), s);
-  EXPECT_STREQ(to_string(StarKind::automatic), "automatic");
+  for (InnerProduct s : {InnerProduct::diagonal, InnerProduct::galerkin, InnerProduct::automatic})
+    EXPECT_EQ(inner_product_from_name(to_string(s)), s);
+  EXPECT_STREQ(to_string(InnerProduct::automatic), "automatic");
   dec::test::expect_input_error([] { boundary_condition_from_name("neumann"); }, {"neumann", "natural", "dirichlet"});
-  dec::test::expect_input_error([] { star_kind_from_name("lumped"); }, {"lumped", "diagonal", "galerkin", "automatic"});
+  dec::test::expect_input_error([] { inner_product_from_name("lumped"); }, {"lumped", "diagonal", "galerkin", "automatic"});
   for (HarmonicMethod m : {HarmonicMethod::spectral, HarmonicMethod::projection, HarmonicMethod::automatic})
     EXPECT_EQ(harmonic_method_from_name(to_string(m)), m);
   dec::test::expect_input_error([] { harmonic_method_from_name("lanczos"); },
@@ -460,9 +458,9 @@ TEST(BettiNumbers, MoebiusBandRelativeNumbersVanishOverTheRationals) {
   ASSERT_FALSE(scene.complex.orientation().orientable);
   EXPECT_EQ(absolute_betti_numbers(scene.complex), (std::vector<int>{1, 1, 0}));
   EXPECT_EQ(relative_betti_numbers(scene.complex), (std::vector<int>{0, 0, 0}));
-  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "moebius band"),
+  EXPECT_EQ(harmonic_counts(scene, with(InnerProduct::galerkin, BoundaryCondition::natural), "moebius band"),
             (std::vector<int>{1, 1, 0}));
-  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::dirichlet), "moebius band"),
+  EXPECT_EQ(harmonic_counts(scene, with(InnerProduct::galerkin, BoundaryCondition::dirichlet), "moebius band"),
             (std::vector<int>{0, 0, 0}));
 }
 
@@ -488,21 +486,21 @@ TEST(BettiNumbers, ClosedComponentsKeepTheirRelativeZeroForms) {
 TEST(HarmonicForms, TorusSurfaceGalerkinCountsAreBettiNumbers) {
   const Scene scene(torus_surface(12, 6));
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 2, 1}));
-  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "torus_surface(12,6)"),
+  EXPECT_EQ(harmonic_counts(scene, with(InnerProduct::galerkin, BoundaryCondition::natural), "torus_surface(12,6)"),
             betti(scene));
   // No boundary: relative = absolute.
-  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::dirichlet), "torus_surface(12,6)"),
+  EXPECT_EQ(harmonic_counts(scene, with(InnerProduct::galerkin, BoundaryCondition::dirichlet), "torus_surface(12,6)"),
             betti(scene));
 }
 
 TEST(HarmonicForms, SampleSurfaceMeshesCountsAreBettiNumbers) {
   const Scene torus(io::read_mesh(path("torus.ply")));  // torus_surface(24, 12): zeros in ⋆_1
   EXPECT_GT(torus.geometry.star_report(1).zero, 0);
-  EXPECT_EQ(harmonic_counts(torus, with(StarKind::galerkin, BoundaryCondition::natural), "torus.ply"),
+  EXPECT_EQ(harmonic_counts(torus, with(InnerProduct::galerkin, BoundaryCondition::natural), "torus.ply"),
             (std::vector<int>{1, 2, 1}));
   const Scene sphere(io::read_mesh(path("sphere.obj")));  // icosphere(3): well-centred
   for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(sphere.geometry, k)) << k;
-  for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
+  for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin})
     EXPECT_EQ(harmonic_counts(sphere, with(star, BoundaryCondition::natural), "sphere.obj"),
               (std::vector<int>{1, 0, 1}));
 }
@@ -513,9 +511,9 @@ TEST(HarmonicForms, TorusSurfaceDiagonalStarRefusesDegreeOneOnly) {
   EXPECT_EQ(scene.geometry.star_report(1).zero, 72);
   EXPECT_TRUE(diagonal_star_positive(scene.geometry, 0));
   EXPECT_TRUE(diagonal_star_positive(scene.geometry, 2));
-  const HarmonicOptions diagonal = with(StarKind::diagonal, BoundaryCondition::natural);
+  const HarmonicOptions diagonal = with(InnerProduct::diagonal, BoundaryCondition::natural);
   dec::test::expect_input_error([&] { harmonic_forms(scene.geometry, 1, diagonal); },
-                                {"harmonic_forms(1)", "⋆_1", "72 entries are zero", "StarKind::galerkin"});
+                                {"harmonic_forms(1)", "⋆_1", "72 entries are zero", "InnerProduct::galerkin"});
   // k = 0 and k = 2 need ⋆_1 only as a weight (E, resp. D): a stand-in is
   // used, the kernel is unchanged, and L is not the Hodge Laplacian.
   for (int k : {0, 2}) {
@@ -526,10 +524,10 @@ TEST(HarmonicForms, TorusSurfaceDiagonalStarRefusesDegreeOneOnly) {
   }
   // The automatic kind (the default) takes M_1 where ⋆_1 fails, ⋆_0 and ⋆_2
   // where they are positive.
-  EXPECT_EQ(HarmonicOptions().star, StarKind::automatic);
-  const std::array<StarKind, 3> used{StarKind::diagonal, StarKind::galerkin, StarKind::diagonal};
+  EXPECT_EQ(HarmonicOptions().star, InnerProduct::automatic);
+  const std::array<InnerProduct, 3> used{InnerProduct::diagonal, InnerProduct::galerkin, InnerProduct::diagonal};
   for (int k = 0; k <= 2; ++k) {
-    EXPECT_EQ(resolve_star(scene.geometry, k, StarKind::automatic, BoundaryCondition::natural), used[k]) << k;
+    EXPECT_EQ(resolve_star(scene.geometry, k, InnerProduct::automatic, BoundaryCondition::natural), used[k]) << k;
     const HarmonicForms h = harmonic_forms(scene.geometry, k);
     EXPECT_EQ(h.star, used[k]) << k;
     EXPECT_EQ(h.count(), k == 1 ? 2 : 1) << k;
@@ -540,26 +538,26 @@ TEST(HarmonicForms, TorusSurfaceDiagonalStarRefusesDegreeOneOnly) {
 TEST(HarmonicForms, TwistedTorusDiagonalCountsAreBettiNumbers) {
   const Scene& scene = twisted();
   for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
-  const HarmonicOptions diagonal = with(StarKind::diagonal, BoundaryCondition::natural);
+  const HarmonicOptions diagonal = with(InnerProduct::diagonal, BoundaryCondition::natural);
   EXPECT_EQ(harmonic_counts(scene, diagonal, "twisted_torus(12,6)"), (std::vector<int>{1, 2, 1}));
   // No boundary: relative = absolute.
-  EXPECT_EQ(harmonic_counts(scene, with(StarKind::diagonal, BoundaryCondition::dirichlet), "twisted_torus(12,6)"),
+  EXPECT_EQ(harmonic_counts(scene, with(InnerProduct::diagonal, BoundaryCondition::dirichlet), "twisted_torus(12,6)"),
             (std::vector<int>{1, 2, 1}));
   for (int k = 0; k <= 2; ++k) {
     EXPECT_TRUE(harmonic_forms(scene.geometry, k,
-                               with(StarKind::diagonal, BoundaryCondition::natural, HarmonicMethod::spectral))
+                               with(InnerProduct::diagonal, BoundaryCondition::natural, HarmonicMethod::spectral))
                     .hodge_laplacian)
         << k;
-    EXPECT_EQ(harmonic_forms(scene.geometry, k).star, StarKind::diagonal) << "automatic, k = " << k;
+    EXPECT_EQ(harmonic_forms(scene.geometry, k).star, InnerProduct::diagonal) << "automatic, k = " << k;
   }
-  EXPECT_EQ(harmonic_counts(scene, with(StarKind::galerkin, BoundaryCondition::natural), "twisted_torus(12,6)"),
+  EXPECT_EQ(harmonic_counts(scene, with(InnerProduct::galerkin, BoundaryCondition::natural), "twisted_torus(12,6)"),
             (std::vector<int>{1, 2, 1}));
 }
 
 TEST(HarmonicForms, LanczosAndDenseSpanTheSameSpace) {
   // The W-orthogonal projectors H Hᵀ W onto the two bases agree.
   const Scene& scene = twisted();
-  for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+  for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin}) {
     HarmonicOptions lanczos = with(star, BoundaryCondition::natural, HarmonicMethod::spectral), dense = lanczos;
     lanczos.dense_max_unknowns = 0;
     dense.dense_max_unknowns = 100000;
@@ -642,14 +640,14 @@ TEST(HarmonicForms, ProjectionAndSpectralSpanTheSameSpace) {
   struct Case {
     const Scene* scene;
     std::string label;
-    StarKind star;
+    InnerProduct star;
   };
-  for (const Case& c : {Case{&twisted(), "twisted torus", StarKind::diagonal},
-                        Case{&twisted(), "twisted torus", StarKind::galerkin},
-                        Case{&wedge, "wedge of two tori", StarKind::galerkin},
-                        Case{&plate, "plate with holes + torus", StarKind::galerkin},
-                        Case{&solid, "solid-torus.mesh", StarKind::galerkin},
-                        Case{&hollow, "hollow-ball.mesh", StarKind::galerkin}}) {
+  for (const Case& c : {Case{&twisted(), "twisted torus", InnerProduct::diagonal},
+                        Case{&twisted(), "twisted torus", InnerProduct::galerkin},
+                        Case{&wedge, "wedge of two tori", InnerProduct::galerkin},
+                        Case{&plate, "plate with holes + torus", InnerProduct::galerkin},
+                        Case{&solid, "solid-torus.mesh", InnerProduct::galerkin},
+                        Case{&hollow, "hollow-ball.mesh", InnerProduct::galerkin}}) {
     const int n = c.scene->dimension();
     for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
       for (int k : {0, 1, n}) {
@@ -673,16 +671,16 @@ TEST(HarmonicForms, ProjectionAndSpectralSpanTheSameSpace) {
   // Where it does not apply (0 < k < n other than 1) an explicit projection
   // is refused; automatic takes the spectrum there.
   dec::test::expect_input_error(
-      [&] { harmonic_forms(solid.geometry, 2, with(StarKind::galerkin, BoundaryCondition::natural, HarmonicMethod::projection)); },
+      [&] { harmonic_forms(solid.geometry, 2, with(InnerProduct::galerkin, BoundaryCondition::natural, HarmonicMethod::projection)); },
       {"HarmonicMethod::projection", "k = 2"});
   EXPECT_EQ(harmonic_forms(solid.geometry, 2).method, HarmonicMethod::spectral);
-  EXPECT_EQ(harmonic_forms(solid.geometry, 1, with(StarKind::galerkin, BoundaryCondition::dirichlet)).method,
+  EXPECT_EQ(harmonic_forms(solid.geometry, 1, with(InnerProduct::galerkin, BoundaryCondition::dirichlet)).method,
             HarmonicMethod::projection);
 }
 
 TEST(HarmonicForms, IcosphereCountsAreBettiNumbers) {
   const Scene scene(icosphere(2));
-  for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
+  for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin})
     EXPECT_EQ(harmonic_counts(scene, with(star, BoundaryCondition::natural), "icosphere(2)"),
               (std::vector<int>{1, 0, 1}));
 }
@@ -693,11 +691,11 @@ TEST(HarmonicForms, SolidTorusMeshGalerkinAbsoluteAndRelative) {
   EXPECT_GT(scene.geometry.star_report(1).zero, 0);
   EXPECT_GT(scene.geometry.star_report(2).zero, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
-  expect_betti_numbers_and_duals(scene, StarKind::galerkin, "solid-torus.mesh");
+  expect_betti_numbers_and_duals(scene, InnerProduct::galerkin, "solid-torus.mesh");
   // The diagonal star still serves k = 0 and k = 3 (⋆_0, ⋆_3 positive).
-  const HarmonicOptions diagonal = with(StarKind::diagonal, BoundaryCondition::natural);
+  const HarmonicOptions diagonal = with(InnerProduct::diagonal, BoundaryCondition::natural);
   EXPECT_EQ(harmonic_forms(scene.geometry, 0, diagonal).count(), 1);
-  HarmonicOptions relative = with(StarKind::diagonal, BoundaryCondition::dirichlet);
+  HarmonicOptions relative = with(InnerProduct::diagonal, BoundaryCondition::dirichlet);
   EXPECT_EQ(harmonic_forms(scene.geometry, 3, relative).count(), 1);
   EXPECT_THROW(harmonic_forms(scene.geometry, 1, diagonal), InputError);
 }
@@ -708,14 +706,14 @@ TEST(HarmonicForms, HollowBallMeshGalerkinAbsoluteAndRelative) {
   EXPECT_GT(scene.geometry.star_report(1).negative, 0);
   EXPECT_GT(scene.geometry.star_report(2).negative, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
-  expect_betti_numbers_and_duals(scene, StarKind::galerkin, "hollow-ball.mesh");
+  expect_betti_numbers_and_duals(scene, InnerProduct::galerkin, "hollow-ball.mesh");
   dec::test::expect_input_error(
-      [&] { harmonic_forms(scene.geometry, 2, with(StarKind::diagonal, BoundaryCondition::natural)); },
-      {"⋆_2", "negative", "StarKind::galerkin"});
+      [&] { harmonic_forms(scene.geometry, 2, with(InnerProduct::diagonal, BoundaryCondition::natural)); },
+      {"⋆_2", "negative", "InnerProduct::galerkin"});
   // Automatic: ⋆_0 and ⋆_3 are positive, ⋆_1 and ⋆_2 are not.
-  const std::array<StarKind, 4> used{StarKind::diagonal, StarKind::galerkin, StarKind::galerkin, StarKind::diagonal};
+  const std::array<InnerProduct, 4> used{InnerProduct::diagonal, InnerProduct::galerkin, InnerProduct::galerkin, InnerProduct::diagonal};
   for (int k = 0; k <= 3; ++k)
-    EXPECT_EQ(resolve_star(scene.geometry, k, StarKind::automatic, BoundaryCondition::natural), used[k]) << k;
+    EXPECT_EQ(resolve_star(scene.geometry, k, InnerProduct::automatic, BoundaryCondition::natural), used[k]) << k;
 }
 
 TEST(HarmonicForms, HollowCubeGalerkinAbsoluteAndRelative) {
@@ -723,17 +721,17 @@ TEST(HarmonicForms, HollowCubeGalerkinAbsoluteAndRelative) {
   EXPECT_GT(scene.geometry.star_report(1).zero, 0);  // the cube diagonals
   EXPECT_GT(scene.geometry.star_report(2).zero, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
-  expect_betti_numbers_and_duals(scene, StarKind::galerkin, "hollow_cube(3,1)");
+  expect_betti_numbers_and_duals(scene, InnerProduct::galerkin, "hollow_cube(3,1)");
 }
 
 TEST(HarmonicForms, BallsHaveOnlyTheConstantsAndTheRelativeVolumeForm) {
   const Scene box_scene(box(2));
   ASSERT_EQ(betti(box_scene), (std::vector<int>{1, 0, 0, 0}));
-  expect_betti_numbers_and_duals(box_scene, StarKind::galerkin, "box(2)");
+  expect_betti_numbers_and_duals(box_scene, InnerProduct::galerkin, "box(2)");
   const Scene bcc_box(bcc_octahedra({3, 3, 3}, [](int, int, int) { return true; }, 1.0 / 3));
   for (int k = 0; k <= 3; ++k) ASSERT_TRUE(diagonal_star_positive(bcc_box.geometry, k)) << k;
   ASSERT_EQ(betti(bcc_box), (std::vector<int>{1, 0, 0, 0}));
-  expect_betti_numbers_and_duals(bcc_box, StarKind::diagonal, "bcc box(3)");
+  expect_betti_numbers_and_duals(bcc_box, InnerProduct::diagonal, "bcc box(3)");
 }
 
 TEST(HarmonicForms, WellCentredSolidTorusDiagonalAbsoluteAndRelative) {
@@ -741,9 +739,9 @@ TEST(HarmonicForms, WellCentredSolidTorusDiagonalAbsoluteAndRelative) {
   for (int k = 0; k <= 3; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
   ASSERT_EQ(scene.complex.orientation().non_manifold_vertices, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 1, 0, 0}));
-  expect_betti_numbers_and_duals(scene, StarKind::diagonal, "bcc solid torus");
+  expect_betti_numbers_and_duals(scene, InnerProduct::diagonal, "bcc solid torus");
   for (int k = 0; k <= 3; ++k)
-    EXPECT_TRUE(harmonic_forms(scene.geometry, k, with(StarKind::automatic, BoundaryCondition::natural,
+    EXPECT_TRUE(harmonic_forms(scene.geometry, k, with(InnerProduct::automatic, BoundaryCondition::natural,
                                                        HarmonicMethod::spectral))
                     .hodge_laplacian)
         << k;
@@ -757,7 +755,7 @@ TEST(HarmonicForms, WellCentredHollowBoxDiagonalAbsoluteAndRelative) {
   for (int k = 0; k <= 3; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
   ASSERT_EQ(scene.complex.orientation().non_manifold_vertices, 0);
   ASSERT_EQ(betti(scene), (std::vector<int>{1, 0, 1, 0}));
-  expect_betti_numbers_and_duals(scene, StarKind::diagonal, "bcc hollow box");
+  expect_betti_numbers_and_duals(scene, InnerProduct::diagonal, "bcc hollow box");
 }
 
 // --- a sliver ------------------------------------------------------------
@@ -815,9 +813,9 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
   // counted more: the first eigenvalue above the kernel lies below it.
   for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet}) {
     const HarmonicForms h =
-        harmonic_forms(scene.geometry, 3, with(StarKind::automatic, boundary, HarmonicMethod::spectral));
+        harmonic_forms(scene.geometry, 3, with(InnerProduct::automatic, boundary, HarmonicMethod::spectral));
     const std::string label = std::string("sliver k=3 ") + to_string(boundary);
-    EXPECT_EQ(h.star, StarKind::diagonal) << label;  // ⋆_3 = 1/|T| > 0
+    EXPECT_EQ(h.star, InnerProduct::diagonal) << label;  // ⋆_3 = 1/|T| > 0
     EXPECT_EQ(h.count(), boundary == BoundaryCondition::natural ? 0 : 1) << label;
     ASSERT_EQ(h.eigenvalues.size(), h.count() + 1) << label;
     EXPECT_LE(h.eigenvalues[h.count()], 1e-8 * h.scale) << label << ": the old count would have been right";
@@ -837,7 +835,7 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
     options.dense_max_unknowns = dense;
     const HarmonicForms h = harmonic_forms(scene.geometry, 0, options);
     const std::string label = std::string("sliver k=0 ") + (dense ? "dense" : "lanczos");
-    EXPECT_EQ(h.star, StarKind::galerkin) << label;
+    EXPECT_EQ(h.star, InnerProduct::galerkin) << label;
     EXPECT_EQ(h.count(), 1) << label;
     ASSERT_EQ(h.eigenvalues.size(), 2) << label;
     EXPECT_LE(h.eigenvalues[1], 1e-8 * h.scale) << label << ": the old count would have been right";
@@ -855,7 +853,7 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
   // bases exact, orthonormal and reliable.
   for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
     for (int k : {0, 3}) {
-      const HarmonicForms h = harmonic_forms(scene.geometry, k, with(StarKind::automatic, boundary));
+      const HarmonicForms h = harmonic_forms(scene.geometry, k, with(InnerProduct::automatic, boundary));
       const std::string label = "sliver k=" + std::to_string(k) + " " + to_string(boundary) + " projection";
       EXPECT_EQ(h.method, HarmonicMethod::projection) << label;
       EXPECT_EQ(h.count(), boundary == BoundaryCondition::natural ? (k == 0 ? 1 : 0) : (k == 0 ? 0 : 1)) << label;
@@ -864,7 +862,7 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
     }
   // With Lanczos the dirichlet 3-form is not separated either (its shift
   // follows the sliver's scale): named, the sliver itself.
-  HarmonicOptions lanczos = with(StarKind::automatic, BoundaryCondition::dirichlet, HarmonicMethod::spectral);
+  HarmonicOptions lanczos = with(InnerProduct::automatic, BoundaryCondition::dirichlet, HarmonicMethod::spectral);
   lanczos.dense_max_unknowns = 0;
   const HarmonicForms h3 = harmonic_forms(scene.geometry, 3, lanczos);
   EXPECT_EQ(h3.count(), 1);
@@ -877,7 +875,7 @@ TEST(HarmonicForms, SliverKeepsTheExactCountAndIsNamedWhereTheBasisIsUnreliable)
   // before any solve, naming one of its faces.
   for (int k : {1, 2}) {
     try {
-      harmonic_forms(scene.geometry, k, with(StarKind::automatic, BoundaryCondition::natural, HarmonicMethod::spectral));
+      harmonic_forms(scene.geometry, k, with(InnerProduct::automatic, BoundaryCondition::natural, HarmonicMethod::spectral));
       ADD_FAILURE() << "k = " << k << ": expected a SolverError";
     } catch (const SolverError& e) {
       const std::string what = e.what();
@@ -990,7 +988,7 @@ TEST(HarmonicForms, SingleSimplexEveryDegreeBothBoundaryConditions) {
     const Scene scene(single_simplex(n));
     for (int k = 0; k <= n; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << n << " " << k;
     for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
-      for (StarKind star : {StarKind::diagonal, StarKind::galerkin})
+      for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin})
         for (int k = 0; k <= n; ++k) {
           const bool natural = boundary == BoundaryCondition::natural;
           const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) +
@@ -1011,7 +1009,7 @@ TEST(HodgeDecomposition, SingleSimplexEveryDegreeBothBoundaryConditions) {
   for (int n : {2, 3}) {
     const Scene scene(single_simplex(n));
     for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
-      for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+      for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin}) {
         for (int k = 0; k <= n; ++k) {
           const bool natural = boundary == BoundaryCondition::natural;
           const std::string label = std::string(natural ? "natural" : "dirichlet") + " " + to_string(star) +
@@ -1138,7 +1136,7 @@ TEST(HodgeDecomposition, RefusalsNameTheReason) {
   const Eigen::VectorXd omega = circulation(scene.complex);
   // The Whitney coexact system d_k M_k⁻¹ d_kᵀ is dense: CG only.
   HodgeOptions galerkin_spqr;
-  galerkin_spqr.star = StarKind::galerkin;
+  galerkin_spqr.star = InnerProduct::galerkin;
   galerkin_spqr.solver.method = Method::spqr;
   dec::test::expect_input_error([&] { hodge_decomposition(scene.geometry, 1, omega, galerkin_spqr); },
                                 {"M_k⁻¹", "dense", "use cg or automatic"});
@@ -1166,10 +1164,10 @@ TEST(HodgeDecomposition, RefusalsNameTheReason) {
   // diagonals); automatic takes M_1 there instead.
   const Scene plain(torus_surface(12, 6));
   HodgeOptions diagonal;
-  diagonal.star = StarKind::diagonal;
+  diagonal.star = InnerProduct::diagonal;
   dec::test::expect_input_error([&] { hodge_decomposition(plain.geometry, 1, circulation(plain.complex), diagonal); },
-                                {"⋆_1", "72 entries are zero", "positive diagonal star", "StarKind::galerkin"});
-  EXPECT_EQ(hodge_decomposition(plain.geometry, 1, circulation(plain.complex)).harmonic_basis.star, StarKind::galerkin);
+                                {"⋆_1", "72 entries are zero", "positive diagonal star", "InnerProduct::galerkin"});
+  EXPECT_EQ(hodge_decomposition(plain.geometry, 1, circulation(plain.complex)).harmonic_basis.star, InnerProduct::galerkin);
 }
 
 // --- the decomposition with the Whitney mass matrix (mixed form) ----------
@@ -1184,7 +1182,7 @@ void expect_whitney_identities(const Scene& scene, int k, const Eigen::VectorXd&
                                const std::string& label) {
   const SimplicialComplex& complex = scene.complex;
   const int n = complex.dimension();
-  ASSERT_EQ(h.harmonic_basis.star, StarKind::galerkin) << label;
+  ASSERT_EQ(h.harmonic_basis.star, InnerProduct::galerkin) << label;
   const bool dirichlet = h.harmonic_basis.boundary == BoundaryCondition::dirichlet;
   const SparseMatrix M = whitney_mass_matrix(scene.geometry, k);
   const double size = omega.dot(M * omega);
@@ -1214,7 +1212,7 @@ void expect_whitney_identities(const Scene& scene, int k, const Eigen::VectorXd&
               h.coexact_solve.factor_seconds, h.coexact_solve.solve_seconds, h.exact_solve.iterations, h.seconds);
 }
 
-HodgeOptions hodge_with(StarKind star, BoundaryCondition boundary) {
+HodgeOptions hodge_with(InnerProduct star, BoundaryCondition boundary) {
   HodgeOptions options;
   options.star = star;
   options.boundary = boundary;
@@ -1225,7 +1223,7 @@ TEST(HodgeDecomposition, WhitneyMassOnAJitteredTorusWithNegativeStarEntries) {
   const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
   ASSERT_GT(scene.geometry.star_report(1).negative, 0);  // the diagonal decomposition is refused here
   const Eigen::VectorXd omega = circulation(scene.complex);
-  for (StarKind star : {StarKind::galerkin, StarKind::automatic}) {
+  for (InnerProduct star : {InnerProduct::galerkin, InnerProduct::automatic}) {
     const HodgeDecomposition h =
         hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, BoundaryCondition::natural));
     ASSERT_EQ(h.harmonic_basis.count(), 2);
@@ -1239,12 +1237,12 @@ TEST(HodgeDecomposition, WhitneyMassOnAJitteredTorusWithNegativeStarEntries) {
   const PositionMatrix& x = scene.complex.positions();
   const Eigen::VectorXd f = (x.col(0).array() * x.col(2).array() + x.col(1).array().square() + 1).matrix();
   const HodgeDecomposition h0 =
-      hodge_decomposition(scene.geometry, 0, f, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+      hodge_decomposition(scene.geometry, 0, f, hodge_with(InnerProduct::galerkin, BoundaryCondition::natural));
   expect_decomposition(scene, 0, f, h0, {false, true, true}, "jittered torus k=0 galerkin");
   expect_whitney_identities(scene, 0, f, h0, "jittered torus k=0 galerkin");
   const Eigen::VectorXd w = flux(scene.complex);
   const HodgeDecomposition h2 =
-      hodge_decomposition(scene.geometry, 2, w, hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+      hodge_decomposition(scene.geometry, 2, w, hodge_with(InnerProduct::galerkin, BoundaryCondition::natural));
   expect_decomposition(scene, 2, w, h2, {true, false, true}, "jittered torus k=2 galerkin");
   expect_whitney_identities(scene, 2, w, h2, "jittered torus k=2 galerkin");
 }
@@ -1255,8 +1253,8 @@ TEST(HodgeDecomposition, WhitneyMassOnTheHollowBallAbsoluteAndRelative) {
   const Scene scene(io::read_mesh(path("hollow-ball.mesh")));
   ASSERT_GT(scene.geometry.star_report(1).negative, 0);
   ASSERT_GT(scene.geometry.star_report(2).negative, 0);
-  const HodgeOptions natural = hodge_with(StarKind::automatic, BoundaryCondition::natural),
-                     relative = hodge_with(StarKind::automatic, BoundaryCondition::dirichlet);
+  const HodgeOptions natural = hodge_with(InnerProduct::automatic, BoundaryCondition::natural),
+                     relative = hodge_with(InnerProduct::automatic, BoundaryCondition::dirichlet);
   const Eigen::VectorXd omega1 = circulation(scene.complex), omega2 = flux(scene.complex);
   const HodgeDecomposition a1 = hodge_decomposition(scene.geometry, 1, omega1, natural);
   expect_decomposition(scene, 1, omega1, a1, {true, true, false}, "hollow ball k=1 natural");
@@ -1279,7 +1277,7 @@ TEST(HodgeDecomposition, WhitneyMassOnTheHollowBallAbsoluteAndRelative) {
 
 TEST(HodgeDecomposition, WhitneyMassExactAndHarmonicInputsAreReproduced) {
   const Scene scene(jittered(torus_surface(16, 8), 0.3, 7));
-  const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
+  const HodgeOptions galerkin = hodge_with(InnerProduct::galerkin, BoundaryCondition::natural);
   const PositionMatrix& x = scene.complex.positions();
   const Eigen::VectorXd alpha = (x.col(0).array().sin() + x.col(1).array() * x.col(2).array()).matrix();
   const Eigen::VectorXd exact = SparseMatrix(scene.complex.coboundary(0)) * alpha;
@@ -1320,10 +1318,10 @@ TEST(HodgeDecomposition, DiagonalAndWhitneyBothDecomposeWhereBothApply) {
   for (const Case& c : cases) {
     ASSERT_TRUE(diagonal_star_positive(c.scene->geometry, c.k)) << c.name;
     const HodgeDecomposition d =
-        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::diagonal, c.boundary));
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(InnerProduct::diagonal, c.boundary));
     const HodgeDecomposition g =
-        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::galerkin, c.boundary));
-    EXPECT_EQ(d.harmonic_basis.star, StarKind::diagonal) << c.name;
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(InnerProduct::galerkin, c.boundary));
+    EXPECT_EQ(d.harmonic_basis.star, InnerProduct::diagonal) << c.name;
     expect_decomposition(*c.scene, c.k, c.omega, d, c.parts, std::string(c.name) + " diagonal");
     expect_decomposition(*c.scene, c.k, c.omega, g, c.parts, std::string(c.name) + " galerkin");
     expect_whitney_identities(*c.scene, c.k, c.omega, g, std::string(c.name) + " galerkin");
@@ -1331,8 +1329,8 @@ TEST(HodgeDecomposition, DiagonalAndWhitneyBothDecomposeWhereBothApply) {
     EXPECT_EQ(d.harmonic_coefficients.size(), g.harmonic_coefficients.size()) << c.name;
     // Automatic takes the diagonal star here, and so gives its parts exactly.
     const HodgeDecomposition a =
-        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(StarKind::automatic, c.boundary));
-    EXPECT_EQ(a.harmonic_basis.star, StarKind::diagonal) << c.name;
+        hodge_decomposition(c.scene->geometry, c.k, c.omega, hodge_with(InnerProduct::automatic, c.boundary));
+    EXPECT_EQ(a.harmonic_basis.star, InnerProduct::diagonal) << c.name;
     EXPECT_EQ((a.exact - d.exact).cwiseAbs().maxCoeff(), 0.0) << c.name;
   }
 }
@@ -1346,7 +1344,7 @@ TEST(HodgeDecomposition, DiagonalAndWhitneyBothDecomposeWhereBothApply) {
 TEST(HodgeDecomposition, GivenHarmonicBasisIsUsedNotRecomputed) {
   const Scene& scene = twisted();
   const Eigen::VectorXd omega = circulation(scene.complex);
-  for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+  for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin}) {
     const std::string label = std::string("given basis ") + to_string(star);
     const HodgeOptions options = hodge_with(star, BoundaryCondition::natural);
     const HodgeDecomposition computed = hodge_decomposition(scene.geometry, 1, omega, options);
@@ -1363,13 +1361,13 @@ TEST(HodgeDecomposition, GivenHarmonicBasisIsUsedNotRecomputed) {
     EXPECT_EQ((given.exact - computed.exact).cwiseAbs().maxCoeff(), 0.0) << label;
     EXPECT_EQ((given.coexact - computed.coexact).cwiseAbs().maxCoeff(), 0.0) << label;
   }
-  const HodgeOptions diagonal = hodge_with(StarKind::diagonal, BoundaryCondition::natural);
+  const HodgeOptions diagonal = hodge_with(InnerProduct::diagonal, BoundaryCondition::natural);
   const HarmonicForms basis = harmonic_forms(scene.geometry, 1, diagonal);
   dec::test::expect_input_error(
-      [&] { hodge_decomposition(scene.geometry, 1, omega, basis, hodge_with(StarKind::galerkin, BoundaryCondition::natural)); },
+      [&] { hodge_decomposition(scene.geometry, 1, omega, basis, hodge_with(InnerProduct::galerkin, BoundaryCondition::natural)); },
       {"does not fit", "star diagonal", "star galerkin"});
   dec::test::expect_input_error(
-      [&] { hodge_decomposition(scene.geometry, 1, omega, basis, hodge_with(StarKind::diagonal, BoundaryCondition::dirichlet)); },
+      [&] { hodge_decomposition(scene.geometry, 1, omega, basis, hodge_with(InnerProduct::diagonal, BoundaryCondition::dirichlet)); },
       {"does not fit", "natural", "dirichlet"});
   HarmonicForms scaled = basis;
   scaled.forms *= 2;
@@ -1449,7 +1447,7 @@ TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
   ASSERT_EQ(absolute_betti_numbers(complex), (std::vector<int>{3, 2, 2}));
   for (int k = 0; k <= 2; ++k) ASSERT_TRUE(diagonal_star_positive(scene.geometry, k)) << k;
   for (BoundaryCondition boundary : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
-    for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+    for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin}) {
       const bool natural = boundary == BoundaryCondition::natural;
       const std::string label = std::string("three components k=1 ") + to_string(star) + " " + to_string(boundary);
       Eigen::VectorXd omega = circulation(complex);
@@ -1464,7 +1462,7 @@ TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
       // Grounded: CHOLMOD, rank = unknowns − the kernel counted above.
       EXPECT_EQ(h.exact_solve.method, Method::cholmod) << label;
       EXPECT_EQ(h.exact_solve.rows - h.exact_solve.rank, natural ? 3 : 2) << label;
-      if (star == StarKind::diagonal) {
+      if (star == InnerProduct::diagonal) {
         EXPECT_EQ(h.coexact_solve.method, Method::cholmod) << label;
       } else {  // the Schur CG's preconditioner d_1 diag(M_1)⁻¹ d_1ᵀ, grounded alike
         EXPECT_EQ(h.coexact_solve.method, Method::cg) << label;
@@ -1483,7 +1481,7 @@ TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
       const HodgeDecomposition reference = hodge_decomposition(scene.geometry, 1, omega, cg);
       EXPECT_EQ(reference.exact_solve.method, Method::cg) << label;
       EXPECT_GT(reference.exact_solve.iterations, 0) << label;
-      if (star == StarKind::galerkin) {
+      if (star == InnerProduct::galerkin) {
         EXPECT_EQ(reference.coexact_solve.preconditioner, Preconditioner::diagonal) << label;
         EXPECT_LT(3 * h.coexact_solve.iterations, reference.coexact_solve.iterations) << label;
       }
@@ -1509,14 +1507,14 @@ TEST(HodgeDecomposition, NonOrientableClosedSurfaceGroundsNoTriangle) {
   ASSERT_EQ(absolute_betti_numbers(scene.complex), (std::vector<int>{1, 0, 0}));
   Eigen::VectorXd omega(scene.complex.num_simplices(1));
   for (Index e = 0; e < omega.size(); ++e) omega[e] = std::sin(1.0 + 3.0 * static_cast<double>(e));
-  for (StarKind star : {StarKind::diagonal, StarKind::galerkin}) {
+  for (InnerProduct star : {InnerProduct::diagonal, InnerProduct::galerkin}) {
     const std::string label = std::string("RP2 k=1 ") + to_string(star);
     const HodgeDecomposition h =
         hodge_decomposition(scene.geometry, 1, omega, hodge_with(star, BoundaryCondition::natural));
     expect_decomposition(scene, 1, omega, h, {true, true, false}, label);
     EXPECT_EQ(h.exact_solve.method, Method::cholmod) << label;
     EXPECT_EQ(h.exact_solve.rows - h.exact_solve.rank, 1) << label;
-    if (star == StarKind::diagonal)
+    if (star == InnerProduct::diagonal)
       EXPECT_EQ(h.coexact_solve.method, Method::cholmod) << label;
     else
       EXPECT_EQ(h.coexact_solve.preconditioner, Preconditioner::lumped_schur) << label;
@@ -1581,7 +1579,7 @@ TEST(HodgeDecomposition, WhitneySchurCgIsPreconditionedByTheLumpedSchurComplemen
     else
       omega = zero_on_boundary(c.scene->complex, c.k,
                                c.k == 1 ? circulation(c.scene->complex) : flux(c.scene->complex));
-    const HodgeOptions galerkin = hodge_with(StarKind::galerkin, c.boundary);
+    const HodgeOptions galerkin = hodge_with(InnerProduct::galerkin, c.boundary);
     const HodgeDecomposition h = hodge_decomposition(c.scene->geometry, c.k, omega, galerkin);
     HodgeOptions cg = galerkin;
     cg.solver.method = Method::cg;
@@ -1598,6 +1596,6 @@ TEST(HodgeDecomposition, WhitneySchurCgIsPreconditionedByTheLumpedSchurComplemen
                 jacobi.coexact_solve.iterations);
   }
   const HodgeDecomposition one = hodge_decomposition(ball.geometry, 1, circulation(ball.complex),
-                                                     hodge_with(StarKind::galerkin, BoundaryCondition::natural));
+                                                     hodge_with(InnerProduct::galerkin, BoundaryCondition::natural));
   EXPECT_EQ(one.coexact_solve.preconditioner, Preconditioner::diagonal);
 }

@@ -7,6 +7,7 @@
 #include <dec/inner_product.hpp>
 #include <dec/intrinsic.hpp>
 #include <dec/io/mesh_io.hpp>
+#include <dec/whitney.hpp>
 
 #include "test_support.hpp"
 
@@ -15,6 +16,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -370,6 +372,44 @@ TEST(Discretization, FallsBackToTheWhitneyMassOnTetrahedraWithNegativeStars) {
   EXPECT_EQ(D.name(), "galerkin");
   test::expect_input_error([&] { Discretization(K, InnerProduct::intrinsic, {1}); }, {"triangle surface"});
   test::expect_input_error([] { inner_product_from_name("voronoi"); }, {"automatic, diagonal, intrinsic, galerkin"});
+}
+
+// The discretization owns its copy of the input and the geometry on it: a
+// move keeps the geometry's complex alive (it did not, when the copy was a
+// member whose address the move changed).
+TEST(Discretization, AMovedDiscretizationKeepsItsGeometry) {
+  const SimplicialComplex K = io::read_mesh(std::string(DEC_SOURCE_DIR) + "/meshes/ball.mesh").complex();
+  std::optional<Discretization> first;
+  first.emplace(K, InnerProduct::diagonal, std::vector<int>{0});
+  const Discretization moved(std::move(*first));
+  first.reset();
+  EXPECT_EQ(&moved.geometry().complex(), &moved.complex());
+  EXPECT_EQ(Eigen::VectorXd(moved.mass_matrix(0).diagonal()), Geometry(K).hodge_star(0));
+}
+
+// One kind, one function: each kind of mass_matrix is the matrix of its
+// own derivation (the diagonal of ⋆_k, the Whitney mass), automatic picks
+// by the sign of ⋆_k, and material weights reach both.
+TEST(MassMatrix, EachKindIsItsOwnMatrixAndAutomaticFollowsTheStarsSign) {
+  const SimplicialComplex K = io::read_mesh(std::string(DEC_SOURCE_DIR) + "/meshes/ball.mesh").complex();
+  const Geometry G(K);
+  for (int k = 0; k <= K.dimension(); ++k) {
+    const SparseMatrix diagonal = mass_matrix(G, k, InnerProduct::diagonal);
+    EXPECT_EQ(Eigen::VectorXd(diagonal.diagonal()), G.hodge_star(k)) << k;
+    EXPECT_EQ(diagonal.nonZeros(), K.num_simplices(k)) << k;
+    const SparseMatrix galerkin = mass_matrix(G, k, InnerProduct::galerkin);
+    EXPECT_EQ((galerkin - whitney_mass_matrix(G, k)).norm(), 0) << k;
+    const bool positive = nonpositive_star_entries(G, k).count == 0;
+    EXPECT_EQ(resolved_kind(G, k, InnerProduct::automatic), positive ? InnerProduct::diagonal : InnerProduct::galerkin);
+    EXPECT_EQ((mass_matrix(G, k, InnerProduct::automatic) - (positive ? diagonal : galerkin)).norm(), 0) << k;
+  }
+  // ball.mesh has negative ⋆1 entries: automatic is not diagonal there.
+  EXPECT_EQ(resolved_kind(G, 1, InnerProduct::automatic), InnerProduct::galerkin);
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(K.num_top_simplices(), 1, 3);
+  EXPECT_EQ(Eigen::VectorXd(mass_matrix(G, 1, InnerProduct::diagonal, w).diagonal()), G.weighted_hodge_star(1, w));
+  EXPECT_EQ((mass_matrix(G, 2, InnerProduct::galerkin, w) - whitney_mass_matrix(G, 2, w)).norm(), 0);
+  test::expect_input_error([&] { mass_matrix(G, 1, InnerProduct::intrinsic); }, {"Discretization"});
+  test::expect_input_error([&] { mass_matrix(G, 4, InnerProduct::diagonal); }, {"degree 4"});
 }
 
 }  // namespace

@@ -172,7 +172,7 @@ TEST(MaxwellSystem, GalerkinConvergesToTheExactCubeAtSecondOrder) {
   for (int cells : {3, 6}) {
     Scene scene(box(cells, CubeSplit::kuhn));
     MaxwellOptions options;
-    options.star = MaxwellStar::galerkin;
+    options.star = InnerProduct::galerkin;
     const MaxwellSystem system = maxwell_system(scene.geometry, options);
     EXPECT_EQ(system.condensed.size(), 0);
     const CavityModes modes = cavity_modes(system, 6);
@@ -260,7 +260,7 @@ TEST(MaxwellLeapfrog, AStepJustAboveTheBoundGrows) {
 TEST(MaxwellSystem, GalerkinStabilityBoundIsCertified) {
   Scene scene(box(3, CubeSplit::kuhn));
   MaxwellOptions options;
-  options.star = MaxwellStar::galerkin;
+  options.star = InnerProduct::galerkin;
   const MaxwellSystem system = maxwell_system(scene.geometry, options);
   const StabilityBound bound = stability_bound(system);
   EXPECT_EQ(bound.certificate, "inertia");
@@ -285,7 +285,7 @@ TEST(MaxwellSystem, StabilityBoundNamesTheEdgeThatSetsIt) {
   }
   // Whitney mass (any mesh): one interior vertex pulled 0.8 of the way
   // toward a neighbour; the short edge's vertex carries the fastest mode.
-  for (const auto& [star, pull] : {std::pair{MaxwellStar::galerkin, 0.8}}) {
+  for (const auto& [star, pull] : {std::pair{InnerProduct::galerkin, 0.8}}) {
     Mesh mesh = box(4, CubeSplit::kuhn);
     int moved = -1, neighbour = -1;
     const Eigen::RowVector3d centre(0.5, 0.5, 0.5), toward(0.75, 0.5, 0.5);
@@ -354,7 +354,14 @@ TEST(MaxwellSystem, NegativeStarsGiveImaginaryFrequenciesAndGalerkinDoesNot) {
     if (!plain.on_boundary(0)[v])
       for (int c = 0; c < 3; ++c) mesh.vertices(plain.input_vertex()[v], c) += 0.3 / 3 / std::sqrt(3.0) * uniform(generator);
   Scene scene(mesh);
-  const MaxwellSystem diagonal = maxwell_system(scene.geometry);
+  // Automatic (the default) takes the diagonal stars on the plain box and
+  // the Whitney masses here, where the stars are negative.
+  EXPECT_GT(negative_cavity_stars(scene.geometry).count, 0);
+  EXPECT_EQ(maxwell_system(scene.geometry).star, InnerProduct::galerkin);
+  EXPECT_EQ(maxwell_system(Scene(box(3, CubeSplit::kuhn)).geometry).star, InnerProduct::diagonal);
+  MaxwellOptions diagonal_star;
+  diagonal_star.star = InnerProduct::diagonal;
+  const MaxwellSystem diagonal = maxwell_system(scene.geometry, diagonal_star);
   ASSERT_GT(diagonal.negative_mass, 0);
   EXPECT_NE(diagonal.negative_mass_edge.find("⋆1 = -"), std::string::npos) << diagonal.negative_mass_edge;
   EXPECT_THROW(cavity_modes(diagonal, 3), InputError);
@@ -377,7 +384,7 @@ TEST(MaxwellSystem, NegativeStarsGiveImaginaryFrequenciesAndGalerkinDoesNot) {
   for (Eigen::Index i = 0; i < lambda.size(); ++i) negative += lambda[i] < -1e-10 * lambda.cwiseAbs().maxCoeff();
   EXPECT_GT(negative, 0);
   MaxwellOptions options;
-  options.star = MaxwellStar::galerkin;
+  options.star = InnerProduct::galerkin;
   const MaxwellSystem galerkin = maxwell_system(scene.geometry, options);
   const double lowest = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(galerkin.stiffness),
                                                                                 Eigen::MatrixXd(galerkin.mass))

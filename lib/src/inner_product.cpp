@@ -26,6 +26,30 @@ InnerProduct inner_product_from_name(const std::string& name) {
   throw InputError("unknown inner product \"" + name + "\" (inner products: automatic, diagonal, intrinsic, galerkin)");
 }
 
+InnerProduct resolved_kind(const Geometry& geometry, int k, InnerProduct kind) {
+  const int n = geometry.complex().dimension();
+  if (k < 0 || k > n)
+    throw InputError("mass_matrix: degree " + std::to_string(k) + " is outside 0.." + std::to_string(n));
+  if (kind == InnerProduct::intrinsic)
+    throw InputError("mass_matrix: the intrinsic inner product lives on another complex (the intrinsic Delaunay "
+                     "triangulation): build a Discretization and use its mass_matrix(k)");
+  if (kind != InnerProduct::automatic) return kind;
+  return nonpositive_star_entries(geometry, k).count == 0 ? InnerProduct::diagonal : InnerProduct::galerkin;
+}
+
+SparseMatrix mass_matrix(const Geometry& geometry, int k, InnerProduct kind, const Eigen::VectorXd& weights) {
+  const InnerProduct used = resolved_kind(geometry, k, kind);
+  if (used == InnerProduct::galerkin)
+    return weights.size() ? whitney_mass_matrix(geometry, k, weights) : whitney_mass_matrix(geometry, k);
+  if (!weights.size()) return geometry.hodge_star_matrix(k);
+  const Eigen::VectorXd star = geometry.weighted_hodge_star(k, weights);
+  SparseMatrix W(star.size(), star.size());
+  W.reserve(Eigen::VectorXi::Ones(star.size()));
+  for (Index i = 0; i < star.size(); ++i) W.insert(i, i) = star[i];
+  W.makeCompressed();
+  return W;
+}
+
 NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k, bool zero_allowed) {
   const Eigen::VectorXd& star = geometry.hodge_star(k);
   const Eigen::VectorXi zero = geometry.zero_star_entries(k);
@@ -46,8 +70,8 @@ NonPositiveEntries nonpositive_star_entries(const Geometry& geometry, int k, boo
 
 Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind, std::vector<int> definite,
                                std::vector<int> semidefinite)
-    : input_(input), requested_(kind) {
-  const int n = input_.dimension();
+    : input_(std::make_unique<const SimplicialComplex>(input)), requested_(kind) {
+  const int n = input_->dimension();
   definite_.assign(static_cast<std::size_t>(n + 1), 0);
   for (const std::vector<int>* list : {&definite, &semidefinite})
     for (int k : *list) {
@@ -59,12 +83,12 @@ Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind
     }
   galerkin_.assign(static_cast<std::size_t>(n + 1), 0);
   input_failures_.assign(static_cast<std::size_t>(n + 1), -1);
-  const bool surface = n == 2 && input_.has_positions();
+  const bool surface = n == 2 && input_->has_positions();
   if (kind == InnerProduct::intrinsic && !surface)
     throw InputError("the intrinsic Delaunay inner product needs a triangle surface with positions, not a " +
-                     std::to_string(n) + "-complex" + (input_.has_positions() ? "" : " without positions") +
+                     std::to_string(n) + "-complex" + (input_->has_positions() ? "" : " without positions") +
                      " (use automatic, diagonal or galerkin)");
-  input_geometry_ = std::make_unique<Geometry>(input_);
+  input_geometry_ = std::make_unique<Geometry>(*input_);
   auto failures = [&](const Geometry& G, int k) {
     return nonpositive_star_entries(G, k, !definite_[static_cast<std::size_t>(k)]).count;
   };
@@ -80,7 +104,7 @@ Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind
       fine = fine && input_failures_[static_cast<std::size_t>(k)] == 0;
     }
   if (fine) return;  // the input's diagonal stars will do
-  if (surface) intrinsic_ = std::make_unique<IntrinsicTriangulation>(input_);
+  if (surface) intrinsic_ = std::make_unique<IntrinsicTriangulation>(*input_);
   if (kind == InnerProduct::automatic)
     for (int k : degrees_) galerkin_[static_cast<std::size_t>(k)] = failures(geometry(), k) > 0;
 }
@@ -88,16 +112,15 @@ Discretization::Discretization(const SimplicialComplex& input, InnerProduct kind
 Discretization::Discretization(Discretization&&) noexcept = default;
 Discretization::~Discretization() = default;
 
-const SimplicialComplex& Discretization::complex() const { return intrinsic_ ? intrinsic_->complex() : input_; }
+const SimplicialComplex& Discretization::complex() const { return intrinsic_ ? intrinsic_->complex() : *input_; }
 const Geometry& Discretization::geometry() const { return intrinsic_ ? intrinsic_->geometry() : *input_geometry_; }
 
 bool Discretization::galerkin(int k) const {
   return k >= 0 && k < static_cast<int>(galerkin_.size()) && galerkin_[static_cast<std::size_t>(k)];
 }
 
-SparseMatrix Discretization::mass_matrix(int k) const {
-  if (galerkin(k)) return whitney_mass_matrix(geometry(), k);
-  return geometry().hodge_star_matrix(k);
+SparseMatrix Discretization::mass_matrix(int k, const Eigen::VectorXd& weights) const {
+  return dec::mass_matrix(geometry(), k, galerkin(k) ? InnerProduct::galerkin : InnerProduct::diagonal, weights);
 }
 
 namespace {
@@ -119,12 +142,12 @@ const Eigen::VectorXd& identity_on(const SimplicialComplex& input, int k, const 
 
 Eigen::VectorXd Discretization::transfer(int k, const Eigen::VectorXd& input_cochain) const {
   if (intrinsic_) return intrinsic_->transfer(k, input_cochain);
-  return identity_on(input_, k, input_cochain, "transfer");
+  return identity_on(*input_, k, input_cochain, "transfer");
 }
 
 Eigen::VectorXd Discretization::to_input(int k, const Eigen::VectorXd& cochain) const {
   if (intrinsic_) return intrinsic_->to_input(k, cochain);
-  return identity_on(input_, k, cochain, "to_input");
+  return identity_on(*input_, k, cochain, "to_input");
 }
 
 Index Discretization::input_failures(int k) const {

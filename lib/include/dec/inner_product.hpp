@@ -52,6 +52,28 @@ const char* to_string(InnerProduct kind);
 /// The inverse of to_string. @throws InputError listing the names.
 InnerProduct inner_product_from_name(const std::string& name);
 
+/// W_k of one kind on `geometry`'s own complex: the one function every job
+/// builds its inner product with (docs/inner-products.md).
+/// @param[in] geometry  the metric of the complex the cochains live on
+/// @param[in] k         degree, 0..n
+/// @param[in] kind      diagonal: ⋆_k (DEC paper §5, the circumcentric —
+///                      or, with vertex weights, power — dual volume over
+///                      the primal one) as a diagonal matrix; galerkin: the
+///                      Whitney mass matrix M_k (whitney.hpp); automatic:
+///                      diagonal when ⋆_k has no zero or negative entry
+///                      (nonpositive_star_entries), else galerkin. Not
+///                      intrinsic: that is another complex (Discretization).
+/// @param[in] weights   empty, or a material weight per top simplex
+///                      (#top simplices, > 0): ⋆_k^w (Geometry::weighted_hodge_star)
+///                      or the weighted Whitney mass
+/// @return #k-simplices × #k-simplices, symmetric
+/// @throws InputError for InnerProduct::intrinsic, k outside 0..n, or
+///         wrongly sized weights.
+SparseMatrix mass_matrix(const Geometry& geometry, int k, InnerProduct kind, const Eigen::VectorXd& weights = {});
+/// The kind `mass_matrix(geometry, k, kind)` builds: `kind` itself, or for
+/// automatic the diagonal or galerkin it picks. @throws as mass_matrix.
+InnerProduct resolved_kind(const Geometry& geometry, int k, InnerProduct kind);
+
 /// A complex with its metric and, per degree, the inner product to use: the
 /// input itself, or its intrinsic Delaunay triangulation.
 class Discretization {
@@ -82,8 +104,10 @@ class Discretization {
   /// Whether degree k uses the Whitney mass (else the diagonal star of
   /// `geometry()`). Degrees the job did not list use the diagonal star.
   bool galerkin(int k) const;
-  /// W_k: ⋆_k as a diagonal matrix, or M_k.
-  SparseMatrix mass_matrix(int k) const;
+  /// W_k: ⋆_k as a diagonal matrix, or M_k (dec::mass_matrix with the kind
+  /// chosen for degree k), optionally with a material weight per top
+  /// simplex of `complex()`.
+  SparseMatrix mass_matrix(int k, const Eigen::VectorXd& weights = {}) const;
   /// An input k-cochain on `complex()` (identity unless intrinsic; then
   /// IntrinsicTriangulation::transfer).
   Eigen::VectorXd transfer(int k, const Eigen::VectorXd& input_cochain) const;
@@ -103,7 +127,8 @@ class Discretization {
   Index input_failures(int k) const;
 
  private:
-  SimplicialComplex input_;
+  // On the heap: the geometry refers to it, and a move keeps its address.
+  std::unique_ptr<const SimplicialComplex> input_;
   std::unique_ptr<Geometry> input_geometry_;
   std::unique_ptr<IntrinsicTriangulation> intrinsic_;
   InnerProduct requested_;

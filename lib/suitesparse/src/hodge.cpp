@@ -94,8 +94,8 @@ SparseMatrix diagonal_matrix(const Eigen::VectorXd& values) {
 }
 
 // W_j = ⋆_j or M_j on its space.
-SparseMatrix inner_product_matrix(const Geometry& geometry, int j, StarKind star, const CochainSpace& space) {
-  const SparseMatrix W = star == StarKind::diagonal ? geometry.hodge_star_matrix(j) : whitney_mass_matrix(geometry, j);
+SparseMatrix inner_product_matrix(const Geometry& geometry, int j, InnerProduct star, const CochainSpace& space) {
+  const SparseMatrix W = star == InnerProduct::diagonal ? geometry.hodge_star_matrix(j) : whitney_mass_matrix(geometry, j);
   return restrict(W, space, space);
 }
 
@@ -155,7 +155,7 @@ struct Operators {
   SparseMatrix W_d_lower, d_lower_transpose;  // W_k d_{k−1}, d_{k−1}ᵀ (0 × 0 for k = 0)
 };
 
-Operators build_operators(const Geometry& geometry, int k, BoundaryCondition boundary, StarKind star) {
+Operators build_operators(const Geometry& geometry, int k, BoundaryCondition boundary, InnerProduct star) {
   const SimplicialComplex& complex = geometry.complex();
   const int n = complex.dimension();
   Operators op;
@@ -168,7 +168,7 @@ Operators build_operators(const Geometry& geometry, int k, BoundaryCondition bou
     op.upper = CochainSpace(complex, k + 1, boundary);
     op.d_upper = restrict(SparseMatrix(complex.coboundary(k)), op.upper, op.space);
   }
-  if (star == StarKind::diagonal) {
+  if (star == InnerProduct::diagonal) {
     // Only the entries on the space are used, so only those need be positive.
     const Eigen::VectorXd w = op.space.restrict(geometry.hodge_star(k));
     op.W = diagonal_matrix(w);
@@ -221,7 +221,7 @@ void require_positive_mass_diagonal(const Geometry& geometry, int j, const Spars
           << space.size() << " unknowns, e.g. " << diagonal[example] << " at "
           << geometry.complex().describe(j, space.ids()[static_cast<std::size_t>(example)])
           << ": positive definiteness lost to round-off on a nearly degenerate top simplex around it; repair that "
-          << "element (or use StarKind::diagonal where ⋆_" << j << " is positive)";
+          << "element (or use InnerProduct::diagonal where ⋆_" << j << " is positive)";
   throw SolverError(message.str());
 }
 
@@ -796,17 +796,20 @@ void check_options(const HarmonicOptions& options, const std::string& who) {
   }
 }
 
-StarKind resolve_on(const Geometry& geometry, int k, StarKind star, const CochainSpace& space) {
-  if (star != StarKind::automatic) return star;
-  return non_positive_entries(geometry, k, space).none() ? StarKind::diagonal : StarKind::galerkin;
+InnerProduct resolve_on(const Geometry& geometry, int k, InnerProduct star, const CochainSpace& space) {
+  if (star == InnerProduct::intrinsic)
+    throw InputError("InnerProduct::intrinsic is the diagonal star of another complex (the intrinsic Delaunay "
+                     "triangulation): compute on Discretization::geometry() with the kind it chose per degree");
+  if (star != InnerProduct::automatic) return star;
+  return non_positive_entries(geometry, k, space).none() ? InnerProduct::diagonal : InnerProduct::galerkin;
 }
 
 // W_k must be an inner product on the unknowns: a positive diagonal star,
 // or a Whitney mass matrix with a positive diagonal. Each public entry
 // checks this once, with its own remedy for the diagonal case.
-void require_inner_product(const Geometry& geometry, int k, StarKind star, const Operators& op,
+void require_inner_product(const Geometry& geometry, int k, InnerProduct star, const Operators& op,
                            const std::string& who, const char* diagonal_remedy) {
-  if (star == StarKind::diagonal)
+  if (star == InnerProduct::diagonal)
     require_positive_star(geometry, k, op.space, who, diagonal_remedy);
   else
     require_positive_mass_diagonal(geometry, k, op.W, op.space, who);
@@ -989,12 +992,12 @@ Eigen::MatrixXd project_cocycles(const Geometry& geometry, int k, const Eigen::M
   return H;
 }
 
-Eigen::MatrixXd spectral_kernel(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
+Eigen::MatrixXd spectral_kernel(const Geometry& geometry, int k, const HarmonicOptions& options, InnerProduct star,
                                 const Operators& op, Index b, const std::string& who, HarmonicForms& result);
 
 // harmonic_forms on operators built for the resolved star `star`, W_k
 // already checked (require_inner_product; hodge_decomposition shares them).
-HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
+HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicOptions& options, InnerProduct star,
                                 const Operators& op, const std::string& who) {
   const Clock::time_point start = Clock::now();
   const SimplicialComplex& complex = geometry.complex();
@@ -1065,11 +1068,11 @@ HarmonicForms harmonic_forms_on(const Geometry& geometry, int k, const HarmonicO
 // smallest λ of L u = λ W u on the unknowns; fills the spectral fields of
 // `result` (eigenvalues, scale, gap, reliable, gap_simplex, diagnostic,
 // dense, verified, hodge_laplacian).
-Eigen::MatrixXd spectral_kernel(const Geometry& geometry, int k, const HarmonicOptions& options, StarKind star,
+Eigen::MatrixXd spectral_kernel(const Geometry& geometry, int k, const HarmonicOptions& options, InnerProduct star,
                                 const Operators& op, Index b, const std::string& who, HarmonicForms& result) {
   const SimplicialComplex& complex = geometry.complex();
   const int n = complex.dimension();
-  const bool diagonal = star == StarKind::diagonal;
+  const bool diagonal = star == InnerProduct::diagonal;
   const Index unknowns = op.space.size();
   // L = d_kᵀ E d_k + (W d_{k−1}) D (W d_{k−1})ᵀ: its kernel is ker d_k ∩
   // ker d_{k−1}ᵀW for every positive definite E and positive diagonal D.
@@ -1185,30 +1188,14 @@ HarmonicMethod harmonic_method_from_name(const std::string& name) {
   throw InputError("unknown harmonic method \"" + name + "\" (methods: spectral, projection, automatic)");
 }
 
-const char* to_string(StarKind star) {
-  switch (star) {
-    case StarKind::diagonal: return "diagonal";
-    case StarKind::galerkin: return "galerkin";
-    case StarKind::automatic: return "automatic";
-  }
-  return "?";
-}
-
 BoundaryCondition boundary_condition_from_name(const std::string& name) {
   for (BoundaryCondition b : {BoundaryCondition::natural, BoundaryCondition::dirichlet})
     if (name == to_string(b)) return b;
   throw InputError("unknown boundary condition \"" + name + "\" (boundary conditions: natural, dirichlet)");
 }
 
-StarKind star_kind_from_name(const std::string& name) {
-  for (StarKind s : {StarKind::diagonal, StarKind::galerkin, StarKind::automatic})
-    if (name == to_string(s)) return s;
-  throw InputError("unknown star kind \"" + name + "\" (star kinds: diagonal, galerkin, automatic)");
-}
-
-StarKind resolve_star(const Geometry& geometry, int k, StarKind star, BoundaryCondition boundary) {
+InnerProduct resolve_star(const Geometry& geometry, int k, InnerProduct star, BoundaryCondition boundary) {
   check_degree(geometry, k, "resolve_star(" + std::to_string(k) + "): ");
-  if (star != StarKind::automatic) return star;
   return resolve_on(geometry, k, star, CochainSpace(geometry.complex(), k, boundary));
 }
 
@@ -1235,10 +1222,10 @@ HarmonicForms harmonic_forms(const Geometry& geometry, int k, const HarmonicOpti
   check_degree(geometry, k, who);
   check_options(options, who);
   const Clock::time_point start = Clock::now();
-  const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(geometry.complex(), k, options.boundary));
+  const InnerProduct star = resolve_on(geometry, k, options.star, CochainSpace(geometry.complex(), k, options.boundary));
   const Operators op = build_operators(geometry, k, options.boundary, star);
   require_inner_product(geometry, k, star, op, who,
-                        "use StarKind::galerkin or automatic (the Whitney mass matrix, positive definite)");
+                        "use InnerProduct::galerkin or automatic (the Whitney mass matrix, positive definite)");
   HarmonicForms result = harmonic_forms_on(geometry, k, options, star, op, who);
   result.seconds = seconds_since(start);
   return result;
@@ -1255,7 +1242,7 @@ namespace {
 // basis of another geometry, or another star's, is not: ‖HᵀWH − I‖ ≫ 1e-8;
 // every basis harmonic_forms returns is, to ~1e-12, by its final
 // Rayleigh–Ritz or dense step, reliable or not).
-void require_fitting_basis(const HarmonicForms& basis, int k, BoundaryCondition boundary, StarKind star,
+void require_fitting_basis(const HarmonicForms& basis, int k, BoundaryCondition boundary, InnerProduct star,
                            const Operators& op, const std::string& who) {
   std::ostringstream message;
   message << who << "the harmonic basis given does not fit: ";
@@ -1309,8 +1296,8 @@ HodgeDecomposition decompose(const Geometry& geometry, int k, const Eigen::Vecto
   if (method != Method::automatic && method != Method::cg && method != Method::spqr)
     throw InputError(who + "the normal equations of the potentials are singular (their kernels are the closed "
                            "cochains), so " + to_string(method) + " cannot solve them: use cg, spqr or automatic");
-  const StarKind star = resolve_on(geometry, k, options.star, CochainSpace(complex, k, options.boundary));
-  const bool diagonal = star == StarKind::diagonal;
+  const InnerProduct star = resolve_on(geometry, k, options.star, CochainSpace(complex, k, options.boundary));
+  const bool diagonal = star == InnerProduct::diagonal;
   if (!diagonal && k < n && method == Method::spqr)
     throw InputError(who +
                      "with the Whitney mass matrix W_k = M_k the coexact part's system d_k M_k⁻¹ d_kᵀ y = "
@@ -1319,7 +1306,7 @@ HodgeDecomposition decompose(const Geometry& geometry, int k, const Eigen::Vecto
   const Operators op = build_operators(geometry, k, options.boundary, star);
   require_inner_product(geometry, k, star, op, who,
                         "the diagonal decomposition needs a positive diagonal star (a well-centred or Delaunay "
-                        "mesh); use StarKind::galerkin or automatic (the Whitney mass matrix) otherwise");
+                        "mesh); use InnerProduct::galerkin or automatic (the Whitney mass matrix) otherwise");
   if (given) require_fitting_basis(*given, k, options.boundary, star, op, who);
   if (options.boundary == BoundaryCondition::dirichlet) {
     const auto& on_boundary = complex.on_boundary(k);

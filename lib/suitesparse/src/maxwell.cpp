@@ -91,7 +91,25 @@ SparseMatrix diagonal_matrix(const Eigen::VectorXd& d) {
 
 }  // namespace
 
-const char* to_string(MaxwellStar star) { return star == MaxwellStar::diagonal ? "diagonal" : "galerkin"; }
+NegativeCavityStars negative_cavity_stars(const Geometry& geometry) {
+  const SimplicialComplex& K = geometry.complex();
+  NegativeCavityStars found;
+  for (int k : {1, 2}) {
+    if (k > K.dimension()) break;
+    const Eigen::VectorXd& star = geometry.hodge_star(k);
+    const auto& on_wall = K.on_boundary(k);
+    const Eigen::VectorXi zero = geometry.zero_star_entries(k);
+    for (Index i = 0; i < star.size(); ++i) {
+      if (on_wall[i] || !(star[i] < 0) || std::binary_search(zero.data(), zero.data() + zero.size(), i)) continue;
+      if (found.count++ == 0) {
+        std::ostringstream example;
+        example << "negative ⋆" << k << " = " << star[i] << " on " << K.describe(k, i);
+        found.example = example.str();
+      }
+    }
+  }
+  return found;
+}
 
 MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& options) {
   const Clock::time_point start = Clock::now();
@@ -119,14 +137,22 @@ MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& opt
       throw InputError("maxwell_system: the connected component of " + K.describe(0, v) +
                        " has no boundary face, so no wall closes it");
 
+  if (options.star == InnerProduct::intrinsic)
+    throw InputError("maxwell_system: the intrinsic inner product is for triangle surfaces' 0- and 1-forms; the "
+                     "cavity takes diagonal, galerkin or automatic");
   MaxwellSystem system;
   system.dimension = n;
-  system.star = options.star;
+  // automatic: the diagonal stars unless one of them is negative where the
+  // cavity uses it (⋆1 on an unknown edge is its mass, ⋆2 on an interior
+  // face its curl-curl weight), then the Whitney/Nédélec mass matrices.
+  system.star = options.star != InnerProduct::automatic ? options.star
+                : negative_cavity_stars(geometry).count > 0 ? InnerProduct::galerkin
+                                                             : InnerProduct::diagonal;
   system.num_edges = K.num_simplices(1);
   system.num_faces = K.num_simplices(2);
   const auto& wall_edge = K.on_boundary(1);
   const auto& wall_face = K.on_boundary(2);
-  const bool diagonal = options.star == MaxwellStar::diagonal;
+  const bool diagonal = system.star == InnerProduct::diagonal;
 
   Eigen::VectorXd star1, star2;
   double zero1 = 0, zero2 = 0;

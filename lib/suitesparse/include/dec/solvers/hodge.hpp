@@ -43,6 +43,7 @@
 
 #include <dec/complex.hpp>
 #include <dec/geometry.hpp>
+#include <dec/inner_product.hpp>
 #include <dec/solvers/eigen.hpp>
 #include <dec/solvers/linear_solver.hpp>
 
@@ -58,28 +59,28 @@ enum class BoundaryCondition {
   dirichlet,  ///< cochains vanishing on boundary k-simplices: relative H^k(M, ∂M)
 };
 
-enum class StarKind {
-  diagonal,  ///< W_k = ⋆_k, the circumcentric diagonal star; needs every entry on the unknowns > 0
-  galerkin,  ///< W_k = M_k, the Whitney mass matrix; symmetric positive definite (in exact arithmetic)
-  /// Per degree k: diagonal when ⋆_k is positive on the unknowns of k
-  /// (no zero, Geometry::zero_star_entries, and no negative entry), else
-  /// galerkin. Results record the kind used, never automatic.
-  automatic,
-};
+// W_k is one kind of InnerProduct (<dec/inner_product.hpp>), on the
+// geometry given: InnerProduct::diagonal (W_k = ⋆_k, the circumcentric
+// diagonal star; needs every entry on the unknowns > 0),
+// InnerProduct::galerkin (W_k = M_k, the Whitney mass matrix; symmetric
+// positive definite in exact arithmetic), or InnerProduct::automatic: per
+// degree k, diagonal when ⋆_k is positive on the unknowns of k (no zero,
+// Geometry::zero_star_entries, and no negative entry), else galerkin.
+// Results record the kind used, never automatic. InnerProduct::intrinsic
+// is another complex: compute on Discretization::geometry() and pass the
+// kind it chose per degree.
 
 /// "natural", "dirichlet".
 const char* to_string(BoundaryCondition boundary);
-/// "diagonal", "galerkin", "automatic".
-const char* to_string(StarKind star);
-/// Inverses of to_string. @throws InputError listing the names.
+/// The inverse of to_string. @throws InputError listing the names.
 BoundaryCondition boundary_condition_from_name(const std::string& name);
-StarKind star_kind_from_name(const std::string& name);
 
 /// The kind W_k of degree k is built from: `star` itself unless automatic,
 /// which is diagonal when ⋆_k has no zero and no negative entry on the
 /// k-simplices the boundary condition keeps (all for natural, the interior
-/// ones for dirichlet), else galerkin. @throws InputError for k outside 0..n.
-StarKind resolve_star(const Geometry& geometry, int k, StarKind star, BoundaryCondition boundary);
+/// ones for dirichlet), else galerkin. @throws InputError for k outside 0..n
+/// and for InnerProduct::intrinsic.
+InnerProduct resolve_star(const Geometry& geometry, int k, InnerProduct star, BoundaryCondition boundary);
 
 /// b_0 … b_n of the complex over Q, exactly (integer ranks of the Morse
 /// complex of HomotopyOperator): dim H^k(M), the number of natural
@@ -127,7 +128,7 @@ HarmonicMethod harmonic_method_from_name(const std::string& name);
 
 struct HarmonicOptions {
   BoundaryCondition boundary = BoundaryCondition::natural;
-  StarKind star = StarKind::automatic;
+  InnerProduct star = InnerProduct::automatic;
   HarmonicMethod method = HarmonicMethod::automatic;
   /// The computed basis is `reliable` when gap ≤ kernel_tolerance
   /// (HarmonicForms::gap: max|λ| over the b kernel values / λ_{b+1}). The
@@ -155,7 +156,7 @@ struct HarmonicForms {
   BoundaryCondition boundary = BoundaryCondition::natural;
   /// The kind W_k was built from (diagonal or galerkin: automatic resolved,
   /// `resolve_star`).
-  StarKind star = StarKind::diagonal;
+  InnerProduct star = InnerProduct::diagonal;
   /// #F_k × b: a W_k-orthonormal basis of ℋ^k (formsᵀ W_k forms = I), one
   /// k-cochain a column, in the complex's k-simplex numbering; rows of
   /// boundary simplices are exactly zero for dirichlet.
@@ -229,9 +230,9 @@ struct HarmonicForms {
 /// no first term. No unknown (every k-simplex on the boundary, dirichlet)
 /// gives b = 0.
 /// @throws InputError for k outside 0..n, bad options, or, for
-///         StarKind::diagonal, entries of ⋆_k on the unknowns that are zero
+///         InnerProduct::diagonal, entries of ⋆_k on the unknowns that are zero
 ///         or negative (naming the counts and a simplex; ⋆_k is then no
-///         inner product: use StarKind::galerkin or automatic). Zeros in
+///         inner product: use InnerProduct::galerkin or automatic). Zeros in
 ///         ⋆_{k±1} are not refused (the stand-ins above).
 /// @throws SolverError when b > max_forms (before any eigen-solve), when a
 ///         Whitney mass matrix M_{k−1}, M_k, M_{k+1} has a non-positive
@@ -337,7 +338,7 @@ struct HodgeDecomposition {
 /// k-simplices, and a, b vanish on boundary (k∓1)-simplices.
 /// @param[in] omega  #F_k values of a primal k-cochain
 /// @throws InputError for k outside 0..n, a wrong length or a non-finite ω,
-///         ω nonzero on a boundary simplex (dirichlet), StarKind::diagonal
+///         ω nonzero on a boundary simplex (dirichlet), InnerProduct::diagonal
 ///         with zero/negative entries of ⋆_k on the unknowns, a method
 ///         other than automatic, cg, spqr, or spqr for a Whitney coexact
 ///         part.

@@ -37,6 +37,7 @@
 
 #include <dec/geometry.hpp>
 #include <dec/solvers/eigen.hpp>
+#include <dec/inner_product.hpp>
 #include <dec/solvers/linear_solver.hpp>
 
 #include <Eigen/Core>
@@ -48,18 +49,29 @@
 
 namespace dec::solvers {
 
-/// The inner products: the circumcentric diagonal stars (DEC) or the
-/// Whitney mass matrices (Galerkin: lowest-order Nédélec elements), which
-/// stay positive definite on any mesh, also where ⋆1 has negative entries.
-enum class MaxwellStar { diagonal, galerkin };
-const char* to_string(MaxwellStar star);
+/// The inner products are one InnerProduct kind (<dec/inner_product.hpp>):
+/// the circumcentric diagonal stars (DEC), the Whitney mass matrices
+/// (galerkin: lowest-order Nédélec elements), which stay positive definite
+/// on any mesh, also where ⋆1 has negative entries, or automatic: the
+/// diagonal stars unless one is negative where the cavity uses it
+/// (negative_cavity_stars), then galerkin. Not intrinsic (a volume job).
+
+/// Entries of ⋆1 off the wall and of ⋆2 off the wall that are negative (not
+/// classified zero, Geometry::zero_star_entries): where the diagonal stars
+/// would give the cavity an indefinite mass or curl-curl weight.
+struct NegativeCavityStars {
+  Index count = 0;
+  std::string example;  ///< the first, e.g. "negative ⋆2 = -0.012 on triangle 17 [3 5 8]"
+};
+NegativeCavityStars negative_cavity_stars(const Geometry& geometry);
 
 struct MaxwellOptions {
   /// ε per top simplex (> 0, finite); empty: 1 everywhere (units c = 1).
   Eigen::VectorXd permittivity;
   /// μ per top simplex (> 0, finite); empty: 1 everywhere.
   Eigen::VectorXd permeability;
-  MaxwellStar star = MaxwellStar::diagonal;
+  /// diagonal, galerkin or automatic (resolved once, recorded in MaxwellSystem::star).
+  InnerProduct star = InnerProduct::automatic;
   /// Diagonal stars: |⋆_k entry| ≤ zero_tolerance · max |⋆_k| is zero
   /// (the exact zeros of the grids above come out as ±1e-17-ish).
   double zero_tolerance = 1e-10;
@@ -72,7 +84,7 @@ struct MaxwellOptions {
 /// need, on the unknown edges P (condensed system for the diagonal star).
 struct MaxwellSystem {
   int dimension = 0;
-  MaxwellStar star = MaxwellStar::diagonal;
+  InnerProduct star = InnerProduct::diagonal;  ///< the kind used: diagonal or galerkin, never automatic
   Index num_edges = 0, num_faces = 0;  ///< of the complex
   /// Edge classes (complex edge ids, ascending): the unknowns in order,
   /// the condensed and removed zero-⋆1 edges, the edges on the wall.
@@ -97,7 +109,7 @@ struct MaxwellSystem {
   int harmonic_dimension = 0;    ///< b_{n−1}
   double build_seconds = 0;
   Index null_space_dimension() const { return interior_vertices.size() + harmonic_dimension; }
-  bool diagonal_mass() const { return star == MaxwellStar::diagonal; }
+  bool diagonal_mass() const { return star == InnerProduct::diagonal; }
 };
 
 /// Assembles the cavity of `geometry`'s complex (dimension 2 or 3, E in
@@ -177,7 +189,7 @@ struct CavityModes {
 /// @throws InputError when count < 1 or count exceeds the nonzero modes
 ///         the system has (naming both), when the diagonal mass has a
 ///         non-positive entry (naming the edge; the pencil is then not
-///         definite: use MaxwellStar::galerkin).
+///         definite: use InnerProduct::galerkin).
 /// @throws SolverError when the harmonic fields are not where the topology
 ///         puts them, or Lanczos does not converge.
 CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityOptions& options = {});
