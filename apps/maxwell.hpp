@@ -58,12 +58,6 @@ solvers::MaxwellSystem cavity_system(const Options& options, const Mesh& mesh, c
 /// unit box), divided by ε for a uniform material, the slab-loaded cube.
 std::vector<ExactMode> reference_modes(const Options& options, const SimplicialComplex& complex, std::size_t count,
                                        std::string& name);
-/// Per top simplex, the constant vector field whose line integrals best
-/// fit (least squares) the edge values of `edges` that are known: the
-/// unknowns and condensed edges from the state, zero on the wall; the
-/// removed edges (cube diagonals, which nothing determines) are left out.
-Eigen::MatrixXd cell_fields(const SimplicialComplex& complex, const solvers::MaxwellSystem& system,
-                            const Eigen::VectorXd& state);
 /// Writes the VTU (|E| and E per cell, the edge cochain) and/or the SVG
 /// slice of |E| (3D: the plane through the middle of the last axis).
 void write_mode_pictures(const Options& options, const Mesh& mesh, const SimplicialComplex& complex,

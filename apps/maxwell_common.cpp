@@ -10,6 +10,7 @@
 #include <dec/generators.hpp>
 #include <dec/io/vtu.hpp>
 #include <dec/refine.hpp>
+#include <dec/sharp.hpp>
 
 #include <Eigen/Dense>
 
@@ -133,37 +134,13 @@ std::vector<ExactMode> reference_modes(const Options& o, const SimplicialComplex
   return modes;
 }
 
-Eigen::MatrixXd cell_fields(const SimplicialComplex& K, const solvers::MaxwellSystem& system,
-                            const Eigen::VectorXd& state) {
-  const int n = K.dimension();
-  const int N = K.ambient_dimension();
-  const Eigen::VectorXd edges = system.prolongation * state;
-  std::vector<char> known(static_cast<std::size_t>(K.num_simplices(1)), 1);
-  for (Eigen::Index i = 0; i < system.removed.size(); ++i) known[static_cast<std::size_t>(system.removed[i])] = 0;
-  const IndexMatrixView faces = K.top_simplex_faces(1);
-  const IndexMatrixView edge_vertices = K.simplices(1);
-  Eigen::MatrixXd fields(K.num_top_simplices(), N);
-  for (Index t = 0; t < K.num_top_simplices(); ++t) {
-    Eigen::MatrixXd A(faces.cols(), N);
-    Eigen::VectorXd b(faces.cols());
-    Index rows = 0;
-    for (Index j = 0; j < faces.cols(); ++j) {
-      const Index e = faces(t, j);
-      if (!known[static_cast<std::size_t>(e)]) continue;
-      // The reference orientation goes from the lower vertex id to the higher.
-      A.row(rows) = K.positions().row(edge_vertices(e, 1)) - K.positions().row(edge_vertices(e, 0));
-      b[rows++] = edges[e];
-    }
-    fields.row(t) = rows >= n ? Eigen::RowVectorXd(A.topRows(rows).colPivHouseholderQr().solve(b.head(rows)).transpose())
-                              : Eigen::RowVectorXd::Zero(N);
-  }
-  return fields;
-}
-
 void write_mode_pictures(const Options& o, const Mesh& mesh, const SimplicialComplex& K,
                          const solvers::MaxwellSystem& system, const Eigen::VectorXd& state, const std::string& title) {
   if (o.vtu.empty() && o.slice.empty()) return;
-  const Eigen::MatrixXd E = cell_fields(K, system, state);
+  // E per cell from the known edges: the unknowns and condensed edges of
+  // the state, zero on the wall; the removed edges (cube diagonals, which
+  // nothing determines) are left out.
+  const Eigen::MatrixXd E = least_squares_sharp(K, system.prolongation * state, system.removed);
   const Eigen::VectorXd magnitude = E.rowwise().norm();
   const double peak = magnitude.maxCoeff() > 0 ? magnitude.maxCoeff() : 1;
   const int n = K.dimension();

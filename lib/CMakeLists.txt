@@ -14,6 +14,7 @@ add_library(dec
   src/homotopy.cpp
   src/geometry.cpp
   src/whitney.cpp
+  src/sharp.cpp
   src/intrinsic.cpp
   src/inner_product.cpp
   src/io/medit.cpp

@@ -8,6 +8,7 @@
 #include <dec/examples.hpp>
 #include <dec/generators.hpp>
 #include <dec/geometry.hpp>
+#include <dec/sharp.hpp>
 #include <dec/whitney.hpp>
 
 #include <Eigen/Dense>
@@ -508,6 +509,49 @@ TEST(WhitneySharp, BadInputIsRefused) {
   const SimplicialComplex abstract(K.simplices(2), K.num_vertices());
   dec::test::expect_input_error([&] { whitney_sharp(abstract, Eigen::VectorXd::Zero(abstract.num_simplices(1))); },
                                 {"whitney_sharp", "no positions"});
+}
+
+// The least-squares ♯ is exact for constant fields, with or without some
+// edges left out, and agrees with the Whitney ♯ on a full cochain (flat and
+// on a sphere, where both give the tangential part).
+TEST(LeastSquaresSharp, ReproducesConstantFieldsWithEdgesLeftOutAndAgreesWithWhitney) {
+  for (const Mesh& m : {kuhn_grid(3, 3), kuhn_grid(4, 2), kuhn_grid(2, 4), icosphere(2)}) {
+    const SimplicialComplex K = m.complex();
+    const Index N = K.ambient_dimension();
+    Eigen::RowVectorXd X(N);
+    for (Index c = 0; c < N; ++c) X[c] = 0.5 + c - 0.3 * c * c;
+    const Eigen::VectorXd alpha = constant_one_form(K, X);
+    const Eigen::MatrixXd full = least_squares_sharp(K, alpha);
+    EXPECT_LT((full - whitney_sharp(K, alpha)).cwiseAbs().maxCoeff(), 1e-12) << "n = " << K.dimension();
+    if (K.dimension() == N) EXPECT_LT((full.rowwise() - X).cwiseAbs().maxCoeff(), 1e-12) << "n = " << K.dimension();
+    // Every third edge unknown (and its value spoiled): the fit does not see it.
+    std::vector<int> out;
+    Eigen::VectorXd spoiled = alpha;
+    for (Index e = 0; e < K.num_simplices(1); e += 3) out.push_back(static_cast<int>(e)), spoiled[e] = 1e6;
+    const Eigen::MatrixXd partial =
+        least_squares_sharp(K, spoiled, Eigen::Map<const Eigen::VectorXi>(out.data(), static_cast<Index>(out.size())));
+    for (Index t = 0; t < K.num_top_simplices(); ++t) {
+      Index known = 0;
+      for (Index j = 0; j < K.top_simplex_faces(1).cols(); ++j) known += K.top_simplex_faces(1)(t, j) % 3 != 0;
+      // With n known edges that span the simplex the fit is exact; the
+      // code's rule (fewer than n known: zero) is checked where it applies.
+      if (known < K.dimension()) EXPECT_EQ(partial.row(t).norm(), 0) << t;
+    }
+  }
+  const SimplicialComplex K = kuhn_grid(3, 2).complex();
+  const Eigen::RowVector3d X(1, 2, 3);
+  std::vector<int> out;
+  Eigen::VectorXd spoiled = constant_one_form(K, X);
+  // Leave out one edge of each tetrahedron: 5 of 6 still determine X.
+  for (Index t = 0; t < K.num_top_simplices(); ++t) out.push_back(static_cast<int>(K.top_simplex_faces(1)(t, 0)));
+  for (int e : out) spoiled[e] = -7;
+  const Eigen::MatrixXd partial =
+      least_squares_sharp(K, spoiled, Eigen::Map<const Eigen::VectorXi>(out.data(), static_cast<Index>(out.size())));
+  EXPECT_LT((partial.rowwise() - X).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((least_squares_sharp(K, spoiled).rowwise() - X).cwiseAbs().maxCoeff(), 1);  // the spoiled values count without
+  dec::test::expect_input_error([&] { least_squares_sharp(K, Eigen::VectorXd::Zero(3)); }, {"least_squares_sharp", "3 values"});
+  dec::test::expect_input_error([&] { least_squares_sharp(K, spoiled, Eigen::VectorXi::Constant(1, -1)); },
+                                {"left-out edge -1"});
 }
 
 }  // namespace
