@@ -5,6 +5,7 @@
 #include "face_sort.hpp"
 #include "huge_pages.hpp"
 #include "local_faces.hpp"
+#include "lazy.hpp"
 #include "union_find.hpp"
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <sstream>
 
 namespace dec {
+
+using detail::lazy;
 
 using BoolArray = Eigen::Array<bool, Eigen::Dynamic, 1>;
 
@@ -55,20 +58,6 @@ struct SimplicialComplex::Cache {
 void SimplicialComplex::CacheDeleter::operator()(Cache* cache) const { delete cache; }
 
 namespace {
-
-// The quantity in `slot`, filled in place by `fill(T&)` on first use (in
-// place: Eigen 3.4's SparseMatrix has no move constructor, and a copy of
-// ∂ would double its cost and leave the freed copy resident).
-template <class T, class Fill>
-const T& lazy(std::recursive_mutex& mutex, std::shared_ptr<const T>& slot, Fill fill) {
-  std::lock_guard<std::recursive_mutex> lock(mutex);
-  if (!slot) {
-    auto built = std::make_shared<T>();
-    fill(*built);
-    slot = std::move(built);
-  }
-  return *slot;
-}
 
 std::string prefix(const BuildOptions& o) { return o.source.empty() ? std::string() : o.source + ": "; }
 

@@ -2,6 +2,7 @@
 #include <dec/geometry.hpp>
 
 #include "huge_pages.hpp"
+#include "lazy.hpp"
 #include "local_faces.hpp"
 
 #include <Eigen/Cholesky>
@@ -14,12 +15,21 @@
 
 namespace dec {
 
+// The lazily built quantities (lazy.hpp), one slot per quantity and degree:
+// a degree's volumes and circumcentres come from the same frames, and the
+// dual volumes of all degrees from one pass over the top simplices.
+struct Geometry::Shapes {
+  Eigen::VectorXd volume;
+  BarycentricMatrix bary;  // circumcentres (power centres), barycentric
+};
+
 struct Geometry::Cache {
-  std::mutex mutex;
-  std::vector<std::shared_ptr<Eigen::VectorXd>> volume, dual, star, scale;
-  std::vector<std::shared_ptr<BarycentricMatrix>> bary;
+  std::recursive_mutex mutex;
+  std::vector<std::shared_ptr<const Shapes>> shapes;
+  std::shared_ptr<const std::vector<Eigen::VectorXd>> dual;  // [k]
+  std::vector<std::shared_ptr<const Eigen::VectorXd>> star, scale;
   detail::LocalFaces local;
-  explicit Cache(int n) : volume(n + 1), dual(n + 1), star(n + 1), scale(n + 1), bary(n + 1), local(n) {}
+  explicit Cache(int n) : shapes(n + 1), star(n + 1), scale(n + 1), local(n) {}
 };
 
 namespace {
@@ -481,71 +491,74 @@ const Eigen::VectorXd& Geometry::volume(int k) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
-  std::lock_guard<std::mutex> lock(cache_->mutex);
-  if (cache_->volume[k]) return *cache_->volume[k];
-  // Volume and circumcenter of each k-simplex from its frame.
-  const Index F = K.num_simplices(k);
-  auto volume = std::make_shared<Eigen::VectorXd>(F);
-  auto bary = std::make_shared<BarycentricMatrix>(F, k + 1);
-  detail::advise_huge_pages(volume->data(), static_cast<std::size_t>(F) * sizeof(double));
-  detail::advise_huge_pages(bary->data(), static_cast<std::size_t>(F) * (k + 1) * sizeof(double));
-  // A zero-volume simplex is reported at its first occurrence in a top
-  // simplex (the order of the top simplices, then of their local faces).
-  auto refuse = [&](int f) {
-    std::ostringstream msg;
-    msg << "geometry: " << K.describe(k, f) << " has zero volume"
-        << (from_positions() ? "" : " (or its edge lengths violate the triangle inequality)");
-    throw InputError(msg.str());
-  };
-  auto first_occurrences = [&](auto&& visit) {
-    const IndexMatrixView faces = K.top_simplex_faces(k);
-    std::vector<char> done(static_cast<std::size_t>(F), 0);
-    for (Index t = 0; t < K.num_top_simplices(); ++t)
-      for (Index c = 0; c < faces.cols(); ++c) {
-        const int f = faces(t, c);
-        if (done[f]) continue;
-        done[f] = 1;
-        visit(t, static_cast<int>(c), f);
+  return shapes(k).volume;
+}
+
+const Geometry::Shapes& Geometry::shapes(int k) const {
+  const SimplicialComplex& K = *complex_;
+  return detail::lazy(cache_->mutex, cache_->shapes[k], [&](Shapes& built) {
+    // Volume and circumcenter of each k-simplex from its frame.
+    const Index F = K.num_simplices(k);
+    built.volume.resize(F);
+    built.bary.resize(F, k + 1);
+    Eigen::VectorXd* volume = &built.volume;
+    BarycentricMatrix* bary = &built.bary;
+    detail::advise_huge_pages(volume->data(), static_cast<std::size_t>(F) * sizeof(double));
+    detail::advise_huge_pages(bary->data(), static_cast<std::size_t>(F) * (k + 1) * sizeof(double));
+    // A zero-volume simplex is reported at its first occurrence in a top
+    // simplex (the order of the top simplices, then of their local faces).
+    auto refuse = [&](int f) {
+      std::ostringstream msg;
+      msg << "geometry: " << K.describe(k, f) << " has zero volume"
+          << (from_positions() ? "" : " (or its edge lengths violate the triangle inequality)");
+      throw InputError(msg.str());
+    };
+    auto first_occurrences = [&](auto&& visit) {
+      const IndexMatrixView faces = K.top_simplex_faces(k);
+      std::vector<char> done(static_cast<std::size_t>(F), 0);
+      for (Index t = 0; t < K.num_top_simplices(); ++t)
+        for (Index c = 0; c < faces.cols(); ++c) {
+          const int f = faces(t, c);
+          if (done[f]) continue;
+          done[f] = 1;
+          visit(t, static_cast<int>(c), f);
+        }
+    };
+    const Eigen::VectorXd& weights = options_.vertex_weights;
+    FrameBuilder frames(K, lengths_, weights, cache_->local);
+    auto shape_at = [&](Index t, int c, int f) {
+      if (!frames.shape(t, k, cache_->local.positions(k, c), &(*volume)[f], &(*bary)(f, 0))) refuse(f);
+    };
+    if (k == 0) {
+      volume->setOnes();
+      bary->setOnes();
+    } else if (from_positions()) {
+      // Each simplex from its own sorted vertices, in order: the same frame
+      // as at any of its occurrences (whose local positions list the same
+      // vertices ascending).
+      const PositionMatrix& X = K.positions();
+      const IndexMatrixView S = K.simplices(k);
+      const int N = static_cast<int>(X.cols());
+      const ShapeFunction shape = shape_function(N, k);
+      std::vector<double> E(static_cast<std::size_t>(N) * k), dw(static_cast<std::size_t>(k));
+      bool degenerate = false;
+      for (Index f = 0; f < F && !degenerate; ++f) {
+        const int v0 = S(f, 0);
+        for (int j = 0; j < k; ++j)
+          for (int r = 0; r < N; ++r) E[j * N + r] = X(S(f, j + 1), r) - X(v0, r);
+        const double* w = weight_differences(weights, k, [&](int i) { return S(f, i); }, dw.data());
+        degenerate = !shape(E.data(), N, k, w, &(*volume)[f], &(*bary)(f, 0));
       }
-  };
-  const Eigen::VectorXd& weights = options_.vertex_weights;
-  FrameBuilder frames(K, lengths_, weights, cache_->local);
-  auto shape_at = [&](Index t, int c, int f) {
-    if (!frames.shape(t, k, cache_->local.positions(k, c), &(*volume)[f], &(*bary)(f, 0))) refuse(f);
-  };
-  if (k == 0) {
-    volume->setOnes();
-    bary->setOnes();
-  } else if (from_positions()) {
-    // Each simplex from its own sorted vertices, in order: the same frame
-    // as at any of its occurrences (whose local positions list the same
-    // vertices ascending).
-    const PositionMatrix& X = K.positions();
-    const IndexMatrixView S = K.simplices(k);
-    const int N = static_cast<int>(X.cols());
-    const ShapeFunction shape = shape_function(N, k);
-    std::vector<double> E(static_cast<std::size_t>(N) * k), dw(static_cast<std::size_t>(k));
-    bool degenerate = false;
-    for (Index f = 0; f < F && !degenerate; ++f) {
-      const int v0 = S(f, 0);
-      for (int j = 0; j < k; ++j)
-        for (int r = 0; r < N; ++r) E[j * N + r] = X(S(f, j + 1), r) - X(v0, r);
-      const double* w = weight_differences(weights, k, [&](int i) { return S(f, i); }, dw.data());
-      degenerate = !shape(E.data(), N, k, w, &(*volume)[f], &(*bary)(f, 0));
+      if (degenerate) first_occurrences(shape_at);  // throws, naming the first
+    } else {
+      first_occurrences(shape_at);
     }
-    if (degenerate) first_occurrences(shape_at);  // throws, naming the first
-  } else {
-    first_occurrences(shape_at);
-  }
-  cache_->bary[k] = bary;
-  cache_->volume[k] = volume;
-  return *volume;
+  });
 }
 
 const BarycentricMatrix& Geometry::circumcenter_barycentric(int k) const {
-  volume(k);
-  std::lock_guard<std::mutex> lock(cache_->mutex);
-  return *cache_->bary[k];
+  if (k < 0 || k > complex_->dimension()) throw InputError("geometry: degree out of range");
+  return shapes(k).bary;
 }
 
 Eigen::MatrixXd Geometry::circumcenters(int k) const {
@@ -562,15 +575,8 @@ Eigen::MatrixXd Geometry::circumcenters(int k) const {
 const Eigen::VectorXd& Geometry::dual_volume(int k) const {
   const int n = complex_->dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
-  {
-    std::lock_guard<std::mutex> lock(cache_->mutex);
-    if (cache_->dual[k]) return *cache_->dual[k];
-  }
-  std::vector<Eigen::VectorXd> dual = accumulate_dual_volumes(nullptr);
-  std::lock_guard<std::mutex> lock(cache_->mutex);
-  for (int j = 0; j <= n; ++j)
-    if (!cache_->dual[j]) cache_->dual[j] = std::make_shared<Eigen::VectorXd>(std::move(dual[j]));
-  return *cache_->dual[k];
+  return detail::lazy(cache_->mutex, cache_->dual,
+                      [&](std::vector<Eigen::VectorXd>& dual) { dual = accumulate_dual_volumes(nullptr); })[k];
 }
 
 Eigen::VectorXd Geometry::weighted_hodge_star(int k, const Eigen::VectorXd& top_weights) const {
@@ -636,14 +642,11 @@ Eigen::VectorXd Geometry::support_volume(int k) const {
 const Eigen::VectorXd& Geometry::hodge_star(int k) const {
   const Eigen::VectorXd& d = dual_volume(k);
   const Eigen::VectorXd& v = volume(k);
-  std::lock_guard<std::mutex> lock(cache_->mutex);
-  if (!cache_->star[k]) {
-    auto star = std::make_shared<Eigen::VectorXd>(d.size());
-    detail::advise_huge_pages(star->data(), static_cast<std::size_t>(d.size()) * sizeof(double));
-    *star = d.cwiseQuotient(v);
-    cache_->star[k] = star;
-  }
-  return *cache_->star[k];
+  return detail::lazy(cache_->mutex, cache_->star[k], [&](Eigen::VectorXd& star) {
+    star.resize(d.size());
+    detail::advise_huge_pages(star.data(), static_cast<std::size_t>(d.size()) * sizeof(double));
+    star = d.cwiseQuotient(v);
+  });
 }
 
 Eigen::VectorXi Geometry::zero_star_entries(int k) const {
@@ -651,22 +654,17 @@ Eigen::VectorXi Geometry::zero_star_entries(int k) const {
   const int n = K.dimension();
   const Eigen::VectorXd& d = dual_volume(k);
   const Eigen::VectorXd* edge_length = n >= 1 ? &volume(1) : nullptr;
-  {
-    std::lock_guard<std::mutex> lock(cache_->mutex);
-    if (!cache_->scale[k]) {
-      // h: the longest edge of the top simplices around each k-simplex.
-      auto scale = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Zero(K.num_simplices(k)));
-      const IndexMatrixView faces = K.top_simplex_faces(k);
-      const IndexMatrixView edges = K.top_simplex_faces(n >= 1 ? 1 : 0);
-      for (Index t = 0; t < K.num_top_simplices() && edge_length; ++t) {
-        double h = 0;
-        for (Index e = 0; e < edges.cols(); ++e) h = std::max(h, (*edge_length)[edges(t, e)]);
-        for (Index c = 0; c < faces.cols(); ++c) (*scale)[faces(t, c)] = std::max((*scale)[faces(t, c)], h);
-      }
-      cache_->scale[k] = scale;
+  // h: the longest edge of the top simplices around each k-simplex.
+  const Eigen::VectorXd& scale = detail::lazy(cache_->mutex, cache_->scale[k], [&](Eigen::VectorXd& h_of) {
+    h_of = Eigen::VectorXd::Zero(K.num_simplices(k));
+    const IndexMatrixView faces = K.top_simplex_faces(k);
+    const IndexMatrixView edges = K.top_simplex_faces(n >= 1 ? 1 : 0);
+    for (Index t = 0; t < K.num_top_simplices() && edge_length; ++t) {
+      double h = 0;
+      for (Index e = 0; e < edges.cols(); ++e) h = std::max(h, (*edge_length)[edges(t, e)]);
+      for (Index c = 0; c < faces.cols(); ++c) h_of[faces(t, c)] = std::max(h_of[faces(t, c)], h);
     }
-  }
-  const Eigen::VectorXd& scale = *cache_->scale[k];
+  });
   std::vector<int> zero;
   for (Index f = 0; f < d.size(); ++f)
     if (std::abs(d[f]) <= options_.zero_tolerance * std::pow(scale[f], n - k)) zero.push_back(static_cast<int>(f));
@@ -888,16 +886,15 @@ StarSigns star_signs(const Geometry& G, int k) {
 }
 
 std::vector<std::string> Geometry::computed_quantities() const {
-  std::lock_guard<std::mutex> lock(cache_->mutex);
   std::vector<std::string> names;
   const int n = complex_->dimension();
   auto add = [&](const char* what, int k) { names.push_back(std::string(what) + "(" + std::to_string(k) + ")"); };
   for (int k = 0; k <= n; ++k)
-    if (cache_->volume[k]) add("volume", k), add(power_dual() ? "power_center" : "circumcenter", k);
+    if (detail::built(cache_->mutex, cache_->shapes[k])) add("volume", k), add(power_dual() ? "power_center" : "circumcenter", k);
+  if (detail::built(cache_->mutex, cache_->dual))
+    for (int k = 0; k <= n; ++k) add("dual_volume", k);
   for (int k = 0; k <= n; ++k)
-    if (cache_->dual[k]) add("dual_volume", k);
-  for (int k = 0; k <= n; ++k)
-    if (cache_->star[k]) add("hodge_star", k);
+    if (detail::built(cache_->mutex, cache_->star[k])) add("hodge_star", k);
   return names;
 }
 

@@ -1,6 +1,7 @@
 #include <dec/error.hpp>
 #include <dec/homotopy.hpp>
 
+#include "lazy.hpp"
 #include "local_faces.hpp"
 
 #include <Eigen/QR>
@@ -340,9 +341,8 @@ void HomotopyOperator::match(Index root, const MatchingOptions& options, std::ui
 
 int HomotopyOperator::longest_path(int k) const {
   if (k < 0 || k >= n_) throw InputError("longest_path: degree out of range");
-  std::call_once(longest_->once, [&] {
+  return detail::lazy(longest_->mutex, longest_->value, [&](std::vector<int>& longest) {
     // The depth of the sweep's recursion: 1 + the deepest other facet.
-    std::vector<int>& longest = longest_->value;
     longest.assign(n_ + 1, 0);
     for (int j = 0; j < n_; ++j) {
       std::vector<int> depth(up_[j].size(), 0);
@@ -356,8 +356,7 @@ int HomotopyOperator::longest_path(int k) const {
         longest[j] = std::max(longest[j], d + 1);
       }
     }
-  });
-  return longest_->value[k];
+  })[k];
 }
 
 template <class S>

@@ -204,6 +204,8 @@ class Geometry {
 
  private:
   struct Cache;
+  struct Shapes;  // a degree's volumes and circumcentres
+  const Shapes& shapes(int k) const;
   // |⋆σ^j| for every degree j in one pass over the top simplices, each
   // top simplex's flags scaled by its weight when given.
   std::vector<Eigen::VectorXd> accumulate_dual_volumes(const Eigen::VectorXd* top_weights) const;

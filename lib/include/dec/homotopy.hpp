@@ -166,9 +166,9 @@ class HomotopyOperator {
   std::vector<std::vector<int>> critical_;           // [k]
   // The longest gradient paths, computed once on request; copies share
   // it (the matching of a copy is the same), match() starts a new one.
-  struct Longest {
-    std::once_flag once;
-    std::vector<int> value;
+  struct Longest {  // a lazy slot (lib/src/lazy.hpp) and its mutex
+    std::recursive_mutex mutex;
+    std::shared_ptr<const std::vector<int>> value;
   };
   std::shared_ptr<Longest> longest_ = std::make_shared<Longest>();
   std::vector<Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>> morse_;  // [k]

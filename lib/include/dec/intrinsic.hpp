@@ -136,7 +136,7 @@ class IntrinsicTriangulation {
   Eigen::VectorXi input_edge_;
   Eigen::VectorXi edge_of_slot_;  // working edge slot (= input edge id) → edge of complex()
   std::unique_ptr<std::vector<Flip>> flips_;
-  mutable std::unique_ptr<Geometry> geometry_;
+  std::unique_ptr<Geometry> geometry_;  // built with the triangulation
   IntrinsicDelaunayReport report_;
   Index input_sizes_[3] = {0, 0, 0};
 };
