@@ -1491,6 +1491,49 @@ TEST(HodgeDecomposition, GroundingOnClosedAndBoundedComponentsBothStars) {
     }
 }
 
+// SolveReport::residual_history of the two solves: CG's (the normal
+// equations' and the Whitney Schur CG's) has iterations + 1 entries from 1;
+// a grounded CHOLMOD solve's is the residual after the solve and each
+// refinement step (≤ 2); a part at round-off (not solved) has none. Each
+// ends at its relative_residual.
+TEST(HodgeDecomposition, SolveReportsCarryTheirResidualHistories) {
+  const Scene& scene = twisted();
+  const Eigen::VectorXd omega = circulation(scene.complex);
+  const auto expect_cg = [](const SolveReport& r, const std::string& label) {
+    EXPECT_EQ(r.method, Method::cg) << label;
+    ASSERT_EQ(r.residual_history.size(), static_cast<std::size_t>(r.iterations) + 1) << label;
+    EXPECT_GT(r.iterations, 0) << label;
+    EXPECT_EQ(r.residual_history.front(), 1.0) << label;
+    EXPECT_EQ(r.residual_history.back(), r.relative_residual) << label;
+    EXPECT_LT(r.relative_residual, 1e-8) << label;
+  };
+  const auto expect_grounded = [](const SolveReport& r, const std::string& label) {
+    EXPECT_EQ(r.method, Method::cholmod) << label;
+    EXPECT_GE(r.residual_history.size(), 1u) << label;
+    EXPECT_LE(r.residual_history.size(), 3u) << label;
+    if (!r.residual_history.empty()) EXPECT_EQ(r.residual_history.back(), r.relative_residual) << label;
+  };
+  const HodgeOptions diagonal = hodge_with(StarKind::diagonal, BoundaryCondition::natural);
+  const HodgeDecomposition grounded = hodge_decomposition(scene.geometry, 1, omega, diagonal);
+  expect_grounded(grounded.exact_solve, "diagonal exact, grounded");
+  expect_grounded(grounded.coexact_solve, "diagonal coexact, grounded");
+  HodgeOptions cg = diagonal;
+  cg.solver.method = Method::cg;
+  const HodgeDecomposition iterated = hodge_decomposition(scene.geometry, 1, omega, cg);
+  expect_cg(iterated.exact_solve, "diagonal exact, cg");
+  expect_cg(iterated.coexact_solve, "diagonal coexact, cg");
+  const HodgeOptions galerkin = hodge_with(StarKind::galerkin, BoundaryCondition::natural);
+  const HodgeDecomposition schur = hodge_decomposition(scene.geometry, 1, omega, galerkin);
+  expect_cg(schur.coexact_solve, "Whitney coexact, Schur CG");
+  // An exact input: d(dα) is round-off, the coexact part is not solved.
+  const PositionMatrix& x = scene.complex.positions();
+  const Eigen::VectorXd alpha = (x.col(0).array().sin() + x.col(1).array() * x.col(2).array()).matrix();
+  const HodgeDecomposition exact =
+      hodge_decomposition(scene.geometry, 1, SparseMatrix(scene.complex.coboundary(0)) * alpha, galerkin);
+  EXPECT_EQ(exact.coexact_solve.iterations, 0);
+  EXPECT_TRUE(exact.coexact_solve.residual_history.empty());
+}
+
 // The real projective plane, 6 vertices at the unit vectors of R⁶ (every
 // triangle equilateral, every star entry positive): closed but not
 // orientable, so going around a loop of triangles reverses the signs of

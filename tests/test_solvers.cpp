@@ -81,6 +81,22 @@ Eigen::VectorXd random_vector(Eigen::Index n, unsigned seed) {
   return v;
 }
 
+// A_II: the rows and columns `free` of A, as the elimination forms it
+// (with zero boundary values), built here by triplets.
+SparseMatrix interior_block(const SparseMatrix& A, const std::vector<Index>& free) {
+  const auto n = static_cast<Eigen::Index>(free.size());
+  std::vector<Index> map(static_cast<std::size_t>(A.rows()), -1);
+  for (Eigen::Index i = 0; i < n; ++i) map[static_cast<std::size_t>(free[static_cast<std::size_t>(i)])] = static_cast<Index>(i);
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it)
+      if (map[static_cast<std::size_t>(it.row())] >= 0 && map[static_cast<std::size_t>(it.col())] >= 0)
+        t.emplace_back(map[static_cast<std::size_t>(it.row())], map[static_cast<std::size_t>(it.col())], it.value());
+  SparseMatrix block(n, n);
+  block.setFromTriplets(t.begin(), t.end());
+  return block;
+}
+
 SolverOptions with(Method method, Preconditioner preconditioner = Preconditioner::diagonal) {
   SolverOptions o;
   o.method = method;
@@ -261,18 +277,7 @@ TEST(Solvers, FactorOnceSolveManyMatchesRefactoring) {
   const auto n = static_cast<Eigen::Index>(free.size());
   Eigen::MatrixXd B(n, 3);
   for (int j = 0; j < 3; ++j) B.col(j) = random_vector(n, 11 + j);
-  // A_II through the elimination with zero boundary values.
-  SparseMatrix A(n, n);
-  {
-    std::vector<Eigen::Triplet<double>> t;
-    std::vector<Index> map(static_cast<std::size_t>(p.K.rows()), -1);
-    for (Eigen::Index i = 0; i < n; ++i) map[static_cast<std::size_t>(free[static_cast<std::size_t>(i)])] = static_cast<Index>(i);
-    for (Eigen::Index c = 0; c < p.K.outerSize(); ++c)
-      for (SparseMatrix::InnerIterator it(p.K, c); it; ++it)
-        if (map[static_cast<std::size_t>(it.row())] >= 0 && map[static_cast<std::size_t>(it.col())] >= 0)
-          t.emplace_back(map[static_cast<std::size_t>(it.row())], map[static_cast<std::size_t>(it.col())], it.value());
-    A.setFromTriplets(t.begin(), t.end());
-  }
+  const SparseMatrix A = interior_block(p.K, free);
   for (SolverOptions o : spd_methods()) {
     SCOPED_TRACE(label(o));
     o.estimate_condition = false;
@@ -310,6 +315,107 @@ TEST(Solvers, DirichletProblemSolvesManyRightHandSidesAndValues) {
   const Eigen::MatrixXd shared = problem.solve_many(B, G.col(0));
   EXPECT_LT((shared.col(0) - X.col(0)).norm(), 1e-12 * X.col(0).norm());
   EXPECT_THROW(problem.solve_many(B, Eigen::MatrixXd(nb - 1, 2)), InputError);
+}
+
+// --- residual histories (SolveReport::residual_history) ------------------
+
+// CG from x₀ = 0: one entry per iteration and the start, from 1 down to the
+// reported (true) residual, every entry before the last above the tolerance
+// (CG stops at the first below it). Not asserted: monotonic decrease.
+void expect_cg_history(const SolveReport& r, double tolerance) {
+  const std::vector<double>& h = r.residual_history;
+  ASSERT_EQ(h.size(), static_cast<std::size_t>(r.iterations) + 1);
+  EXPECT_EQ(h.front(), 1.0);
+  EXPECT_EQ(h.back(), r.relative_residual);
+  EXPECT_LE(h.back(), tolerance);
+  for (std::size_t i = 0; i + 1 < h.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(h[i])) << "entry " << i;
+    EXPECT_GT(h[i], tolerance) << "entry " << i;
+  }
+}
+
+TEST(Solvers, CgResidualHistoryRunsFromOneToTheReportedResidual) {
+  const Poisson& p = box8();
+  const Eigen::VectorXd b = p.M * sample(p, source);
+  const Eigen::VectorXd g = restrict_to(sample(p, exact), p.boundary);
+  for (const Preconditioner preconditioner : {Preconditioner::diagonal, Preconditioner::incomplete_cholesky}) {
+    SCOPED_TRACE(to_string(preconditioner));
+    DirichletOptions d;
+    d.solver = with(Method::cg, preconditioner);
+    DirichletProblem problem(p.K, p.boundary, d);
+    problem.solve(b, g);
+    EXPECT_GT(problem.report().iterations, 5);
+    expect_cg_history(problem.report(), d.solver.cg_tolerance);
+    // A tighter tolerance takes more iterations and ends lower.
+    DirichletOptions tight = d;
+    tight.solver.cg_tolerance = 1e-13;
+    DirichletProblem tighter(p.K, p.boundary, tight);
+    tighter.solve(b, g);
+    EXPECT_GT(tighter.report().iterations, problem.report().iterations);
+    expect_cg_history(tighter.report(), tight.solver.cg_tolerance);
+  }
+}
+
+TEST(Solvers, CgResidualHistoryOfSeveralColumnsIsTheWorstColumn) {
+  const Poisson& p = box8();
+  DirichletProblem probe(p.K, p.boundary);
+  const auto n = static_cast<Eigen::Index>(probe.free_indices().size());
+  // A smooth load converges faster than random ones: columns of different lengths.
+  Eigen::MatrixXd B(n, 3);
+  B.col(0) = Eigen::VectorXd::Ones(n);
+  B.col(1) = random_vector(n, 31);
+  B.col(2) = Eigen::VectorXd::Zero(n);  // residual 0 throughout
+  const SparseMatrix A_II = interior_block(p.K, probe.free_indices());
+  LinearSolver several(with(Method::cg));
+  several.factor(A_II, MatrixKind::spd);
+  several.solve_many(B);
+  const SolveReport all = several.report();
+  expect_cg_history(all, 1e-10);
+  std::size_t longest = 0, shortest_nonzero = 0;
+  for (int j = 0; j < 3; ++j) {
+    SCOPED_TRACE("column " + std::to_string(j));
+    LinearSolver single(with(Method::cg));
+    single.factor(A_II, MatrixKind::spd);
+    single.solve(B.col(j));
+    const std::vector<double>& h = single.report().residual_history;
+    longest = std::max(longest, h.size());
+    if (j < 2) shortest_nonzero = shortest_nonzero ? std::min(shortest_nonzero, h.size()) : h.size();
+    if (j == 2) {
+      EXPECT_EQ(h, std::vector<double>{0.0});
+      continue;
+    }
+    // The same arithmetic per column: the worst column's entries bound each
+    // column's (CG's recurrence; the last entry is the true residual).
+    for (std::size_t i = 0; i + 1 < h.size(); ++i) EXPECT_GE(all.residual_history[i], h[i]) << "entry " << i;
+  }
+  EXPECT_EQ(all.residual_history.size(), longest);
+  EXPECT_LT(shortest_nonzero, longest) << "the columns stop at different iterations";
+}
+
+TEST(Solvers, DirectResidualHistoryIsTheOneResidual) {
+  const Poisson& p = box8();
+  const Eigen::VectorXd b = p.M * sample(p, source);
+  const Eigen::VectorXd g = restrict_to(sample(p, exact), p.boundary);
+  for (const Method method : {Method::cholmod, Method::umfpack, Method::ldlt, Method::spqr}) {
+    SCOPED_TRACE(to_string(method));
+    DirichletOptions d;
+    d.solver.method = method;
+    DirichletProblem problem(p.K, p.boundary, d);
+    problem.solve(b, g);
+    EXPECT_EQ(problem.report().residual_history, std::vector<double>{problem.report().relative_residual});
+    EXPECT_LT(problem.report().relative_residual, 1e-12);
+  }
+}
+
+TEST(Solvers, PureNeumannResidualHistoryEndsAtTheResidualOfEveryRow) {
+  const Poisson& p = box8();
+  const Eigen::VectorXd load = p.K * random_vector(p.K.rows(), 41) + Eigen::VectorXd::Constant(p.K.rows(), 0.3);
+  DirichletOptions d;
+  d.solver.method = Method::cg;
+  d.constant_kernel = ConstantKernel::mean_zero;
+  DirichletProblem problem(p.K, {}, d);
+  problem.solve(load);
+  expect_cg_history(problem.report(), 1e-10);
 }
 
 // --- indefinite and singular systems --------------------------------------

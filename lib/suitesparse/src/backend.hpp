@@ -16,8 +16,10 @@ struct LinearSolver::Backend {
   /// report.nnz_factor, report.rank and (if options.estimate_condition)
   /// report.condition_estimate. Throws SolverError on numerical failure.
   virtual void factor(const SparseMatrix& A, const SolverOptions& options, SolveReport& report) = 0;
-  /// X (cols × B.cols()) from B; CG sets report.iterations (and, on the
-  /// first solve with estimate_condition, condition_estimate).
+  /// X (cols × B.cols()) from B; CG sets report.iterations and
+  /// report.residual_history (and, on the first solve with
+  /// estimate_condition, condition_estimate); the direct backends leave
+  /// the history empty for LinearSolver to fill.
   virtual void solve(const SparseMatrix& A, const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& X,
                      const SolverOptions& options, SolveReport& report) = 0;
   /// Aᵀ X = B, for the condition estimate of an unsymmetric matrix; only

@@ -158,6 +158,7 @@ Eigen::MatrixXd DirichletProblem::solve_many(const Eigen::Ref<const Eigen::Matri
       const double b_norm = rhs.col(j).norm();
       if (b_norm > 0) report_.relative_residual = std::max(report_.relative_residual, residual.col(j).norm() / b_norm);
     }
+    report_.residual_history.back() = report_.relative_residual;  // it ends at the residual reported
   }
   return X;
 }

@@ -81,14 +81,32 @@ class CgBackend final : public LinearSolver::Backend {
              const SolverOptions& options, SolveReport& report) override {
     X.resize(B.rows(), B.cols());
     report.iterations = 0;
+    report.residual_history.clear();
     for (Eigen::Index j = 0; j < B.cols(); ++j) {
       const bool estimate = options.estimate_condition && first_solve_ && j == 0;
       report.iterations = std::max(report.iterations, pcg(A, B.col(j), X.col(j), options, estimate, report));
+      merge_worst(report.residual_history, column_history_);
     }
     first_solve_ = false;
   }
 
  private:
+  // history ← the worst of history and column per step (SolveReport::
+  // residual_history). Each ends at its final value, which the shorter one
+  // keeps: the last entry of `history` is the worst final value of the
+  // columns merged so far, so extending it extends each of them.
+  static void merge_worst(std::vector<double>& history, const std::vector<double>& column) {
+    if (column.empty()) return;
+    if (history.empty()) {
+      history = column;
+      return;
+    }
+    const double history_final = history.back();
+    if (history.size() < column.size()) history.resize(column.size(), history_final);
+    for (std::size_t i = 0; i < history.size(); ++i)
+      history[i] = std::max(history[i], i < column.size() ? column[i] : column.back());
+  }
+
   void apply_preconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
     if (preconditioner_ == Preconditioner::incomplete_cholesky)
       z = ic_.solve(r);
@@ -107,6 +125,7 @@ class CgBackend final : public LinearSolver::Backend {
     const int max_iterations = options.cg_max_iterations > 0 ? options.cg_max_iterations : static_cast<int>(2 * n);
     const double b_norm = b.norm();
     x.setZero();
+    column_history_.assign(1, b_norm == 0 ? 0.0 : 1.0);  // x₀ = 0: r₀ = b
     if (b_norm == 0) return 0;
     const double target = options.cg_tolerance * b_norm;
     r_ = b;
@@ -136,6 +155,7 @@ class CgBackend final : public LinearSolver::Backend {
       x += alpha * p_;
       r_ -= alpha * q_;
       r_norm = r_.norm();
+      column_history_.push_back(r_norm / b_norm);
       apply_preconditioner(r_, z_);
       const double rz_next = r_.dot(z_);
       const double beta = rz_next / rz;
@@ -172,6 +192,7 @@ class CgBackend final : public LinearSolver::Backend {
   Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
   Eigen::VectorXd inverse_diagonal_;
   Eigen::VectorXd r_, z_, p_, q_;  // reused across solves
+  std::vector<double> column_history_;  // ‖r_k‖/‖b‖ of the column being solved
   bool first_solve_ = true;
 };
 

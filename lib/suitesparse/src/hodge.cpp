@@ -425,9 +425,13 @@ class GroundedSystem {
 
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs, double floor, SolveReport& report) {
     const Clock::time_point start = Clock::now();
+    const double rhs_norm = rhs.norm();
+    const auto relative = [&](const Eigen::VectorXd& r) { return rhs_norm > 0 ? r.norm() / rhs_norm : 0.0; };
     Eigen::VectorXd x = keep_transpose_ * solver_.solve(keep_ * rhs);
     Eigen::VectorXd residual = rhs - A_ * x;
+    std::vector<double> history;  // after the solve and each refinement step; the last on the x returned
     for (int step = 0; step < 2 && residual.norm() > floor; ++step) {
+      history.push_back(relative(residual));
       x += keep_transpose_ * solver_.solve(keep_ * residual);
       residual = rhs - A_ * x;
     }
@@ -442,8 +446,9 @@ class GroundedSystem {
     report.factor_seconds = factor_seconds_;
     report.solve_seconds = seconds_since(start);
     report.iterations = 0;
-    const double rhs_norm = rhs.norm();
-    report.relative_residual = rhs_norm > 0 ? residual.norm() / rhs_norm : 0;
+    report.relative_residual = relative(residual);
+    history.push_back(report.relative_residual);
+    report.residual_history = std::move(history);
     return x;
   }
 
@@ -714,6 +719,7 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
   Eigen::VectorXd y = Eigen::VectorXd::Zero(B_used.rows()), r = rhs, z = preconditioner.apply(r), p = z;
   double rz = r.dot(z);
   int iterations = 0;
+  report.residual_history.assign(1, 1.0);  // y₀ = 0: r₀ = rhs
   while (r.norm() > floor && iterations < max_iterations) {
     const Eigen::VectorXd q = schur(p);
     const double curvature = p.dot(q);
@@ -726,10 +732,12 @@ MixedSolution solve_coexact_mixed(const SparseMatrix& M, const SparseMatrix& B, 
     p = z + (rz_next / rz) * p;
     rz = rz_next;
     ++iterations;
+    report.residual_history.push_back(r.norm() / rhs_norm);
   }
   const double residual_norm = (rhs - schur(y)).norm();  // the true residual, not CG's recurrence
   report.iterations = iterations;
   report.relative_residual = residual_norm / rhs_norm;
+  report.residual_history.back() = report.relative_residual;
   report.solve_seconds = seconds_since(start) - report.factor_seconds;
   const double residual = residual_norm / terms;
   if (!(residual <= residual_limit)) {

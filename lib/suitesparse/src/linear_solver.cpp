@@ -282,6 +282,7 @@ Eigen::MatrixXd LinearSolver::solve_many(const Eigen::Ref<const Eigen::MatrixXd>
   }
   check_finite(B, "the right-hand side");
   Eigen::MatrixXd X;
+  report_.residual_history.clear();
   const auto start = Clock::now();
   backend_->solve(A_, B, X, options_, report_);
   report_.solve_seconds = seconds_since(start);
@@ -295,6 +296,9 @@ Eigen::MatrixXd LinearSolver::solve_many(const Eigen::Ref<const Eigen::MatrixXd>
     if (b_norm > 0)
       report_.relative_residual = std::max(report_.relative_residual, (A_ * X.col(j) - B.col(j)).norm() / b_norm);
   }
+  // A direct solve is one step; CG's last entry becomes the true residual.
+  if (report_.residual_history.empty()) report_.residual_history.push_back(report_.relative_residual);
+  else report_.residual_history.back() = report_.relative_residual;
   return X;
 }
 

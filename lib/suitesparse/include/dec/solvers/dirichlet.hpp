@@ -81,6 +81,8 @@ class DirichletProblem {
   /// is ‖(A x − b)_I‖ / ‖b_I − A_IB g_B‖, the reduced system's; for a pure-
   /// Neumann problem (pin, mean_zero) it is ‖A x − b̃‖ / ‖b̃‖ over all rows,
   /// b̃ = b (pin) or b projected onto the range (mean_zero).
+  /// residual_history is the reduced solver's; its last entry is this
+  /// relative_residual (for pin and mean_zero the one over all rows).
   const SolveReport& report() const { return report_; }
   const LinearSolver& solver() const { return solver_; }
 

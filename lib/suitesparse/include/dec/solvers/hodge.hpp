@@ -315,6 +315,12 @@ struct HodgeDecomposition {
   /// last iteration, its preconditioner (lumped_schur or diagonal; rank =
   /// rows − the kernel grounded in P), factor_seconds/nnz_factor of M_k's
   /// CHOLMOD factor plus P's, solve_seconds of the whole CG.
+  /// residual_history (SolveReport): CG's, iterations + 1 entries from 1
+  /// (the Schur CG's too, relative to ‖d_k ω‖); a grounded solve's is the
+  /// residual after the CHOLMOD solve and after each step of iterative
+  /// refinement (at most 2), the last on the returned x (kernel removed);
+  /// empty when r was round-off and not solved. Its last entry is
+  /// relative_residual.
   SolveReport exact_solve, coexact_solve;
   /// The whole call, the harmonic basis included unless it was given.
   double seconds = 0;

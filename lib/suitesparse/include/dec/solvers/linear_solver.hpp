@@ -125,6 +125,18 @@ struct SolveReport {
   /// when b = 0). For SPQR on an inconsistent system this is the least-
   /// squares residual, not small.
   double relative_residual = 0;
+  /// How the last solve converged: entry i is the relative residual after
+  /// i steps, the last entry always equal to relative_residual.
+  /// - cg: iterations + 1 entries, ‖r_i‖₂/‖b‖₂ from x₀ = 0 (so entry 0 is
+  ///   1), r_i the recurrence residual CG updates (it drifts from b − A x_i
+  ///   by round-off); the last entry is the true residual recomputed from
+  ///   x. Several columns: per i the worst column, a column that stopped
+  ///   earlier counting with its final value. Not monotonic in general (CG
+  ///   minimises the A⁻¹-norm of the residual, not its 2-norm).
+  /// - direct methods: one entry, the residual of the solve.
+  /// A b = 0 column has residual 0 throughout. One double per iteration:
+  /// always recorded.
+  std::vector<double> residual_history;
   /// Only with SolverOptions::estimate_condition, else 0 (not counted in
   /// factor_seconds). Direct methods: κ₁ = ‖A‖₁ ‖A⁻¹‖₁, ‖A⁻¹‖₁ by the
   /// Hager–Higham estimator (LAPACK dlacon) with ≤ 6 solves by the new
