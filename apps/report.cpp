@@ -126,6 +126,30 @@ LogAxis log_axis(double log_min, double log_max) {
   return axis;
 }
 
+// A linear axis [lo, hi] labelled every `step` (1, 2 or 5 × 10^k, at most
+// `max_labels` labels; at least 1 for integer data such as iteration
+// counts), out to the ticks around [min, max] and at least 1 wide, plus 2 %
+// each side so that no marker sits on the frame.
+struct LinearAxis {
+  double lo, hi, step, first_tick, last_tick;
+};
+
+LinearAxis linear_axis(double min, double max, int max_labels, bool integral) {
+  if (!(max > min)) max = min + 1;
+  const double raw = (max - min) / std::max(1, max_labels - 1);
+  double step = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * step >= raw) {
+      step *= m;
+      break;
+    }
+  }
+  if (integral) step = std::max(step, 1.0);
+  const double first = std::floor(min / step) * step, last = std::ceil(max / step) * step;
+  const double pad = 0.02 * (last - first);
+  return {first - pad, last + pad, step, first, last};
+}
+
 // Decades k in [lo, hi] to label: every one, or every 2nd, 5th, 10th, 20th,
 // ... when more than `max_labels` would not fit side by side.
 std::vector<int> decade_labels(const LogAxis& axis, int max_labels) {
@@ -210,10 +234,14 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
                      std::to_string(min_height) + " pixels");
   }
 
-  // The drawable points of each series in increasing x, and the data range.
+  // The drawable points of each series in increasing x, and the data range
+  // (x in axis units: log10 x, or x on a linear axis).
+  const auto x_drawable = [&](double x) { return options.log_x ? drawable(x) : std::isfinite(x); };
+  const auto x_units = [&](double x) { return options.log_x ? std::log10(x) : x; };
   std::vector<std::vector<std::pair<double, double>>> points(series.size());
   std::size_t skipped = 0, drawn = 0;
-  double log_x_min = HUGE_VAL, log_x_max = -HUGE_VAL, log_y_min = HUGE_VAL, log_y_max = -HUGE_VAL;
+  bool integral_x = true;
+  double x_min = HUGE_VAL, x_max = -HUGE_VAL, log_y_min = HUGE_VAL, log_y_max = -HUGE_VAL;
   for (std::size_t s = 0; s < series.size(); ++s) {
     const PlotSeries& curve = series[s];
     if (curve.x.size() != curve.y.size()) {
@@ -221,13 +249,14 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
                        std::to_string(curve.y.size()) + " y values: each point needs both");
     }
     for (std::size_t i = 0; i < curve.x.size(); ++i) {
-      if (!drawable(curve.x[i]) || !drawable(curve.y[i])) {
+      if (!x_drawable(curve.x[i]) || !drawable(curve.y[i])) {
         ++skipped;
         continue;
       }
-      const double lx = std::log10(curve.x[i]), ly = std::log10(curve.y[i]);
-      log_x_min = std::min(log_x_min, lx);
-      log_x_max = std::max(log_x_max, lx);
+      const double lx = x_units(curve.x[i]), ly = std::log10(curve.y[i]);
+      integral_x = integral_x && curve.x[i] == std::round(curve.x[i]);
+      x_min = std::min(x_min, lx);
+      x_max = std::max(x_max, lx);
       log_y_min = std::min(log_y_min, ly);
       log_y_max = std::max(log_y_max, ly);
       points[s].emplace_back(curve.x[i], curve.y[i]);
@@ -266,12 +295,31 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
         << "<text x=\"" << px(frame.left + frame.width() / 2) << "\" y=\"" << px(frame.top + frame.height() / 2)
         << "\" text-anchor=\"middle\" font-size=\"" << px(label_size) << "\" fill=\"#555555\">no data to plot</text>\n";
   } else {
-    const LogAxis x_axis = log_axis(log_x_min, log_x_max), y_axis = log_axis(log_y_min, log_y_max);
+    const int max_x_labels = std::max(2, static_cast<int>(frame.width() / 56));
+    // x ticks: (position in axis units, label), decades or linear steps.
+    std::vector<std::pair<double, std::string>> x_ticks;
+    const LogAxis y_axis = log_axis(log_y_min, log_y_max);
+    LogAxis x_axis{};
+    if (options.log_x) {
+      x_axis = log_axis(x_min, x_max);
+      for (const int k : decade_labels(x_axis, max_x_labels)) x_ticks.emplace_back(k, decade_text(k));
+    } else {
+      const LinearAxis linear = linear_axis(x_min, x_max, max_x_labels, integral_x);
+      x_axis = {linear.lo, linear.hi};
+      const auto count = static_cast<long long>(std::llround((linear.last_tick - linear.first_tick) / linear.step));
+      for (long long i = 0; i <= count; ++i) {
+        const double v = linear.first_tick + static_cast<double>(i) * linear.step;
+        std::ostringstream text = classic_stream();
+        text << std::setprecision(6) << (std::abs(v) < 1e-9 * linear.step ? 0.0 : v);
+        x_ticks.emplace_back(v, text.str());
+      }
+    }
     // Clamped against rounding: the points are inside by construction.
-    auto to_x = [&](double x) {
-      return std::clamp(frame.left + (std::log10(x) - x_axis.lo) / (x_axis.hi - x_axis.lo) * frame.width(),
-                        frame.left, frame.right);
+    auto to_x_units = [&](double u) {
+      return std::clamp(frame.left + (u - x_axis.lo) / (x_axis.hi - x_axis.lo) * frame.width(), frame.left,
+                        frame.right);
     };
+    auto to_x = [&](double x) { return to_x_units(x_units(x)); };
     auto to_y = [&](double y) {
       return std::clamp(frame.bottom - (std::log10(y) - y_axis.lo) / (y_axis.hi - y_axis.lo) * frame.height(),
                         frame.top, frame.bottom);
@@ -279,11 +327,10 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
 
     // Grid lines and labels at the decades; unlabelled tick marks at 2..9
     // times a decade where a decade is wide enough to tell them apart.
-    const std::vector<int> x_decades = decade_labels(x_axis, std::max(2, static_cast<int>(frame.width() / 56)));
     const std::vector<int> y_decades = decade_labels(y_axis, std::max(2, static_cast<int>(frame.height() / 28)));
     svg << "<g stroke=\"#dddddd\" stroke-width=\"1\">\n";
-    for (const int k : x_decades) {
-      const double x = to_x(std::pow(10.0, k));
+    for (const auto& tick : x_ticks) {
+      const double x = to_x_units(tick.first);
       svg << "<line x1=\"" << px(x) << "\" y1=\"" << px(frame.top) << "\" x2=\"" << px(x) << "\" y2=\""
           << px(frame.bottom) << "\"/>\n";
     }
@@ -293,8 +340,8 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
           << px(y) << "\"/>\n";
     }
     svg << "</g>\n<g stroke=\"#333333\" stroke-width=\"1\">\n";
-    for (const int k : x_decades) {
-      const double x = to_x(std::pow(10.0, k));
+    for (const auto& tick : x_ticks) {
+      const double x = to_x_units(tick.first);
       svg << "<line x1=\"" << px(x) << "\" y1=\"" << px(frame.bottom) << "\" x2=\"" << px(x) << "\" y2=\""
           << px(frame.bottom - 6) << "\"/>\n";
     }
@@ -320,14 +367,14 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
         }
       }
     };
-    minor_ticks(x_axis, frame.width(), true);
+    if (options.log_x) minor_ticks(x_axis, frame.width(), true);
     minor_ticks(y_axis, frame.height(), false);
     svg << "</g>\n<rect x=\"" << px(frame.left) << "\" y=\"" << px(frame.top) << "\" width=\"" << px(frame.width())
         << "\" height=\"" << px(frame.height()) << "\" fill=\"none\" stroke=\"#333333\"/>\n";
     svg << "<g font-size=\"" << px(tick_size) << "\" fill=\"#222222\">\n";
-    for (const int k : x_decades) {
-      svg << "<text x=\"" << px(to_x(std::pow(10.0, k))) << "\" y=\"" << px(frame.bottom + 18)
-          << "\" text-anchor=\"middle\">" << decade_text(k) << "</text>\n";
+    for (const auto& [at, text] : x_ticks) {
+      svg << "<text x=\"" << px(to_x_units(at)) << "\" y=\"" << px(frame.bottom + 18)
+          << "\" text-anchor=\"middle\">" << text << "</text>\n";
     }
     for (const int k : y_decades) {
       svg << "<text x=\"" << px(frame.left - 6) << "\" y=\"" << px(to_y(std::pow(10.0, k)) + 4)
@@ -345,7 +392,11 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
         svg << (i ? " " : "") << px(to_x(points[s][i].first)) << "," << px(to_y(points[s][i].second));
       }
       svg << "\"/>\n";
-      for (const auto& [x, y] : points[s]) {
+      // Every point, or max_markers evenly spaced (index i·(m − 1)/(k − 1)).
+      const std::size_t m = points[s].size();
+      const std::size_t k = options.max_markers == 0 ? m : std::min(m, std::max<std::size_t>(options.max_markers, 2));
+      for (std::size_t j = 0; j < k; ++j) {
+        const auto& [x, y] = points[s][k == 1 ? 0 : j * (m - 1) / (k - 1)];
         svg << marker(static_cast<int>(s % marker_shapes), to_x(x), to_y(y)) << "\n";
       }
       svg << "</g>\n";
@@ -369,9 +420,14 @@ std::string loglog_svg(const std::vector<PlotSeries>& series, const PlotOptions&
     }
     svg << "</g>\n";
   }
+  std::string note = options.note;
   if (skipped > 0) {
+    note += (note.empty() ? "" : "; ") + std::to_string(skipped) + (skipped == 1 ? " point" : " points") +
+            " not shown: " + (options.log_x ? "zero, negative or non-finite" : "non-finite, or y not positive");
+  }
+  if (!note.empty()) {
     svg << "<text x=\"8\" y=\"" << px(height - 6) << "\" font-size=\"" << px(note_size) << "\" fill=\"#555555\">"
-        << skipped << (skipped == 1 ? " point" : " points") << " not shown: zero, negative or non-finite</text>\n";
+        << xml_escape(note) << "</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();

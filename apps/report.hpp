@@ -26,22 +26,33 @@ struct PlotSeries {
   std::vector<double> x, y;
 };
 
-/// Title, axis labels and the image size in pixels (SVG user units).
+/// Title, axis labels, the image size in pixels (SVG user units), the
+/// scale of the x axis and how many markers a curve gets.
 struct PlotOptions {
   std::string title, x_label, y_label;
   int width = 720, height = 480;
+  /// false: a linear x axis (iteration counts), labelled at multiples of
+  /// 1, 2 or 5 × 10^k; y stays logarithmic.
+  bool log_x = true;
+  /// 0: a marker on every point; else at most this many per series, evenly
+  /// spaced along it, the first and the last point included (long curves).
+  std::size_t max_markers = 0;
+  /// A line under the plot (e.g. what a single point means); empty: none.
+  std::string note{};
 };
 
 /// A complete standalone SVG 1.1 document plotting `series` on log10 axes
-/// in x and y. Each axis spans the data plus a small margin (no marker on
-/// the frame), out to whole or half decades and at least one decade, so a
-/// single point gets one decade around it; grid lines and "10^k" labels
-/// mark the decades (thinned to every 2nd, 5th, 10th, ... when there are
-/// too many to read). Each series with at least one drawable point gets a
+/// in x (unless `log_x` is false) and y. A log axis spans the data plus a
+/// small margin (no marker on the frame), out to whole or half decades and
+/// at least one decade, so a single point gets one decade around it; grid
+/// lines and "10^k" labels mark the decades (thinned to every 2nd, 5th,
+/// 10th, ... when there are too many to read). A linear x axis spans the
+/// data out to its labelled ticks plus 2 % each side (at least 0 to 1).
+/// Each series with at least one drawable point gets a
 /// polyline and point markers (colour from the Okabe-Ito palette and
 /// marker shape by series index); every series gets a legend entry.
-/// Points with a non-positive or non-finite coordinate cannot be placed on
-/// log axes: they are left out and a note in the image says how many.
+/// Points with a non-positive (log axes) or non-finite coordinate cannot be
+/// placed: they are left out and a note in the image says how many.
 /// Without a single drawable point the image says "no data to plot".
 /// All text is XML-escaped; the output is a function of the input only
 /// (locale-independent number formatting).

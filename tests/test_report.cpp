@@ -6,6 +6,7 @@
 #include "report.hpp"
 
 #include "file_support.hpp"
+#include "svg_support.hpp"
 
 #include <dec/error.hpp>
 
@@ -31,6 +32,8 @@ using dec::cli::csv_number;
 using dec::cli::loglog_svg;
 using dec::cli::PlotOptions;
 using dec::cli::PlotSeries;
+using dec::test::polylines;
+using dec::test::xml_problem;
 
 const double nan = std::numeric_limits<double>::quiet_NaN();
 const double inf = std::numeric_limits<double>::infinity();
@@ -39,58 +42,6 @@ std::size_t count(const std::string& text, const std::string& part) {
   std::size_t n = 0;
   for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size())) ++n;
   return n;
-}
-
-// "" if every tag is closed in order and every '&' starts an entity;
-// otherwise what is wrong. Enough XML for what loglog_svg writes: no
-// comments, CDATA or '>' inside attribute values.
-std::string xml_problem(const std::string& xml) {
-  std::vector<std::string> open;
-  for (std::size_t at = 0; at < xml.size(); ++at) {
-    if (xml[at] == '&') {
-      const std::size_t semi = xml.find(';', at);
-      const std::string entity = semi == std::string::npos ? "" : xml.substr(at, semi - at + 1);
-      if (entity != "&amp;" && entity != "&lt;" && entity != "&gt;" && entity != "&quot;" && entity != "&apos;") {
-        return "bare '&' at " + std::to_string(at);
-      }
-      continue;
-    }
-    if (xml[at] == '>') return "bare '>' at " + std::to_string(at);
-    if (xml[at] != '<') continue;
-    const std::size_t end = xml.find('>', at);
-    if (end == std::string::npos) return "unterminated tag at " + std::to_string(at);
-    const std::string tag = xml.substr(at + 1, end - at - 1);
-    at = end;
-    if (tag.empty()) return "empty tag";
-    if (tag[0] == '?') continue;  // the XML declaration
-    if (tag[0] == '/') {
-      const std::string name = tag.substr(1);
-      if (open.empty() || open.back() != name) {
-        return "</" + name + "> closes " + (open.empty() ? "nothing" : open.back());
-      }
-      open.pop_back();
-      continue;
-    }
-    if (tag.back() == '/') continue;  // self-closing
-    open.push_back(tag.substr(0, tag.find_first_of(" \t\n")));
-  }
-  return open.empty() ? "" : "<" + open.back() + "> not closed";
-}
-
-// The points of each <polyline>, in document order.
-std::vector<std::vector<std::pair<double, double>>> polylines(const std::string& svg) {
-  std::vector<std::vector<std::pair<double, double>>> lines;
-  const std::regex polyline("<polyline[^>]* points=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), polyline); it != std::sregex_iterator(); ++it) {
-    std::istringstream in((*it)[1].str());
-    in.imbue(std::locale::classic());
-    std::vector<std::pair<double, double>> points;
-    double x, y;
-    char comma;
-    while (in >> x >> comma >> y) points.emplace_back(x, y);
-    lines.push_back(points);
-  }
-  return lines;
 }
 
 struct Box {
@@ -338,6 +289,48 @@ TEST(LoglogSvg, UsesTheRequestedSize) {
       EXPECT_LE(y, 600);
     }
   }
+}
+
+// A linear x axis (iteration counts, the CLI's --residual-plot): iteration
+// 0 is drawable, equal steps are equal distances, the labels are integers
+// covering the data, a long curve gets max_markers markers and the note
+// is written under the plot.
+TEST(LoglogSvg, LinearXAxisForIterationCounts) {
+  PlotSeries curve{"cg", {}, {}};
+  for (int i = 0; i <= 40; ++i) {
+    curve.x.push_back(i);
+    curve.y.push_back(std::pow(10.0, -0.25 * i));
+  }
+  PlotOptions o = options();
+  o.log_x = false;
+  o.max_markers = 6;
+  o.note = "a direct solve is one point";
+  const std::string svg = loglog_svg({curve, {"direct", {0}, {1e-15}}}, o);
+  EXPECT_EQ(xml_problem(svg), "");
+  const auto lines = polylines(svg);
+  ASSERT_EQ(lines.size(), 2u);
+  ASSERT_EQ(lines[0].size(), 41u) << "every point on the line";
+  ASSERT_EQ(lines[1].size(), 1u);
+  const Box frame = frame_of(svg);
+  for (std::size_t i = 1; i < lines[0].size(); ++i) {
+    EXPECT_NEAR(lines[0][i].first - lines[0][i - 1].first, lines[0][1].first - lines[0][0].first, 0.02);
+    EXPECT_NEAR(lines[0][i].second - lines[0][i - 1].second, lines[0][1].second - lines[0][0].second, 0.02);
+  }
+  EXPECT_GT(lines[0].front().first, frame.left) << "iteration 0 inside the frame, not on it";
+  EXPECT_LT(lines[0].back().first, frame.right);
+  EXPECT_EQ(lines[1][0].first, lines[0][0].first) << "both at iteration 0";
+  EXPECT_EQ(count(svg, "<circle "), 6u + 1u) << "max_markers on the curve, and the legend's";
+  EXPECT_NE(svg.find("text-anchor=\"middle\">0</text>"), std::string::npos);
+  EXPECT_NE(svg.find("text-anchor=\"middle\">40</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("text-anchor=\"middle\">2.5</text>"), std::string::npos) << "integer labels";
+  EXPECT_NE(svg.find(">a direct solve is one point</text>"), std::string::npos);
+  EXPECT_TRUE(decade_labels(svg, true).empty()) << "no 10^k labels on a linear axis";
+  EXPECT_FALSE(decade_labels(svg, false).empty());
+  // A single point at 0 still spans a labelled axis from 0 to 1.
+  const std::string single = loglog_svg({{"direct", {0}, {1e-15}}}, o);
+  EXPECT_EQ(xml_problem(single), "");
+  EXPECT_NE(single.find("text-anchor=\"middle\">0</text>"), std::string::npos);
+  EXPECT_NE(single.find("text-anchor=\"middle\">1</text>"), std::string::npos);
 }
 
 // --- write_text_file -------------------------------------------------------
