@@ -63,8 +63,9 @@ Run add_maxwell(CLI::App& app) {
     sub->add_option("--csv", b.csv, "Write one CSV row per run to this file");
     sub->add_option("--plot", b.plot, "Write the work-precision diagram (error against run time) as SVG");
     sub->add_option("-o,--output,--vtu", o->vtu,
-                    "Write the field of the finest mesh (first mode, or the final E) as VTU: |E|, E_x, E_y, E_z "
-                    "per cell and E on the edges");
+                    "Write the finest mesh's fields as VTU (cavity: every mode, named modeK_omega2=W_...; pulse: the "
+                    "final E): |E|, E_x, E_y, E_z per cell and E on the edges");
+    sub->add_flag("--ascii", b.ascii, "--vtu as text with 17 digits (default: raw appended binary)");
     sub->add_option("--slice", o->slice, "Write |E| of that field on a slice (3D: the middle of the last axis) as SVG");
     sub->add_flag("--json", b.json, "Print one JSON document (docs/cli-json.md)");
     sub->add_flag("--quiet", b.quiet, "No progress lines on stderr");

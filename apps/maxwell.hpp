@@ -28,7 +28,7 @@ struct Options {
   double permittivity = 1e4;      ///< ε inside the material region
   double permeability = 1;        ///< μ everywhere
   double slab_height = 0.5;       ///< slab: ε for (normalised) last coordinate below this
-  std::string vtu, slice;         ///< the first mode of the finest mesh: VTU and an SVG slice of |E|
+  std::string vtu, slice;         ///< the finest mesh's modes as VTU (cavity: every mode), an SVG slice of the first's |E|
   // pulse
   std::vector<double> dt_fractions;  ///< of the certified Δt_max; empty: 0.9
   long long steps = 100000;        ///< at the largest fraction; the others run as long in time
@@ -66,15 +66,28 @@ solvers::MaxwellSystem cavity_system(const Options& options, const Mesh& mesh, c
 std::vector<ExactMode> reference_modes(const Options& options, const SimplicialComplex& complex, std::size_t count,
                                        std::string& name);
 /// Per top simplex, the constant vector field whose line integrals best
-/// fit (least squares) the edge values of `edges` that are known: the
-/// unknowns and condensed edges from the state, zero on the wall; the
-/// removed edges (cube diagonals, which nothing determines) are left out.
-Eigen::MatrixXd cell_fields(const SimplicialComplex& complex, const solvers::MaxwellSystem& system,
-                            const Eigen::VectorXd& state);
-/// Writes the VTU (|E| and E per cell, the edge cochain) and/or the SVG
-/// slice of |E| (3D: the plane through the middle of the last axis).
-void write_mode_pictures(const Options& options, const Mesh& mesh, const SimplicialComplex& complex,
-                         const solvers::MaxwellSystem& system, const Eigen::VectorXd& state, const std::string& title);
+/// fit (least squares) the edge values of each state (a column of
+/// `states`, unknowns × m) that are known: the unknowns and condensed
+/// edges from the state, zero on the wall; the removed edges (cube
+/// diagonals, which nothing determines) are left out. One #top × N matrix
+/// per state (N the ambient dimension), each simplex's fit factored once.
+std::vector<Eigen::MatrixXd> cell_fields(const SimplicialComplex& complex, const solvers::MaxwellSystem& system,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& states);
+/// The field names' prefix of mode `mode` (1-based) of `count`, with its
+/// ω² to 6 digits: "mode03_omega2=29.6088_" (zero-padded to count's digits,
+/// so the names sort in mode order).
+std::string mode_field_prefix(Index mode, Index count, double omega2);
+/// Writes the VTU and/or the SVG slice of |E| (3D: the plane through the
+/// middle of the last axis). The VTU has, for each column j of `states`
+/// (unknowns × m: the modes, or one field), normalised to max |E| = 1 over
+/// the cells: PREFIX abs_E, PREFIX E_x, E_y (, E_z) per cell (cell_fields)
+/// and PREFIX E_edges, the edge cochain (in OUT.1-forms.vtu, OUT.vtm
+/// listing both), PREFIX = prefixes[j] ("" for one unnamed field). The
+/// slice shows the first column. Returns {vtu: {path, files, fields:
+/// [{name, degree}]}, slice: path} for what was written, null if nothing.
+nlohmann::json write_mode_pictures(const Options& options, const Mesh& mesh, const SimplicialComplex& complex,
+                                   const solvers::MaxwellSystem& system, const Eigen::Ref<const Eigen::MatrixXd>& states,
+                                   const std::vector<std::string>& prefixes, const std::string& title);
 int default_modes(const Options& options, int dimension);
 
 int run_cavity(const Options& options);

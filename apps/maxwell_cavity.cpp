@@ -113,6 +113,7 @@ int run_cavity(const Options& o) {
   // The finest level's resonances and |M|, for the plot without a reference.
   std::vector<double> finest_values;
   double finest_measure = 0;
+  nlohmann::json pictures;  // what --vtu / --slice wrote
   int dimension = 3;
   int count = 0;
   bool yee_applies = false;
@@ -251,7 +252,9 @@ int run_cavity(const Options& o) {
             dimension = K.dimension();
             std::ostringstream title;
             title << "|E| of the first mode, omega^2 = " << r.omega2[0] << " (" << mesh.source << ")";
-            write_mode_pictures(o, mesh, K, system, r.modes.col(0), title.str());
+            std::vector<std::string> prefixes;  // every mode, named by its number and ω²
+            for (Index i = 0; i < count; ++i) prefixes.push_back(mode_field_prefix(i + 1, count, r.omega2[i]));
+            pictures = write_mode_pictures(o, mesh, K, system, r.modes.leftCols(count), prefixes, title.str());
           }
         }
         note << system.condensed.size() << " condensed, " << system.removed.size() << " removed edges";
@@ -301,6 +304,7 @@ int run_cavity(const Options& o) {
                        {"passed", passed}};
     if (o.material != "none") doc["permittivity"] = o.permittivity;
     if (file_mesh) doc["input"] = describe_input(b.input, *file_mesh);
+    if (!pictures.is_null()) doc["output"] = pictures;
     print_json(doc);
   } else {
     std::cout << "dec maxwell cavity: d1^T star2 d1 e = omega^2 star1 e, " << count << " smallest nonzero; star "

@@ -14,8 +14,10 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace dec::cli::maxwell {
 namespace {
@@ -161,47 +163,73 @@ std::vector<ExactMode> reference_modes(const Options& o, const SimplicialComplex
   return modes;
 }
 
-Eigen::MatrixXd cell_fields(const SimplicialComplex& K, const solvers::MaxwellSystem& system,
-                            const Eigen::VectorXd& state) {
+std::vector<Eigen::MatrixXd> cell_fields(const SimplicialComplex& K, const solvers::MaxwellSystem& system,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& states) {
   const int n = K.dimension();
   const int N = K.ambient_dimension();
-  const Eigen::VectorXd edges = system.prolongation * state;
+  const Eigen::MatrixXd edges = system.prolongation * states;
   std::vector<char> known(static_cast<std::size_t>(K.num_simplices(1)), 1);
   for (Eigen::Index i = 0; i < system.removed.size(); ++i) known[static_cast<std::size_t>(system.removed[i])] = 0;
   const IndexMatrixView faces = K.top_simplex_faces(1);
   const IndexMatrixView edge_vertices = K.simplices(1);
-  Eigen::MatrixXd fields(K.num_top_simplices(), N);
+  std::vector<Eigen::MatrixXd> fields(static_cast<std::size_t>(states.cols()),
+                                      Eigen::MatrixXd::Zero(K.num_top_simplices(), N));
+  Eigen::MatrixXd A(faces.cols(), N), B(faces.cols(), states.cols());
   for (Index t = 0; t < K.num_top_simplices(); ++t) {
-    Eigen::MatrixXd A(faces.cols(), N);
-    Eigen::VectorXd b(faces.cols());
     Index rows = 0;
     for (Index j = 0; j < faces.cols(); ++j) {
       const Index e = faces(t, j);
       if (!known[static_cast<std::size_t>(e)]) continue;
       // The reference orientation goes from the lower vertex id to the higher.
       A.row(rows) = K.positions().row(edge_vertices(e, 1)) - K.positions().row(edge_vertices(e, 0));
-      b[rows++] = edges[e];
+      B.row(rows++) = edges.row(e);
     }
-    fields.row(t) = rows >= n ? Eigen::RowVectorXd(A.topRows(rows).colPivHouseholderQr().solve(b.head(rows)).transpose())
-                              : Eigen::RowVectorXd::Zero(N);
+    if (rows < n) continue;  // not determined: zero
+    // One factorisation of the simplex's edge vectors for every state.
+    const Eigen::MatrixXd fit = A.topRows(rows).colPivHouseholderQr().solve(B.topRows(rows));
+    for (std::size_t m = 0; m < fields.size(); ++m) fields[m].row(t) = fit.col(static_cast<Eigen::Index>(m)).transpose();
   }
   return fields;
 }
 
-void write_mode_pictures(const Options& o, const Mesh& mesh, const SimplicialComplex& K,
-                         const solvers::MaxwellSystem& system, const Eigen::VectorXd& state, const std::string& title) {
-  if (o.vtu.empty() && o.slice.empty()) return;
-  const Eigen::MatrixXd E = cell_fields(K, system, state);
-  const Eigen::VectorXd magnitude = E.rowwise().norm();
-  const double peak = magnitude.maxCoeff() > 0 ? magnitude.maxCoeff() : 1;
+std::string mode_field_prefix(Index mode, Index count, double omega2) {
+  std::ostringstream prefix;
+  prefix << "mode" << std::setw(static_cast<int>(std::to_string(count).size())) << std::setfill('0') << mode
+         << std::setfill(' ') << "_omega2=" << std::setprecision(6) << omega2 << "_";
+  return prefix.str();
+}
+
+nlohmann::json write_mode_pictures(const Options& o, const Mesh& mesh, const SimplicialComplex& K,
+                                   const solvers::MaxwellSystem& system, const Eigen::Ref<const Eigen::MatrixXd>& states,
+                                   const std::vector<std::string>& prefixes, const std::string& title) {
+  if (o.vtu.empty() && o.slice.empty()) return nullptr;
+  if (static_cast<Eigen::Index>(prefixes.size()) != states.cols())
+    throw std::logic_error("write_mode_pictures: one prefix per state");
+  const std::vector<Eigen::MatrixXd> E = cell_fields(K, system, o.vtu.empty() ? states.leftCols(1) : states);
+  // Each state normalised to max |E| = 1 over the cells.
+  std::vector<Eigen::VectorXd> magnitude;
+  std::vector<double> peak;
+  for (const Eigen::MatrixXd& field : E) {
+    magnitude.push_back(field.rowwise().norm());
+    peak.push_back(magnitude.back().maxCoeff() > 0 ? magnitude.back().maxCoeff() : 1);
+  }
   const int n = K.dimension();
+  nlohmann::json written = nlohmann::json::object();
   if (!o.vtu.empty()) {
     io::WriteOptions w;
-    w.fields.push_back({"abs_E", n, magnitude / peak});
-    const char* axis[] = {"E_x", "E_y", "E_z"};
-    for (Eigen::Index c = 0; c < E.cols() && c < 3; ++c) w.fields.push_back({axis[c], n, E.col(c) / peak});
-    w.fields.push_back({"E_edges", 1, system.prolongation * state / peak});
-    io::write_vtu(o.vtu, mesh, w);
+    w.binary = !o.base.ascii;  // raw appended: several times smaller, and there is a set of fields per mode
+    for (std::size_t m = 0; m < E.size(); ++m) {
+      const std::string& prefix = prefixes[m];
+      w.fields.push_back({prefix + "abs_E", n, magnitude[m] / peak[m]});
+      const char* axis[] = {"E_x", "E_y", "E_z"};
+      for (Eigen::Index c = 0; c < E[m].cols() && c < 3; ++c)
+        w.fields.push_back({prefix + axis[c], n, E[m].col(c) / peak[m]});
+      w.fields.push_back({prefix + "E_edges", 1, system.prolongation * states.col(static_cast<Eigen::Index>(m)) / peak[m]});
+    }
+    const std::vector<std::string> files = io::write_vtu(o.vtu, mesh, w);
+    nlohmann::json names = nlohmann::json::array();
+    for (const io::Field& f : w.fields) names.push_back({{"name", f.name}, {"degree", f.degree}});
+    written["vtu"] = {{"path", o.vtu}, {"files", files}, {"fields", names}};
   }
   if (!o.slice.empty()) {
     // Sample |E| on a grid over the plane x_{last} = middle (3D) or the
@@ -233,7 +261,7 @@ void write_mode_pictures(const Options& o, const Mesh& mesh, const SimplicialCom
           if (n == 3) p[2] = z0;
           const Eigen::VectorXd lambda = Binv * (p - X.row(0).transpose());
           if (lambda.minCoeff() >= -1e-12 && lambda.sum() <= 1 + 1e-12)
-            map.values[static_cast<std::size_t>(j * cells + i)] = magnitude[t] / peak;
+            map.values[static_cast<std::size_t>(j * cells + i)] = magnitude[0][t] / peak[0];
         }
     }
     HeatMapOptions options;
@@ -244,7 +272,9 @@ void write_mode_pictures(const Options& o, const Mesh& mesh, const SimplicialCom
     options.lo = 0;
     options.hi = 1;
     write_text_file(o.slice, heatmap_svg(map, options));
+    written["slice"] = o.slice;
   }
+  return written;
 }
 
 }  // namespace dec::cli::maxwell

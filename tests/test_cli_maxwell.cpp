@@ -8,6 +8,7 @@
 // errors. Small meshes only.
 
 #include "cli_support.hpp"
+#include "vtu_support.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,6 +54,51 @@ std::string read_file(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// -o / --vtu of the cavity: every mode of the finest mesh's first solver,
+// named by its number and ω² (as in spectra[].modes), with |E|, E_x, E_y,
+// E_z per cell (|E| normalised to a maximum of 1) and E on the edges in
+// OUT.1-forms.vtu; two modes are different fields, also within a
+// multiplet (orthogonal eigenvectors).
+void expect_every_mode_in_the_vtu(const json& doc, const std::string& vtu) {
+  const json& spectra = doc["spectra"];
+  ASSERT_FALSE(spectra.empty());
+  const int finest = spectra.back()["level"].get<int>();
+  const json* first = nullptr;
+  for (const json& s : spectra)
+    if (s["level"] == finest && !first) first = &s;
+  const json& modes = (*first)["modes"];
+  const VtuFile cells = read_vtu(vtu), edges = read_vtu(vtu_form_path(vtu, 1));
+  ASSERT_EQ(at(doc, "/output/vtu/files").size(), 3u) << "OUT.vtu, OUT.1-forms.vtu, OUT.vtm";
+  ASSERT_EQ(at(doc, "/output/vtu/fields").size(), 5 * modes.size()) << "|E|, E_x, E_y, E_z, edges per mode";
+  const std::size_t width = std::to_string(modes.size()).size();
+  std::vector<std::vector<double>> edge_fields;
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    std::ostringstream prefix;
+    prefix << "mode" << std::setw(static_cast<int>(width)) << std::setfill('0') << k + 1 << std::setfill(' ')
+           << "_omega2=" << std::setprecision(6) << modes[k]["omega2"].get<double>() << "_";
+    SCOPED_TRACE(prefix.str());
+    for (const char* name : {"abs_E", "E_x", "E_y", "E_z"}) {
+      ASSERT_EQ(cells.cell_data.count(prefix.str() + name), 1u) << name;
+      EXPECT_EQ(static_cast<long long>(cells.cell_data.at(prefix.str() + name).size()), cells.cells) << name;
+    }
+    const std::vector<double>& magnitude = cells.cell_data.at(prefix.str() + "abs_E");
+    EXPECT_NEAR(*std::max_element(magnitude.begin(), magnitude.end()), 1.0, 1e-12);
+    ASSERT_EQ(edges.cell_data.count(prefix.str() + "E_edges"), 1u);
+    edge_fields.push_back(edges.cell_data.at(prefix.str() + "E_edges"));
+    EXPECT_EQ(static_cast<long long>(edge_fields.back().size()), edges.cells);
+  }
+  EXPECT_EQ(cells.cell_data.size(), 4 * modes.size()) << "nothing but the modes";
+  for (std::size_t k = 0; k < edge_fields.size(); ++k)
+    for (std::size_t l = k + 1; l < edge_fields.size(); ++l) {
+      double difference = 0, size = 0;
+      for (std::size_t e = 0; e < edge_fields[k].size(); ++e) {
+        difference = std::max(difference, std::abs(edge_fields[k][e] - edge_fields[l][e]));
+        size = std::max(size, std::abs(edge_fields[k][e]));
+      }
+      EXPECT_GT(difference, 1e-3 * size) << "modes " << k + 1 << " and " << l + 1 << " are the same field";
+    }
 }
 
 }  // namespace
@@ -109,6 +156,7 @@ TEST(CliMaxwellCavity, SolversAgreeAndTheOutputsAreWritten) {
   const std::string mode = read_file(vtu);
   EXPECT_NE(mode.find("abs_E"), std::string::npos);
   EXPECT_NE(mode.find("E_z"), std::string::npos);
+  expect_every_mode_in_the_vtu(doc, vtu);
   const std::string picture = read_file(slice);
   EXPECT_NE(picture.find("<svg"), std::string::npos);
   EXPECT_NE(picture.find("|E|"), std::string::npos);
@@ -263,7 +311,8 @@ TEST(CliMaxwellDemo, DemoHasACavitySection) {
 
 TEST(CliMaxwellHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
-      {"cavity", {"--modes", "--refine", "--solver", "--star", "--material", "--permittivity", "--vtu", "--slice"}},
+      {"cavity", {"--modes", "--refine", "--solver", "--star", "--material", "--permittivity", "--vtu", "--slice",
+                  "--ascii"}},
       {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv", "--excitation", "--threads"}},
   };
   for (const auto& [name, options] : expected) {
