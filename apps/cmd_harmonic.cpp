@@ -61,6 +61,9 @@ Run add_harmonic(CLI::App& app) {
                       "the first mode above the constants)");
     sub->add_option("--csv", o->csv, "Write one CSV row per run to this file");
     sub->add_option("--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
+    sub->add_option("--residual-plot", o->residual_plot,
+                    "Write the relative residual against the iteration as SVG, one curve per run (a direct solve: "
+                    "one point)");
     sub->add_flag("--json", o->json, "Print one JSON document (docs/cli-json.md)");
     sub->add_flag("--quiet", o->quiet, "No progress lines on stderr");
     sub->add_flag("--progress", o->progress, "Progress lines on stderr also with --json");

@@ -74,6 +74,9 @@ Run add_maxwell(CLI::App& app) {
       sub->add_option("--solver", b.solvers, "Factorisations of K - sigma M, comma separated: automatic, cholmod, "
                                              "umfpack, ldlt, or all (one curve each in the plot)")
           ->delimiter(',');
+      sub->add_option("--residual-plot", b.residual_plot,
+                      "Write each run's final eigenpair residual as SVG (one point per run: Lanczos keeps no "
+                      "history)");
     } else {
       sub->add_option("--dt-fraction", o->dt_fractions, "Time steps as fractions of the certified bound dt_max, comma "
                                                         "separated (default 0.9; one curve point each)")

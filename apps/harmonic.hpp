@@ -33,6 +33,7 @@ struct Options {
   bool json = false, quiet = false;
   bool progress = false;  // progress lines also under --json (which is otherwise silent on stderr)
   std::string csv, plot;
+  std::string residual_plot;  // --residual-plot: log10 relative residual against iteration, a curve per run (SVG)
   std::string output;  // -o: the finest level's fields (write_output)
   bool ascii = false;  // -o OUT.vtu as text (default: raw appended binary)
   std::string render;  // --render: a picture of the finest level's field on a surface (SVG)
@@ -124,6 +125,12 @@ struct Row {
   double order_l2 = std::numeric_limits<double>::quiet_NaN(), order_max = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;
   double residual = 0;
+  /// The relative residual after each iteration (solvers::SolveReport::
+  /// residual_history): CG's from 1, iterations + 1 entries; a direct
+  /// solve's one entry; hodge: the exact part's then the coexact part's
+  /// (entries = iterations + the solves made); spectrum and cavity: one
+  /// entry, `residual`. Empty: nothing solved (a failed run; the pulse).
+  std::vector<double> residual_history;
   std::string note;
 };
 
@@ -146,7 +153,7 @@ nlohmann::json fitted_orders(const std::vector<Row>& rows, const std::string& ch
 /// Laplacian) are left out; the indices still count them.
 std::string weyl_plot_svg(const std::string& title, const std::vector<double>& eigenvalues, double measure, int n,
                           double polarisations = 1, std::size_t kernel = 0);
-/// CSV, plot, JSON rows: the outputs every problem writes.
+/// CSV, plot, residual plot, JSON rows: the outputs every problem writes.
 /// `command` names the program's subcommand in the plot title ("harmonic", "maxwell").
 void write_outputs(const Options& options, const std::string& problem, const std::vector<Row>& rows,
                    const std::string& error_name, const std::string& command = "harmonic");

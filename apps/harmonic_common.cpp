@@ -252,6 +252,7 @@ nlohmann::json rows_json(const std::vector<Row>& rows) {
                     {"order", {{"l2", order(r.order_l2)}, {"max", order(r.order_max)}}},
                     {"iterations", r.iterations},
                     {"residual", r.residual},
+                    {"residual_history", r.residual_history},
                     {"note", r.note}});
   return list;
 }
@@ -280,6 +281,40 @@ void print_rows(const std::vector<Row>& rows, const std::string& error_name) {
     std::cout << line.str() << "\n";
   }
 }
+
+namespace {
+
+// --residual-plot: log10 of each run's relative residual against the
+// iteration, one curve per run with a history (level × solver); a direct
+// solve is one point at iteration 0. Long curves get 24 markers, enough to
+// tell the shapes apart; the image grows with the legend.
+std::string residual_plot_svg(const std::string& command, const std::string& problem, const std::vector<Row>& rows) {
+  std::vector<PlotSeries> series;
+  bool iterative = false, single = false;
+  for (const Row& r : rows) {
+    if (r.residual_history.empty()) continue;
+    PlotSeries curve{"level " + std::to_string(r.level) + ", " + r.solver, {}, r.residual_history};
+    for (std::size_t i = 0; i < r.residual_history.size(); ++i) curve.x.push_back(static_cast<double>(i));
+    iterative = iterative || r.residual_history.size() > 1;
+    single = single || r.residual_history.size() == 1;
+    series.push_back(std::move(curve));
+  }
+  PlotOptions options;
+  options.title = "dec " + command + " " + problem + ": relative residual against iteration (" +
+                  (rows.empty() ? std::string() : rows.front().mesh) + " and refinements)";
+  options.x_label = "iteration";
+  options.y_label = "relative residual |b - Ax| / |b|";
+  options.log_x = false;
+  options.max_markers = 24;
+  options.height = std::max(options.height, 120 + 18 * static_cast<int>(series.size()));
+  if (!iterative)
+    options.note = "no run kept a history (a direct solve, an eigensolve): one point per run, its final residual";
+  else if (single)
+    options.note = "a run with one residual (a direct solve) is one point at iteration 0";
+  return loglog_svg(series, options);
+}
+
+}  // namespace
 
 void write_outputs(const Options& o, const std::string& problem, const std::vector<Row>& rows,
                    const std::string& error_name, const std::string& command) {
@@ -311,6 +346,7 @@ void write_outputs(const Options& o, const std::string& problem, const std::vect
                                                 "total run time (s): build + factor + solve",
                                                 error_name + " (relative)"}));
   }
+  if (!o.residual_plot.empty()) write_text_file(o.residual_plot, residual_plot_svg(command, problem, rows));
 }
 
 std::string weyl_plot_svg(const std::string& title, const std::vector<double>& eigenvalues, double measure, int n,

@@ -278,6 +278,9 @@ int run_hodge(const Options& o) {
           return r.iterations == 0 && r.relative_residual == 1 ? 0.0 : r.relative_residual;
         };
         row.residual = std::max(residual(d.exact_solve), residual(d.coexact_solve));
+        row.residual_history = d.exact_solve.residual_history;  // then the coexact part's
+        const std::vector<double>& coexact_history = d.coexact_solve.residual_history;
+        row.residual_history.insert(row.residual_history.end(), coexact_history.begin(), coexact_history.end());
         // ‖part‖²_W / ‖ω‖²_W: the parts are W-orthogonal, so the shares sum to 1.
         const double total = omega.dot(W * omega);
         const auto share = [&](const Eigen::VectorXd& part) { return total > 0 ? part.dot(W * part) / total : 0.0; };

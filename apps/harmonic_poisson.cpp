@@ -545,6 +545,7 @@ int run_poisson(const Options& o, bool laplace) {
         row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
         row.iterations = dirichlet.report().iterations;
         row.residual = dirichlet.report().relative_residual;
+        row.residual_history = dirichlet.report().residual_history;
         if (!first_solution) first_solution = x;
         if (exact) {
           const Eigen::VectorXd e = x - *exact;

@@ -156,6 +156,7 @@ int run_spectrum(const Options& o) {
         row.solve_s = r.total_seconds - r.factor_seconds;
         row.iterations = static_cast<int>(r.operator_applications);
         row.residual = r.relative_residuals.maxCoeff();
+        row.residual_history = {row.residual};  // Lanczos: no per-iteration residual, the final one
         if (names[s] == "automatic") row.solver = std::string("auto:") + solvers::to_string(r.factorization.method);
         nlohmann::json values = nlohmann::json::array();
         double worst = 0;

@@ -168,6 +168,7 @@ int run_cavity(const Options& o) {
         row.solve_s = r.total_seconds - row.factor_s;
         row.iterations = static_cast<int>(r.eigen.operator_applications);
         row.residual = r.relative_residuals.maxCoeff();
+        row.residual_history = {row.residual};  // Lanczos: no per-iteration residual, the final one
         if (names[s] == "automatic") row.solver = std::string("auto:") + solvers::to_string(r.eigen.factorization.method);
         nlohmann::json values = nlohmann::json::array();
         double worst = 0, worst_yee = 0;

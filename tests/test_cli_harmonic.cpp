@@ -5,6 +5,7 @@
 // as one-line errors. Small meshes only: the whole suite takes seconds.
 
 #include "cli_support.hpp"
+#include "svg_support.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -194,6 +195,71 @@ TEST(CliHarmonicPoisson, CsvHasOneRowPerRunAndThePlotOneCurvePerSolver) {
   EXPECT_EQ(count(plot, "<polyline"), 2u) << "one curve per solver";
   EXPECT_NE(plot.find("cholmod"), std::string::npos);
   EXPECT_NE(plot.find(">cg<"), std::string::npos) << "a legend entry for cg";
+}
+
+// --- 2b. --residual-plot and runs[].residual_history -------------------------------
+
+// Each run's history as the JSON has it: a CG run from 1 (x₀ = 0) over
+// iterations + 1 entries, a direct run one entry; the last is the run's
+// residual (the same double: JSON keeps 17 digits).
+void expect_history_ends_at_residual(const json& run, bool iterative) {
+  SCOPED_TRACE(run.dump());
+  ASSERT_TRUE(at(run, "/residual_history").is_array());
+  const std::vector<double> history = run["residual_history"].get<std::vector<double>>();
+  ASSERT_FALSE(history.empty());
+  EXPECT_EQ(history.back(), run["residual"].get<double>());
+  if (iterative) {
+    EXPECT_EQ(history.size(), run["iterations"].get<std::size_t>() + 1);
+    EXPECT_EQ(history.front(), 1.0);
+    EXPECT_LE(history.back(), 1e-10);
+  } else {
+    EXPECT_EQ(history.size(), 1u);
+    EXPECT_EQ(run["iterations"], 0);
+  }
+}
+
+TEST(CliHarmonicPoisson, ResidualPlotOfCgHasOneCurvePerRunWithItsWholeHistory) {
+  const std::string svg = temp_path("poisson-residuals.svg");
+  fs::remove(svg);
+  const json doc = run_quiet_json({"harmonic", "poisson", "--n", "3", "--refine", "2", "--solver", "cg",
+                                   "--residual-plot", svg, "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  const json& runs = doc["runs"];
+  ASSERT_EQ(runs.size(), 3u);
+  for (const json& r : runs) expect_history_ends_at_residual(r, true);
+  const std::string plot = read_whole(svg);
+  ASSERT_FALSE(plot.empty()) << svg;
+  EXPECT_EQ(plot.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(xml_problem(plot), "");
+  const auto curves = polylines(plot);
+  ASSERT_EQ(curves.size(), runs.size()) << "one curve per run";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    // Every iteration drawn (but an exact 0, which log axes cannot show).
+    const std::vector<double> history = runs[i]["residual_history"].get<std::vector<double>>();
+    EXPECT_EQ(curves[i].size(), static_cast<std::size_t>(std::count_if(history.begin(), history.end(),
+                                                                       [](double v) { return v > 0; })));
+    EXPECT_GT(curves[i].size(), 1u);
+    EXPECT_NE(plot.find(">level " + std::to_string(i) + ", cg</text>"), std::string::npos) << "legend: level × solver";
+  }
+  EXPECT_NE(plot.find("relative residual against iteration"), std::string::npos);
+}
+
+TEST(CliHarmonicPoisson, ResidualPlotOfDirectSolvesShowsTheirOnePoint) {
+  const std::string svg = temp_path("poisson-direct-residuals.svg");
+  fs::remove(svg);
+  const json doc = run_quiet_json({"harmonic", "poisson", "--n", "4", "--refine", "1", "--solver", "cholmod",
+                                   "--residual-plot", svg, "--json", "--quiet"});
+  const json& runs = doc["runs"];
+  ASSERT_EQ(runs.size(), 2u);
+  for (const json& r : runs) expect_history_ends_at_residual(r, false);
+  const std::string plot = read_whole(svg);
+  EXPECT_EQ(xml_problem(plot), "");
+  const auto curves = polylines(plot);
+  ASSERT_EQ(curves.size(), 2u) << "the direct points, not an empty frame";
+  for (const auto& c : curves) EXPECT_EQ(c.size(), 1u);
+  for (std::size_t i = 1; i < curves.size(); ++i) EXPECT_EQ(curves[i][0].first, curves[0][0].first) << "iteration 0";
+  EXPECT_EQ(plot.find("no data to plot"), std::string::npos);
+  EXPECT_NE(plot.find("no run kept a history"), std::string::npos) << "the note says why there are only points";
 }
 
 // --- 3. scale and translation invariance --------------------------------------
@@ -620,6 +686,14 @@ TEST(CliHarmonicHodge, HarmonicMethodChoosesHowEachBasisIsFoundAndKeepsTheCounts
                es = at(spectral, "/levels/0/decomposition/reconstruction_error").get<double>();
   EXPECT_LE(ea, 1e-8);
   EXPECT_LE(es, 1e-8);
+  // The exact part's residual history, then the coexact part's: at least one
+  // entry per iteration, one start per CG solve, one per direct solve.
+  for (const json& r : automatic["runs"]) {
+    ASSERT_TRUE(at(r, "/residual_history").is_array()) << r.dump();
+    EXPECT_FALSE(r["residual_history"].empty()) << r.dump();
+    EXPECT_GT(r["residual_history"].size(), r["iterations"].get<std::size_t>()) << r.dump();
+    EXPECT_LE(r["residual_history"].size(), r["iterations"].get<std::size_t>() + 6) << r.dump();
+  }
   const Result bad = run({"harmonic", "hodge", mesh, "--harmonic-method", "lanczos"});
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("lanczos"), std::string::npos) << bad.err;
@@ -777,8 +851,8 @@ TEST(CliHarmonicSpectrum, DirichletSpectrumHasNoKernelOnABoundedDiskAndDominates
 
 TEST(CliHarmonicHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
-      {"poisson", {"--refine", "--solver", "--star", "--csv", "--plot", "--json", "--source", "--boundary-data",
-                   "--coefficient"}},
+      {"poisson", {"--refine", "--solver", "--star", "--csv", "--plot", "--residual-plot", "--json", "--source",
+                   "--boundary-data", "--coefficient"}},
       {"laplace", {"--refine", "--solver", "--dirichlet", "--coefficient", "--contrast"}},
       {"spectrum", {"--refine", "--solver", "--modes", "--boundary", "--render"}},
       {"hodge", {"--degree", "--harmonic-method", "--star"}},

@@ -312,7 +312,7 @@ TEST(CliMaxwellDemo, DemoHasACavitySection) {
 TEST(CliMaxwellHelp, EverySubcommandHasHelpWithItsOptions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected{
       {"cavity", {"--modes", "--refine", "--solver", "--star", "--material", "--permittivity", "--vtu", "--slice",
-                  "--ascii"}},
+                  "--residual-plot", "--ascii"}},
       {"pulse", {"--dt-fraction", "--steps", "--force", "--probe-csv", "--excitation", "--threads"}},
   };
   for (const auto& [name, options] : expected) {
