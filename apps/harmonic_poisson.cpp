@@ -609,6 +609,7 @@ int run_poisson(const Options& o, bool laplace) {
     row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
     row.iterations = dirichlet.report().iterations;
     row.residual = dirichlet.report().relative_residual;
+    row.residual_history = dirichlet.report().residual_history;
     if (!L.first_solution) L.first_solution = x;
     if (L.exact) {
       const Eigen::VectorXd& exact = *L.exact;

@@ -248,6 +248,7 @@ int run_spectrum(const Options& o) {
     row.solve_s = r.total_seconds - r.factor_seconds;
     row.iterations = static_cast<int>(r.operator_applications);
     row.residual = r.relative_residuals.maxCoeff();
+    row.residual_history = {row.residual};  // Lanczos: no per-iteration residual, the final one
     if (name == "automatic") row.solver = std::string("auto:") + solvers::to_string(r.factorization.method);
     Spectrum spectrum;
     double worst = 0;

@@ -310,6 +310,7 @@ int run_cavity(const Options& o) {
     row.solve_s = r.total_seconds - row.factor_s;
     row.iterations = static_cast<int>(r.eigen.operator_applications);
     row.residual = r.relative_residuals.maxCoeff();
+    row.residual_history = {row.residual};  // Lanczos: no per-iteration residual, the final one
     if (name == "automatic") row.solver = std::string("auto:") + solvers::to_string(r.eigen.factorization.method);
     CavitySpectrum spectrum;
     double worst = 0, worst_yee = 0;
@@ -385,7 +386,9 @@ int run_cavity(const Options& o) {
         dimension = K.dimension();
         std::ostringstream title;
         title << "|E| of the first mode, omega^2 = " << r.omega2[0] << " (" << L.mesh.source << ")";
-        write_mode_pictures(o, L.mesh, K, system, r.modes.col(0), title.str());
+        std::vector<std::string> prefixes;  // every mode, named by its number and ω²
+        for (Index i = 0; i < count; ++i) prefixes.push_back(mode_field_prefix(i + 1, count, r.omega2[i]));
+        study.output = write_mode_pictures(o, L.mesh, K, system, r.modes.leftCols(count), prefixes, title.str());
       }
     }
     note << system.condensed.size() << " condensed, " << system.removed.size() << " removed edges";

@@ -72,6 +72,7 @@ nlohmann::json rows_json(const std::vector<Row>& rows) {
                     {"order", {{"l2", order(r.order_l2)}, {"max", order(r.order_max)}}},
                     {"iterations", r.iterations},
                     {"residual", r.residual},
+                    {"residual_history", r.residual_history},
                     {"note", r.note}});
   return list;
 }

@@ -38,6 +38,12 @@ struct Row {
   double order_l2 = std::numeric_limits<double>::quiet_NaN(), order_max = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;
   double residual = 0;
+  /// The relative residual after each iteration (solvers::SolveReport::
+  /// residual_history): CG's from 1, iterations + 1 entries; a direct
+  /// solve's one entry; hodge: the exact part's then the coexact part's
+  /// (entries = iterations + the solves made); spectrum and cavity: one
+  /// entry, `residual`. Empty: nothing solved (a failed run; the pulse).
+  std::vector<double> residual_history;
   std::string note;
 };
 

@@ -549,6 +549,13 @@ TEST(LeastSquaresSharp, ReproducesConstantFieldsWithEdgesLeftOutAndAgreesWithWhi
       least_squares_sharp(K, spoiled, Eigen::Map<const Eigen::VectorXi>(out.data(), static_cast<Index>(out.size())));
   EXPECT_LT((partial.rowwise() - X).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_GT((least_squares_sharp(K, spoiled).rowwise() - X).cwiseAbs().maxCoeff(), 1);  // the spoiled values count without
+  // Several cochains at once: each column as on its own.
+  Eigen::MatrixXd columns(spoiled.size(), 2);
+  columns << constant_one_form(K, X), spoiled;
+  const std::vector<Eigen::MatrixXd> each = least_squares_sharp_columns(K, columns);
+  ASSERT_EQ(each.size(), 2u);
+  EXPECT_LT((each[0].rowwise() - X).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((each[1] - least_squares_sharp(K, spoiled)).cwiseAbs().maxCoeff(), 1e-12);
   dec::test::expect_input_error([&] { least_squares_sharp(K, Eigen::VectorXd::Zero(3)); }, {"least_squares_sharp", "3 values"});
   dec::test::expect_input_error([&] { least_squares_sharp(K, spoiled, Eigen::VectorXi::Constant(1, -1)); },
                                 {"left-out edge -1"});

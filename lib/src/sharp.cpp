@@ -13,13 +13,18 @@ namespace dec {
 
 Eigen::MatrixXd least_squares_sharp(const SimplicialComplex& complex, const Eigen::VectorXd& alpha,
                                     const Eigen::VectorXi& left_out) {
+  return least_squares_sharp_columns(complex, alpha, left_out).front();
+}
+
+std::vector<Eigen::MatrixXd> least_squares_sharp_columns(const SimplicialComplex& complex, const Eigen::MatrixXd& alphas,
+                                                 const Eigen::VectorXi& left_out) {
   const int n = complex.dimension();
   if (!complex.has_positions()) throw InputError("least_squares_sharp: the complex has no positions");
   if (n < 1) throw InputError("least_squares_sharp: a complex of dimension 0 has no edges");
   const Index E = complex.num_simplices(1);
-  if (alpha.size() != E) {
+  if (alphas.rows() != E) {
     std::ostringstream message;
-    message << "least_squares_sharp: the 1-cochain has " << alpha.size() << " values, the complex " << E << " edges";
+    message << "least_squares_sharp: the 1-cochain has " << alphas.rows() << " values, the complex " << E << " edges";
     throw InputError(message.str());
   }
   std::vector<char> known(static_cast<std::size_t>(E), 1);
@@ -34,21 +39,22 @@ Eigen::MatrixXd least_squares_sharp(const SimplicialComplex& complex, const Eige
   const PositionMatrix& x = complex.positions();
   const Index N = x.cols();
   const IndexMatrixView faces = complex.top_simplex_faces(1), edges = complex.simplices(1);
-  Eigen::MatrixXd fields(complex.num_top_simplices(), N);
-  Eigen::MatrixXd A(faces.cols(), N);
-  Eigen::VectorXd b(faces.cols());
+  const Index m = alphas.cols();
+  std::vector<Eigen::MatrixXd> fields(static_cast<std::size_t>(m), Eigen::MatrixXd::Zero(complex.num_top_simplices(), N));
+  Eigen::MatrixXd A(faces.cols(), N), B(faces.cols(), m);
   for (Index t = 0; t < complex.num_top_simplices(); ++t) {
     Index rows = 0;
     for (Index j = 0; j < faces.cols(); ++j) {
       const Index e = faces(t, j);
       if (!known[static_cast<std::size_t>(e)]) continue;
       A.row(rows) = x.row(edges(e, 1)) - x.row(edges(e, 0));
-      b[rows++] = alpha[e];
+      B.row(rows++) = alphas.row(e);
     }
-    // The minimum-norm least-squares solution: tangent to the simplex
-    // when it spans fewer than N dimensions.
-    fields.row(t) = rows >= n ? Eigen::RowVectorXd(A.topRows(rows).completeOrthogonalDecomposition().solve(b.head(rows)).transpose())
-                              : Eigen::RowVectorXd::Zero(N);
+    if (rows < n) continue;  // not determined: zero
+    // The minimum-norm least-squares solution (tangent to the simplex when
+    // it spans fewer than N dimensions), one factorisation for every column.
+    const Eigen::MatrixXd fit = A.topRows(rows).completeOrthogonalDecomposition().solve(B.topRows(rows));
+    for (Index c = 0; c < m; ++c) fields[static_cast<std::size_t>(c)].row(t) = fit.col(c).transpose();
   }
   return fields;
 }

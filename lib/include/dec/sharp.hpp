@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace dec {
 
 /// Per top simplex t, the constant vector X_t (ambient coordinates,
@@ -27,5 +29,9 @@ namespace dec {
 ///         or an edge id out of range.
 Eigen::MatrixXd least_squares_sharp(const SimplicialComplex& complex, const Eigen::VectorXd& alpha,
                                     const Eigen::VectorXi& left_out = {});
+/// The same for m 1-cochains at once (the columns of `alphas`, #edges × m),
+/// each top simplex's fit factored once: one #T × N matrix per column.
+std::vector<Eigen::MatrixXd> least_squares_sharp_columns(const SimplicialComplex& complex, const Eigen::MatrixXd& alphas,
+                                                 const Eigen::VectorXi& left_out = {});
 
 }  // namespace dec
