@@ -400,7 +400,7 @@ int run_pulse(const Options& o) {
       if (level == levels - 1 && fraction == fractions.back()) {
         std::ostringstream title;
         title << "|E| after " << taken << " leapfrog steps (" << mesh.source << ")";
-        write_mode_pictures(o, mesh, K, system, leapfrog.e(), {""}, title.str());
+        study.output = write_mode_pictures(o, mesh, K, system, leapfrog.e(), {""}, title.str());
       }
     }
     // The leapfrog's dispersion (2/Δt) asin(ωΔt/2) − ω ≈ ω³Δt²/24: second order in Δt.

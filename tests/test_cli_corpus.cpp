@@ -160,6 +160,75 @@ json check_hodge(const std::string& path) {
   return doc;
 }
 
+// Maxwell's -o/--vtu: every field the JSON lists ({vtu: {files, fields}})
+// is in its file with a value per cell (degree n) or edge (the 1-form
+// file), all finite; returns the files read, the main one first.
+std::vector<VtuFile> read_maxwell_output(const json& doc, const std::string& out) {
+  std::vector<VtuFile> files;
+  const json vtu = at(doc, "/output/vtu");
+  EXPECT_TRUE(vtu.is_object()) << doc.dump().substr(0, 400);
+  if (!vtu.is_object()) return files;
+  files.push_back(read_vtu(out));
+  files.push_back(read_vtu(vtu_form_path(out, 1)));
+  for (const json& f : at(vtu, "/fields")) {
+    const std::string name = f["name"].get<std::string>();
+    const VtuFile& file = files[f["degree"].get<int>() == 1 ? 1 : 0];
+    const auto found = file.cell_data.find(name);
+    if (found == file.cell_data.end()) {
+      ADD_FAILURE() << out << ": no " << name;
+      continue;
+    }
+    EXPECT_EQ(static_cast<long long>(found->second.size()), file.cells) << name;
+    bool finite = true;
+    for (double v : found->second) finite = finite && std::isfinite(v);
+    EXPECT_TRUE(finite) << name;
+  }
+  for (const json& path : at(vtu, "/files")) std::filesystem::remove(path.get<std::string>());
+  return files;
+}
+
+// The cavity with -o: passes its checks, and writes |E| of every mode.
+void check_cavity(const std::string& path) {
+  SCOPED_TRACE(path);
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_cavity.vtu");
+  const json doc = run_json({"maxwell", "cavity", path, "--json", "--quiet", "-o", out});
+  expect_passed(doc, path);
+  EXPECT_TRUE(at(doc, "/spectra/0/inner_product").is_string());
+  const std::vector<VtuFile> files = read_maxwell_output(doc, out);
+  if (files.empty()) return;
+  int modes = 0;
+  for (const auto& [name, values] : files[0].cell_data) modes += name.size() > 6 && name.substr(name.size() - 6) == "_abs_E";
+  EXPECT_EQ(modes, at(doc, "/modes").get<int>());
+}
+
+// The leapfrog with --vtu, a short run: energy conserved, frequencies
+// found, E read back. A run too short to tell the modes apart is refused
+// (its frequency check could not fail); then it runs 15 times longer.
+void check_pulse(const std::string& path) {
+  SCOPED_TRACE(path);
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_pulse.vtu");
+  std::vector<std::string> args{"maxwell", "pulse", path, "--json", "--quiet", "--steps", "2000", "--vtu", out};
+  Result r = run(args);
+  const auto too_short = [](const Result& x) { return x.status != 0 && x.err.find("could not fail") != std::string::npos; };
+  if (too_short(r)) {
+    args[6] = "30000";
+    r = run(args);
+  }
+  if (too_short(r)) {
+    // Modes closer than 30,000 steps resolve (a finely tetrahedralised
+    // scan: a small Δt): the refusal is the right answer, one line that
+    // names --steps, and nothing is written.
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--steps 30000"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    return;
+  }
+  const json doc = json_of(args, r);
+  expect_passed(doc, path);
+  const std::vector<VtuFile> files = read_maxwell_output(doc, out);
+  if (!files.empty()) EXPECT_EQ(files[0].cell_data.count("abs_E"), 1u);
+}
+
 // The Lefschetz check of a hodge run: applicable (and then passed), or not.
 bool lefschetz_applicable(const json& doc) {
   for (const json& c : at(doc, "/checks"))
@@ -207,13 +276,8 @@ TEST(CliCorpus, PoissonWithDirichletDataOrMeanZeroOnClosedSurfaces) {
   for (const std::string& v : volumes()) expect_passed(run_json({"harmonic", "poisson", v, "--json", "--quiet"}), v);
 }
 
-TEST(CliCorpus, CavityOnEveryVolumeAndARefusalOnClosedSurfaces) {
-  for (const std::string& v : volumes()) {
-    SCOPED_TRACE(v);
-    const json doc = run_json({"maxwell", "cavity", v, "--json", "--quiet"});
-    expect_passed(doc, v);
-    EXPECT_TRUE(at(doc, "/spectra/0/inner_product").is_string());
-  }
+TEST(CliCorpus, CavityAndPulseOnEveryVolumeAndARefusalOnClosedSurfaces) {
+  for (const std::string& v : volumes()) check_cavity(v), check_pulse(v);
   for (const MeshFile& f : surfaces())
     if (f.closed) expect_one_line_error({"maxwell", "cavity", f.path, "--quiet"}, {"no boundary"});
 }
@@ -233,7 +297,8 @@ TEST(CliCorpus, ClosedRealSurfacesTetrahedralisedRunTheVolumeDemos) {
     const json volume_info = run_json({"info", volume, "--json", "--topology-only"});
     EXPECT_EQ(at(volume_info, "/complex/euler_characteristic"), 1) << volume_info.dump();  // a ball
     EXPECT_EQ(at(surface_info, "/complex/euler_characteristic"), 2);
-    expect_passed(run_json({"maxwell", "cavity", volume, "--json", "--quiet"}), volume);
+    check_cavity(volume);
+    check_pulse(volume);
     check_hodge(volume);
     check_spectrum(volume);
     std::filesystem::remove(volume);
