@@ -11,7 +11,7 @@ if(TARGET dec::assimp)
   target_link_libraries(dec_cli PRIVATE dec::assimp)
 endif()
 if(TARGET dec::suitesparse)
-  target_sources(dec_cli PRIVATE harmonic_common.cpp harmonic_poisson.cpp harmonic_spectrum.cpp harmonic_hodge.cpp
+  target_sources(dec_cli PRIVATE harmonic_common.cpp harmonic_poisson.cpp boundary_parts.cpp harmonic_spectrum.cpp harmonic_hodge.cpp
     maxwell_common.cpp maxwell_cavity.cpp maxwell_pulse.cpp maxwell_reference.cpp)
   target_link_libraries(dec_cli PRIVATE dec::suitesparse)
 endif()
