@@ -273,6 +273,130 @@ TEST(SimplicialComplex, ComponentsCountVertexAndFacetConnectivity) {
   EXPECT_EQ(H.boundary_complex()->vertex_components().count, 2);
 }
 
+// An annulus of m quads (two triangles each) between an inner ring of
+// vertices 0..m−1 and an outer ring m..2m−1.
+Eigen::MatrixXi annulus_triangles(int m) {
+  Eigen::MatrixXi T(2 * m, 3);
+  for (int k = 0; k < m; ++k) {
+    const int i0 = k, i1 = (k + 1) % m, o0 = m + k, o1 = m + (k + 1) % m;
+    T.row(2 * k) << i0, o0, o1;
+    T.row(2 * k + 1) << i0, o1, i1;
+  }
+  return T;
+}
+
+// The labels of boundary_components(): one per (n−1)-simplex, −1 exactly
+// on the interior ones, numbered by first appearance in simplex order.
+void expect_boundary_labelling(const SimplicialComplex& K) {
+  const Components& c = K.boundary_components();
+  if (K.dimension() == 0) {
+    EXPECT_EQ(c.count, 0);
+    return;
+  }
+  const auto& on = K.on_boundary(K.dimension() - 1);
+  ASSERT_EQ(c.label.size(), K.num_simplices(K.dimension() - 1));
+  int next = 0;
+  for (Index f = 0; f < c.label.size(); ++f) {
+    ASSERT_EQ(c.label[f] >= 0, on[f]) << K.describe(K.dimension() - 1, f);
+    if (c.label[f] < 0) continue;
+    ASSERT_LE(c.label[f], next) << "numbered by first appearance";
+    if (c.label[f] == next) ++next;
+  }
+  EXPECT_EQ(next, c.count);
+}
+
+TEST(BoundaryComponents, AnnulusHasTwoLoopsDiskOneClosedSurfaceNone) {
+  const SimplicialComplex A(annulus_triangles(6));
+  const Components& loops = A.boundary_components();
+  EXPECT_EQ(loops.count, 2);
+  expect_boundary_labelling(A);
+  // Each loop is one ring: its 6 edges, all inner or all outer.
+  for (int ring = 0; ring < 2; ++ring) {
+    const int first = ring == 0 ? 0 : 6;
+    const int label = loops.label[A.find_simplex({first, first + 1})];
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(loops.label[A.find_simplex({first + k, first + (k + 1) % 6})], label);
+  }
+  EXPECT_EQ(loops.label[A.find_simplex({0, 1})], 0) << "the inner ring holds edge 0";
+  EXPECT_EQ(A.boundary_components().count, A.boundary_complex()->vertex_components().count);
+
+  const SimplicialComplex disk = regular_plane(4).complex();
+  EXPECT_EQ(disk.boundary_components().count, 1);
+  expect_boundary_labelling(disk);
+
+  const SimplicialComplex sphere = icosphere(1).complex();
+  EXPECT_EQ(sphere.boundary_components().count, 0);
+  EXPECT_EQ(sphere.boundary_components().label.size(), sphere.num_simplices(1));
+  EXPECT_EQ(sphere.boundary_components().label.maxCoeff(), -1);
+}
+
+TEST(BoundaryComponents, LoopsTouchingAtAPinchVertexAreOne) {
+  // A bow-tie: two triangles sharing only vertex 2. Its two boundary loops
+  // (triangles' outlines) share that vertex, the (n−2)-simplex they are
+  // joined through: one component, of all 6 edges.
+  Eigen::MatrixXi bow(2, 3);
+  bow << 0, 1, 2, 2, 3, 4;
+  const SimplicialComplex B(bow);
+  EXPECT_EQ(B.boundary_components().count, 1);
+  expect_boundary_labelling(B);
+  // A square annulus (3 × 3 grid squares minus the middle one) has two
+  // loops; take away a corner square as well and the hole's loop touches
+  // the outer one at grid point (1, 1), a pinch vertex: one component.
+  const auto grid = [](const std::vector<std::pair<int, int>>& removed) {
+    std::vector<std::vector<int>> T;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (std::find(removed.begin(), removed.end(), std::make_pair(i, j)) != removed.end()) continue;
+        const int p = 4 * i + j;  // grid point (i, j) is vertex 4i + j
+        T.push_back({p, p + 4, p + 5});
+        T.push_back({p, p + 5, p + 1});
+      }
+    return SimplicialComplex::from_simplex_list(T);
+  };
+  EXPECT_EQ(grid({{1, 1}}).boundary_components().count, 2);
+  const SimplicialComplex P = grid({{1, 1}, {0, 0}});
+  EXPECT_EQ(P.orientation().non_manifold_vertices, 1);
+  EXPECT_EQ(P.input_vertex()[P.orientation().first_non_manifold_vertex], 5);  // grid point (1, 1)
+  EXPECT_EQ(P.boundary_components().count, 1);
+  EXPECT_EQ(P.boundary_simplices(1).size(), 16);
+  expect_boundary_labelling(P);
+}
+
+TEST(BoundaryComponents, VolumesHaveBoundarySurfaces) {
+  const SimplicialComplex ball = box(2).complex();
+  EXPECT_EQ(ball.boundary_components().count, 1);
+  expect_boundary_labelling(ball);
+  const SimplicialComplex hollow = hollow_cube(3, 1).complex();
+  EXPECT_EQ(hollow.boundary_components().count, 2);
+  expect_boundary_labelling(hollow);
+  // Component 0 holds the first boundary triangle; the outer surface has
+  // 6·2·9 triangles, the inner 6·2.
+  std::vector<Index> size(2, 0);
+  for (Index f = 0; f < hollow.boundary_components().label.size(); ++f)
+    if (hollow.boundary_components().label[f] >= 0) ++size[hollow.boundary_components().label[f]];
+  std::sort(size.begin(), size.end());
+  EXPECT_EQ(size, (std::vector<Index>{12, 108}));
+  // Two tetrahedra touching at vertex 3 only: their boundary spheres share
+  // no edge, so they stay two (the boundary complex's vertex-connected
+  // count joins them through the vertex).
+  Eigen::MatrixXi cones(2, 4);
+  cones << 0, 1, 2, 3, 3, 4, 5, 6;
+  const SimplicialComplex C(cones);
+  EXPECT_EQ(C.boundary_components().count, 2);
+  EXPECT_EQ(C.boundary_complex()->vertex_components().count, 1);
+}
+
+TEST(BoundaryComponents, CurvesHaveAComponentPerEndAndEveryComplexIsLabelled) {
+  const SimplicialComplex path = kuhn_grid(1, 3).complex();
+  EXPECT_EQ(path.boundary_components().count, 2);
+  for (const SimplicialComplex& K : sample_complexes()) expect_boundary_labelling(K);
+  // Cached, topology only.
+  const SimplicialComplex K = box(2).complex();
+  const Components& first = K.boundary_components();
+  EXPECT_EQ(&first, &K.boundary_components());
+  const auto computed = K.computed_quantities();
+  EXPECT_NE(std::find(computed.begin(), computed.end(), "boundary_components"), computed.end());
+}
+
 TEST(SimplicialComplex, SkeletonKeepsTheLowerFaces) {
   const SimplicialComplex K = box(2).complex();
   const SimplicialComplex E = K.skeleton(1);

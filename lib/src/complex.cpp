@@ -38,6 +38,7 @@ struct SimplicialComplex::Cache {
   std::vector<std::shared_ptr<const BoolArray>> on_boundary;
   std::shared_ptr<const OrientationReport> orientation;
   std::shared_ptr<const std::vector<int>> top_order;
+  std::shared_ptr<const Components> boundary_components;
 
   explicit Cache(int n) : faces(n + 1), boundary(n + 1), coface_count(n + 1), on_boundary(n + 1) {}
   void copy_from(Cache& other) {
@@ -49,6 +50,7 @@ struct SimplicialComplex::Cache {
     on_boundary = other.on_boundary;
     orientation = other.orientation;
     top_order = other.top_order;
+    boundary_components = other.boundary_components;
   }
 };
 
@@ -514,6 +516,49 @@ Components SimplicialComplex::top_components() const {
   return components_of(sets);
 }
 
+const Components& SimplicialComplex::boundary_components() const {
+  return lazy(cache_->mutex, cache_->boundary_components, [&](Components& c) {
+    if (n_ == 0) return;  // no (n−1)-simplices, label empty
+    const BoolArray& facet_on = on_boundary(n_ - 1);
+    const Index F = facet_on.size();
+    detail::UnionFind sets(static_cast<int>(F));
+    if (n_ >= 2) {
+      // Each boundary facet occurs once in the top-face table (its one
+      // coface); its (n−2)-faces are the local ones inside it. The first
+      // boundary facet seen at a ridge joins every later one there.
+      const detail::LocalFaces& local = *cache_->local;
+      const IndexMatrixView facets = top_simplex_faces(n_ - 1);
+      const IndexMatrixView ridges = top_simplex_faces(n_ - 2);
+      const std::uint32_t all = (n_ + 1 == 32) ? ~0u : ((1u << (n_ + 1)) - 1);
+      std::vector<std::vector<int>> inside(n_ + 1);
+      for (int j = 0; j <= n_; ++j) {
+        const std::uint32_t omitted = all & ~local.mask(n_ - 1, j);
+        for (int s = 0; s < local.count(n_ - 2); ++s)
+          if (!(local.mask(n_ - 2, s) & omitted)) inside[j].push_back(s);
+      }
+      std::vector<int> first(static_cast<std::size_t>(num_simplices(n_ - 2)), -1);
+      for (Index t = 0; t < num_top_; ++t)
+        for (int j = 0; j <= n_; ++j) {
+          const int f = facets(t, j);
+          if (!facet_on[f]) continue;
+          for (int s : inside[j]) {
+            int& r = first[static_cast<std::size_t>(ridges(t, s))];
+            if (r < 0) r = f; else sets.unite(r, f);
+          }
+        }
+    }
+    // Roots are the smallest members: numbering by first boundary facet.
+    c.label = Eigen::VectorXi::Constant(F, -1);
+    std::vector<int> id(static_cast<std::size_t>(F), -1);
+    for (Index f = 0; f < F; ++f) {
+      if (!facet_on[f]) continue;
+      int& root = id[static_cast<std::size_t>(sets.find(static_cast<int>(f)))];
+      if (root < 0) root = static_cast<int>(c.count++);
+      c.label[f] = root;
+    }
+  });
+}
+
 // --- orientation --------------------------------------------------------------------
 
 // A vertex is manifold-like when the top simplices around it form one
@@ -651,6 +696,7 @@ std::vector<std::string> SimplicialComplex::computed_quantities() const {
     if (cache_->on_boundary[k]) add("on_boundary", k);
   if (cache_->orientation) names.push_back("orientation");
   if (cache_->top_order) names.push_back("top_order");
+  if (cache_->boundary_components) names.push_back("boundary_components");
   return names;
 }
 

@@ -56,7 +56,10 @@ struct BuildOptions {
 /// Connected components.
 struct Components {
   Index count = 0;        ///< number of components
-  Eigen::VectorXi label;  ///< component of each element, 0..count−1, numbered by first appearance
+  /// Component of each element, 0..count−1, numbered by first appearance;
+  /// −1 for an element in no component (`boundary_components()`: an
+  /// interior (n−1)-simplex).
+  Eigen::VectorXi label;
 };
 
 /// Orientation findings (`SimplicialComplex::orientation()`).
@@ -205,6 +208,19 @@ class SimplicialComplex {
   Components vertex_components() const;
   /// Top simplices connected through shared (n−1)-simplices.
   Components top_components() const;
+  /// Components of the boundary: boundary (n−1)-simplices (one coface)
+  /// connected through shared (n−2)-simplices. `label` has one entry per
+  /// (n−1)-simplex (#F_{n−1}): its component, or −1 for an interior one;
+  /// components are numbered by their first (n−1)-simplex in simplex
+  /// order. Integers only, no tolerance. On a surface these are the
+  /// boundary loops; in a volume the boundary surfaces (a hollow ball has
+  /// 2). Loops touching at a vertex (the pinch of a bow-tie) share that
+  /// (n−2)-simplex, so on a surface they are one component; in a volume
+  /// two boundary surfaces touching at a vertex only stay two. n = 1: each
+  /// boundary vertex is one; n = 0 or a closed complex: count 0. Cached
+  /// ("boundary_components"); builds the (n−2)- and (n−1)-face tables
+  /// and `on_boundary(n−1)`, no geometry.
+  const Components& boundary_components() const;
 
   /// Names of the cached quantities built so far, e.g. "simplices(1)",
   /// "boundary(2)", "orientation" (for tests of what a job computed).
