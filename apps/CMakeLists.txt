@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(dec_cli dec.cpp cmd_info.cpp cmd_generate.cpp cmd_demo.cpp cmd_verify.cpp cmd_export.cpp
-  cmd_tetrahedralize.cpp mesh_input.cpp cmd_formats.cpp cmd_harmonic.cpp cmd_maxwell.cpp report.cpp)
+  cmd_tetrahedralize.cpp mesh_input.cpp boundary_loops.cpp cmd_formats.cpp cmd_harmonic.cpp cmd_maxwell.cpp report.cpp)
 set_target_properties(dec_cli PROPERTIES OUTPUT_NAME dec)
 target_link_libraries(dec_cli PRIVATE dec::dec CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET dec::cgal)

@@ -45,10 +45,30 @@ struct Part {
 /// the mesh's label blocks, or "none".
 std::string label_summary(const Mesh& mesh, int n);
 
-/// Parses "PART=VALUE" into the vertices of `K` (= mesh.complex()) it names.
-/// `box` is the bounding box of K's positions.
-/// @throws InputError naming the spec and the reason (no '=', a value that
-///         is not finite, an unknown part, a part that selects nothing).
+/// The PART kinds, for messages: "xmin..zmax, boundary, label:N, ...".
+std::string part_kinds();
+
+/// Parses "PART=VALUE" into the vertices of `K` (= mesh.complex(), the
+/// input's complex) it names; `box` is the bounding box of K's positions.
+/// PART (docs/harmonic.md):
+/// - xmin … zmax: boundary vertices on that face of `box` (to 1e-9 of its size);
+/// - boundary: every boundary vertex;
+/// - label:N, name:NAME: the vertices of the (n−1)-dimensional label blocks
+///   with that label (Medit reference, Gmsh physical group, by number or name);
+/// - loop:N: the vertices of boundary component N of K
+///   (SimplicialComplex::boundary_components: on a surface its boundary
+///   loops, in a volume its boundary surfaces), numbered by their first
+///   (n−1)-simplex as `dec info` lists them;
+/// - component:N: the boundary vertices of connected component N
+///   (SimplicialComplex::vertex_components: numbered by their lowest vertex
+///   row, i.e. in the order of their first vertex in the file);
+/// - where:EXPR: the boundary vertices whose coordinates satisfy every
+///   comparison of EXPR, AXIS OP NUMBER joined by '&' (axes x y z, OP
+///   < <= > >=, exact: no tolerance), e.g. where:x<0.1&z>=2.5.
+/// @throws InputError naming the spec and the reason: no '=', a value that
+///         is not finite, an unknown part, an index out of range (listing
+///         the loops or the component count), a comparison that does not
+///         parse (naming its token), a part that selects nothing.
 Part parse_part(const std::string& spec, const Mesh& mesh, const SimplicialComplex& K, const Box& box);
 
 }  // namespace dec::cli::harmonic

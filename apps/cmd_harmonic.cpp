@@ -86,8 +86,10 @@ Run add_harmonic(CLI::App& app) {
     }
     if (name == "laplace")
       sub->add_option("--dirichlet", o->dirichlet,
-                      "PART=VALUE, repeatable: PART is xmin..zmax, boundary, label:N or name:NAME (the last "
-                      "part listed wins where parts meet)");
+                      "PART=VALUE, repeatable: PART is xmin..zmax, boundary, label:N, name:NAME, loop:N (a "
+                      "boundary loop as dec info lists them), component:N (the boundary of a connected component) "
+                      "or where:EXPR (boundary vertices with e.g. x<0.1&z>=2.5); the last part listed wins where "
+                      "parts meet");
     if (name == "spectrum")
       sub->add_option("--boundary", o->boundary,
                       "natural (default: zero normal derivative, the Neumann spectrum) or dirichlet (u = 0 on the "

@@ -188,7 +188,7 @@ int run_poisson(const Options& o, bool laplace) {
   if (laplace && o.dirichlet.empty() && from_file) {
     const SimplicialComplex K = file_mesh->complex();
     throw InputError("laplace on " + o.input.path +
-                     " needs --dirichlet PART=VALUE (xmin..zmax, boundary, label:N, name:NAME); its boundary labels: " +
+                     " needs --dirichlet PART=VALUE (" + part_kinds() + "); its boundary labels: " +
                      label_summary(*file_mesh, K.dimension()));
   }
   if (o.coefficient != "none" && o.coefficient != "layered") throw InputError("--coefficient must be none or layered");

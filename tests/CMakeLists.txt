@@ -81,6 +81,7 @@ if(TARGET dec_cli)
   # dec harmonic (docs/harmonic.md): only with the solver component.
   if(TARGET dec::suitesparse)
     dec_add_cli_test(test_cli_harmonic)
+    target_compile_definitions(test_cli_harmonic PRIVATE DEC_REAL_MESHES="${DEC_REAL_MESHES}")
     dec_add_cli_test(test_cli_maxwell)
     # Every demo on every sample and real mesh; its largest runs are "slow".
     dec_add_cli_test(test_cli_corpus)

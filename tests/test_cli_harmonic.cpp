@@ -5,6 +5,7 @@
 // as one-line errors. Small meshes only: the whole suite takes seconds.
 
 #include "cli_support.hpp"
+#include "vtu_support.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -448,6 +449,177 @@ TEST(CliHarmonicLaplace, UnknownOrMissingLabelsAreErrorsListingTheMeshLabels) {
   expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "label:1=abc"}, {"label:1=abc", "'abc'"});
   expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "inlet"}, {"inlet", "PART=VALUE"});
   expect_one_line_error({"harmonic", "laplace", path, "--dirichlet", "nowhere=1"}, {"nowhere"});
+}
+
+// --- 5b. Laplace on parts no bounding box can express: loops, components, where --
+
+// An annulus R0 ≤ r ≤ R1 in the plane z = 0 as OBJ text: `rings` + 1
+// circles of m vertices (the inner first), quads split along a diagonal.
+std::string annulus_obj(int m, int rings, double R0, double R1) {
+  const double pi = 3.14159265358979323846;
+  std::ostringstream s;
+  s << std::setprecision(17);
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k < m; ++k) {
+      const double radius = R0 + (R1 - R0) * r / rings, a = 2 * pi * k / m;
+      s << "v " << radius * std::cos(a) << " " << radius * std::sin(a) << " 0\n";
+    }
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < m; ++k) {
+      const int a = r * m + k + 1, b = r * m + (k + 1) % m + 1, c = a + m, d = b + m;  // 1-based
+      s << "f " << a << " " << c << " " << d << "\nf " << a << " " << d << " " << b << "\n";
+    }
+  return s.str();
+}
+
+// u per vertex row of a laplace run's -o OUT.vtu (NaN: a row left out).
+std::vector<double> solution_rows(const std::vector<std::string>& args, const std::string& out, json* doc = nullptr) {
+  std::vector<std::string> all = args;
+  for (const char* a : {"-o", "", "--json", "--quiet"}) all.push_back(a);
+  all[all.size() - 3] = out;
+  const json d = run_quiet_json(all);
+  if (doc) *doc = d;
+  const VtuFile file = read_vtu(out);
+  fs::remove(out);
+  return file.point_data.count("u") ? file.point_data.at("u") : std::vector<double>();
+}
+
+TEST(CliHarmonicLaplace, TwoLoopsOfAnAnnulusGiveTheLogarithmicProfileWithinTheData) {
+  const int m = 32, rings = 8;
+  const double R0 = 1, R1 = 2;
+  const std::string path = write_temp("annulus.obj", annulus_obj(m, rings, R0, R1));
+  json doc;
+  const std::vector<double> u = solution_rows({"harmonic", "laplace", path, "--dirichlet", "loop:0=0", "--dirichlet",
+                                               "loop:1=1"},
+                                              temp_path("annulus-u.vtu"), &doc);
+  expect_all_checks_passed(doc);
+  ASSERT_EQ(u.size(), static_cast<std::size_t>(m * (rings + 1)));
+  EXPECT_EQ(at(doc, "/runs/0/dofs"), m * (rings - 1)) << "both circles are constrained, nothing else";
+  // loop:0 is the inner circle (it holds the file's first edge): u = 0
+  // there, 1 on the outer one; inside, strictly between (maximum
+  // principle) and near ln(r/R0)/ln(R1/R0), the continuous solution.
+  double worst = 0;
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k < m; ++k) {
+      const double value = u[static_cast<std::size_t>(r * m + k)];
+      const double radius = R0 + (R1 - R0) * r / rings, exact = std::log(radius / R0) / std::log(R1 / R0);
+      if (r == 0 || r == rings) {
+        EXPECT_EQ(value, r == 0 ? 0.0 : 1.0) << "row " << r * m + k;
+      } else {
+        EXPECT_GT(value, 0.0);
+        EXPECT_LT(value, 1.0);
+      }
+      worst = std::max(worst, std::abs(value - exact));
+    }
+  EXPECT_LT(worst, 1e-3) << "the discrete solution is not the logarithmic profile (1.2e-4 measured)";
+  // boundary=0 would give u = 0: the loops are two different parts.
+  const json zero = run_quiet_json({"harmonic", "laplace", path, "--dirichlet", "boundary=0", "--json", "--quiet"});
+  EXPECT_NE(at(zero, "/runs/0/note").get<std::string>().find("u in [0, 0]"), std::string::npos) << zero.dump(1);
+}
+
+TEST(CliHarmonicLaplace, WhereSelectsTheBoundaryVerticesSatisfyingEveryComparison) {
+  const int m = 32, rings = 4;
+  const std::string text = annulus_obj(m, rings, 1, 2);
+  const std::string path = write_temp("annulus-where.obj", text);
+  // Count in the file what where:x>=0&y>0.5 and where:x<-1.5 pick among the
+  // boundary vertices (the two circles), as the program must.
+  std::vector<std::array<double, 2>> xy;
+  std::istringstream in(text);
+  for (std::string tag; in >> tag;) {
+    double x = 0, y = 0, z = 0;
+    if (tag == "v" && in >> x >> y >> z) xy.push_back({x, y});
+    else std::getline(in, tag);
+  }
+  std::size_t quadrant = 0, left_outer = 0;
+  for (std::size_t v = 0; v < xy.size(); ++v) {
+    const bool boundary = v < static_cast<std::size_t>(m) || v >= static_cast<std::size_t>(m * rings);
+    quadrant += boundary && xy[v][0] >= 0 && xy[v][1] > 0.5;
+    left_outer += boundary && xy[v][0] < -1.5;
+  }
+  ASSERT_GT(quadrant, 0u);
+  ASSERT_GT(left_outer, 0u);
+  json doc;
+  const std::vector<double> u =
+      solution_rows({"harmonic", "laplace", path, "--dirichlet", "where:x>=0&y>0.5=1", "--dirichlet",
+                     "where: x < -1.5 =0"},
+                    temp_path("annulus-where-u.vtu"), &doc);
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(at(doc, "/runs/0/dofs"), static_cast<long long>(xy.size() - quadrant - left_outer));
+  for (std::size_t v = 0; v < xy.size(); ++v) {
+    const bool boundary = v < static_cast<std::size_t>(m) || v >= static_cast<std::size_t>(m * rings);
+    if (boundary && xy[v][0] >= 0 && xy[v][1] > 0.5) EXPECT_EQ(u[v], 1.0) << "row " << v;
+    if (boundary && xy[v][0] < -1.5) EXPECT_EQ(u[v], 0.0) << "row " << v;
+    EXPECT_GE(u[v], 0.0);
+    EXPECT_LE(u[v], 1.0);
+  }
+}
+
+// Two 3 × 3 grids of squares (16 vertices, 4 inside each) in one OBJ: the
+// right one (x in [3, 6]) listed first among the vertices, the left one
+// first among the faces.
+std::string two_grids_obj() {
+  std::ostringstream s;
+  for (double x0 : {3.0, 0.0})
+    for (int i = 0; i <= 3; ++i)
+      for (int j = 0; j <= 3; ++j) s << "v " << x0 + i << " " << j << " 0\n";
+  for (int base : {16, 0})
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int p = base + 4 * i + j + 1;  // 1-based
+        s << "f " << p << " " << p + 4 << " " << p + 5 << "\nf " << p << " " << p + 5 << " " << p + 1 << "\n";
+      }
+  return s.str();
+}
+
+TEST(CliHarmonicLaplace, ComponentPartsAreTheBoundaryOfOneConnectedComponentNumberedByItsFirstVertex) {
+  const std::string path = write_temp("two-grids.obj", two_grids_obj());
+  json doc;
+  const std::vector<double> u = solution_rows(
+      {"harmonic", "laplace", path, "--dirichlet", "component:0=5", "--dirichlet", "component:1=-1"},
+      temp_path("two-grids-u.vtu"), &doc);
+  expect_all_checks_passed(doc);
+  EXPECT_EQ(at(doc, "/runs/0/dofs"), 8) << "the 4 inner vertices of each grid";
+  ASSERT_EQ(u.size(), 32u);
+  // Component 0 holds the file's first vertex: the right grid (rows 0..15),
+  // though the left grid's faces come first. Each is constant.
+  for (std::size_t v = 0; v < 32; ++v) EXPECT_NEAR(u[v], v < 16 ? 5.0 : -1.0, 1e-12) << "row " << v;
+}
+
+TEST(CliHarmonicLaplace, BadLoopComponentAndWherePartsAreOneLineErrorsNamingTheReason) {
+  const std::string annulus = write_temp("annulus-errors.obj", annulus_obj(8, 2, 1, 2));
+  const std::string grids = write_temp("two-grids-errors.obj", two_grids_obj());
+  const std::string sphere = std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj";
+  const auto laplace = [](const std::string& mesh, const std::string& part) {
+    return std::vector<std::string>{"harmonic", "laplace", mesh, "--dirichlet", part};
+  };
+  expect_one_line_error(laplace(annulus, "loop:7=1"),
+                        {"loop:7=1", annulus, "has 2 boundary loops", "loop:0 (8 vertices", "loop:1 (8 vertices",
+                         "vertex 1 of the file", "vertex 17 of the file"});
+  expect_one_line_error(laplace(annulus, "loop:x=1"), {"loop:x=1", "loop:N needs a non-negative integer"});
+  expect_one_line_error(laplace(annulus, "loop:-1=1"), {"loop:-1=1", "non-negative"});
+  expect_one_line_error(laplace(sphere, "loop:0=1"), {"loop:0=1", "no boundary loop", "closed"});
+  expect_one_line_error(laplace(grids, "component:2=1"), {"component:2=1", "has 2 connected components",
+                                                          "component:0..1", "first vertex in the file"});
+  expect_one_line_error(laplace(sphere, "component:0=1"), {"component:0=1", "is closed", "no boundary vertex"});
+  expect_one_line_error(laplace(annulus, "where:x<0&q>1=1"), {"where:x<0&q>1=1", "'q>1'", "AXIS OP NUMBER"});
+  expect_one_line_error(laplace(annulus, "where:x=1=1"), {"'x=1'", "AXIS OP NUMBER"});
+  expect_one_line_error(laplace(annulus, "where:x<one=1"), {"'x<one'", "'one' is not a finite number"});
+  expect_one_line_error(laplace(annulus, "where:x<1&=1"), {"where:x<1&=1", "empty comparison"});
+  expect_one_line_error(laplace(annulus, "where:x<=1"), {"where:x<=1", "PART=VALUE"});
+  expect_one_line_error(laplace(annulus, "where:x<-9=1"),
+                        {"where:x<-9=1", "no boundary vertex satisfies x<-9", "x in [-2, 2]"});
+  expect_one_line_error(laplace(annulus, "ring:1=1"), {"unknown part 'ring:1'", "loop:N", "component:N", "where:EXPR"});
+}
+
+TEST(CliHarmonicLaplace, TwoLoopsOfARealScanCarryTheData) {
+  const std::string path = std::string(DEC_REAL_MESHES) + "/beetle-alt.obj";
+  if (!fs::exists(path)) GTEST_SKIP() << path << " is not here: not applicable";
+  const json doc = run_quiet_json({"harmonic", "laplace", path, "--dirichlet", "loop:0=0", "--dirichlet", "loop:1=1",
+                                   "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  const std::string note = at(doc, "/runs/0/note").get<std::string>();
+  EXPECT_NE(note.find("u in [0, 1], data in [0, 1]"), std::string::npos) << note;
+  EXPECT_EQ(note.find("outside the data"), std::string::npos) << note;
 }
 
 // --- 6. bad input ----------------------------------------------------------------
