@@ -1,5 +1,6 @@
 // `dec info MESH`: what a mesh file holds, as a complex.
 
+#include "boundary_loops.hpp"
 #include "commands.hpp"
 #include "mesh_input.hpp"
 
@@ -130,6 +131,22 @@ nlohmann::json describe_geometry(const SimplicialComplex& K, const std::string& 
   }
 }
 
+// The boundary's components ("boundary_loops", docs/cli-json.md): per
+// loop its vertex count, facet count, length or area (positions only: no
+// circumcentre, so --topology-only stays free of geometry) and its first
+// vertex in the file's numbering.
+nlohmann::json describe_loops(const Mesh& mesh, const SimplicialComplex& K) {
+  nlohmann::json loops = nlohmann::json::array();
+  const std::vector<BoundaryLoop> found = boundary_loops(K);
+  for (std::size_t l = 0; l < found.size(); ++l)
+    loops.push_back({{"index", l},
+                     {"vertices", found[l].vertices.size()},
+                     {"facets", found[l].facets},
+                     {"measure", found[l].measure},
+                     {"vertex", file_vertex_number(mesh, K.input_vertex()[found[l].vertices.front()])}});
+  return loops;
+}
+
 std::string number(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g", x);
@@ -156,7 +173,7 @@ void print_geometry(const nlohmann::json& g) {
               << number(w["star"].get<double>()) << "\n";
 }
 
-void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json& c) {
+void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json& c, const nlohmann::json& loops) {
   std::cout << path << ": " << c["dimension"] << "-dimensional complex in R^" << c["ambient_dimension"] << "\n";
   std::cout << "  simplices per dimension: ";
   for (std::size_t k = 0; k < c["simplex_counts"].size(); ++k) std::cout << (k ? ", " : "") << c["simplex_counts"][k];
@@ -173,6 +190,16 @@ void print_text(const std::string& path, const Mesh& mesh, const nlohmann::json&
   else
     std::cout << "; boundary Euler characteristic " << b["euler_characteristic"] << ", " << b["components"]
               << " component(s)\n";
+  const int n = c["dimension"].get<int>();
+  if (!loops.empty()) {
+    // At most `shown` lines: a noisy scan may have thousands of holes.
+    const std::size_t shown = 20;
+    std::cout << "  " << loop_noun(n) << "s (--dirichlet loop:N): " << loops.size() << "\n";
+    for (std::size_t l = 0; l < loops.size() && l < shown; ++l)
+      std::cout << "    loop:" << l << ": " << loops[l]["vertices"] << " vertices, " << measure_name(n) << " "
+                << number(loops[l]["measure"].get<double>()) << ", vertex " << loops[l]["vertex"] << " of the file\n";
+    if (loops.size() > shown) std::cout << "    ... and " << loops.size() - shown << " more (--json lists every one)\n";
+  }
   std::cout << "  orientation: " << c["orientation"]["message"].get<std::string>() << "\n";
   for (const LabelBlock& block : mesh.label_blocks)
     std::cout << "  labels: " << block.simplices.rows() << " " << block.name << "\n";
@@ -199,6 +226,7 @@ Run add_info(CLI::App& app) {
     const std::string& path = input->path;
     const SimplicialComplex K = mesh.complex();
     nlohmann::json c = describe_complex(K);
+    const nlohmann::json loops = describe_loops(mesh, K);
     // Metric diagnostics need positions (a combinatorial complex has none).
     std::optional<nlohmann::json> g;
     GeometryOptions options;
@@ -209,11 +237,11 @@ Run add_info(CLI::App& app) {
       for (const LabelBlock& block : mesh.label_blocks)
         labels.push_back({{"name", block.name}, {"dimension", block.dimension}, {"count", block.simplices.rows()}});
       nlohmann::json doc{{"schema", schema}, {"command", "info"}, {"file", path},
-                         {"format", describe_input(*input, mesh)["format"]}, {"input", describe_input(*input, mesh)}, {"complex", c}, {"label_blocks", labels}};
+                         {"format", describe_input(*input, mesh)["format"]}, {"input", describe_input(*input, mesh)}, {"complex", c}, {"boundary_loops", loops}, {"label_blocks", labels}};
       if (g) doc["geometry"] = *g;
       print_json(doc);
     } else {
-      print_text(path, mesh, c);
+      print_text(path, mesh, c, loops);
       if (g) print_geometry(*g);
     }
     return 0;

@@ -78,6 +78,7 @@ if(TARGET dec_cli)
   endfunction()
   dec_add_cli_test(test_cli)
   dec_add_cli_test(test_cli_io)
+  target_compile_definitions(test_cli_io PRIVATE DEC_REAL_MESHES="${DEC_REAL_MESHES}")
   # dec harmonic (docs/harmonic.md): only with the solver component.
   if(TARGET dec::suitesparse)
     dec_add_cli_test(test_cli_harmonic)

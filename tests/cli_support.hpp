@@ -1,7 +1,7 @@
 #pragma once
 // Running the `dec` program (DEC_CLI) as a user does, for the CLI suites
 // (test_cli.cpp, test_cli_tetrahedralize.cpp): a subprocess without a
-// shell, its exit status, stdout and stderr.
+// shell, its exit status, stdout and stderr; and small meshes as file text.
 
 #include "file_support.hpp"
 
@@ -15,6 +15,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -111,6 +113,44 @@ inline void expect_one_line_error(const std::vector<std::string>& args, const st
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
   for (const auto& f : fragments)
     EXPECT_NE(r.err.find(f), std::string::npos) << "stderr lacks '" << f << "'\n" << show(args, r);
+}
+
+// --- small meshes as file text (write_temp them) ------------------------------
+
+// An annulus R0 ≤ r ≤ R1 in the plane z = 0 as OBJ text: `rings` + 1
+// circles of m vertices (the inner first), quads split along a diagonal.
+inline std::string annulus_obj(int m, int rings, double R0, double R1) {
+  const double pi = 3.14159265358979323846;
+  std::ostringstream s;
+  s << std::setprecision(17);
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k < m; ++k) {
+      const double radius = R0 + (R1 - R0) * r / rings, a = 2 * pi * k / m;
+      s << "v " << radius * std::cos(a) << " " << radius * std::sin(a) << " 0\n";
+    }
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < m; ++k) {
+      const int a = r * m + k + 1, b = r * m + (k + 1) % m + 1, c = a + m, d = b + m;  // 1-based
+      s << "f " << a << " " << c << " " << d << "\nf " << a << " " << d << " " << b << "\n";
+    }
+  return s.str();
+}
+
+// Two 3 × 3 grids of squares (16 vertices, 4 inside each) in one OBJ: the
+// right one (x in [3, 6]) listed first among the vertices, the left one
+// first among the faces.
+inline std::string two_grids_obj() {
+  std::ostringstream s;
+  for (double x0 : {3.0, 0.0})
+    for (int i = 0; i <= 3; ++i)
+      for (int j = 0; j <= 3; ++j) s << "v " << x0 + i << " " << j << " 0\n";
+  for (int base : {16, 0})
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int p = base + 4 * i + j + 1;  // 1-based
+        s << "f " << p << " " << p + 4 << " " << p + 5 << "\nf " << p << " " << p + 5 << " " << p + 1 << "\n";
+      }
+  return s.str();
 }
 
 }  // namespace dec::test

@@ -453,25 +453,6 @@ TEST(CliHarmonicLaplace, UnknownOrMissingLabelsAreErrorsListingTheMeshLabels) {
 
 // --- 5b. Laplace on parts no bounding box can express: loops, components, where --
 
-// An annulus R0 ≤ r ≤ R1 in the plane z = 0 as OBJ text: `rings` + 1
-// circles of m vertices (the inner first), quads split along a diagonal.
-std::string annulus_obj(int m, int rings, double R0, double R1) {
-  const double pi = 3.14159265358979323846;
-  std::ostringstream s;
-  s << std::setprecision(17);
-  for (int r = 0; r <= rings; ++r)
-    for (int k = 0; k < m; ++k) {
-      const double radius = R0 + (R1 - R0) * r / rings, a = 2 * pi * k / m;
-      s << "v " << radius * std::cos(a) << " " << radius * std::sin(a) << " 0\n";
-    }
-  for (int r = 0; r < rings; ++r)
-    for (int k = 0; k < m; ++k) {
-      const int a = r * m + k + 1, b = r * m + (k + 1) % m + 1, c = a + m, d = b + m;  // 1-based
-      s << "f " << a << " " << c << " " << d << "\nf " << a << " " << d << " " << b << "\n";
-    }
-  return s.str();
-}
-
 // u per vertex row of a laplace run's -o OUT.vtu (NaN: a row left out).
 std::vector<double> solution_rows(const std::vector<std::string>& args, const std::string& out, json* doc = nullptr) {
   std::vector<std::string> all = args;
@@ -552,23 +533,6 @@ TEST(CliHarmonicLaplace, WhereSelectsTheBoundaryVerticesSatisfyingEveryCompariso
     EXPECT_GE(u[v], 0.0);
     EXPECT_LE(u[v], 1.0);
   }
-}
-
-// Two 3 × 3 grids of squares (16 vertices, 4 inside each) in one OBJ: the
-// right one (x in [3, 6]) listed first among the vertices, the left one
-// first among the faces.
-std::string two_grids_obj() {
-  std::ostringstream s;
-  for (double x0 : {3.0, 0.0})
-    for (int i = 0; i <= 3; ++i)
-      for (int j = 0; j <= 3; ++j) s << "v " << x0 + i << " " << j << " 0\n";
-  for (int base : {16, 0})
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int p = base + 4 * i + j + 1;  // 1-based
-        s << "f " << p << " " << p + 4 << " " << p + 5 << "\nf " << p << " " << p + 5 << " " << p + 1 << "\n";
-      }
-  return s.str();
 }
 
 TEST(CliHarmonicLaplace, ComponentPartsAreTheBoundaryOfOneConnectedComponentNumberedByItsFirstVertex) {

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -87,6 +88,50 @@ TEST(CliFiles, OneObjectOfSeveralIsPickedByNameOrIndex) {
   EXPECT_EQ(at(run_json({"info", path, "--mesh", "#0", "--json", "--topology-only"}), "/complex/simplex_counts/2"), 1);
   expect_one_line_error({"info", path, "--mesh", "#x"}, {"--mesh #x", "non-negative integer"});
   expect_one_line_error({"info", path, "--mesh", "third"}, {path, "third"});
+}
+
+TEST(CliInfoLoops, EachBoundaryLoopHasItsVerticesLengthAndAFileVertex) {
+  const int m = 12;
+  const double pi = 3.14159265358979323846;
+  const std::string path = write_temp("annulus-info.obj", annulus_obj(m, 3, 1, 2));
+  const json doc = run_json({"info", path, "--json", "--topology-only"});
+  ASSERT_EQ(at(doc, "/boundary_loops").size(), 2u) << doc.dump(1);
+  for (int l = 0; l < 2; ++l) {
+    const json& loop = doc["boundary_loops"][l];
+    const double radius = l == 0 ? 1 : 2;  // loop 0 holds the file's first edge: the inner circle
+    EXPECT_EQ(at(loop, "/index"), l);
+    EXPECT_EQ(at(loop, "/vertices"), m);
+    EXPECT_EQ(at(loop, "/facets"), m);
+    EXPECT_NEAR(at(loop, "/measure").get<double>(), 2 * m * radius * std::sin(pi / m), 1e-12 * radius);
+    EXPECT_EQ(at(loop, "/vertex"), l == 0 ? 1 : 3 * m + 1) << "1-based, as the OBJ counts";
+  }
+  const Result text = run({"info", path, "--topology-only"});
+  EXPECT_NE(text.out.find("boundary loops (--dirichlet loop:N): 2"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("loop:1: 12 vertices, length "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("vertex 37 of the file"), std::string::npos) << text.out;
+  // A closed surface has none; a hollow ball two boundary surfaces, by area.
+  EXPECT_EQ(at(run_json({"info", std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj", "--json", "--topology-only"}),
+               "/boundary_loops"),
+            json::array());
+  const std::string hollow = std::string(DEC_SOURCE_DIR) + "/meshes/hollow-ball.mesh";
+  const json ball = run_json({"info", hollow, "--json", "--topology-only"});
+  ASSERT_EQ(at(ball, "/boundary_loops").size(), 2u);
+  EXPECT_GT(at(ball, "/boundary_loops/0/measure").get<double>(), at(ball, "/boundary_loops/1/measure").get<double>());
+  EXPECT_NE(run({"info", hollow, "--topology-only"}).out.find("boundary surfaces (--dirichlet loop:N): 2"),
+            std::string::npos);
+}
+
+TEST(CliInfoLoops, ARealScanWithElevenHolesListsElevenLoops) {
+  const std::string path = std::string(DEC_REAL_MESHES) + "/beetle-alt.obj";
+  if (!fs::exists(path)) GTEST_SKIP() << path << " is not here: not applicable";
+  const json doc = run_json({"info", path, "--json", "--topology-only"});
+  ASSERT_EQ(at(doc, "/boundary_loops").size(), 11u);
+  long long vertices = 0;
+  for (const json& loop : doc["boundary_loops"]) {
+    vertices += loop["vertices"].get<long long>();
+    EXPECT_GT(loop["measure"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(vertices, at(doc, "/complex/boundary/simplex_counts/0").get<long long>()) << "11 disjoint loops";
 }
 
 TEST(CliFiles, StlIsRenumberedAndSaysSo) {
