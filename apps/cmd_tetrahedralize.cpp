@@ -223,6 +223,9 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
   if (has_points) {
     if (const auto given = meshing_flags_given(cmd); !given.empty())
       throw InputError(given.front() + " applies to a SURFACE or --box, not to --points (a Delaunay triangulation)");
+    if (!t.input.component.empty())
+      throw InputError("--component " + t.input.component +
+                       " applies to a SURFACE (one of its connected components), not to --points (every vertex row)");
     MeshInput points = t.input;
     points.path = t.points;
     const Mesh input = load_mesh(points, t.json);

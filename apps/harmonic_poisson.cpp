@@ -268,7 +268,8 @@ int run_poisson(const Options& o, bool laplace) {
       if (parts.count != 1)
         throw InputError(mesh.source + ": a closed mesh of " + std::to_string(parts.count) +
                          " connected components: poisson on a closed surface solves the mean-zero problem of one "
-                         "connected surface (its kernel is the constants); pick one (--mesh) or give it a boundary");
+                         "connected surface (its kernel is the constants); pick one (--component N, numbered as dec "
+                         "harmonic laplace's component:N) or give it a boundary");
       if (o.boundary_data != "manufactured")
         throw InputError(mesh.source + ": --boundary-data: the mesh is closed (no boundary vertex to put u = g on); "
                                        "it solves the mean-zero problem instead");
@@ -315,10 +316,11 @@ int run_poisson(const Options& o, bool laplace) {
       for (char h : held) closed += !h;
       if (closed > 0)
         throw InputError(mesh.source + ": " + std::to_string(closed) + " of its " + std::to_string(parts.count) +
-                         " connected components have no boundary (e.g. the one of vertex " +
+                         " connected components have no boundary (e.g. component " + std::to_string(parts.label[example]) +
+                         ", the one of vertex " +
                          std::to_string(input.input_vertex()[example] + mesh.index_base) +
                          " of the file), where u = g on the boundary fixes nothing: poisson needs every component "
-                         "to have a boundary");
+                         "to have a boundary (--component N solves on one component)");
       const Manufactured m{box, n};
       Eigen::VectorXd f(K.num_vertices()), u(K.num_vertices());
       if (source == "manufactured" || boundary_data == "manufactured")

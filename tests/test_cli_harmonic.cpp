@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -584,6 +585,70 @@ TEST(CliHarmonicLaplace, TwoLoopsOfARealScanCarryTheData) {
   const std::string note = at(doc, "/runs/0/note").get<std::string>();
   EXPECT_NE(note.find("u in [0, 1], data in [0, 1]"), std::string::npos) << note;
   EXPECT_EQ(note.find("outside the data"), std::string::npos) << note;
+}
+
+// --- 5c. --component: one connected component of a file, in its numbering ---------
+
+// meshes/sphere.obj twice: first a copy moved by +5 in x (its vertices
+// first: component 0), then the sphere itself, centred at the origin
+// (component 1), whose faces come first.
+std::string two_spheres_obj(std::size_t* rows_per_sphere) {
+  std::istringstream in(read_whole(std::string(DEC_SOURCE_DIR) + "/meshes/sphere.obj"));
+  std::vector<std::string> vertices;
+  std::vector<std::vector<int>> faces;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream l(line);
+    std::string tag;
+    l >> tag;
+    if (tag == "v") vertices.push_back(line.substr(2));
+    if (tag == "f") faces.emplace_back(std::istream_iterator<int>(l), std::istream_iterator<int>());
+  }
+  std::ostringstream s;
+  s << std::setprecision(17);
+  for (const std::string& v : vertices) {
+    std::istringstream p(v);
+    double x = 0, y = 0, z = 0;
+    p >> x >> y >> z;
+    s << "v " << x + 5 << " " << y << " " << z << "\n";
+  }
+  for (const std::string& v : vertices) s << "v " << v << "\n";
+  const int n = static_cast<int>(vertices.size());
+  for (int offset : {n, 0})
+    for (const auto& f : faces) s << "f " << f[0] + offset << " " << f[1] + offset << " " << f[2] + offset << "\n";
+  *rows_per_sphere = vertices.size();
+  return s.str();
+}
+
+TEST(CliHarmonicComponent, PoissonOnOneClosedComponentSolvesTheMeanZeroProblemInTheFilesNumbering) {
+  std::size_t rows = 0;
+  const std::string path = write_temp("two-spheres.obj", two_spheres_obj(&rows));
+  expect_one_line_error({"harmonic", "poisson", path}, {path, "2 connected components", "--component N"});
+  const std::string out = temp_path("two-spheres-u.vtu");
+  const json doc = run_quiet_json({"harmonic", "poisson", path, "--component", "1", "-o", out, "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_NE(at(doc, "/solution").get<std::string>().find("u = r^2 z / 2 exactly"), std::string::npos)
+      << "the component centred at the origin: " << at(doc, "/solution");
+  EXPECT_LT(at(doc, "/runs/0/error/relative_l2").get<double>(), 1e-3) << at(doc, "/runs/0").dump();
+  EXPECT_EQ(at(doc, "/input/component/index"), 1);
+  EXPECT_EQ(at(doc, "/input/component/count"), 2);
+  // The output keeps every row of the file: the moved sphere's rows are
+  // NaN (no simplex of the complex uses them), the kept ones carry u.
+  const VtuFile file = read_vtu(out);
+  fs::remove(out);
+  ASSERT_EQ(file.point_data.count("u"), 1u);
+  const std::vector<double>& u = file.point_data.at("u");
+  ASSERT_EQ(u.size(), 2 * rows);
+  for (std::size_t v = 0; v < 2 * rows; ++v) EXPECT_EQ(std::isnan(u[v]), v < rows) << "row " << v;
+}
+
+TEST(CliHarmonicComponent, OneClosedComponentOfARealModelSolvesPoisson) {
+  const std::string path = std::string(DEC_REAL_MESHES) + "/ogre.obj";
+  if (!fs::exists(path)) GTEST_SKIP() << path << " is not here: not applicable";
+  expect_one_line_error({"harmonic", "poisson", path}, {path, "39 of its 44", "--component N"});
+  const json doc = run_quiet_json({"harmonic", "poisson", path, "--component", "3", "--json", "--quiet"});
+  expect_all_checks_passed(doc);
+  EXPECT_NE(at(doc, "/solution").get<std::string>().find("closed surface"), std::string::npos) << at(doc, "/solution");
+  EXPECT_EQ(at(doc, "/input/component/count"), 44);
 }
 
 // --- 6. bad input ----------------------------------------------------------------

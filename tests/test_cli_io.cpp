@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,71 @@ TEST(CliFiles, OneObjectOfSeveralIsPickedByNameOrIndex) {
   EXPECT_EQ(at(run_json({"info", path, "--mesh", "#0", "--json", "--topology-only"}), "/complex/simplex_counts/2"), 1);
   expect_one_line_error({"info", path, "--mesh", "#x"}, {"--mesh #x", "non-negative integer"});
   expect_one_line_error({"info", path, "--mesh", "third"}, {path, "third"});
+}
+
+// The lines of a text file, as written.
+std::vector<std::string> file_lines(const std::string& path) {
+  std::vector<std::string> lines;
+  std::istringstream in(read_whole(path));
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(CliComponent, OneComponentIsKeptInTheFilesVertexNumbering) {
+  // two_grids_obj: component 0 is the grid of the file's first vertex
+  // (rows 0..15), though the other grid's faces come first.
+  const std::string path = write_temp("two-grids-component.obj", two_grids_obj());
+  for (int c = 0; c < 2; ++c) {
+    const std::string dir = temp_path("component-export-" + std::to_string(c));
+    const Result r = run({"export", path, "--component", std::to_string(c), "--ops", "d0", "--with", "vertex-map",
+                          "-o", dir, "--json"});
+    ASSERT_EQ(r.status, 0) << show({"export", path}, r);
+    const json doc = json::parse(r.out);
+    std::vector<std::string> expected;
+    for (int v = 1; v <= 16; ++v) expected.push_back(std::to_string(16 * c + v));  // 1-based, as the OBJ counts
+    EXPECT_EQ(file_lines(dir + "/vertex_map.txt"), expected) << "component " << c;
+    EXPECT_EQ(at(doc, "/input/component"),
+              json({{"requested", std::to_string(c)}, {"index", c}, {"count", 2}, {"top_simplices", 18},
+                    {"all_top_simplices", 36}, {"vertices", 16}, {"all_vertices", 32}}));
+    // Said on stderr (and in input.warnings): nothing dropped silently.
+    EXPECT_NE(r.err.find("kept connected component " + std::to_string(c) + " of 2, 18 of 36 triangles"),
+              std::string::npos) << r.err;
+    fs::remove_all(dir);
+  }
+  // info counts the component; the other grid's rows are unused rows.
+  const json info = run_json({"info", path, "--component", "1", "--json", "--topology-only"});
+  EXPECT_EQ(at(info, "/complex/simplex_counts"), json({16, 33, 18}));
+  EXPECT_EQ(at(info, "/complex/unused_input_vertices"), 16);
+  EXPECT_EQ(at(info, "/boundary_loops/0/vertex"), 17);
+  EXPECT_FALSE(at(run_json({"info", path, "--json", "--topology-only"}), "/input").contains("component"));
+}
+
+TEST(CliComponent, LargestPicksTheMostElementsAndBadChoicesAreOneLineErrors) {
+  // A lone triangle first (component 0), then an annulus of 2·8·2 triangles.
+  std::string text = "v 10 10 0\nv 11 10 0\nv 10 11 0\n";
+  std::istringstream annulus(annulus_obj(8, 2, 1, 2));
+  std::string faces = "f 1 2 3\n";
+  for (std::string line; std::getline(annulus, line);) {
+    if (line.rfind("v ", 0) == 0) {
+      text += line + "\n";
+    } else {
+      std::istringstream f(line.substr(2));
+      faces += "f";
+      for (int v; f >> v;) faces += " " + std::to_string(v + 3);
+      faces += "\n";
+    }
+  }
+  const std::string path = write_temp("triangle-and-annulus.obj", text + faces);
+  const json doc = run_json({"info", path, "--component", "largest", "--json", "--topology-only"});
+  EXPECT_EQ(at(doc, "/input/component/index"), 1);
+  EXPECT_EQ(at(doc, "/input/component/requested"), "largest");
+  EXPECT_EQ(at(doc, "/complex/simplex_counts/2"), 32);
+  EXPECT_EQ(at(doc, "/boundary_loops").size(), 2u);
+  expect_one_line_error({"info", path, "--component", "2"},
+                        {path, "--component 2", "has 2 connected components", "0..1", "first vertex in the file",
+                         "largest"});
+  expect_one_line_error({"info", path, "--component", "big"}, {path, "--component big", "'largest'"});
+  expect_one_line_error({"info", path, "--component", "-1"}, {path, "--component -1"});
 }
 
 TEST(CliInfoLoops, EachBoundaryLoopHasItsVerticesLengthAndAFileVertex) {

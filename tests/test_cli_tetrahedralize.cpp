@@ -210,6 +210,8 @@ TEST(CliTetrahedralize, InconsistentArgumentsAreOneLineErrors) {
   expect_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "-o", temp_path("x.mesh")}, {"--box needs --size"});
   expect_error({"tetrahedralize", "--points", cube, "--size", "0.2", "-o", temp_path("x.mesh")},
                {"--size applies to a SURFACE or --box"});
+  expect_error({"tetrahedralize", "--points", cube, "--component", "0", "-o", temp_path("x.mesh")},
+               {"--component 0 applies to a SURFACE", "not to --points"});
   expect_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0.5"}, {"needs -o"});
   expect_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0.5", "-o", temp_path("x.foo")},
                {"unknown mesh format"});
