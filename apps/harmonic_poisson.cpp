@@ -383,20 +383,18 @@ int run_poisson(const Options& o, bool laplace) {
                                        "boundary vertex (a closed surface has none)");
       // Every component needs a boundary vertex, or its problem is singular
       // (and −∇²u = f has no solution there unless f has mean 0).
-      const Components parts = K.vertex_components();
-      std::vector<char> held(static_cast<std::size_t>(parts.count), 0);
-      for (Index v : constrained) held[static_cast<std::size_t>(parts.label[v])] = 1;
-      Index unheld = 0, example = -1;
-      for (Index v = 0; v < K.num_vertices(); ++v)
-        if (!held[static_cast<std::size_t>(parts.label[v])] && example < 0) example = v;
-      for (char h : held) unheld += !h;
-      if (unheld > 0)
-        throw InputError(mesh.source + ": " + std::to_string(unheld) + " of its " + std::to_string(parts.count) +
+      const std::vector<Index> unheld = K.closed_components();
+      if (!unheld.empty()) {
+        const Components parts = K.vertex_components();
+        Index example = 0;
+        while (parts.label[example] != unheld.front()) ++example;
+        throw InputError(mesh.source + ": " + std::to_string(unheld.size()) + " of its " + std::to_string(parts.count) +
                          " connected components have no boundary (e.g. component " + std::to_string(parts.label[example]) +
                          ", the one of vertex " +
                          std::to_string(input.input_vertex()[example] + mesh.index_base) +
                          " of the file), where u = g on the boundary fixes nothing: poisson needs every component "
                          "to have a boundary (--component N solves on one component)");
+      }
       const Manufactured m{box, n};
       Eigen::VectorXd f(K.num_vertices()), u(K.num_vertices());
       if (source == "manufactured" || boundary_data == "manufactured")
@@ -426,6 +424,25 @@ int run_poisson(const Options& o, bool laplace) {
       const Eigen::VectorXd value_K = D.transfer(0, value), set_K = D.transfer(0, set);
       for (Index v = 0; v < K.num_vertices(); ++v)
         if (set_K[v] >= 1 - 1e-12) constrained.push_back(v);
+      // A component without a Dirichlet vertex has only the zero-flux
+      // condition: u is determined there up to a constant (a singular
+      // system, which a solver would report as a failed pivot).
+      {
+        const Components parts = K.vertex_components();
+        std::vector<char> held(static_cast<std::size_t>(parts.count), 0);
+        for (Index v : constrained) held[static_cast<std::size_t>(parts.label[v])] = 1;
+        const Index free = std::count(held.begin(), held.end(), 0);
+        if (free > 0) {
+          Index example = 0;  // the free component's first vertex: one of the input's (split vertices come last)
+          while (held[static_cast<std::size_t>(parts.label[example])]) ++example;
+          throw InputError(mesh.source + ": " + std::to_string(free) + " of its " + std::to_string(parts.count) +
+                           " connected components hold no --dirichlet part (e.g. component " +
+                           std::to_string(parts.label[example]) + ", the one of vertex " +
+                           std::to_string(input.input_vertex()[example] + mesh.index_base) +
+                           " of the file), where zero flux determines u only up to a constant: give each component "
+                           "a part (component:N, loop:N, ...) or solve on one (--component N)");
+        }
+      }
       g.resize(static_cast<Index>(constrained.size()));
       for (std::size_t i = 0; i < constrained.size(); ++i) g[i] = value_K[constrained[i]];
       if (default_laplace && kappa.size() && !layers_aligned(K, box)) {

@@ -165,14 +165,7 @@ int run_spectrum(const Options& o) {
     // exactly b0 (no tolerance), then the spectrum proper. Dirichlet
     // (u = 0 on the boundary vertices): the constants of the components
     // without boundary only.
-    Index b0 = K.vertex_components().count;
-    if (dirichlet) {
-      const Components parts = K.vertex_components();
-      std::vector<char> bounded(static_cast<std::size_t>(parts.count), 0);
-      for (Index v = 0; v < K.num_vertices(); ++v)
-        if (K.on_boundary(0)[v]) bounded[static_cast<std::size_t>(parts.label[v])] = 1;
-      b0 = std::count(bounded.begin(), bounded.end(), 0);
-    }
+    const Index b0 = dirichlet ? static_cast<Index>(K.closed_components().size()) : K.vertex_components().count;
     Index interior = 0;
     for (Index v = 0; v < K.num_vertices(); ++v) interior += dirichlet ? !K.on_boundary(0)[v] : 1;
     const int modes = o.modes > 0 ? o.modes : static_cast<int>(std::max<Index>(16, b0 + 15));

@@ -229,6 +229,40 @@ void check_pulse(const std::string& path) {
   if (!files.empty()) EXPECT_EQ(files[0].cell_data.count("abs_E"), 1u);
 }
 
+// Laplace with -o on a mesh with boundary: two boundary loops (surfaces)
+// or boundary surfaces (volumes) held at 0 and 1 where there are two or
+// more — u read back stays in [0, 1] up to round-off where the stiffness
+// is an M-matrix (surfaces: automatic's intrinsic Delaunay weights are
+// ≥ 0) — else the whole boundary at 1, whose solution is u ≡ 1 exactly
+// (the constants span the stiffness's kernel) on every mesh.
+void check_laplace(const std::string& path, bool surface) {
+  SCOPED_TRACE(path);
+  const json info = run_json({"info", path, "--json", "--topology-only"});
+  const std::size_t loops = at(info, "/boundary_loops").size();
+  ASSERT_GE(loops, 1u);
+  const std::string out = temp_path("corpus_" + std::to_string(::getpid()) + "_laplace.vtu");
+  std::vector<std::string> args{"harmonic", "laplace", path, "--json", "--quiet", "-o", out};
+  for (const char* part : loops >= 2 ? std::vector<const char*>{"loop:0=0", "loop:1=1"} : std::vector<const char*>{"boundary=1"})
+    args.insert(args.end(), {"--dirichlet", part});
+  const json doc = run_json(args);
+  expect_passed(doc, path);
+  std::map<int, VtuFile> files = read_output(doc, out, surface ? 2 : 3);
+  ASSERT_EQ(files[0].point_data.count("u"), 1u);
+  double lo = 1e300, hi = -1e300;
+  for (double u : files[0].point_data.at("u")) lo = std::min(lo, u), hi = std::max(hi, u);
+  if (loops == 1) {
+    EXPECT_NEAR(lo, 1, 1e-10);
+    EXPECT_NEAR(hi, 1, 1e-10);
+  } else {
+    EXPECT_LT(lo, hi);  // the two parts' data are both there
+    if (surface) {
+      EXPECT_GE(lo, -1e-12);
+      EXPECT_LE(hi, 1 + 1e-12);
+    }
+  }
+  std::filesystem::remove(out);
+}
+
 // The Lefschetz check of a hodge run: applicable (and then passed), or not.
 bool lefschetz_applicable(const json& doc) {
   for (const json& c : at(doc, "/checks"))
@@ -274,6 +308,21 @@ TEST(CliCorpus, PoissonWithDirichletDataOrMeanZeroOnClosedSurfaces) {
     check_poisson_output(f.path);
   }
   for (const std::string& v : volumes()) expect_passed(run_json({"harmonic", "poisson", v, "--json", "--quiet"}), v);
+}
+
+TEST(CliCorpus, LaplaceOnEveryMeshWithABoundary) {
+  for (const MeshFile& f : surfaces()) {
+    if (f.closed) continue;
+    if (f.path.find("ogre") != std::string::npos) {
+      // 39 of its 44 components are closed: no part holds them, and the
+      // refusal says so (instead of a solver's failed pivot).
+      expect_one_line_error({"harmonic", "laplace", f.path, "--dirichlet", "loop:0=0", "--dirichlet", "loop:1=1"},
+                            {"components hold no --dirichlet part", "--component N"});
+      continue;
+    }
+    check_laplace(f.path, true);
+  }
+  for (const std::string& v : volumes()) check_laplace(v, false);
 }
 
 TEST(CliCorpus, CavityAndPulseOnEveryVolumeAndARefusalOnClosedSurfaces) {

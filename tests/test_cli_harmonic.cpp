@@ -616,6 +616,18 @@ TEST(CliHarmonicLaplace, ComponentPartsAreTheBoundaryOfOneConnectedComponentNumb
   for (std::size_t v = 0; v < 32; ++v) EXPECT_NEAR(u[v], v < 16 ? 5.0 : -1.0, 1e-12) << "row " << v;
 }
 
+// A component no part holds has only zero flux: u is not determined there.
+// The refusal names it (it used to reach the solver as a failed pivot).
+TEST(CliHarmonicLaplace, AComponentWithoutAPartIsRefusedNamingIt) {
+  const std::string grids = write_temp("two-grids-free.obj", two_grids_obj());
+  expect_one_line_error({"harmonic", "laplace", grids, "--dirichlet", "component:0=1"},
+                        {"1 of its 2 connected components hold no --dirichlet part", "component 1",
+                         "vertex 17 of the file", "--component N"});
+  const json doc = run_json({"harmonic", "laplace", grids, "--json", "--quiet", "--component", "0", "--dirichlet",
+                             "component:0=1"});
+  expect_all_checks_passed(doc);
+}
+
 TEST(CliHarmonicLaplace, BadLoopComponentAndWherePartsAreOneLineErrorsNamingTheReason) {
   const std::string annulus = write_temp("annulus-errors.obj", annulus_obj(8, 2, 1, 2));
   const std::string grids = write_temp("two-grids-errors.obj", two_grids_obj());

@@ -613,6 +613,27 @@ void expect_faces_match_brute_force(const SimplicialComplex& K) {
   }
 }
 
+// The components a boundary condition cannot reach: none on a disk, the
+// closed one of a disk beside a sphere, all of two spheres.
+TEST(SimplicialComplex, ClosedComponentsAreTheOnesWithoutABoundaryVertex) {
+  const SimplicialComplex disk = kuhn_grid(2, 2).complex();
+  EXPECT_TRUE(disk.closed_components().empty());
+  const SimplicialComplex sphere = icosphere(0).complex();
+  EXPECT_EQ(sphere.closed_components(), std::vector<Index>{0});
+  // A disk (component 0: its vertices come first) and a sphere beside it.
+  const Mesh a = kuhn_grid(2, 2), b = icosphere(0);
+  Mesh both;
+  both.vertices = PositionMatrix::Zero(a.vertices.rows() + b.vertices.rows(), 3);
+  both.vertices.topLeftCorner(a.vertices.rows(), 2) = a.vertices;
+  both.vertices.bottomRows(b.vertices.rows()) = b.vertices.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  both.simplices.resize(a.simplices.rows() + b.simplices.rows(), 3);
+  both.simplices.topRows(a.simplices.rows()) = a.simplices;
+  both.simplices.bottomRows(b.simplices.rows()) = b.simplices.array() + static_cast<int>(a.vertices.rows());
+  const SimplicialComplex K = both.complex();
+  ASSERT_EQ(K.vertex_components().count, 2);
+  EXPECT_EQ(K.closed_components(), std::vector<Index>{1});
+}
+
 }  // namespace
 
 TEST(SimplicialComplex, FaceTablesMatchABruteForceEnumeration) {

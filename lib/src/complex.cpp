@@ -484,6 +484,20 @@ SimplicialComplex SimplicialComplex::skeleton(int k) const {
 
 // --- connectivity -----------------------------------------------------------------
 
+std::vector<Index> SimplicialComplex::closed_components() const {
+  const Components parts = vertex_components();
+  std::vector<char> bounded(static_cast<std::size_t>(parts.count), 0);
+  if (n_ >= 1) {
+    const auto& boundary = on_boundary(0);
+    for (Index v = 0; v < num_vertices(); ++v)
+      if (boundary[v]) bounded[static_cast<std::size_t>(parts.label[v])] = 1;
+  }
+  std::vector<Index> closed;
+  for (Index c = 0; c < parts.count; ++c)
+    if (!bounded[static_cast<std::size_t>(c)]) closed.push_back(c);
+  return closed;
+}
+
 Components SimplicialComplex::vertex_components() const {
   detail::UnionFind sets(num_vertices());
   for (Index t = 0; t < num_top_; ++t)

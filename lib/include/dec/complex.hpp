@@ -208,6 +208,11 @@ class SimplicialComplex {
   Components vertex_components() const;
   /// Top simplices connected through shared (n−1)-simplices.
   Components top_components() const;
+  /// The vertex components (vertex_components() numbering) with no
+  /// boundary vertex, ascending: where a condition on the boundary fixes
+  /// nothing (a constant in the kernel of a Dirichlet problem, a cavity
+  /// without a wall). Empty for n = 0 only when there is no vertex.
+  std::vector<Index> closed_components() const;
   /// Components of the boundary: boundary (n−1)-simplices (one coface)
   /// connected through shared (n−2)-simplices. `label` has one entry per
   /// (n−1)-simplex (#F_{n−1}): its component, or −1 for an interior one;

@@ -127,15 +127,14 @@ MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& opt
   if (K.boundary_simplices(n - 1).size() == 0)
     throw InputError("maxwell_system: the mesh has no boundary, so there is no perfectly conducting wall to close "
                      "the cavity (a closed surface or a periodic mesh is not a cavity)");
-  const auto& wall_vertex = K.on_boundary(0);
-  const Components components = K.vertex_components();
-  std::vector<char> touches(static_cast<std::size_t>(components.count), 0);
-  for (Index v = 0; v < K.num_vertices(); ++v)
-    if (wall_vertex[v]) touches[static_cast<std::size_t>(components.label[v])] = 1;
-  for (Index v = 0; v < K.num_vertices(); ++v)
-    if (!touches[static_cast<std::size_t>(components.label[v])])
-      throw InputError("maxwell_system: the connected component of " + K.describe(0, v) +
-                       " has no boundary face, so no wall closes it");
+  const std::vector<Index> unclosed = K.closed_components();
+  if (!unclosed.empty()) {
+    const Components components = K.vertex_components();
+    Index v = 0;
+    while (components.label[v] != unclosed.front()) ++v;
+    throw InputError("maxwell_system: the connected component of " + K.describe(0, v) +
+                     " has no boundary face, so no wall closes it");
+  }
 
   if (options.star == InnerProduct::intrinsic)
     throw InputError("maxwell_system: the intrinsic inner product is for triangle surfaces' 0- and 1-forms; the "
@@ -308,6 +307,7 @@ MaxwellSystem maxwell_system(const Geometry& geometry, const MaxwellOptions& opt
   system.prolongation.resize(system.num_edges, P);
   system.prolongation.setFromTriplets(prolongation.begin(), prolongation.end());
 
+  const auto& wall_vertex = K.on_boundary(0);
   std::vector<int> vertex_column(static_cast<std::size_t>(K.num_vertices()), -1), interior;
   for (Index v = 0; v < K.num_vertices(); ++v)
     if (!wall_vertex[v]) {
