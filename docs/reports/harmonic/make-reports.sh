@@ -36,14 +36,16 @@ run hodge-solid-torus hodge "$meshes/solid-torus-lloyd.mesh" --solver cg,spqr
 run hodge-hollow-ball hodge "$meshes/hollow-ball-lloyd.mesh" --solver cg,spqr
 run hodge-solid-torus-galerkin hodge "$meshes/solid-torus.mesh" --star galerkin
 
-# Stiff and extreme cases (docs/harmonic.md, "Stiff and extreme cases").
-run poisson-jittered poisson --jitter 0.3 --solver cholmod,cg
+# Stiff and extreme cases (docs/harmonic.md, "Stiff and extreme cases"):
+# the circumcentric diagonal star asked for (the default, automatic,
+# would leave it where it is not positive), against the Galerkin star.
+run poisson-jittered poisson --jitter 0.3 --solver cholmod,cg --star diagonal
 run poisson-jittered-galerkin poisson --jitter 0.3 --star galerkin --solver cholmod,cg
-run poisson-obtuse poisson "$meshes/ball.mesh" --refine 2 --solver cholmod,cg,umfpack
+run poisson-obtuse poisson "$meshes/ball.mesh" --refine 2 --solver cholmod,cg,umfpack --star diagonal
 run poisson-obtuse-galerkin poisson "$meshes/ball.mesh" --refine 2 --star galerkin --solver cholmod,cg
-run poisson-scaled poisson --refine 2 --jitter 0.3 --scale 1e-6 --solver cholmod,cg
-run poisson-translated poisson --refine 2 --jitter 0.3 --translate 1e8 --solver cholmod,cg
-run poisson-unmoved poisson --refine 2 --jitter 0.3 --solver cholmod,cg
-run poisson-needles poisson --refine 2 --stretch 1,1,1000 --solver cholmod,cg
-run poisson-needles-jittered poisson --refine 2 --stretch 1,1,1000 --jitter 0.2 --solver cholmod,cg
+run poisson-scaled poisson --refine 2 --jitter 0.3 --scale 1e-6 --solver cholmod,cg --star diagonal
+run poisson-translated poisson --refine 2 --jitter 0.3 --translate 1e8 --solver cholmod,cg --star diagonal
+run poisson-unmoved poisson --refine 2 --jitter 0.3 --solver cholmod,cg --star diagonal
+run poisson-needles poisson --refine 2 --stretch 1,1,1000 --solver cholmod,cg --star diagonal
+run poisson-needles-jittered poisson --refine 2 --stretch 1,1,1000 --jitter 0.2 --solver cholmod,cg --star diagonal
 run poisson-needles-jittered-galerkin poisson --refine 2 --stretch 1,1,1000 --jitter 0.2 --star galerkin --solver cholmod,cg
