@@ -22,6 +22,7 @@ run() {  # NAME ARGS...: dec harmonic ARGS --csv NAME.csv --plot NAME.svg > NAME
   echo "== $name: dec harmonic $*"
   # A case may fail its checks on purpose (the stiff cases): keep going.
   local base=$out/$name
+  rm -f "$base.csv" "$base.svg" "$base.txt" "$base.stderr"  # a refused case leaves none of the old ones
   "$dec" harmonic "$@" --quiet --csv "$base.csv" --plot "$base.svg" > "$base.txt" 2> "$base.stderr" || true
   cat "$base.txt"
   if [ -s "$base.stderr" ]; then cat "$base.stderr"; else rm -f "$base.stderr"; fi
