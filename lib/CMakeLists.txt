@@ -15,6 +15,7 @@ add_library(dec
   src/geometry.cpp
   src/whitney.cpp
   src/sharp.cpp
+  src/wedge.cpp
   src/intrinsic.cpp
   src/inner_product.cpp
   src/io/medit.cpp

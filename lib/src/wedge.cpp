@@ -1,0 +1,177 @@
+// Products of primal cochains (wedge.hpp; DEC paper §8).
+
+#include <dec/wedge.hpp>
+
+#include <dec/error.hpp>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+#include <vector>
+
+namespace dec {
+namespace {
+
+// The facet of each q-simplex opposite its local vertex i (#F_q × (q+1)),
+// from ∂_q: the facet missing the i-th vertex.
+Eigen::MatrixXi opposite_facets(const SimplicialComplex& K, int q) {
+  const SparseMatrix& B = K.boundary(q);
+  const IndexMatrixView simplices = K.simplices(q), facets = K.simplices(q - 1);
+  Eigen::MatrixXi opposite(B.cols(), q + 1);
+  for (Index s = 0; s < B.outerSize(); ++s)
+    for (SparseMatrix::InnerIterator it(B, s); it; ++it) {
+      const Index f = it.row();
+      int i = 0;  // both rows ascend: the first position where they differ
+      while (i < q && facets(f, i) == simplices(s, i)) ++i;
+      opposite(s, i) = static_cast<int>(f);
+    }
+  return opposite;
+}
+
+// Per degree q = 1..p, the opposite-facet tables (index q).
+std::vector<Eigen::MatrixXi> facet_tables(const SimplicialComplex& K, int p) {
+  std::vector<Eigen::MatrixXi> tables(static_cast<std::size_t>(p + 1));
+  for (int q = 1; q <= p; ++q) tables[static_cast<std::size_t>(q)] = opposite_facets(K, q);
+  return tables;
+}
+
+int popcount(unsigned m) { return __builtin_popcount(m); }
+
+// The id of the face of q-simplex s spanned by the local vertices in
+// `mask`: down through the facet opposite the first local vertex left out.
+Index face_id(const std::vector<Eigen::MatrixXi>& tables, Index s, int q, unsigned mask) {
+  while (popcount(mask) < q + 1) {
+    int i = 0;
+    while (mask >> i & 1u) ++i;
+    s = tables[static_cast<std::size_t>(q)](s, i);
+    // Local indices above i move down by one in the facet.
+    const unsigned low = mask & ((1u << i) - 1u), high = mask >> (i + 1);
+    mask = low | (high << i);
+    --q;
+  }
+  return s;
+}
+
+// One group of Definition 8.1's terms: faces A ∋ m and B ∋ m (local vertex
+// masks), the shared vertex m, and the summed signs of the permutations
+// that give them (each ordered face read in ascending order carries its
+// sorting sign).
+struct Term {
+  unsigned a, b;
+  int m;
+  double coefficient;
+};
+
+int permutation_sign(const std::vector<int>& p) {
+  int sign = 1;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      if (p[i] > p[j]) sign = -sign;
+  return sign;
+}
+
+std::vector<Term> wedge_terms(int k, int l) {
+  const int p = k + l;
+  std::vector<int> tau(static_cast<std::size_t>(p + 1));
+  std::iota(tau.begin(), tau.end(), 0);
+  std::map<std::tuple<unsigned, unsigned, int>, double> sums;
+  do {
+    const std::vector<int> A(tau.begin(), tau.begin() + k + 1), B(tau.begin() + k, tau.end());
+    unsigned a = 0, b = 0;
+    for (int v : A) a |= 1u << v;
+    for (int v : B) b |= 1u << v;
+    sums[{a, b, tau[static_cast<std::size_t>(k)]}] +=
+        permutation_sign(tau) * permutation_sign(A) * permutation_sign(B);
+  } while (std::next_permutation(tau.begin(), tau.end()));
+  std::vector<Term> terms;
+  for (const auto& [key, c] : sums)
+    if (c != 0) terms.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), c});
+  return terms;
+}
+
+void check_degrees(const SimplicialComplex& K, int k, const Eigen::VectorXd& alpha, int l, const Eigen::VectorXd& beta,
+                   const char* who) {
+  const int n = K.dimension();
+  std::ostringstream message;
+  if (k < 0 || l < 0 || k + l > n) {
+    message << who << ": degrees " << k << " and " << l << " need k, l >= 0 and k + l <= n = " << n;
+    throw InputError(message.str());
+  }
+  for (const auto& [degree, values, name] : {std::tuple{k, &alpha, "alpha"}, std::tuple{l, &beta, "beta"}})
+    if (values->size() != K.num_simplices(degree)) {
+      message << who << ": the " << degree << "-cochain " << name << " has " << values->size() << " values, the complex "
+              << K.num_simplices(degree) << " " << degree << "-simplices";
+      throw InputError(message.str());
+    }
+}
+
+long long factorial(int n) { return n <= 1 ? 1 : n * factorial(n - 1); }
+
+// Σ over the terms of Definition 8.1 with `shares` (#F_p × (p+1)).
+Eigen::VectorXd weighted_product(const SimplicialComplex& K, int k, const Eigen::VectorXd& alpha, int l,
+                                 const Eigen::VectorXd& beta, const Eigen::MatrixXd& shares) {
+  const int p = k + l;
+  const std::vector<Eigen::MatrixXi> tables = facet_tables(K, p);
+  const std::vector<Term> terms = wedge_terms(k, l);
+  const double scale = 1.0 / static_cast<double>(factorial(p));
+  Eigen::VectorXd result(K.num_simplices(p));
+  for (Index s = 0; s < result.size(); ++s) {
+    double sum = 0;
+    for (const Term& t : terms)
+      sum += t.coefficient * shares(s, t.m) * alpha[face_id(tables, s, p, t.a)] * beta[face_id(tables, s, p, t.b)];
+    result[s] = scale * sum;
+  }
+  return result;
+}
+
+}  // namespace
+
+Eigen::VectorXd cup_product(const SimplicialComplex& K, int k, const Eigen::VectorXd& alpha, int l,
+                            const Eigen::VectorXd& beta) {
+  check_degrees(K, k, alpha, l, beta, "cup_product");
+  const int p = k + l;
+  const std::vector<Eigen::MatrixXi> tables = facet_tables(K, p);
+  const unsigned a = (1u << (k + 1)) - 1u, b = ((1u << (l + 1)) - 1u) << k;  // [v_0 … v_k], [v_k … v_p]
+  Eigen::VectorXd result(K.num_simplices(p));
+  for (Index s = 0; s < result.size(); ++s) result[s] = alpha[face_id(tables, s, p, a)] * beta[face_id(tables, s, p, b)];
+  return result;
+}
+
+Eigen::MatrixXd vertex_shares(const Geometry& geometry, int p) {
+  const SimplicialComplex& K = geometry.complex();
+  if (p < 0 || p > K.dimension()) throw InputError("vertex_shares: degree " + std::to_string(p) + " is outside 0.." + std::to_string(K.dimension()));
+  // w for degree q from degree q − 1: w_σ(v_j) = Σ_{i ≠ j} λ_i(c(σ)) w_{σ∖v_i}(v_j),
+  // where v_j is vertex j − (j > i) of the facet opposite v_i.
+  Eigen::MatrixXd shares = Eigen::MatrixXd::Ones(K.num_simplices(0), 1);
+  for (int q = 1; q <= p; ++q) {
+    const Eigen::MatrixXi opposite = opposite_facets(K, q);
+    const BarycentricMatrix& lambda = geometry.circumcenter_barycentric(q);
+    Eigen::MatrixXd next = Eigen::MatrixXd::Zero(K.num_simplices(q), q + 1);
+    for (Index s = 0; s < next.rows(); ++s)
+      for (int i = 0; i <= q; ++i) {
+        const Index facet = opposite(s, i);
+        for (int j = 0; j <= q; ++j)
+          if (j != i) next(s, j) += lambda(s, i) * shares(facet, j - (j > i));
+      }
+    shares = std::move(next);
+  }
+  return shares;
+}
+
+Eigen::VectorXd wedge_product(const Geometry& geometry, int k, const Eigen::VectorXd& alpha, int l,
+                              const Eigen::VectorXd& beta) {
+  const SimplicialComplex& K = geometry.complex();
+  check_degrees(K, k, alpha, l, beta, "wedge_product");
+  return weighted_product(K, k, alpha, l, beta, vertex_shares(geometry, k + l));
+}
+
+Eigen::VectorXd wedge_product(const SimplicialComplex& K, int k, const Eigen::VectorXd& alpha, int l,
+                              const Eigen::VectorXd& beta) {
+  check_degrees(K, k, alpha, l, beta, "wedge_product");
+  const int p = k + l;
+  return weighted_product(K, k, alpha, l, beta, Eigen::MatrixXd::Constant(K.num_simplices(p), p + 1, 1.0 / (p + 1)));
+}
+
+}  // namespace dec
