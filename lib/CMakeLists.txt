@@ -16,6 +16,7 @@ add_library(dec
   src/whitney.cpp
   src/sharp.cpp
   src/wedge.cpp
+  src/flat.cpp
   src/intrinsic.cpp
   src/inner_product.cpp
   src/io/medit.cpp

@@ -4,6 +4,8 @@
 
 #include <dec/error.hpp>
 
+#include "face_tables.hpp"
+
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -14,45 +16,10 @@
 namespace dec {
 namespace {
 
-// The facet of each q-simplex opposite its local vertex i (#F_q × (q+1)),
-// from ∂_q: the facet missing the i-th vertex.
-Eigen::MatrixXi opposite_facets(const SimplicialComplex& K, int q) {
-  const SparseMatrix& B = K.boundary(q);
-  const IndexMatrixView simplices = K.simplices(q), facets = K.simplices(q - 1);
-  Eigen::MatrixXi opposite(B.cols(), q + 1);
-  for (Index s = 0; s < B.outerSize(); ++s)
-    for (SparseMatrix::InnerIterator it(B, s); it; ++it) {
-      const Index f = it.row();
-      int i = 0;  // both rows ascend: the first position where they differ
-      while (i < q && facets(f, i) == simplices(s, i)) ++i;
-      opposite(s, i) = static_cast<int>(f);
-    }
-  return opposite;
-}
+using detail::face_id;
+using detail::facet_tables;
+using detail::opposite_facets;
 
-// Per degree q = 1..p, the opposite-facet tables (index q).
-std::vector<Eigen::MatrixXi> facet_tables(const SimplicialComplex& K, int p) {
-  std::vector<Eigen::MatrixXi> tables(static_cast<std::size_t>(p + 1));
-  for (int q = 1; q <= p; ++q) tables[static_cast<std::size_t>(q)] = opposite_facets(K, q);
-  return tables;
-}
-
-int popcount(unsigned m) { return __builtin_popcount(m); }
-
-// The id of the face of q-simplex s spanned by the local vertices in
-// `mask`: down through the facet opposite the first local vertex left out.
-Index face_id(const std::vector<Eigen::MatrixXi>& tables, Index s, int q, unsigned mask) {
-  while (popcount(mask) < q + 1) {
-    int i = 0;
-    while (mask >> i & 1u) ++i;
-    s = tables[static_cast<std::size_t>(q)](s, i);
-    // Local indices above i move down by one in the facet.
-    const unsigned low = mask & ((1u << i) - 1u), high = mask >> (i + 1);
-    mask = low | (high << i);
-    --q;
-  }
-  return s;
-}
 
 // One group of Definition 8.1's terms: faces A ∋ m and B ∋ m (local vertex
 // masks), the shared vertex m, and the summed signs of the permutations

@@ -1,0 +1,132 @@
+// ♭ of vector fields (flat.hpp; DEC paper §7).
+
+#include <dec/flat.hpp>
+
+#include <dec/error.hpp>
+
+#include "face_tables.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+namespace dec {
+namespace {
+
+void check_field(const SimplicialComplex& K, const Eigen::MatrixXd& field, Index rows, const char* who,
+                 const char* per) {
+  if (!K.has_positions()) throw InputError(std::string(who) + ": the complex has no positions");
+  if (K.dimension() < 1) throw InputError(std::string(who) + ": a complex of dimension 0 has no edges");
+  if (field.rows() != rows || field.cols() != K.ambient_dimension()) {
+    std::ostringstream message;
+    message << who << ": the field is " << field.rows() << " x " << field.cols() << ", not " << rows << " x "
+            << K.ambient_dimension() << " (one vector per " << per << ")";
+    throw InputError(message.str());
+  }
+}
+
+}  // namespace
+
+Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
+  const SimplicialComplex& K = geometry.complex();
+  const int n = K.dimension();
+  if (k < 0 || k > n) throw InputError("dual_pieces: degree " + std::to_string(k) + " is outside 0.." + std::to_string(n));
+  const std::vector<Eigen::MatrixXi> tables = detail::facet_tables(K, n);
+  std::vector<const BarycentricMatrix*> lambda(static_cast<std::size_t>(n + 1));
+  std::vector<const Eigen::VectorXd*> volume(static_cast<std::size_t>(n + 1));
+  for (int m = 0; m <= n; ++m) {
+    lambda[static_cast<std::size_t>(m)] = &geometry.circumcenter_barycentric(m);
+    volume[static_cast<std::size_t>(m)] = &geometry.volume(m);
+  }
+  // The k-faces of a top simplex as masks, in lexicographic order (the
+  // order of top_simplex_faces(k)).
+  std::vector<unsigned> faces;
+  for (unsigned mask = 0; mask < (1u << (n + 1)); ++mask)
+    if (detail::popcount(mask) == k + 1) faces.push_back(mask);
+  std::sort(faces.begin(), faces.end(), [](unsigned a, unsigned b) {
+    for (unsigned i = 0; i < 32; ++i) {  // lexicographic in the local vertex lists
+      const bool x = a >> i & 1u, y = b >> i & 1u;
+      if (x != y) return x;
+    }
+    return false;
+  });
+  const IndexMatrixView top = K.simplices(n);
+  Eigen::MatrixXd pieces(K.num_top_simplices(), static_cast<Index>(faces.size()));
+  std::vector<double> piece(static_cast<std::size_t>(1u << (n + 1)));
+  std::vector<char> known(piece.size());
+  for (Index t = 0; t < top.rows(); ++t) {
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const unsigned sigma = faces[f];
+      std::fill(known.begin(), known.end(), 0);
+      // P(ρ): the piece in face ρ (local mask, ρ ⊇ σ) of σ's dual within ρ.
+      const auto P = [&](auto&& self, unsigned rho) -> double {
+        if (known[rho]) return piece[rho];
+        double value = 1;  // ρ = σ: the dual of σ within σ is the point c(σ)
+        if (rho != sigma) {
+          const int m = detail::popcount(rho) - 1;
+          const Index id = detail::face_id(tables, t, n, rho);
+          value = 0;
+          int local = 0;  // u's index among ρ's vertices (ascending)
+          for (int u = 0; u <= n; ++u) {
+            if (!(rho >> u & 1u)) continue;
+            if (!(sigma >> u & 1u)) {
+              const unsigned facet = rho & ~(1u << u);
+              const Index facet_id = detail::face_id(tables, t, n, facet);
+              const double height = (*lambda[static_cast<std::size_t>(m)])(id, local) * m *
+                                    (*volume[static_cast<std::size_t>(m)])[id] /
+                                    (*volume[static_cast<std::size_t>(m - 1)])[facet_id];
+              value += height / (m - k) * self(self, facet);
+            }
+            ++local;
+          }
+        }
+        known[rho] = 1;
+        return piece[rho] = value;
+      };
+      pieces(t, static_cast<Index>(f)) = P(P, (1u << (n + 1)) - 1u);
+    }
+  }
+  return pieces;
+}
+
+Eigen::VectorXd flat_of_dual_field(const Geometry& geometry, const Eigen::MatrixXd& field, DualShares shares) {
+  const SimplicialComplex& K = geometry.complex();
+  check_field(K, field, K.num_top_simplices(), "flat_of_dual_field", "top simplex");
+  const bool circumcentric = shares == DualShares::circumcentric;
+  const Eigen::MatrixXd pieces = circumcentric ? dual_pieces(geometry, 1) : Eigen::MatrixXd();
+  const Eigen::VectorXd& volume = geometry.volume(K.dimension());
+  const IndexMatrixView edges_of = K.top_simplex_faces(1), edges = K.simplices(1);
+  const Index E = K.num_simplices(1);
+  // Σ_t piece·(X_t·e⃗) and Σ_t piece, circumcentric and barycentric (the
+  // barycentric piece of e in t is proportional to |t|).
+  Eigen::VectorXd weighted = Eigen::VectorXd::Zero(E), total = weighted, by_volume = weighted, volumes = weighted;
+  for (Index t = 0; t < edges_of.rows(); ++t)
+    for (Index j = 0; j < edges_of.cols(); ++j) {
+      const Index e = edges_of(t, j);
+      const double along = field.row(t).dot(K.positions().row(edges(e, 1)) - K.positions().row(edges(e, 0)));
+      if (circumcentric) weighted[e] += pieces(t, j) * along, total[e] += pieces(t, j);
+      by_volume[e] += volume[t] * along;
+      volumes[e] += volume[t];
+    }
+  std::vector<char> zero(static_cast<std::size_t>(E), !circumcentric);
+  if (circumcentric) {  // 0/0: the barycentric shares for that edge
+    const Eigen::VectorXi z = geometry.zero_star_entries(1);
+    for (Index i = 0; i < z.size(); ++i) zero[static_cast<std::size_t>(z[i])] = 1;
+  }
+  Eigen::VectorXd flat(E);
+  for (Index e = 0; e < E; ++e)
+    flat[e] = zero[static_cast<std::size_t>(e)] ? by_volume[e] / volumes[e] : weighted[e] / total[e];
+  return flat;
+}
+
+Eigen::VectorXd flat_of_primal_field(const SimplicialComplex& K, const Eigen::MatrixXd& field) {
+  check_field(K, field, K.num_vertices(), "flat_of_primal_field", "vertex");
+  const IndexMatrixView edges = K.simplices(1);
+  Eigen::VectorXd flat(edges.rows());
+  for (Index e = 0; e < edges.rows(); ++e)
+    flat[e] = 0.5 * (field.row(edges(e, 0)) + field.row(edges(e, 1))).dot(K.positions().row(edges(e, 1)) -
+                                                                          K.positions().row(edges(e, 0)));
+  return flat;
+}
+
+}  // namespace dec

@@ -1,0 +1,127 @@
+// ♭ of vector fields (flat.hpp): the per-top-simplex dual pieces against
+// Geometry's dual volumes (another derivation of the same numbers), and
+// both flats exact on constant fields and convergent on smooth ones.
+
+#include <dec/de_rham.hpp>
+#include <dec/flat.hpp>
+#include <dec/generators.hpp>
+#include <dec/geometry.hpp>
+#include <dec/sharp.hpp>
+
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <random>
+
+namespace dec {
+namespace {
+
+Mesh jittered(Mesh m, double spacing, unsigned seed) {
+  const SimplicialComplex K = m.complex();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3 * spacing, 0.3 * spacing);
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    if (!K.on_boundary(0)[v])
+      for (Index c = 0; c < m.vertices.cols(); ++c) m.vertices(K.input_vertex()[v], c) += u(rng);
+  return m;
+}
+
+// Σ_t |⋆σ ∩ t| = |⋆σ|: the cone recursion over circumcentres against the
+// flag sums of Geometry::dual_volume, every degree, n = 1..4, obtuse
+// simplices (negative pieces) included.
+TEST(DualPieces, SumToTheDualVolumesInEveryDegreeAndDimension) {
+  for (int n = 1; n <= 4; ++n) {
+    const SimplicialComplex K = jittered(kuhn_grid(n, 3), 1.0 / 3, 3).complex();
+    const Geometry G(K);
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::MatrixXd pieces = dual_pieces(G, k);
+      const IndexMatrixView faces = K.top_simplex_faces(k);
+      Eigen::VectorXd sum = Eigen::VectorXd::Zero(K.num_simplices(k));
+      for (Index t = 0; t < faces.rows(); ++t)
+        for (Index j = 0; j < faces.cols(); ++j) sum[faces(t, j)] += pieces(t, j);
+      const Eigen::VectorXd& dual = G.dual_volume(k);
+      EXPECT_LT((sum - dual).cwiseAbs().maxCoeff(), 1e-12 * dual.cwiseAbs().maxCoeff()) << "n " << n << " k " << k;
+    }
+  }
+}
+
+TEST(Flat, IsTheDeRhamMapOfConstantFields) {
+  for (int n = 2; n <= 4; ++n)
+    for (bool jitter : {false, true}) {  // unjittered: zero dual cells on the cube diagonals
+      const Mesh m = kuhn_grid(n, 3);
+      const SimplicialComplex K = (jitter ? jittered(m, 1.0 / 3, 5) : m).complex();
+      const Geometry G(K);
+      Eigen::RowVectorXd X(n);
+      for (int c = 0; c < n; ++c) X[c] = 1 - 0.7 * c;
+      const IndexMatrixView e = K.simplices(1);
+      Eigen::VectorXd exact(e.rows());
+      for (Index i = 0; i < e.rows(); ++i) exact[i] = X.dot(K.positions().row(e(i, 1)) - K.positions().row(e(i, 0)));
+      const Eigen::VectorXd dual = flat_of_dual_field(G, X.replicate(K.num_top_simplices(), 1));
+      const Eigen::VectorXd barycentric =
+          flat_of_dual_field(G, X.replicate(K.num_top_simplices(), 1), DualShares::barycentric);
+      EXPECT_LT((barycentric - exact).cwiseAbs().maxCoeff(), 1e-13) << n << jitter;
+      const Eigen::VectorXd primal = flat_of_primal_field(K, X.replicate(K.num_vertices(), 1));
+      EXPECT_LT((dual - exact).cwiseAbs().maxCoeff(), 1e-13) << n << jitter;
+      EXPECT_LT((primal - exact).cwiseAbs().maxCoeff(), 1e-14) << n << jitter;
+      // ♯ ∘ ♭ gives the field back.
+      EXPECT_LT((least_squares_sharp(K, dual).rowwise() - X).cwiseAbs().maxCoeff(), 1e-12) << n << jitter;
+    }
+}
+
+// Smooth fields: X = (sin y, x²) on the unit square, the error of each
+// edge value relative to the edge's length. The primal flat (the trapezoid
+// rule) is second order; the dual flat of the field at each triangle's
+// centroid first order with convex (barycentric) shares on the jittered
+// grids, and with the circumcentric shares of Definition 7.3 on the
+// unjittered Kuhn grid (all shares in [0, 1]). On the jittered grids the
+// circumcentric shares leave [0, 1] without bound and the error grows
+// with refinement (measured, docs/calculus.md).
+TEST(Flat, ConvergesOnSmoothFieldsWhereTheSharesAreConvex) {
+  const auto form = [](const double* x, double* c) { c[0] = std::sin(x[1]), c[1] = x[0] * x[0]; };
+  const auto errors = [&](int n, bool jitter) {
+    const Mesh m = kuhn_grid(2, n);
+    const SimplicialComplex K = (jitter ? jittered(m, 1.0 / n, 9) : m).complex();
+    const Geometry G(K);
+    const Eigen::VectorXd exact = de_rham(K, 1, form, 8).values();
+    Eigen::MatrixXd at_vertices(K.num_vertices(), 2), at_cells(K.num_top_simplices(), 2);
+    double value[2];
+    for (Index v = 0; v < K.num_vertices(); ++v) {
+      const double x[2] = {K.positions()(v, 0), K.positions()(v, 1)};
+      form(x, value);
+      at_vertices.row(v) << value[0], value[1];
+    }
+    const IndexMatrixView t = K.simplices(2);
+    for (Index i = 0; i < t.rows(); ++i) {
+      double c[2];
+      for (int a = 0; a < 2; ++a) c[a] = (K.positions()(t(i, 0), a) + K.positions()(t(i, 1), a) + K.positions()(t(i, 2), a)) / 3;
+      form(c, value);
+      at_cells.row(i) << value[0], value[1];
+    }
+    const Eigen::VectorXd& length = G.volume(1);
+    const auto worst = [&](const Eigen::VectorXd& flat) { return (flat - exact).cwiseQuotient(length).cwiseAbs().maxCoeff(); };
+    return std::array<double, 3>{worst(flat_of_primal_field(K, at_vertices)), worst(flat_of_dual_field(G, at_cells)),
+                                 worst(flat_of_dual_field(G, at_cells, DualShares::barycentric))};
+  };
+  const auto order = [](double coarse, double fine) { return std::log2(coarse / fine); };
+  const auto j16 = errors(16, true), j32 = errors(32, true), k16 = errors(16, false), k32 = errors(32, false);
+  EXPECT_GT(order(j16[0], j32[0]), 1.8) << j16[0] << " " << j32[0];
+  EXPECT_GT(order(j16[2], j32[2]), 0.8) << j16[2] << " " << j32[2];
+  EXPECT_GT(order(k16[1], k32[1]), 0.9) << k16[1] << " " << k32[1];
+  EXPECT_GT(j32[1], 10 * j32[2]);  // the circumcentric shares on the jittered grid: no convergence
+}
+
+TEST(Flat, WrongShapesAreRefused) {
+  const SimplicialComplex K = kuhn_grid(2, 2).complex();
+  const Geometry G(K);
+  test::expect_input_error([&] { flat_of_dual_field(G, Eigen::MatrixXd::Zero(3, 2)); },
+                           {"flat_of_dual_field", "3 x 2", "one vector per top simplex"});
+  test::expect_input_error([&] { flat_of_primal_field(K, Eigen::MatrixXd::Zero(K.num_vertices(), 3)); },
+                           {"flat_of_primal_field", "x 3", "per vertex"});
+  test::expect_input_error([&] { dual_pieces(G, 3); }, {"dual_pieces", "degree 3"});
+}
+
+}  // namespace
+}  // namespace dec
