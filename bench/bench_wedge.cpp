@@ -60,11 +60,12 @@ int main(int argc, char** argv) {
               static_cast<long>(K.num_simplices(1)), reps);
   const double base = median(product);
   std::printf("d1 * alpha            %.4f s  (baseline)\n", base);
-  std::printf("wedge, circumcentric  %.4f s  ratio %.1f (shares of the triangles alone: %.4f s, first call)\n",
+  std::printf("wedge, circumcentric  %.4f s  ratio %.1f (shares included; the first call of vertex_shares, with\n"
+              "                      the circumcentres of edges and triangles: %.4f s)\n",
               median(wedge), median(wedge) / base, shares_s);
   std::printf("wedge, barycentric    %.4f s  ratio %.1f\n", median(barycentric), median(barycentric) / base);
   std::printf("cup product           %.4f s  ratio %.1f\n", median(cup), median(cup) / base);
-  std::printf("peak RSS %.0f MB, %.0f MB of it after the complex and geometry (%.1f)\n", peak_rss() / 1048576.0,
-              (peak_rss() - rss_before) / 1048576.0, sink.sum() * 0);
+  std::printf("peak RSS %.0f MB, %.0f MB of it after the complex, its edges and d1 (checksum %.6g)\n",
+              peak_rss() / 1048576.0, (peak_rss() - rss_before) / 1048576.0, sink.norm());
   return 0;
 }
