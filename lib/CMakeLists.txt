@@ -17,6 +17,7 @@ add_library(dec
   src/sharp.cpp
   src/wedge.cpp
   src/flat.cpp
+  src/calculus.cpp
   src/intrinsic.cpp
   src/inner_product.cpp
   src/io/medit.cpp

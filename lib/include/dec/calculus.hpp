@@ -1,0 +1,47 @@
+#pragma once
+/// @file calculus.hpp
+/// The operators on `Cochain`s and vector fields that read like the
+/// mathematics (docs/calculus.md): `d(K, a)`, `star(G, a)`, `wedge(G, a,
+/// b)`, `cup(K, a, b)`, `flat(G, X)`, `sharp(K, a)`. Each checks degree
+/// and side and says what was wrong; the sizes are checked against the
+/// complex given.
+
+#include <dec/cochain.hpp>
+#include <dec/flat.hpp>
+#include <dec/geometry.hpp>
+
+#include <Eigen/Core>
+
+namespace dec {
+
+/// A discrete vector field (DEC §7): primal, one vector per vertex
+/// (Definition 7.1), or dual, one per top simplex — its circumcentre's
+/// value, constant on the simplex (Definition 7.2). #rows × N, ambient
+/// coordinates.
+struct VectorField {
+  Eigen::MatrixXd values;
+  Side side = Side::dual;
+};
+
+/// d: the exterior derivative of a primal or dual cochain (exterior_derivative).
+Cochain d(const SimplicialComplex& complex, const Cochain& a);
+/// ⋆: a primal k-cochain to the dual (n−k)-cochain ⋆_k a, and a dual
+/// (n−k)-cochain back to the primal k-cochain (−1)^{k(n−k)} ⋆_k⁻¹ a, so
+/// that star(star(a)) = (−1)^{k(n−k)} a (DEC §4).
+/// @throws InputError for a zero entry of ⋆_k on the way back (naming it).
+Cochain star(const Geometry& geometry, const Cochain& a);
+/// The primal–primal wedge of DEC Definition 8.1 (wedge.hpp), circumcentric.
+/// @throws InputError for dual cochains (the dual–dual wedge is not built
+///         yet) or k + l > n.
+Cochain wedge(const Geometry& geometry, const Cochain& a, const Cochain& b);
+/// The cup product of two primal cochains (wedge.hpp).
+Cochain cup(const SimplicialComplex& complex, const Cochain& a, const Cochain& b);
+/// ♭: a primal field by the trapezoid rule, a dual field by Definition 7.3
+/// with `shares` (flat.hpp).
+Cochain flat(const Geometry& geometry, const VectorField& field, DualShares shares = DualShares::circumcentric);
+/// ♯ of a primal 1-cochain: a dual field, the least-squares vector of each
+/// top simplex (sharp.hpp).
+/// @throws InputError for any other degree or side.
+VectorField sharp(const SimplicialComplex& complex, const Cochain& a);
+
+}  // namespace dec

@@ -1,0 +1,82 @@
+// Operators on Cochains (calculus.hpp).
+
+#include <dec/calculus.hpp>
+
+#include <dec/error.hpp>
+#include <dec/sharp.hpp>
+#include <dec/wedge.hpp>
+
+#include <sstream>
+#include <string>
+
+namespace dec {
+namespace {
+
+std::string describe(const Cochain& a) {
+  return std::string(to_string(a.side())) + " " + std::to_string(a.degree()) + "-cochain";
+}
+
+// The cochain's size against the complex it is applied on.
+void check_on(const SimplicialComplex& K, const Cochain& a, const char* who) {
+  if (a.degree() < 0 || a.degree() > K.dimension() || a.size() != cell_count(K, a.degree(), a.side())) {
+    std::ostringstream message;
+    message << who << ": a " << describe(a) << " of " << a.size() << " values does not belong to this "
+            << K.dimension() << "-complex";
+    throw InputError(message.str());
+  }
+}
+
+void require_primal(const Cochain& a, const char* who, const char* what) {
+  if (a.side() != Side::primal)
+    throw InputError(std::string(who) + ": a " + describe(a) + " given; " + what);
+}
+
+}  // namespace
+
+Cochain d(const SimplicialComplex& K, const Cochain& a) {
+  check_on(K, a, "d");
+  return exterior_derivative(K, a);
+}
+
+Cochain star(const Geometry& G, const Cochain& a) {
+  const SimplicialComplex& K = G.complex();
+  check_on(K, a, "star");
+  const int n = K.dimension();
+  if (a.side() == Side::primal)
+    return Cochain(K, n - a.degree(), G.hodge_star(a.degree()).cwiseProduct(a.values()), Side::dual);
+  const int k = n - a.degree();  // the dual (n−k)-cochain lives on the primal k-simplices
+  return Cochain(K, k, G.dual_hodge_star(k) * a.values(), Side::primal);
+}
+
+Cochain wedge(const Geometry& G, const Cochain& a, const Cochain& b) {
+  const SimplicialComplex& K = G.complex();
+  check_on(K, a, "wedge");
+  check_on(K, b, "wedge");
+  require_primal(a, "wedge", "only the primal-primal wedge (DEC Definition 8.1) is built");
+  require_primal(b, "wedge", "only the primal-primal wedge (DEC Definition 8.1) is built");
+  return Cochain(K, a.degree() + b.degree(), wedge_product(G, a.degree(), a.values(), b.degree(), b.values()));
+}
+
+Cochain cup(const SimplicialComplex& K, const Cochain& a, const Cochain& b) {
+  check_on(K, a, "cup");
+  check_on(K, b, "cup");
+  require_primal(a, "cup", "the cup product is of primal cochains");
+  require_primal(b, "cup", "the cup product is of primal cochains");
+  return Cochain(K, a.degree() + b.degree(), cup_product(K, a.degree(), a.values(), b.degree(), b.values()));
+}
+
+Cochain flat(const Geometry& G, const VectorField& field, DualShares shares) {
+  const SimplicialComplex& K = G.complex();
+  return Cochain(K, 1,
+                 field.side == Side::primal ? flat_of_primal_field(K, field.values)
+                                            : flat_of_dual_field(G, field.values, shares));
+}
+
+VectorField sharp(const SimplicialComplex& K, const Cochain& a) {
+  check_on(K, a, "sharp");
+  if (a.side() != Side::primal || a.degree() != 1)
+    throw InputError("sharp: a " + describe(a) + " given; ♯ takes a primal 1-cochain");
+  return {least_squares_sharp(K, a.values()), Side::dual};
+}
+
+}  // namespace dec
