@@ -18,6 +18,7 @@ add_library(dec
   src/wedge.cpp
   src/flat.cpp
   src/calculus.cpp
+  src/flows.cpp
   src/intrinsic.cpp
   src/inner_product.cpp
   src/io/medit.cpp
