@@ -7,6 +7,7 @@
 #include "mesh_input.hpp"
 
 #include <dec/cochain.hpp>
+#include <dec/error.hpp>
 #include <dec/io/mesh_io.hpp>
 
 #include <iostream>
@@ -174,7 +175,7 @@ Run add_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand("verify", "Check d d = 0, Stokes, p del + del p = I and Hd + dH = I on a mesh");
   struct Options {
     MeshInput input;
-    long long root = -1;
+    std::string root;  // parsed here: CLI11 2.1 wraps an integer too large for the type
     unsigned seed = 1;
     int retries = 3;
     bool json = false;
@@ -194,7 +195,19 @@ Run add_verify(CLI::App& app) {
     const double build_s = seconds_since(start);
     start = std::chrono::steady_clock::now();
     MatchingOptions m;
-    m.root = static_cast<Index>(o->root);
+    if (!o->root.empty()) {
+      long long root = -1;
+      std::size_t used = 0;
+      try {
+        root = std::stoll(o->root, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != o->root.size() || root < 0 || root >= K.num_vertices())
+        throw InputError("--root " + o->root + ": " + o->input.path + " has " + std::to_string(K.num_vertices()) +
+                         " vertices, so the root is a vertex number 0.." + std::to_string(K.num_vertices() - 1));
+      m.root = static_cast<Index>(root);
+    }
     m.retries = o->retries;
     std::vector<Check> checks = verify_calculus(K, o->seed);
     nlohmann::json homotopy = verify_homotopy(K, m, o->seed, checks);

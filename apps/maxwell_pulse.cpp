@@ -26,6 +26,7 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 namespace dec::cli::maxwell {
 namespace {
@@ -136,6 +137,16 @@ int run_pulse(const Options& o) {
   const study::MeshSequence sequence = mesh_sequence(o, std::move(file_mesh), 0);
   std::vector<Row>& rows = study.rows;
   std::vector<Check>& checks = study.checks;
+  // More threads than the machine runs at once only wait on each other
+  // (256 on 2 cores took over 60 s for a 0.3 s run): at most one per
+  // hardware thread, said once.
+  const unsigned hardware = std::thread::hardware_concurrency();
+  const int threads = hardware > 0 ? std::min<int>(o.threads, static_cast<int>(hardware)) : o.threads;
+  if (threads < o.threads) {
+    study.warnings.push_back("--threads " + std::to_string(o.threads) + ": this machine runs " +
+                             std::to_string(hardware) + " threads at once; using " + std::to_string(threads));
+    if (!b.json) std::cerr << "dec: warning: " << study.warnings.back() << "\n";
+  }
   nlohmann::json runs = nlohmann::json::array();
   std::vector<StabilityReport> bounds;
   Progress progress("pulse", levels * static_cast<int>(fractions.size()), show_progress(b));
@@ -201,7 +212,7 @@ int run_pulse(const Options& o) {
 
       const auto run_start = std::chrono::steady_clock::now();
       solvers::MaxwellLeapfrog leapfrog(system, dt);
-      leapfrog.set_threads(o.threads);
+      leapfrog.set_threads(threads);
       const bool current = o.excitation == "current";
       if (!current) leapfrog.set_state(Eigen::VectorXd::Zero(system.unknowns.size()), system.curl * a);
       std::vector<double> signal;

@@ -245,6 +245,19 @@ TEST(CliVerify, ContractibleBoxHasAPerfectMatchingAndAllIdentities) {
   fs::remove(path);
 }
 
+// A root too large for an int used to wrap (4294967296 became vertex 0)
+// or vanish (99999999999999999999 left the default); now every root out
+// of the mesh's range is refused, naming the file and the range.
+TEST(CliVerify, ARootOutsideTheMeshIsRefusedNotWrapped) {
+  const std::string path = temp_path("verify_root.mesh");
+  run_json({"generate", "cube", "--n", "2", "-o", path, "--json"}, "generate");
+  const json v = run_json({"verify", path, "--json", "--root", "5"});
+  EXPECT_EQ(at(v, "/homotopy/root"), 5);
+  for (const std::string root : {"4294967296", "99999999999999999999", "-1", "27", "2x"})
+    expect_one_line_error({"verify", path, "--root", root}, {"--root " + root, path, "has 27 vertices", "0..26"});
+  fs::remove(path);
+}
+
 TEST(CliVerify, NonContractibleMeshesAreAFindingNotAFailure) {
   for (const auto& [shape, betti] : std::vector<std::pair<std::string, json>>{{"solid-torus", json({1, 1, 0, 0})},
                                                                               {"hollow-cube", json({1, 0, 1, 0})}}) {

@@ -20,6 +20,7 @@
 #include <iomanip>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -238,6 +239,21 @@ TEST(CliMaxwellPulse, EnergyIsConservedAndTheProbeShowsTheDispersionCorrectedFre
   EXPECT_EQ(at(doc, "/leapfrog/0/steps"), 20000);
   EXPECT_EQ(at(doc, "/leapfrog/1/steps"), 60000);
   EXPECT_EQ(std::count(signal.begin(), signal.end(), '\n'), 60001) << "header and one row per step of the last run";
+}
+
+// More threads than the machine has are capped, and the run says so (256
+// threads on 2 cores waited on each other for over a minute).
+TEST(CliMaxwellPulse, MoreThreadsThanTheMachineHasAreCappedAndSaid) {
+  const unsigned hardware = std::thread::hardware_concurrency();
+  if (hardware == 0 || hardware >= 256) GTEST_SKIP() << "not applicable: " << hardware << " hardware threads";
+  const json doc = run_quiet_json({"maxwell", "pulse", "--n", "3", "--steps", "2000", "--threads", "256", "--json",
+                                   "--quiet"});
+  ASSERT_TRUE(doc.is_object());
+  ASSERT_EQ(at(doc, "/warnings").size(), 1u);
+  EXPECT_NE(at(doc, "/warnings/0").get<std::string>().find("using " + std::to_string(hardware)), std::string::npos)
+      << at(doc, "/warnings/0");
+  const Result r = run({"maxwell", "pulse", "--n", "3", "--steps", "2000", "--threads", "256", "--quiet"});
+  EXPECT_NE(r.err.find("dec: warning: --threads 256"), std::string::npos) << r.err;
 }
 
 TEST(CliMaxwellPulse, ACurrentSourceExcitesTheSameFrequencies) {
