@@ -27,14 +27,7 @@ TEST(Calculus, StarTwiceIsTheSignAndTheOperatorsCompose) {
   for (int n = 2; n <= 3; ++n) {
     // Jittered: no zero star entry (the regular grid's diagonals have
     // them), so every degree goes there and back, the sign −1 included.
-    Mesh m = kuhn_grid(n, 3);
-    const SimplicialComplex plain = m.complex();
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(-0.08, 0.08);
-    for (Index v = 0; v < plain.num_vertices(); ++v)
-      if (!plain.on_boundary(0)[v])
-        for (int c = 0; c < n; ++c) m.vertices(plain.input_vertex()[v], c) += u(rng);
-    const SimplicialComplex K = m.complex();
+    const SimplicialComplex K = test::jittered(kuhn_grid(n, 3), 1.0 / 3, 7, 0.24).complex();
     const Geometry G(K);
     int round_trips = 0;
     for (int k = 0; k <= n; ++k) {

@@ -19,15 +19,7 @@
 namespace dec {
 namespace {
 
-Mesh jittered(Mesh m, double spacing, unsigned seed) {
-  const SimplicialComplex K = m.complex();
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.3 * spacing, 0.3 * spacing);
-  for (Index v = 0; v < K.num_vertices(); ++v)
-    if (!K.on_boundary(0)[v])
-      for (Index c = 0; c < m.vertices.cols(); ++c) m.vertices(K.input_vertex()[v], c) += u(rng);
-  return m;
-}
+using test::jittered;
 
 // Σ_t |⋆σ ∩ t| = |⋆σ|: the cone recursion over circumcentres against the
 // flag sums of Geometry::dual_volume, every degree, n = 1..4, obtuse

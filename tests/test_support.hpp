@@ -121,4 +121,17 @@ inline ::testing::AssertionResult throws_file_error(const std::function<void()>&
   return ::testing::AssertionFailure() << "did not throw";
 }
 
+// The mesh with its interior vertices moved by up to `fraction` × `spacing`
+// in each coordinate (seeded): obtuse simplices, circumcentres outside,
+// negative stars and shares; the boundary stays.
+inline Mesh jittered(Mesh m, double spacing, unsigned seed, double fraction = 0.3) {
+  const SimplicialComplex K = m.complex();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-fraction * spacing, fraction * spacing);
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    if (!K.on_boundary(0)[v])
+      for (Index c = 0; c < m.vertices.cols(); ++c) m.vertices(K.input_vertex()[v], c) += u(rng);
+  return m;
+}
+
 }  // namespace dec::test

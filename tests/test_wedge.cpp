@@ -34,17 +34,7 @@ Eigen::VectorXd random_integers(const SimplicialComplex& K, int k, unsigned seed
   return x;
 }
 
-// Interior vertices moved by up to 0.3 of the spacing: obtuse simplices,
-// circumcentres outside, negative shares.
-Mesh jittered(Mesh m, double spacing, unsigned seed) {
-  const SimplicialComplex K = m.complex();
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-0.3 * spacing, 0.3 * spacing);
-  for (Index v = 0; v < K.num_vertices(); ++v)
-    if (!K.on_boundary(0)[v])
-      for (Index c = 0; c < m.vertices.cols(); ++c) m.vertices(K.input_vertex()[v], c) += u(rng);
-  return m;
-}
+using test::jittered;
 
 double scale_of(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return std::max({1.0, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()});
