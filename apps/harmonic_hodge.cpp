@@ -389,14 +389,7 @@ int run_hodge(const Options& o) {
     L.omega = D.transfer(o.degree, user_form(o, mesh, input, o.degree));
     L.used = solvers::resolve_star(G, o.degree, star, solvers::BoundaryCondition::natural);
     L.W = mass_matrix(G, o.degree, L.used);
-    study.levels.push_back(study::describe_level(level, mesh, K));
-    L.row.problem = "hodge";
-    L.row.mesh = mesh.source;
-    L.row.level = level;
-    L.row.h = study.levels.back().h;
-    L.row.vertices = K.num_vertices();
-    L.row.dofs = K.num_simplices(o.degree);
-    L.row.build_s = build;
+    L.row = study.add_level(level, mesh, K, K.num_simplices(o.degree), build);
     return L;
   };
 

@@ -471,9 +471,8 @@ int run_poisson(const Options& o, bool laplace) {
     if (closed && exact) exact->array() -= exact->dot(L.weights) / L.weights.sum();
     // What the circumcentric ⋆1 looks like here (the diagonal star's
     // behaviour depends on it; the Galerkin star does not).
-    Row& row = L.row;
     result.inner_products.push_back({level, D.name(), D.summary()});
-    study.levels.push_back(study::describe_level(level, mesh, K));
+    Row& row = L.row = study.add_level(level, mesh, K, K.num_vertices() - static_cast<long long>(constrained.size()), 0);
     if (!D.galerkin(1)) {
       const StarReport s1 = G.star_report(1);
       if (s1.negative > 0 || s1.zero > 0)
@@ -485,12 +484,6 @@ int run_poisson(const Options& o, bool laplace) {
                                  " (not Delaunay): d0^T star1 d0 may be indefinite, and its error is not controlled on "
                                  "such meshes; --star automatic or galerkin is the safe alternative (docs/harmonic.md)");
     }
-    row.problem = problem;
-    row.mesh = mesh.source;
-    row.level = level;
-    row.h = study.levels.back().h;
-    row.vertices = K.num_vertices();
-    row.dofs = K.num_vertices() - static_cast<long long>(constrained.size());
     row.build_s = seconds_since(start);
     return L;
   };

@@ -215,14 +215,7 @@ int run_spectrum(const Options& o) {
       L.stiffness = restrict_ * L.stiffness * L.extend;
       L.mass = restrict_ * L.mass * L.extend;
     }
-    study.levels.push_back(study::describe_level(level, mesh, K));
-    L.row.problem = "spectrum";
-    L.row.mesh = mesh.source;
-    L.row.level = level;
-    L.row.h = study.levels.back().h;
-    L.row.vertices = C.num_vertices();
-    L.row.dofs = L.stiffness.rows();
-    L.row.build_s = seconds_since(start);
+    L.row = study.add_level(level, mesh, C, L.stiffness.rows(), seconds_since(start));
     return L;
   };
 

@@ -285,14 +285,7 @@ int run_cavity(const Options& o) {
       const double scale = (o.material == "uniform" ? o.permittivity : 1.0) * o.permeability;
       for (ExactMode& m : L.yee) m.omega2 /= scale;
     }
-    study.levels.push_back(study::describe_level(level, mesh, K));
-    L.row.problem = "cavity";
-    L.row.mesh = mesh.source;
-    L.row.level = level;
-    L.row.h = study.levels.back().h;
-    L.row.vertices = K.num_vertices();
-    L.row.dofs = system.unknowns.size();
-    L.row.build_s = build;
+    L.row = study.add_level(level, mesh, K, system.unknowns.size(), build);
     return L;
   };
 

@@ -264,6 +264,19 @@ Level describe_level(int level, const Mesh& mesh, const SimplicialComplex& compl
   return {level, mesh.source, complex.num_vertices(), longest_edge(complex), shape_class(complex)};
 }
 
+Row Study::add_level(int level, const Mesh& mesh, const SimplicialComplex& complex, long long dofs, double build_s) {
+  levels.push_back(describe_level(level, mesh, complex));
+  Row row;
+  row.problem = problem;
+  row.mesh = mesh.source;
+  row.level = level;
+  row.h = levels.back().h;
+  row.vertices = complex.num_vertices();
+  row.dofs = dofs;
+  row.build_s = build_s;
+  return row;
+}
+
 bool Study::passed() const {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.passed; });
 }

@@ -137,6 +137,11 @@ struct Study {
   nlohmann::json input;   ///< describe_input of the file, or null
   nlohmann::json output;  ///< what -o wrote, or null
 
+  /// Records level `level` (its mesh's shape class and h, from `complex`,
+  /// the complex solved on) and returns the row each run of it starts
+  /// from: problem, mesh, level, h, vertices, `dofs`, `build_s`.
+  Row add_level(int level, const Mesh& mesh, const SimplicialComplex& complex, long long dofs, double build_s);
+
   bool passed() const;
   /// "refinement changed the mesh's shape class …", one per change between
   /// consecutive levels: an order across such levels compares meshes of two

@@ -106,7 +106,13 @@ TEST(Study, NotesWhenRefinementChangesTheShapeClassAndBothViewsSayIt) {
   study.levels.push_back(describe_level(0, right, right.complex()));
   study.levels.push_back(describe_level(1, right, right.complex()));
   EXPECT_TRUE(study.notes().empty());  // the same class: no note
-  study.levels.push_back(describe_level(2, obtuse, obtuse.complex()));
+  const Row row = study.add_level(2, obtuse, obtuse.complex(), 7, 0.5);
+  EXPECT_EQ(row.problem, "test");
+  EXPECT_EQ(row.level, 2);
+  EXPECT_EQ(row.dofs, 7);
+  EXPECT_EQ(row.vertices, 3);
+  EXPECT_EQ(row.build_s, 0.5);
+  EXPECT_EQ(row.h, study.levels.back().h);
   ASSERT_EQ(study.notes().size(), 1u);
   EXPECT_NE(study.notes()[0].find("level 1 non-obtuse"), std::string::npos) << study.notes()[0];
   EXPECT_NE(study.notes()[0].find("level 2 obtuse"), std::string::npos) << study.notes()[0];
