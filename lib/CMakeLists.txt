@@ -17,6 +17,7 @@ add_library(dec
   src/whitney.cpp
   src/sharp.cpp
   src/wedge.cpp
+  src/constant_forms.cpp
   src/flat.cpp
   src/contraction.cpp
   src/calculus.cpp

@@ -4,6 +4,9 @@
 
 #include <dec/error.hpp>
 
+#include <dec/flat.hpp>
+
+#include "constant_forms.hpp"
 #include "face_tables.hpp"
 
 #include <algorithm>
@@ -72,6 +75,40 @@ void check_degrees(const SimplicialComplex& K, int k, const Eigen::VectorXd& alp
               << K.num_simplices(degree) << " " << degree << "-simplices";
       throw InputError(message.str());
     }
+}
+
+// Degrees k, l of two cochains on the given sides (dual: #F_{n−k} values).
+void check_sides(const SimplicialComplex& K, int k, const Eigen::VectorXd& alpha, bool alpha_dual, int l,
+                 const Eigen::VectorXd& beta, const char* who) {
+  const int n = K.dimension();
+  std::ostringstream message;
+  if (k < 0 || l < 0 || k + l > n) {
+    message << who << ": degrees " << k << " and " << l << " need k, l >= 0 and k + l <= n = " << n;
+    throw InputError(message.str());
+  }
+  for (const auto& [degree, values, name, dual] :
+       {std::tuple{k, &alpha, "alpha", alpha_dual}, std::tuple{l, &beta, "beta", true}}) {
+    const int cells = dual ? n - degree : degree;
+    if (values->size() != K.num_simplices(cells)) {
+      message << who << ": the " << (dual ? "dual " : "primal ") << degree << "-cochain " << name << " has "
+              << values->size() << " values, the complex has " << K.num_simplices(cells) << " "
+              << (dual ? "dual " + std::to_string(degree) + "-cells" : std::to_string(degree) + "-simplices");
+      throw InputError(message.str());
+    }
+  }
+}
+
+// f̄(ρ) β̂(⋆ρ): a function on the top simplices averaged onto the dual
+// l-cells with the circumcentric shares |⋆ρ ∩ t| / |⋆ρ|, times β̂.
+Eigen::VectorXd scaled_by_function(const Geometry& G, const Eigen::MatrixXd& f, int l, const Eigen::VectorXd& beta) {
+  const SimplicialComplex& K = G.complex();
+  const int r = K.dimension() - l;
+  const Eigen::MatrixXd share = dual_shares(G, r, DualShares::circumcentric);
+  const IndexMatrixView ids = K.top_simplex_faces(r);
+  Eigen::VectorXd average = Eigen::VectorXd::Zero(K.num_simplices(r));
+  for (Index t = 0; t < ids.rows(); ++t)
+    for (Index j = 0; j < ids.cols(); ++j) average[ids(t, j)] += share(t, j) * f(t, 0);
+  return average.cwiseProduct(beta);
 }
 
 long long factorial(int n) { return n <= 1 ? 1 : n * factorial(n - 1); }
@@ -157,6 +194,30 @@ Eigen::VectorXd primal_dual_wedge(const SimplicialComplex& complex, int k, const
     throw InputError(message.str());
   }
   return alpha.cwiseProduct(beta_dual);
+}
+
+Eigen::VectorXd dual_dual_wedge(const Geometry& geometry, int k, const Eigen::VectorXd& alpha, int l,
+                                const Eigen::VectorXd& beta) {
+  check_sides(geometry.complex(), k, alpha, true, l, beta, "dual_dual_wedge");
+  const detail::ConstantForms forms(geometry, "dual_dual_wedge");
+  if (k == 0 && l == 0)  // symmetrised, so that the factors commute bit for bit
+    return 0.5 * (scaled_by_function(geometry, forms.from_dual(0, alpha), 0, beta) +
+                  scaled_by_function(geometry, forms.from_dual(0, beta), 0, alpha));
+  if (k == 0) return scaled_by_function(geometry, forms.from_dual(0, alpha), l, beta);
+  if (l == 0) return scaled_by_function(geometry, forms.from_dual(0, beta), k, alpha);
+  return forms.to_dual(k + l, forms.wedge(k, forms.from_dual(k, alpha), l, forms.from_dual(l, beta)));
+}
+
+Eigen::VectorXd primal_dual_wedge(const Geometry& geometry, int k, const Eigen::VectorXd& alpha, int l,
+                                  const Eigen::VectorXd& beta) {
+  check_sides(geometry.complex(), k, alpha, false, l, beta, "primal_dual_wedge");
+  const detail::ConstantForms forms(geometry, "primal_dual_wedge");
+  if (k == 0) return scaled_by_function(geometry, forms.from_primal(0, alpha), l, beta);
+  if (l == 0) {
+    const Eigen::MatrixXd f = forms.from_dual(0, beta), a = forms.from_primal(k, alpha);
+    return forms.to_dual(k, f.col(0).asDiagonal() * a);
+  }
+  return forms.to_dual(k + l, forms.wedge(k, forms.from_primal(k, alpha), l, forms.from_dual(l, beta)));
 }
 
 }  // namespace dec

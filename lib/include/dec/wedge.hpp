@@ -1,7 +1,7 @@
 #pragma once
 /// @file wedge.hpp
-/// Products of primal cochains (DEC paper, Desbrun–Hirani–Leok–Marsden,
-/// §8; docs/calculus.md).
+/// Products of cochains (DEC paper, Desbrun–Hirani–Leok–Marsden, §8 and
+/// §12; docs/calculus.md): primal–primal, dual–dual and primal–dual.
 ///
 /// Cochains are in the complex's reference orientation: the value of a
 /// k-simplex is its integral over [v_0, …, v_k] with ascending vertex ids
@@ -68,6 +68,42 @@ Eigen::VectorXd wedge_product(const SimplicialComplex& complex, int k, const Eig
 /// @throws InputError for k outside 0..n or wrongly sized cochains.
 Eigen::VectorXd primal_dual_wedge(const SimplicialComplex& complex, int k, const Eigen::VectorXd& alpha,
                                   const Eigen::VectorXd& beta_dual);
+
+/// The dual–dual wedge α̂^k ∧ β̂^l: dual k- and l-cochains (values on the
+/// dual cells ⋆ρ of the (n−k)- and (n−l)-simplices) give a dual
+/// (k+l)-cochain (#F_{n−k−l} values). Definition 8.2 of the DEC paper
+/// multiplies the values of whole dual cells around each top simplex with
+/// no metric weights; measured, that is not consistent (docs/calculus.md),
+/// so this is its geometric form: each dual cochain read as a constant
+/// form a_t on each top simplex (fitted from the dual cells through its
+/// circumcentre, exact for the image ⋆R(q) of a constant form), the
+/// product a_t ∧ b_t integrated over the pieces ⋆ρ ∩ t of the target
+/// cells. A degree-0 factor (a function on the top simplices) is instead
+/// averaged onto each target cell with the circumcentric shares
+/// |⋆ρ ∩ t| / |⋆ρ| and multiplies the other cochain's own value. Exact for
+/// constant forms on flat meshes (Kuhn grids included: top simplices that
+/// share a circumcentre share one fitted form); graded anticommutative bit
+/// for bit; first-order accurate on smooth forms. Twisted forms multiply
+/// to an untwisted one, so the complex must be orientable (its consistent
+/// orientation, SimplicialComplex::orientation(), is used).
+/// @throws InputError for degrees with k + l > n, wrong sizes, a
+///         non-orientable complex, an intrinsic geometry, or dual cells
+///         that do not determine a form near some top simplex (naming it).
+Eigen::VectorXd dual_dual_wedge(const Geometry& geometry, int k, const Eigen::VectorXd& alpha, int l,
+                                const Eigen::VectorXd& beta);
+
+/// The primal–dual wedge α^k ∧ β̂^l as a dual (k+l)-cochain, for any
+/// k + l ≤ n: α read as Whitney's constant part on each top simplex (the
+/// least-squares fit to its k-faces), β̂ as in dual_dual_wedge, the
+/// product integrated over the target dual cells; a primal 0-form is
+/// averaged over each top simplex's vertices and then onto each target
+/// cell with the circumcentric shares. Exact for constant forms on flat
+/// meshes; β̂ ∧ α = (−1)^{kl} α ∧ β̂. Where k + l = n this is a dual
+/// n-cochain (per vertex), not Definition 12.1's per-support-volume values
+/// (the overload above).
+/// @throws as dual_dual_wedge.
+Eigen::VectorXd primal_dual_wedge(const Geometry& geometry, int k, const Eigen::VectorXd& alpha, int l,
+                                  const Eigen::VectorXd& beta);
 
 /// w_σ(v) for every p-simplex σ and each of its vertices in ascending
 /// order: #F_p × (p+1), each row summing to 1 (to round-off; entries may
