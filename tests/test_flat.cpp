@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <array>
 #include <cmath>
 #include <random>
@@ -89,12 +91,15 @@ TEST(Flat, ConvergesOnSmoothFieldsWhereTheSharesAreConvex) {
     const IndexMatrixView t = K.simplices(2);
     for (Index i = 0; i < t.rows(); ++i) {
       double c[2];
-      for (int a = 0; a < 2; ++a) c[a] = (K.positions()(t(i, 0), a) + K.positions()(t(i, 1), a) + K.positions()(t(i, 2), a)) / 3;
+      for (int a = 0; a < 2; ++a)
+        c[a] = (K.positions()(t(i, 0), a) + K.positions()(t(i, 1), a) + K.positions()(t(i, 2), a)) / 3;
       form(c, value);
       at_cells.row(i) << value[0], value[1];
     }
     const Eigen::VectorXd& length = G.volume(1);
-    const auto worst = [&](const Eigen::VectorXd& flat) { return (flat - exact).cwiseQuotient(length).cwiseAbs().maxCoeff(); };
+    const auto worst = [&](const Eigen::VectorXd& flat) {
+      return (flat - exact).cwiseQuotient(length).cwiseAbs().maxCoeff();
+    };
     return std::array<double, 3>{worst(flat_of_primal_field(K, at_vertices)), worst(flat_of_dual_field(G, at_cells)),
                                  worst(flat_of_dual_field(G, at_cells, DualShares::barycentric))};
   };
@@ -158,6 +163,87 @@ TEST(VertexSharp, IsExactOnConstantFieldsAndConvergesOnSmoothOnes) {
                    std::to_string(errors[0]) + " " + std::to_string(errors[1]) + " " + std::to_string(errors[2]));
     EXPECT_GT(std::log2(errors.front() / errors.back()) / 2, jitter > 0 ? 0.7 : 0.9)
         << errors[0] << " " << errors[1] << " " << errors[2];
+  }
+}
+
+// The dual ♭ and ♯ (Hirani's dual rows): exact for constant fields on
+// flat meshes, plain Kuhn grids (their simplices share circumcentres)
+// included, and in a tilted plane in R³ (the frames of n < N); on smooth
+// fields the ♯ of the ♭ converges.
+TEST(DualSharp, InvertsTheDualFlatOfConstantFieldsAndConvergesOnSmoothOnes) {
+  for (int n = 2; n <= 3; ++n)
+    for (double jitter : {0.0, 0.3}) {
+      const Mesh m = kuhn_grid(n, 3);
+      const SimplicialComplex K = (jitter > 0 ? jittered(m, 1.0 / 3, 9, jitter) : m).complex();
+      const Geometry G(K);
+      Eigen::RowVectorXd X(n);
+      for (int c = 0; c < n; ++c) X[c] = 0.7 - 0.6 * c;
+      const Eigen::VectorXd dual = dual_flat_of_dual_field(G, X.replicate(K.num_top_simplices(), 1));
+      EXPECT_LT((dual_sharp(G, dual).rowwise() - X).cwiseAbs().maxCoeff(), 1e-12) << n << " " << jitter;
+      EXPECT_LT((dual_vertex_sharp(G, dual).rowwise() - X).cwiseAbs().maxCoeff(), 1e-12) << n << " " << jitter;
+      // ⋆_{n−1} R(⋆⁻¹ X·dx): in R² ⋆⁻¹(a dx + b dy) = b dx − a dy; in R³ ⋆⁻¹ = ⋆,
+      // ⋆(a dx + b dy + c dz) = c dx∧dy − b dx∧dz + a dy∧dz (lexicographic).
+      const double o = K.orientation().sign[0] * [&] {
+        const IndexMatrixView t = K.simplices(n);
+        Eigen::MatrixXd E(n, n);
+        for (int j = 0; j < n; ++j)
+          E.col(j) = (K.positions().row(t(0, j + 1)) - K.positions().row(t(0, 0))).transpose();
+        return E.determinant() < 0 ? -1.0 : 1.0;
+      }();
+      Eigen::VectorXd q(n == 2 ? 2 : 3);
+      if (n == 2)
+        q << X[1], -X[0];
+      else
+        q << X[2], -X[1], X[0];
+      const Eigen::VectorXd expected = G.hodge_star(n - 1).cwiseProduct(
+          de_rham(
+              K, n - 1, [&](const Eigen::VectorXd&) { return Eigen::VectorXd(o * q); }, 0)
+              .values());
+      EXPECT_LT((dual - expected).cwiseAbs().maxCoeff(), 1e-12) << n << " " << jitter;
+    }
+  // A tilted plane in R³: the Kuhn square mapped by an orthonormal pair.
+  {
+    const Mesh square = jittered(kuhn_grid(2, 4), 0.25, 12);
+    Mesh tilted = square;
+    const Eigen::Vector3d u = Eigen::Vector3d(1, 2, 2) / 3, w = Eigen::Vector3d(2, 1, -2) / 3;
+    tilted.vertices.resize(square.vertices.rows(), 3);
+    for (Index v = 0; v < square.vertices.rows(); ++v)
+      tilted.vertices.row(v) = (square.vertices(v, 0) * u + square.vertices(v, 1) * w).transpose();
+    const SimplicialComplex K = tilted.complex();
+    const Geometry G(K);
+    const Eigen::RowVector3d X = (0.3 * u - 1.1 * w).transpose(), normal = u.cross(w).transpose();
+    const Eigen::VectorXd dual = dual_flat_of_dual_field(G, (X + 5 * normal).replicate(K.num_top_simplices(), 1));
+    EXPECT_LT((dual_sharp(G, dual).rowwise() - X).cwiseAbs().maxCoeff(), 1e-12);  // the tangential part
+  }
+  // X = (sin y, x²) at the vertices, its dual ♭ and back to the top
+  // simplices, against X at their barycentres (interior simplices).
+  for (double jitter : {0.0, 0.2}) {
+    std::vector<double> errors;
+    for (int n : {8, 16, 32}) {
+      const Mesh m = kuhn_grid(2, n);
+      const SimplicialComplex K = (jitter > 0 ? jittered(m, 1.0 / n, 4, jitter) : m).complex();
+      const Geometry G(K);
+      Eigen::MatrixXd field(K.num_vertices(), 2);
+      for (Index v = 0; v < K.num_vertices(); ++v)
+        field.row(v) << std::sin(K.positions()(v, 1)), K.positions()(v, 0) * K.positions()(v, 0);
+      const Eigen::MatrixXd back = dual_sharp(G, dual_flat_of_primal_field(G, field));
+      const IndexMatrixView t = K.simplices(2);
+      double worst = 0;
+      for (Index i = 0; i < t.rows(); ++i) {
+        bool inside = true;
+        for (int j = 0; j < 3; ++j) inside = inside && !K.on_boundary(0)[t(i, j)];
+        if (!inside) continue;
+        const Eigen::RowVectorXd x =
+            (K.positions().row(t(i, 0)) + K.positions().row(t(i, 1)) + K.positions().row(t(i, 2))) / 3;
+        worst = std::max(worst, std::hypot(back(i, 0) - std::sin(x[1]), back(i, 1) - x[0] * x[0]));
+      }
+      errors.push_back(worst);
+    }
+    RecordProperty(jitter > 0 ? "jittered_errors" : "kuhn_errors",
+                   std::to_string(errors[0]) + " " + std::to_string(errors[1]) + " " + std::to_string(errors[2]));
+    std::printf("dual sharp of dual flat, X = (sin y, x^2), jitter %.1f: largest error %.3g %.3g %.3g\n", jitter,
+                errors[0], errors[1], errors[2]);
+    EXPECT_GT(std::log2(errors.front() / errors.back()) / 2, 0.7) << errors[0] << " " << errors[1] << " " << errors[2];
   }
 }
 

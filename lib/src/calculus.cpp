@@ -52,9 +52,18 @@ Cochain wedge(const Geometry& G, const Cochain& a, const Cochain& b) {
   const SimplicialComplex& K = G.complex();
   check_on(K, a, "wedge");
   check_on(K, b, "wedge");
-  require_primal(a, "wedge", "only the primal-primal wedge (DEC Definition 8.1) is built");
-  require_primal(b, "wedge", "only the primal-primal wedge (DEC Definition 8.1) is built");
-  return Cochain(K, a.degree() + b.degree(), wedge_product(G, a.degree(), a.values(), b.degree(), b.values()));
+  const int k = a.degree(), l = b.degree();
+  if (k + l > K.dimension())
+    throw InputError("wedge: a " + describe(a) + " and a " + describe(b) + " make a " + std::to_string(k + l) +
+                     "-form, beyond the dimension " + std::to_string(K.dimension()));
+  if (a.side() == Side::primal && b.side() == Side::primal)
+    return Cochain(K, k + l, wedge_product(G, k, a.values(), l, b.values()));
+  if (a.side() == Side::dual && b.side() == Side::dual)
+    return Cochain(K, k + l, dual_dual_wedge(G, k, a.values(), l, b.values()), Side::dual);
+  if (a.side() == Side::primal) return Cochain(K, k + l, primal_dual_wedge(G, k, a.values(), l, b.values()), Side::dual);
+  Eigen::VectorXd product = primal_dual_wedge(G, l, b.values(), k, a.values());
+  if ((k * l) % 2 != 0) product = -product;
+  return Cochain(K, k + l, std::move(product), Side::dual);
 }
 
 Cochain cup(const SimplicialComplex& K, const Cochain& a, const Cochain& b) {
@@ -72,18 +81,30 @@ Cochain flat(const Geometry& G, const VectorField& field, DualShares shares) {
                                             : flat_of_dual_field(G, field.values, shares));
 }
 
+Cochain flat(const Geometry& G, const VectorField& field, Side side, DualShares shares) {
+  if (side == Side::primal) return flat(G, field, shares);
+  const SimplicialComplex& K = G.complex();
+  return Cochain(K, 1,
+                 field.side == Side::primal ? dual_flat_of_primal_field(G, field.values)
+                                            : dual_flat_of_dual_field(G, field.values),
+                 Side::dual);
+}
+
 VectorField sharp(const SimplicialComplex& K, const Cochain& a) {
   check_on(K, a, "sharp");
   if (a.side() != Side::primal || a.degree() != 1)
-    throw InputError("sharp: a " + describe(a) + " given; ♯ takes a primal 1-cochain");
+    throw InputError("sharp: a " + describe(a) + " given; ♯ of the complex alone takes a primal 1-cochain (a dual one"
+                     " needs the geometry: sharp(geometry, a, side))");
   return {least_squares_sharp(K, a.values()), Side::dual};
 }
 
 VectorField sharp(const Geometry& G, const Cochain& a, Side side, DualShares shares) {
-  if (side == Side::dual) return sharp(G.complex(), a);
   check_on(G.complex(), a, "sharp");
-  if (a.side() != Side::primal || a.degree() != 1)
-    throw InputError("sharp: a " + describe(a) + " given; ♯ takes a primal 1-cochain");
+  if (a.degree() != 1) throw InputError("sharp: a " + describe(a) + " given; ♯ takes a 1-cochain");
+  if (a.side() == Side::dual)
+    return side == Side::dual ? VectorField{dual_sharp(G, a.values()), Side::dual}
+                              : VectorField{dual_vertex_sharp(G, a.values(), shares), Side::primal};
+  if (side == Side::dual) return sharp(G.complex(), a);
   return {vertex_sharp(G, a.values(), shares), Side::primal};
 }
 

@@ -4,6 +4,7 @@
 
 #include <dec/error.hpp>
 
+#include "constant_forms.hpp"
 #include "face_tables.hpp"
 
 #include <algorithm>
@@ -143,6 +144,25 @@ Eigen::VectorXd flat_of_primal_field(const SimplicialComplex& K, const Eigen::Ma
     flat[e] = 0.5 * (field.row(edges(e, 0)) + field.row(edges(e, 1))).dot(K.positions().row(edges(e, 1)) -
                                                                           K.positions().row(edges(e, 0)));
   return flat;
+}
+
+Eigen::VectorXd dual_flat_of_dual_field(const Geometry& geometry, const Eigen::MatrixXd& field) {
+  const SimplicialComplex& K = geometry.complex();
+  check_field(K, field, K.num_top_simplices(), "dual_flat_of_dual_field", "top simplex");
+  const detail::ConstantForms forms(geometry, "dual_flat_of_dual_field");
+  return forms.to_dual(1, forms.covectors(field));
+}
+
+Eigen::VectorXd dual_flat_of_primal_field(const Geometry& geometry, const Eigen::MatrixXd& field) {
+  const SimplicialComplex& K = geometry.complex();
+  check_field(K, field, K.num_vertices(), "dual_flat_of_primal_field", "vertex");
+  const IndexMatrixView top = K.simplices(K.dimension());
+  Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(top.rows(), field.cols());
+  for (Index t = 0; t < top.rows(); ++t)
+    for (Index j = 0; j < top.cols(); ++j) mean.row(t) += field.row(top(t, j));
+  mean /= static_cast<double>(top.cols());
+  const detail::ConstantForms forms(geometry, "dual_flat_of_primal_field");
+  return forms.to_dual(1, forms.covectors(mean));
 }
 
 }  // namespace dec

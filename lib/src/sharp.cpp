@@ -4,6 +4,7 @@
 
 #include <dec/error.hpp>
 
+#include "constant_forms.hpp"
 #include "local_faces.hpp"
 
 #include <Eigen/LU>
@@ -107,6 +108,30 @@ Eigen::MatrixXd vertex_sharp(const Geometry& geometry, const Eigen::VectorXd& al
   const SimplicialComplex& K = geometry.complex();
   const Eigen::MatrixXd per_simplex = least_squares_sharp(K, alpha);
   const Eigen::MatrixXd share = dual_shares(geometry, 0, shares);  // #T × (n+1), the vertices in row order
+  const IndexMatrixView top = K.simplices(K.dimension());
+  Eigen::MatrixXd field = Eigen::MatrixXd::Zero(K.num_vertices(), per_simplex.cols());
+  for (Index t = 0; t < top.rows(); ++t)
+    for (Index j = 0; j < top.cols(); ++j) field.row(top(t, j)) += share(t, j) * per_simplex.row(t);
+  return field;
+}
+
+Eigen::MatrixXd dual_sharp(const Geometry& geometry, const Eigen::VectorXd& alpha) {
+  const SimplicialComplex& K = geometry.complex();
+  const int n = K.dimension();
+  if (n >= 1 && alpha.size() != K.num_simplices(n - 1)) {
+    std::ostringstream message;
+    message << "dual_sharp: the dual 1-cochain has " << alpha.size() << " values, the complex has "
+            << K.num_simplices(n - 1) << " dual edges (one per " << n - 1 << "-simplex)";
+    throw InputError(message.str());
+  }
+  const detail::ConstantForms forms(geometry, "dual_sharp");
+  return forms.vectors(forms.from_dual(1, alpha));
+}
+
+Eigen::MatrixXd dual_vertex_sharp(const Geometry& geometry, const Eigen::VectorXd& alpha, DualShares shares) {
+  const SimplicialComplex& K = geometry.complex();
+  const Eigen::MatrixXd per_simplex = dual_sharp(geometry, alpha);
+  const Eigen::MatrixXd share = dual_shares(geometry, 0, shares);
   const IndexMatrixView top = K.simplices(K.dimension());
   Eigen::MatrixXd field = Eigen::MatrixXd::Zero(K.num_vertices(), per_simplex.cols());
   for (Index t = 0; t < top.rows(); ++t)

@@ -23,22 +23,29 @@ Cochain d(const SimplicialComplex& complex, const Cochain& a);
 /// that star(star(a)) = (−1)^{k(n−k)} a (DEC §4).
 /// @throws InputError for a zero entry of ⋆_k on the way back (naming it).
 Cochain star(const Geometry& geometry, const Cochain& a);
-/// The primal–primal wedge of DEC Definition 8.1 (wedge.hpp), circumcentric.
-/// @throws InputError for dual cochains (the dual–dual wedge is not built
-///         yet) or k + l > n.
+/// a ∧ b (wedge.hpp): primal ∧ primal by DEC Definition 8.1
+/// (circumcentric), a primal cochain; dual ∧ dual by dual_dual_wedge and
+/// primal ∧ dual by primal_dual_wedge (dual ∧ primal = (−1)^{kl} primal ∧
+/// dual), dual cochains.
+/// @throws InputError for k + l > n, or as those functions.
 Cochain wedge(const Geometry& geometry, const Cochain& a, const Cochain& b);
 /// The cup product of two primal cochains (wedge.hpp).
 Cochain cup(const SimplicialComplex& complex, const Cochain& a, const Cochain& b);
 /// ♭: a primal field by the trapezoid rule, a dual field by Definition 7.3
 /// with `shares` (flat.hpp).
 Cochain flat(const Geometry& geometry, const VectorField& field, DualShares shares = DualShares::circumcentric);
+/// ♭ to the side asked for: primal as above; dual, a dual 1-cochain by
+/// dual_flat_of_dual_field / dual_flat_of_primal_field (flat.hpp).
+Cochain flat(const Geometry& geometry, const VectorField& field, Side side,
+             DualShares shares = DualShares::circumcentric);
 /// ♯ of a primal 1-cochain: a dual field, the least-squares vector of each
 /// top simplex (sharp.hpp).
 /// @throws InputError for any other degree or side.
 VectorField sharp(const SimplicialComplex& complex, const Cochain& a);
-/// ♯ to the side asked for: dual as above, primal by vertex_sharp with
-/// `shares` (sharp.hpp).
-/// @throws InputError for any other degree or side of `a`.
+/// ♯ to the side asked for, of a primal or dual 1-cochain: a dual field by
+/// least_squares_sharp / dual_sharp, a primal one by vertex_sharp /
+/// dual_vertex_sharp with `shares` (sharp.hpp).
+/// @throws InputError for any other degree of `a`.
 VectorField sharp(const Geometry& geometry, const Cochain& a, Side side, DualShares shares = DualShares::barycentric);
 
 /// i_X a (DEC §10, contraction.hpp): a primal p-cochain by the extrusion

@@ -57,6 +57,24 @@ Eigen::VectorXd flat_of_dual_field(const Geometry& geometry, const Eigen::Matrix
 /// @throws InputError as flat_of_dual_field.
 Eigen::VectorXd flat_of_primal_field(const SimplicialComplex& complex, const Eigen::MatrixXd& field);
 
+/// ♭ to a dual 1-cochain (Hirani 2003, §5.6's dual–dual ♭, DDD♭): one
+/// value per dual edge ⋆σ^{n−1}, the line integral of the field along it,
+///   ⟨X♭, ⋆σ⟩ = Σ_{t ≻ σ} X_t · (c(t) − c(σ)) (signed pieces, oriented so
+///   that (σ, ⋆σ) is positive in the complex's orientation),
+/// in the order of `simplices(n−1)`. Exact for constant fields on flat
+/// meshes: it equals ⋆_{n−1} R(⋆⁻¹ X·dx). On a surface each simplex
+/// contributes its field's tangential part. The complex must be orientable
+/// (a dual 1-form is twisted, a vector field is not).
+/// @throws InputError without positions, for n = 0, a non-orientable
+///         complex, or a field of the wrong shape.
+Eigen::VectorXd dual_flat_of_dual_field(const Geometry& geometry, const Eigen::MatrixXd& field);
+
+/// The same for a primal field (one vector per vertex), each top simplex
+/// taking the mean of its vertices' vectors (the linear interpolant at its
+/// barycentre): exact for constant fields, first order otherwise.
+/// @throws InputError as dual_flat_of_dual_field.
+Eigen::VectorXd dual_flat_of_primal_field(const Geometry& geometry, const Eigen::MatrixXd& field);
+
 /// |⋆σ ∩ t|: the piece inside each top simplex t of the dual cell of each
 /// of its k-faces, in the order of `top_simplex_faces(k)` (#T × C(n+1,
 /// k+1)), signed as Geometry::dual_volume (whose entries are their sums

@@ -1,9 +1,10 @@
 #pragma once
 /// @file sharp.hpp
-/// ♯ of primal 1-cochains: a vector per top simplex (DEC paper §7 defines
-/// several ♯ operators; whitney.hpp has the Whitney interpolant's,
-/// `whitney_sharp`). This one needs no metric beyond the positions and
-/// tolerates edges whose values are unknown.
+/// ♯ of primal and dual 1-cochains: a vector per top simplex or per vertex
+/// (DEC paper §7 and Hirani 2003 §5 define several ♯ operators; whitney.hpp
+/// has the Whitney interpolant's, `whitney_sharp`). The primal one needs
+/// no metric beyond the positions and tolerates edges whose values are
+/// unknown.
 
 #include <dec/complex.hpp>
 #include <dec/flat.hpp>
@@ -50,5 +51,24 @@ std::vector<Eigen::MatrixXd> least_squares_sharp_columns(const SimplicialComplex
 /// @throws InputError as least_squares_sharp.
 Eigen::MatrixXd vertex_sharp(const Geometry& geometry, const Eigen::VectorXd& alpha,
                              DualShares shares = DualShares::barycentric);
+
+/// ♯ of a dual 1-cochain (values on the dual edges ⋆σ^{n−1}, Hirani 2003's
+/// ♯ of dual 1-forms): a vector per top simplex (#T × N), the metric dual
+/// of the constant 1-form a_t = ⋆_o q fitted to the dual edges through
+/// t's circumcentre (star(σ) q(E_σ) ≈ α̂(⋆σ), least squares; top simplices
+/// joined by zero dual edges share their circumcentre and one fit — the
+/// Kuhn tetrahedra of a cube). Exact for constant fields on flat meshes:
+/// dual_sharp(dual_flat_of_dual_field(X)) = X; on a surface, the fit in
+/// each simplex's plane.
+/// @throws InputError without positions, for a non-orientable complex, a
+///         wrongly sized α̂, or dual edges that do not determine a vector
+///         near some top simplex (naming it).
+Eigen::MatrixXd dual_sharp(const Geometry& geometry, const Eigen::VectorXd& alpha);
+
+/// The same to the vertices: each top simplex's vector averaged with the
+/// shares of the vertices' dual cells (as vertex_sharp).
+/// @throws as dual_sharp.
+Eigen::MatrixXd dual_vertex_sharp(const Geometry& geometry, const Eigen::VectorXd& alpha,
+                                  DualShares shares = DualShares::barycentric);
 
 }  // namespace dec
