@@ -1,6 +1,8 @@
 // The wedge of two 1-forms on the 10^6-tetrahedron box (2-forms on its
 // ~2.1·10^6 triangles), against one product with d1 in the same run; the
-// circumcentric shares (vertex_shares) and the cup product timed apart.
+// circumcentric shares (vertex_shares) and the cup product timed apart;
+// the dual–dual and primal–dual wedges of 1-forms (dual 2-forms on the
+// edges' dual cells).
 //
 //   bench_wedge [n=56] [repetitions=3]
 //
@@ -40,7 +42,11 @@ int main(int argc, char** argv) {
   const auto t_shares = Clock::now();
   const Eigen::MatrixXd shares = dec::vertex_shares(G, 2);
   const double shares_s = seconds(t_shares);
-  std::vector<double> product, wedge, barycentric, cup;
+  // Dual 1-forms (one value per triangle's dual edge) for the dual–dual
+  // and primal–dual wedges.
+  Eigen::VectorXd ad(K.num_simplices(2)), bd(K.num_simplices(2));
+  for (Eigen::Index i = 0; i < ad.size(); ++i) ad[i] = u(rng), bd[i] = u(rng);
+  std::vector<double> product, wedge, barycentric, cup, dual_dual, primal_dual;
   for (int r = 0; r < reps; ++r) {
     auto t0 = Clock::now();
     sink = d1 * a;
@@ -54,6 +60,12 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     sink = dec::cup_product(K, 1, a, 1, b);
     cup.push_back(seconds(t0));
+    t0 = Clock::now();
+    sink = dec::dual_dual_wedge(G, 1, ad, 1, bd);
+    dual_dual.push_back(seconds(t0));
+    t0 = Clock::now();
+    sink = dec::primal_dual_wedge(G, 1, a, 1, bd);
+    primal_dual.push_back(seconds(t0));
   }
   std::printf("box(%d, kuhn): %ld tetrahedra, %ld triangles, %ld edges; %d repetitions, medians\n", n,
               static_cast<long>(K.num_top_simplices()), static_cast<long>(K.num_simplices(2)),
@@ -65,6 +77,8 @@ int main(int argc, char** argv) {
               median(wedge), median(wedge) / base, shares_s);
   std::printf("wedge, barycentric    %.4f s  ratio %.1f\n", median(barycentric), median(barycentric) / base);
   std::printf("cup product           %.4f s  ratio %.1f\n", median(cup), median(cup) / base);
+  std::printf("dual-dual wedge 1, 1  %.4f s  ratio %.1f\n", median(dual_dual), median(dual_dual) / base);
+  std::printf("primal-dual wedge 1, 1 %.4f s ratio %.1f\n", median(primal_dual), median(primal_dual) / base);
   std::printf("peak RSS %.0f MB, %.0f MB of it after the complex, its edges and d1 (checksum %.6g)\n",
               peak_rss() / 1048576.0, (peak_rss() - rss_before) / 1048576.0, sink.norm());
   return 0;

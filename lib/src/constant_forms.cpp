@@ -17,7 +17,11 @@
 namespace dec::detail {
 namespace {
 
-int bits(unsigned mask) { return __builtin_popcount(mask); }
+int bits(unsigned mask) {
+  int count = 0;
+  for (; mask; mask &= mask - 1) ++count;
+  return count;
+}
 
 // The sign of the permutation that sorts I's elements followed by J's
 // (disjoint masks): (−1)^{#pairs i ∈ I, j ∈ J with i > j}.
@@ -69,6 +73,16 @@ ConstantForms::ConstantForms(const Geometry& geometry, std::string who)
     index_[mask] = static_cast<int>(list.size());
     list.push_back(mask);
   }
+  hodge_to_.resize(1u << n_), hodge_sign_.resize(1u << n_);
+  for (unsigned mask = 0; mask < (1u << n_); ++mask) {
+    const unsigned complement = ((1u << n_) - 1u) & ~mask;
+    hodge_to_[mask] = index_[complement];
+    hodge_sign_[mask] = shuffle_sign(mask, complement);
+  }
+  vertices_.resize(1u << (n_ + 1));
+  for (unsigned mask = 0; mask < (1u << (n_ + 1)); ++mask)
+    for (int i = 0; i <= n_; ++i)
+      if (mask >> i & 1u) vertices_[mask].push_back(i);
   // Clusters: top simplices joined through (n−1)-faces whose dual edge has
   // zero length; the root of each is its smallest top simplex.
   const Index T = K.num_top_simplices();
@@ -132,49 +146,48 @@ ConstantForms::ConstantForms(const Geometry& geometry, std::string who)
   }
 }
 
-Eigen::VectorXd ConstantForms::point(Index t, int i) const {
+void ConstantForms::coordinates(Index t, double* P) const {
   const IndexMatrixView top = complex_.simplices(n_);
   const PositionMatrix& X = complex_.positions();
-  const Eigen::VectorXd d = (X.row(top(t, i)) - X.row(top(t, 0))).transpose();
-  if (N_ == n_) return d;
-  return frame_[static_cast<std::size_t>(frame_of_[static_cast<std::size_t>(t)])].transpose() * d;
+  const Index v0 = top(t, 0);
+  if (N_ == n_) {
+    for (int i = 0; i <= n_; ++i)
+      for (int r = 0; r < n_; ++r) P[i * n_ + r] = X(top(t, i), r) - X(v0, r);
+    return;
+  }
+  const Eigen::MatrixXd& Q = frame_[static_cast<std::size_t>(frame_of_[static_cast<std::size_t>(t)])];
+  for (int i = 0; i <= n_; ++i)
+    for (int r = 0; r < n_; ++r) {
+      double x = 0;
+      for (int c = 0; c < N_; ++c) x += Q(c, r) * (X(top(t, i), c) - X(v0, c));
+      P[i * n_ + r] = x;
+    }
 }
 
-void ConstantForms::multivector(Index t, unsigned mask, double* e) const {
-  std::vector<int> vertex;
-  for (int i = 0; i <= n_; ++i)
-    if (mask >> i & 1u) vertex.push_back(i);
+void ConstantForms::multivector(const double* P, unsigned mask, double* e, double* scratch) const {
+  const std::vector<int>& vertex = vertices_[mask];
   const int m = static_cast<int>(vertex.size()) - 1;
-  const auto& list = masks_[static_cast<std::size_t>(m)];
   if (m == 0) {
     e[0] = 1;
     return;
   }
-  const Eigen::VectorXd p0 = point(t, vertex[0]);
-  Eigen::MatrixXd D(n_, m);
-  for (int j = 0; j < m; ++j) D.col(j) = point(t, vertex[static_cast<std::size_t>(j + 1)]) - p0;
+  const auto& list = masks_[static_cast<std::size_t>(m)];
   const double scale = 1 / factorial(m);
-  std::vector<double> minor(static_cast<std::size_t>(m * m));
+  const double* p0 = P + vertex[0] * n_;
   for (std::size_t c = 0; c < list.size(); ++c) {
     int r = 0;
     for (int i = 0; i < n_; ++i)
       if (list[c] >> i & 1u) {
-        for (int j = 0; j < m; ++j) minor[static_cast<std::size_t>(r * m + j)] = D(i, j);
+        for (int j = 0; j < m; ++j) scratch[r * m + j] = P[vertex[static_cast<std::size_t>(j + 1)] * n_ + i] - p0[i];
         ++r;
       }
-    e[c] = determinant(minor.data(), m) * scale;
+    e[c] = determinant(scratch, m) * scale;
   }
 }
 
-Eigen::VectorXd ConstantForms::hodge(int m, const double* a) const {
-  const unsigned all = (1u << n_) - 1u;
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(size(n_ - m));
+void ConstantForms::hodge(int m, const double* a, double* out) const {
   const auto& list = masks_[static_cast<std::size_t>(m)];
-  for (std::size_t c = 0; c < list.size(); ++c) {
-    const unsigned J = all & ~list[c];
-    out[index_[J]] = shuffle_sign(list[c], J) * a[c];
-  }
-  return out;
+  for (std::size_t c = 0; c < list.size(); ++c) out[hodge_to_[list[c]]] = hodge_sign_[list[c]] * a[c];
 }
 
 Eigen::MatrixXd ConstantForms::from_primal(int k, const Eigen::VectorXd& alpha) const {
@@ -182,16 +195,19 @@ Eigen::MatrixXd ConstantForms::from_primal(int k, const Eigen::VectorXd& alpha) 
   const std::vector<unsigned> faces = lexicographic_faces(n_, k);
   const IndexMatrixView ids = K.top_simplex_faces(k);
   const int C = size(k), F = static_cast<int>(faces.size());
-  Eigen::MatrixXd a(K.num_top_simplices(), C), A(F, C);
+  Eigen::MatrixXd a(K.num_top_simplices(), C);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A(F, C);
   Eigen::VectorXd b(F);
+  std::vector<double> P(static_cast<std::size_t>((n_ + 1) * n_)), scratch(static_cast<std::size_t>(n_ * n_ + 1));
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(F, C);
   for (Index t = 0; t < a.rows(); ++t) {
+    coordinates(t, P.data());
     for (int f = 0; f < F; ++f) {
-      Eigen::RowVectorXd row(C);
-      multivector(t, faces[static_cast<std::size_t>(f)], row.data());
-      A.row(f) = row;
+      multivector(P.data(), faces[static_cast<std::size_t>(f)], A.row(f).data(), scratch.data());
       b[f] = alpha[ids(t, f)];
     }
-    a.row(t) = A.colPivHouseholderQr().solve(b).transpose();
+    qr.compute(A);
+    a.row(t) = qr.solve(b).transpose();
   }
   return a;
 }
@@ -221,6 +237,10 @@ Eigen::MatrixXd ConstantForms::from_dual(int k, const Eigen::VectorXd& alpha) co
   std::vector<Index> seen;
   std::vector<double> rows, rhs;
   Eigen::RowVectorXd e(C);
+  std::vector<double> P(static_cast<std::size_t>((n_ + 1) * n_)), scratch(static_cast<std::size_t>(n_ * n_ + 1));
+  Eigen::MatrixXd A;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
+  Eigen::VectorXd form(size(k));
   for (Index root = 0; root < T; ++root) {
     const std::size_t begin = static_cast<std::size_t>(start[static_cast<std::size_t>(root)]),
                       end = static_cast<std::size_t>(start[static_cast<std::size_t>(root) + 1]);
@@ -228,21 +248,22 @@ Eigen::MatrixXd ConstantForms::from_dual(int k, const Eigen::VectorXd& alpha) co
     seen.clear(), rows.clear(), rhs.clear();
     for (std::size_t i = begin; i < end; ++i) {
       const Index t = member[i];
+      coordinates(t, P.data());
       for (std::size_t f = 0; f < faces.size(); ++f) {
         const Index id = ids(t, static_cast<Index>(f));
         if (zero[static_cast<std::size_t>(id)]) continue;
         if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
         seen.push_back(id);
-        multivector(t, faces[f], e.data());
+        multivector(P.data(), faces[f], e.data(), scratch.data());
         for (int c = 0; c < C; ++c) rows.push_back(star[id] * e[c]);
         rhs.push_back(alpha[id]);
       }
     }
     const Index m = static_cast<Index>(rhs.size());
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> A(rows.data(), m, C);
+    A = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), m, C);
     const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), m);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
     qr.setThreshold(1e-10);
+    qr.compute(A);
     if (m < C || qr.rank() < C) {
       std::ostringstream message;
       message << who_ << ": the dual " << k << "-cochain does not determine a " << k << "-form at "
@@ -252,9 +273,10 @@ Eigen::MatrixXd ConstantForms::from_dual(int k, const Eigen::VectorXd& alpha) co
       throw InputError(message.str());
     }
     const Eigen::VectorXd q = qr.solve(b);
+    hodge(r, q.data(), form.data());
     for (std::size_t i = begin; i < end; ++i) {
       const Index t = member[i];
-      a.row(t) = orientation_[t] * hodge(r, q.data()).transpose();
+      a.row(t) = orientation_[t] * form.transpose();
     }
   }
   return a;
@@ -288,13 +310,17 @@ Eigen::VectorXd ConstantForms::to_dual(int m, const Eigen::MatrixXd& c) const {
   const IndexMatrixView ids = K.top_simplex_faces(r);
   const double sign = (m * (n_ - m)) % 2 == 0 ? 1.0 : -1.0;  // ⋆⁻¹ = (−1)^{m(n−m)} ⋆ on m-forms
   Eigen::VectorXd out = Eigen::VectorXd::Zero(K.num_simplices(r));
-  Eigen::RowVectorXd e(size(r));
+  Eigen::VectorXd e(size(r)), q(size(r));
+  Eigen::RowVectorXd row(size(m));
+  std::vector<double> P(static_cast<std::size_t>((n_ + 1) * n_)), scratch(static_cast<std::size_t>(n_ * n_ + 1));
   for (Index t = 0; t < c.rows(); ++t) {
-    const Eigen::RowVectorXd row = c.row(t);
-    const Eigen::VectorXd q = orientation_[t] * sign * hodge(m, row.data());
+    row = c.row(t);
+    hodge(m, row.data(), q.data());
+    q *= orientation_[t] * sign;
+    coordinates(t, P.data());
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const Index id = ids(t, static_cast<Index>(f));
-      multivector(t, faces[f], e.data());
+      multivector(P.data(), faces[f], e.data(), scratch.data());
       out[id] += pieces(t, static_cast<Index>(f)) / volume[id] * e.dot(q);
     }
   }

@@ -64,12 +64,14 @@ class ConstantForms {
   Eigen::MatrixXd covectors(const Eigen::MatrixXd& field) const;
 
  private:
-  // Frame coordinates of vertex i of top simplex t, relative to vertex 0.
-  Eigen::VectorXd point(Index t, int i) const;
-  // E_I of the local face `mask` of t (vertex bits), into `e` (C(n, m)).
-  void multivector(Index t, unsigned mask, double* e) const;
+  // Frame coordinates of the vertices of top simplex t relative to its
+  // vertex 0: (n+1) × n, row-major, into P.
+  void coordinates(Index t, double* P) const;
+  // E_I of the local face `mask` (vertex bits) from the coordinates P,
+  // into e (C(n, m) values); `scratch` holds m² doubles.
+  void multivector(const double* P, unsigned mask, double* e, double* scratch) const;
   // ⋆ in an oriented orthonormal frame: Λ^m → Λ^{n−m}, ⋆e^I = sign(I, I^c) e^{I^c}.
-  Eigen::VectorXd hodge(int m, const double* a) const;
+  void hodge(int m, const double* a, double* out) const;
 
   const Geometry& geometry_;
   const SimplicialComplex& complex_;
@@ -77,6 +79,8 @@ class ConstantForms {
   int n_, N_;
   std::vector<std::vector<unsigned>> masks_;  // [m]: the subsets of size m, increasing
   std::vector<int> index_;                    // mask → position among its size's masks
+  std::vector<std::vector<int>> vertices_;    // local face mask (over n+1 vertices) → its vertices
+  std::vector<int> hodge_to_, hodge_sign_;    // per mask: ⋆e^I = sign e^{I^c}, as position and sign
   Eigen::VectorXi root_;                      // the cluster (its first top simplex) of each top simplex
   Eigen::VectorXd orientation_;               // ±1: o against t's frame
   std::vector<Eigen::MatrixXd> frame_;        // N > n: the frame (N × n) of each cluster root, by root

@@ -53,9 +53,29 @@ Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
   });
   const IndexMatrixView top = K.simplices(n);
   Eigen::MatrixXd pieces(K.num_top_simplices(), static_cast<Index>(faces.size()));
-  std::vector<double> piece(static_cast<std::size_t>(1u << (n + 1)));
-  std::vector<char> known(piece.size());
+  // Per top simplex, once: the height h(ρ, u) = λ_u(c(ρ)) m |ρ| / |ρ∖u| of
+  // every local face ρ (dimension m ≥ 1) over each of its facets ρ∖u.
+  const unsigned masks = 1u << (n + 1);
+  std::vector<int> dimension(masks);
+  for (unsigned mask = 0; mask < masks; ++mask) dimension[mask] = detail::popcount(mask) - 1;
+  std::vector<double> height(static_cast<std::size_t>(masks) * static_cast<std::size_t>(n + 1));
+  std::vector<Index> id(masks);
+  std::vector<double> piece(masks);
+  std::vector<char> known(masks);
   for (Index t = 0; t < top.rows(); ++t) {
+    for (unsigned rho = 1; rho < masks; ++rho) id[rho] = detail::face_id(tables, t, n, rho);
+    for (unsigned rho = 1; rho < masks; ++rho) {
+      const int m = dimension[rho];
+      if (m < 1) continue;
+      int local = 0;  // u's index among ρ's vertices (ascending)
+      for (int u = 0; u <= n; ++u) {
+        if (!(rho >> u & 1u)) continue;
+        height[static_cast<std::size_t>(rho) * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(u)] =
+            (*lambda[static_cast<std::size_t>(m)])(id[rho], local) * m * (*volume[static_cast<std::size_t>(m)])[id[rho]] /
+            (*volume[static_cast<std::size_t>(m - 1)])[id[rho & ~(1u << u)]];
+        ++local;
+      }
+    }
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const unsigned sigma = faces[f];
       std::fill(known.begin(), known.end(), 0);
@@ -64,27 +84,17 @@ Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
         if (known[rho]) return piece[rho];
         double value = 1;  // ρ = σ: the dual of σ within σ is the point c(σ)
         if (rho != sigma) {
-          const int m = detail::popcount(rho) - 1;
-          const Index id = detail::face_id(tables, t, n, rho);
+          const int m = dimension[rho];
           value = 0;
-          int local = 0;  // u's index among ρ's vertices (ascending)
-          for (int u = 0; u <= n; ++u) {
-            if (!(rho >> u & 1u)) continue;
-            if (!(sigma >> u & 1u)) {
-              const unsigned facet = rho & ~(1u << u);
-              const Index facet_id = detail::face_id(tables, t, n, facet);
-              const double height = (*lambda[static_cast<std::size_t>(m)])(id, local) * m *
-                                    (*volume[static_cast<std::size_t>(m)])[id] /
-                                    (*volume[static_cast<std::size_t>(m - 1)])[facet_id];
-              value += height / (m - k) * self(self, facet);
-            }
-            ++local;
-          }
+          for (int u = 0; u <= n; ++u)
+            if ((rho >> u & 1u) && !(sigma >> u & 1u))
+              value += height[static_cast<std::size_t>(rho) * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(u)] /
+                       (m - k) * self(self, rho & ~(1u << u));
         }
         known[rho] = 1;
         return piece[rho] = value;
       };
-      pieces(t, static_cast<Index>(f)) = P(P, (1u << (n + 1)) - 1u);
+      pieces(t, static_cast<Index>(f)) = P(P, masks - 1u);
     }
   }
   return pieces;
