@@ -93,6 +93,34 @@ TEST(SimplicialMap, TheWedgeIsNaturalUnderAnInclusionAndARenumbering) {
   }
 }
 
+// The Kuhn cube grid projected onto the Kuhn square grid, (x, y, z) →
+// (x, y): a simplicial map that collapses every tetrahedron to a
+// triangle. The barycentric wedge (Castrillón-López's, DEC Definition
+// 13.8: the weights 1/(k+l+1)) is natural under it, degenerate simplices
+// included; Definition 8.1's circumcentric one is not, as §13 says, once
+// the cube grid is jittered (on the plain grids every triangle that maps
+// onto a triangle is right-angled at the same vertex, and a right
+// triangle's shares are (½, ¼, ¼) whatever its legs).
+TEST(SimplicialMap, TheBarycentricWedgeIsNaturalUnderACollapseAndTheCircumcentricOneIsNot) {
+  const Mesh cubes = kuhn_grid(3, 3);
+  const SimplicialComplex L = kuhn_grid(2, 3).complex();
+  const SimplicialComplex K = test::jittered(cubes, 1.0 / 3, 21, 0.1).complex();
+  const SimplicialComplex plain = cubes.complex();  // the map by the unjittered positions
+  const Geometry GK(K), GL(L);
+  const SimplicialMap f(K, L, by_position(plain, L, [](const Eigen::RowVectorXd& p) { return Eigen::RowVectorXd(p.head(2)); }));
+  for (int k = 0; k <= 2; ++k)
+    for (int l = 0; k + l <= 2; ++l) {
+      const Eigen::VectorXd a = integers(L.num_simplices(k), 11 + k), b = integers(L.num_simplices(l), 13 + l);
+      const Eigen::VectorXd pulled = f.pull_back(k + l, wedge_product(L, k, a, l, b));
+      const Eigen::VectorXd wedged = wedge_product(K, k, f.pull_back(k, a), l, f.pull_back(l, b));
+      EXPECT_LT((pulled - wedged).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, pulled.cwiseAbs().maxCoeff())) << k << l;
+    }
+  const Eigen::VectorXd a = integers(L.num_simplices(1), 17), b = integers(L.num_simplices(1), 19);
+  const Eigen::VectorXd pulled = f.pull_back(2, wedge_product(GL, 1, a, 1, b));
+  const Eigen::VectorXd wedged = wedge_product(GK, 1, f.pull_back(1, a), 1, f.pull_back(1, b));
+  EXPECT_GT((pulled - wedged).cwiseAbs().maxCoeff(), 0.1 * pulled.cwiseAbs().maxCoeff());
+}
+
 TEST(SimplicialMap, AMapThatIsNotSimplicialIsRefusedNamingTheSimplex) {
   const SimplicialComplex square = kuhn_grid(2, 2).complex();
   Eigen::VectorXi swap = Eigen::VectorXi::LinSpaced(square.num_vertices(), 0, square.num_vertices() - 1);
