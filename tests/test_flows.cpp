@@ -9,6 +9,8 @@
 
 #include "test_support.hpp"
 
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -146,7 +148,244 @@ TEST(PiecewiseLinearMap, SaysWhereAnImageLeavesTheTarget) {
   images(4, 0) = 1.5;
   test::expect_input_error([&] { PiecewiseLinearMap f(L, L, images); }, {"vertex 4", "outside the target"});
   const PiecewiseLinearMap f(L, L, L.positions());
-  test::expect_input_error([&] { f.pull_back(2, Eigen::VectorXd::Zero(L.num_simplices(2))); }, {"0- and 1-cochains"});
+  test::expect_input_error([&] { f.pull_back(3, Eigen::VectorXd::Zero(4)); }, {"degree 3 is outside 0..2"});
+  test::expect_input_error([&] { f.pull_back(2, Eigen::VectorXd::Zero(3)); }, {"2-cochain has 3 values"});
+}
+
+// --- PiecewiseLinearMap in degrees 2 and 3 ----------------------------------
+
+// A smooth map of the unit box into its interior, neither affine nor
+// orientation-reversing: a rotation by 0.2 and a shear about the centre,
+// squeezed by 0.7, plus a wave of amplitude 0.02.
+Eigen::MatrixXd rotated_and_sheared(const SimplicialComplex& K) {
+  const int n = K.ambient_dimension();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n);
+  A(0, 0) = A(1, 1) = std::cos(0.2), A(0, 1) = -std::sin(0.2), A(1, 0) = std::sin(0.2);
+  Eigen::MatrixXd shear = Eigen::MatrixXd::Identity(n, n);
+  shear(0, n - 1) = 0.15;
+  A = 0.7 * A * shear;
+  Eigen::MatrixXd images(K.num_vertices(), n);
+  for (Index v = 0; v < K.num_vertices(); ++v) {
+    const Eigen::VectorXd x = K.positions().row(v).transpose();
+    Eigen::VectorXd y = Eigen::VectorXd::Constant(n, 0.5) + A * (x - Eigen::VectorXd::Constant(n, 0.5));
+    for (int c = 0; c < n; ++c) y[c] += 0.02 * std::sin(2 * M_PI * x[(c + 1) % n] + c);
+    images.row(v) = y.transpose();
+  }
+  return images;
+}
+
+// A smooth bijection of the unit box onto itself, fixing its boundary: x +
+// a bump vanishing on the faces (the PL image of the source is the box).
+Eigen::MatrixXd bumped(const SimplicialComplex& K) {
+  const int n = K.ambient_dimension();
+  Eigen::MatrixXd images = K.positions();
+  for (Index v = 0; v < K.num_vertices(); ++v) {
+    double bump = 0.8;
+    for (int c = 0; c < n; ++c) bump *= images(v, c) * (1 - images(v, c)) * 4;
+    for (int c = 0; c < n; ++c) images(v, c) += 0.1 * bump * (c == 0 ? 1.0 : -0.6);
+  }
+  return images;
+}
+
+// n! × the signed volume of each top simplex of the mapped source, its
+// reference (sorted) order: the de Rham map of the volume form, pulled back.
+Eigen::VectorXd image_determinants(const SimplicialComplex& K, const Eigen::MatrixXd& images) {
+  const int n = K.dimension();
+  const IndexMatrixView top = K.simplices(n);
+  Eigen::VectorXd det(top.rows());
+  for (Index t = 0; t < top.rows(); ++t) {
+    Eigen::MatrixXd E(n, n);
+    for (int j = 1; j <= n; ++j) E.col(j - 1) = (images.row(top(t, j)) - images.row(top(t, 0))).transpose();
+    det[t] = E.determinant();
+  }
+  return det;
+}
+
+struct Pair {
+  Pair(int n, int fine, int coarse)
+      : L(test::jittered(kuhn_grid(n, fine), 1.0 / fine, 3).complex()),
+        K(test::jittered(kuhn_grid(n, coarse), 1.0 / coarse, 5).complex()) {}
+  SimplicialComplex L, K;
+};
+
+double max_abs(const Eigen::VectorXd& x) { return x.cwiseAbs().maxCoeff(); }
+
+// Stokes on each image simplex: ∫_{f(σ)} W dα = ∫_{∂f(σ)} W α, since W d = d W
+// and Whitney forms have continuous traces across the target's facets.
+TEST(PiecewiseLinearMap, CommutesWithDInDegreesOneAndTwo) {
+  for (int n = 2; n <= 3; ++n) {
+    const Pair p(n, n == 2 ? 12 : 5, n == 2 ? 7 : 3);
+    const PiecewiseLinearMap f(p.K, p.L, rotated_and_sheared(p.K));
+    for (int k = 1; k < n; ++k) {
+      const Eigen::VectorXd alpha = test::random_cochain(p.L, k, 20 + k);
+      const Eigen::VectorXd left = f.pull_back(k + 1, p.L.coboundary(k) * alpha);
+      const Eigen::VectorXd right = p.K.coboundary(k) * f.pull_back(k, alpha);
+      EXPECT_LT(max_abs(left - right), 1e-13 * max_abs(right)) << n << " " << k;
+    }
+  }
+}
+
+TEST(PiecewiseLinearMap, TheIdentityGivesEveryDegreeBack) {
+  for (int n = 2; n <= 3; ++n) {
+    const SimplicialComplex L = test::jittered(kuhn_grid(n, n == 2 ? 6 : 3), 1.0 / (n == 2 ? 6 : 3), 7).complex();
+    const PiecewiseLinearMap identity(L, L, L.positions());
+    for (int k = 2; k <= n; ++k) {
+      const Eigen::VectorXd a = test::random_cochain(L, k, 30 + k);
+      EXPECT_LT(max_abs(identity.pull_back(k, a) - a), 1e-13 * max_abs(a)) << n << " " << k;
+    }
+  }
+}
+
+// The worst case for the clipping: a grid inside one twice as coarse (the
+// Kuhn triangulation refines into itself), so images lie in the target's
+// facets, run along its edges and through its vertices, on its boundary
+// too. Each piece must be counted once: d commutes, the mass is kept, the
+// refinement's simplices sum to the coarse ones'.
+TEST(PiecewiseLinearMap, ARefinementInsideTheTargetCountsEveryPieceOnce) {
+  for (int n = 2; n <= 3; ++n) {
+    const SimplicialComplex L = kuhn_grid(n, n == 2 ? 4 : 2).complex(), K = kuhn_grid(n, n == 2 ? 8 : 4).complex();
+    const PiecewiseLinearMap f(K, L, K.positions());
+    for (int k = 1; k < n; ++k) {
+      const Eigen::VectorXd alpha = test::random_cochain(L, k, 70 + k);
+      const Eigen::VectorXd left = f.pull_back(k + 1, L.coboundary(k) * alpha);
+      const Eigen::VectorXd right = K.coboundary(k) * f.pull_back(k, alpha);
+      EXPECT_LT(max_abs(left - right), 1e-13 * max_abs(right)) << n << " " << k;
+    }
+    const Eigen::VectorXd to_sign = image_determinants(L, L.positions()).cwiseSign();
+    const Eigen::VectorXd from_sign = image_determinants(K, K.positions()).cwiseSign();
+    const Eigen::VectorXd rho = test::random_cochain(L, n, 80);
+    EXPECT_NEAR(from_sign.dot(f.pull_back(n, rho)), to_sign.dot(rho), 1e-13 * rho.cwiseAbs().sum()) << n;
+  }
+}
+
+// W R ω = ω for constant ω on flat simplices: the pulled-back de Rham map
+// is the de Rham map on the images, (f*Rω)(σ) = ω(F_1, …, F_k)/k!.
+TEST(PiecewiseLinearMap, ConstantTwoFormsAndTheVolumeFormAreExact) {
+  for (int n = 2; n <= 3; ++n) {
+    const Pair p(n, n == 2 ? 12 : 5, n == 2 ? 7 : 3);
+    const Eigen::MatrixXd images = rotated_and_sheared(p.K);
+    const PiecewiseLinearMap f(p.K, p.L, images);
+    const Eigen::VectorXd volume = image_determinants(p.L, p.L.positions()) / (n == 2 ? 2 : 6);
+    const Eigen::VectorXd expected = image_determinants(p.K, images) / (n == 2 ? 2 : 6);
+    EXPECT_LT(max_abs(f.pull_back(n, volume) - expected), 1e-13 * max_abs(expected)) << n;
+    if (n == 3) {
+      // ω = B · (u × v): B_x dy∧dz + B_y dz∧dx + B_z dx∧dy.
+      const Eigen::Vector3d B(0.3, -1.1, 0.7);
+      const auto of = [&](const SimplicialComplex& C, const Eigen::MatrixXd& x) {
+        const IndexMatrixView tri = C.simplices(2);
+        Eigen::VectorXd r(tri.rows());
+        for (Index i = 0; i < tri.rows(); ++i) {
+          const Eigen::Vector3d u = (x.row(tri(i, 1)) - x.row(tri(i, 0))).transpose();
+          const Eigen::Vector3d v = (x.row(tri(i, 2)) - x.row(tri(i, 0))).transpose();
+          r[i] = B.dot(u.cross(v)) / 2;
+        }
+        return r;
+      };
+      const Eigen::VectorXd want = of(p.K, images);
+      EXPECT_LT(max_abs(f.pull_back(2, of(p.L, p.L.positions())) - want), 1e-13 * max_abs(want));
+    }
+  }
+}
+
+// Under a bijection of the box onto itself, the oriented sum of f*ρ is that
+// of ρ for every top-degree cochain ρ (the pieces tile the box once); for
+// the volume form, the box's volume 1. Under the reflection x_0 ↦ 1 − x_0 it
+// is −1.
+TEST(PiecewiseLinearMap, TotalMassIsTheImagesVolumeAndAReflectionNegatesIt) {
+  for (int n = 2; n <= 3; ++n) {
+    const Pair p(n, n == 2 ? 12 : 5, n == 2 ? 7 : 3);
+    const Eigen::VectorXd volume = image_determinants(p.L, p.L.positions()) / (n == 2 ? 2 : 6);
+    const Eigen::VectorXd to_sign = volume.cwiseSign(), from_sign = image_determinants(p.K, p.K.positions()).cwiseSign();
+    const PiecewiseLinearMap f(p.K, p.L, bumped(p.K));
+    EXPECT_NEAR(from_sign.dot(f.pull_back(n, volume)), 1.0, 1e-13) << n;
+    const Eigen::VectorXd rho = test::random_cochain(p.L, n, 40);
+    const double mass = to_sign.dot(rho);
+    EXPECT_NEAR(from_sign.dot(f.pull_back(n, rho)), mass, 1e-13 * rho.cwiseAbs().sum()) << n;
+    Eigen::MatrixXd reflected = p.K.positions();
+    reflected.col(0) = 1 - reflected.col(0).array();
+    const PiecewiseLinearMap r(p.K, p.L, reflected);
+    EXPECT_NEAR(from_sign.dot(r.pull_back(n, volume)), -1.0, 1e-13) << n;
+  }
+}
+
+// One source simplex mapped twice, the second time with two vertex images
+// swapped (an orientation-reversing map): every degree from 2 up negates;
+// a degenerate image gives 0.
+TEST(PiecewiseLinearMap, AReversedImageNegatesAndADegenerateOneIsZero) {
+  for (int n = 2; n <= 3; ++n) {
+    const Pair p(n, n == 2 ? 12 : 5, n == 2 ? 7 : 3);
+    Mesh simplex;
+    simplex.vertices = Eigen::MatrixXd::Identity(n + 1, n + 1).rightCols(n);
+    simplex.simplices = Eigen::RowVectorXi::LinSpaced(n + 1, 0, n);
+    const SimplicialComplex K = simplex.complex();
+    Eigen::MatrixXd images(n + 1, n);
+    for (int v = 0; v <= n; ++v)
+      for (int c = 0; c < n; ++c) images(v, c) = 0.1 + 0.8 * std::fmod(0.37 * (v + 1) * (c + 2) + 0.11 * v * v, 1.0);
+    Eigen::MatrixXd swapped = images;
+    swapped.row(1).swap(swapped.row(2));
+    const PiecewiseLinearMap f(K, p.L, images), g(K, p.L, swapped);
+    for (int k = 2; k <= n; ++k) {
+      const Eigen::VectorXd alpha = test::random_cochain(p.L, k, 50 + k);
+      const Eigen::VectorXd a = f.pull_back(k, alpha), b = g.pull_back(k, alpha);
+      const IndexMatrixView s = K.simplices(k);
+      for (Index i = 0; i < s.rows(); ++i) {
+        // The swap reverses the faces through both vertices 1 and 2 in place
+        // and exchanges the others pairwise; compare against the image.
+        std::vector<int> w;
+        for (int j = 0; j <= k; ++j) w.push_back(s(i, j) == 1 ? 2 : s(i, j) == 2 ? 1 : s(i, j));
+        int sign = 1;
+        for (int x = 0; x <= k; ++x)
+          for (int y = x + 1; y <= k; ++y)
+            if (w[x] > w[y]) sign = -sign;
+        const Index j = K.find_simplex(w);
+        EXPECT_NEAR(b[j], sign * a[i], 1e-13 * max_abs(a)) << n << " " << k << " " << i;
+        if (sign < 0 && j == i) EXPECT_GT(std::abs(a[i]), 1e-3 * max_abs(a)) << "a zero would pass the negation";
+      }
+    }
+    // All images on one line (n = 2) or plane (n = 3): the top degree is 0.
+    Eigen::MatrixXd flat = images;
+    flat.col(n - 1).setConstant(0.43);
+    const PiecewiseLinearMap h(K, p.L, flat);
+    EXPECT_EQ(h.pull_back(n, test::random_cochain(p.L, n, 60))[0], 0.0) << n;
+  }
+}
+
+// An L-shaped target (the grid without its upper corner quadrant or
+// octant): a simplex whose vertex images are in it but whose image crosses
+// the notch is refused, named.
+TEST(PiecewiseLinearMap, SaysWhichSimplexsImageLeavesTheTarget) {
+  for (int n = 2; n <= 3; ++n) {
+    const Mesh grid = kuhn_grid(n, 4);
+    Mesh notched = grid;
+    std::vector<Index> rows;
+    for (Index t = 0; t < grid.simplices.rows(); ++t) {
+      bool corner = true;
+      for (int c = 0; c < n; ++c) {
+        double centre = 0;
+        for (int j = 0; j <= n; ++j) centre += grid.vertices(grid.simplices(t, j), c) / (n + 1);
+        corner = corner && centre > 0.5;
+      }
+      if (!corner) rows.push_back(t);
+    }
+    notched.simplices.resize(static_cast<Index>(rows.size()), n + 1);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      notched.simplices.row(static_cast<Index>(i)) = grid.simplices.row(rows[i]);
+    const SimplicialComplex L = notched.complex();
+    Mesh simplex;
+    simplex.vertices = Eigen::MatrixXd::Identity(n + 1, n + 1).rightCols(n);
+    simplex.simplices = Eigen::RowVectorXi::LinSpaced(n + 1, 0, n);
+    const SimplicialComplex K = simplex.complex();
+    Eigen::MatrixXd images(n + 1, n);
+    if (n == 2)
+      images << 0.2, 0.95, 0.95, 0.2, 0.3, 0.3;
+    else
+      images << 0.95, 0.95, 0.2, 0.95, 0.2, 0.95, 0.2, 0.95, 0.95, 0.3, 0.3, 0.3;
+    const PiecewiseLinearMap f(K, L, images);
+    test::expect_input_error([&] { f.pull_back(n, Eigen::VectorXd::Zero(L.num_simplices(n))); },
+                             {"pull_back", n == 2 ? "triangle 0" : "tetrahedron 0", "leaves the target"});
+    test::expect_input_error([&] { f.pull_back(2, Eigen::VectorXd::Zero(L.num_simplices(2))); },
+                             {"triangle 0", "leaves the target"});
+  }
 }
 
 }  // namespace

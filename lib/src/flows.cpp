@@ -6,6 +6,7 @@
 
 #include "local_faces.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -108,6 +109,92 @@ Eigen::VectorXd SimplicialMap::push_forward(int k, const Eigen::VectorXd& chain)
 // --- piecewise-linear maps --------------------------------------------------
 
 namespace dec {
+namespace {
+
+// A half-space of the parameter domain of a mapped k-simplex (y ∈ R^k,
+// x = P_0 + F y): c + d·y ≥ 0, a barycentric coordinate of a target
+// simplex along the image; values down to −tol count as inside.
+struct HalfSpace {
+  double c;
+  Eigen::Vector3d d;  // entries past k are 0
+  double tol;
+  double at(const Eigen::Vector3d& y) const { return c + d.dot(y); }
+};
+
+using Polygon = std::vector<Eigen::Vector3d>;  // parameter points in cyclic order (z = 0 when k = 2)
+using Polyhedron = std::vector<Polygon>;       // its faces
+
+// Sutherland–Hodgman: the part of a convex polygon in h. A crossing is
+// computed from its kept end (or is that end, when on the plane to tol), so the two faces of a polyhedron through an
+// edge get the same point, bit for bit. `cap` collects the result's points
+// on the plane h = 0.
+Polygon clip(const Polygon& polygon, const HalfSpace& h, Polygon* cap) {
+  Polygon out;
+  const std::size_t m = polygon.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Eigen::Vector3d& a = polygon[i];
+    const Eigen::Vector3d& b = polygon[(i + 1) % m];
+    const double va = h.at(a), vb = h.at(b);
+    const bool in_a = va >= -h.tol, in_b = vb >= -h.tol;
+    if (in_a) {
+      out.push_back(a);
+      if (cap && va <= h.tol) cap->push_back(a);
+    }
+    if (in_a != in_b) {
+      const Eigen::Vector3d& p = in_a ? a : b;
+      const Eigen::Vector3d& q = in_a ? b : a;
+      const double vp = in_a ? va : vb, vq = in_a ? vb : va;
+      // A kept end on the plane (to tol) is the crossing itself.
+      out.push_back(vp <= h.tol ? p : Eigen::Vector3d(p + std::min(1.0, vp / (vp - vq)) * (q - p)));
+      if (cap) cap->push_back(out.back());
+    }
+  }
+  return out;
+}
+
+// The part of a convex polyhedron in h: each face clipped, and the cap (the
+// distinct points on the plane, in angular order about their mean) added.
+Polyhedron clip(const Polyhedron& faces, const HalfSpace& h) {
+  bool outside = false;
+  for (const Polygon& f : faces)
+    for (const Eigen::Vector3d& y : f) outside = outside || h.at(y) < -h.tol;
+  if (!outside) return faces;
+  Polyhedron out;
+  Polygon cap;
+  for (const Polygon& f : faces) {
+    Polygon g = clip(f, h, &cap);
+    if (g.size() >= 3) out.push_back(std::move(g));
+  }
+  const auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  std::sort(cap.begin(), cap.end(), less);
+  cap.erase(std::unique(cap.begin(), cap.end()), cap.end());
+  if (cap.size() >= 3) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& y : cap) mean += y / static_cast<double>(cap.size());
+    const Eigen::Vector3d normal = h.d.normalized();
+    Eigen::Index axis = 0;
+    normal.cwiseAbs().minCoeff(&axis);
+    const Eigen::Vector3d e1 = normal.cross(Eigen::Vector3d::Unit(axis)).normalized(), e2 = normal.cross(e1);
+    std::vector<std::pair<double, Eigen::Vector3d>> around;
+    for (const Eigen::Vector3d& y : cap) around.emplace_back(std::atan2((y - mean).dot(e2), (y - mean).dot(e1)), y);
+    std::sort(around.begin(), around.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < cap.size(); ++i) cap[i] = around[i].second;
+    out.push_back(std::move(cap));
+  }
+  return out;
+}
+
+// A direction in general position: a piece of an image lying in a facet of
+// the target (a triangle of a 3D map in a face of L) belongs to the simplex
+// on the side this direction points to, as if the image were moved by an
+// infinitesimal multiple of it, so the two simplices through the facet do
+// not both count it.
+const double kGenericDirection[3] = {0.8660254037844386, 0.4472135954999579, 0.2236067977499790};
+
+}  // namespace
+
 
 // Point location and segment walks in a flat complex: a bucket grid over
 // the bounding box (each top simplex in the buckets its box overlaps), the
@@ -119,6 +206,7 @@ struct PiecewiseLinearMap::Locator {
   Eigen::VectorXi cells;
   std::vector<std::vector<Index>> buckets;
   std::vector<Eigen::MatrixXd> gradients;  // per top simplex: N × (n+1), ∇λ of its sorted vertices
+  std::vector<double> determinant;         // per top simplex: det[x_j − x_0] (n! × signed volume, sorted order)
   Eigen::MatrixXi neighbour;               // #T × (n+1): across the facet opposite local vertex i, or −1
 
   explicit Locator(const SimplicialComplex& complex) : K(complex), n(complex.dimension()) {
@@ -135,6 +223,7 @@ struct PiecewiseLinearMap::Locator {
     for (int c = 0; c < n; ++c) total *= cells[c];
     buckets.resize(static_cast<std::size_t>(total));
     gradients.resize(static_cast<std::size_t>(T));
+    determinant.resize(static_cast<std::size_t>(T));
     for (Index t = 0; t < T; ++t) {
       Eigen::RowVectorXd a = x.row(top(t, 0)), b = a;
       Eigen::MatrixXd E(n, n);
@@ -147,6 +236,7 @@ struct PiecewiseLinearMap::Locator {
       g.rightCols(n) = E.inverse().transpose();  // ∇λ_j = rows of E⁻¹ (j ≥ 1)
       g.col(0) = -g.rightCols(n).rowwise().sum();
       gradients[static_cast<std::size_t>(t)] = g;
+      determinant[static_cast<std::size_t>(t)] = E.determinant();
       Eigen::VectorXi first(n), last(n);
       for (int c = 0; c < n; ++c) first[c] = bucket_coordinate(a[c], c), last[c] = bucket_coordinate(b[c], c);
       for_each_bucket(first, last, [&](long long id) { buckets[static_cast<std::size_t>(id)].push_back(t); });
@@ -254,6 +344,109 @@ struct PiecewiseLinearMap::Locator {
     return s >= 1;
   }
 
+  // ∫ over the image of a k-simplex (k ≥ 2, corners P: N × (k+1) in its
+  // reference order) of the Whitney k-form of α. The parameter simplex
+  // {y ≥ 0, Σ y ≤ 1} (x = P_0 + F y) is clipped against every top simplex
+  // of the buckets the image's box meets (`seen` marks those done for
+  // `stamp`) and each piece integrated exactly: a Whitney top form is
+  // constant, a Whitney 2-form in 3D affine (the area and first moment of
+  // the piece). False when the pieces do not cover the parameter simplex
+  // (the image leaves |K|).
+  bool integrate(int k, const Eigen::MatrixXd& P, const Eigen::VectorXd& alpha, std::vector<Index>& seen, Index stamp,
+                 double& value) const {
+    const Eigen::MatrixXd F = P.rightCols(k).colwise() - P.col(0);
+    Eigen::VectorXi first(n), last(n);
+    for (int c = 0; c < n; ++c)
+      first[c] = bucket_coordinate(P.row(c).minCoeff(), c), last[c] = bucket_coordinate(P.row(c).maxCoeff(), c);
+    double covered = 0;
+    value = 0;
+    for_each_bucket(first, last, [&](long long id) {
+      for (Index t : buckets[static_cast<std::size_t>(id)]) {
+        if (seen[static_cast<std::size_t>(t)] == stamp) continue;
+        seen[static_cast<std::size_t>(t)] = stamp;
+        double measure = 0;
+        value += piece(t, k, P, F, alpha, measure);
+        covered += measure;
+      }
+    });
+    return covered >= (1 - 1e-9) / detail::factorial(k);
+  }
+
+  // The part of the image in top simplex t: its parameter measure and the
+  // integral of t's Whitney form of α over it (0 and 0 when they miss).
+  double piece(Index t, int k, const Eigen::MatrixXd& P, const Eigen::MatrixXd& F, const Eigen::VectorXd& alpha,
+               double& measure) const {
+    const Eigen::MatrixXd& g = gradients[static_cast<std::size_t>(t)];
+    const Eigen::VectorXd lambda0 = barycentric(t, P.col(0));
+    const Eigen::MatrixXd D = g.transpose() * F;  // (n+1) × k: dλ_i(F_j)
+    std::vector<HalfSpace> active;
+    for (int i = 0; i <= n; ++i) {
+      double low = lambda0[i], high = lambda0[i];
+      for (int j = 0; j < k; ++j) low = std::min(low, lambda0[i] + D(i, j)), high = std::max(high, lambda0[i] + D(i, j));
+      HalfSpace h{lambda0[i], Eigen::Vector3d::Zero(), 1e-12 * (1 + D.row(i).cwiseAbs().maxCoeff())};
+      if (high < -h.tol) return 0;  // the image misses t
+      if (low >= -h.tol) {
+        // On the facet's plane throughout: t's unless the facet's other side
+        // is the one the generic direction points to.
+        if (high <= h.tol && neighbour(t, i) >= 0) {
+          double towards = 0;
+          for (int c = 0; c < n; ++c) towards += g(c, i) * kGenericDirection[c];
+          if (towards <= 0) return 0;
+        }
+        continue;
+      }
+      h.d.head(k) = D.row(i).transpose();
+      active.push_back(h);
+    }
+    const double volume_ratio = (k == n ? detail::factorial(n) * F.determinant() : 0) /
+                                determinant[static_cast<std::size_t>(t)];  // W_t on F: n! det F / det E_t
+    if (k == 3) {
+      const Eigen::Vector3d o = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                            z = Eigen::Vector3d::UnitZ();
+      Polyhedron body{{o, x, y}, {o, x, z}, {o, y, z}, {x, y, z}};
+      for (const HalfSpace& h : active)
+        if ((body = clip(body, h)).empty()) return 0;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      double count = 0;
+      for (const Polygon& f : body)
+        for (const Eigen::Vector3d& p : f) mean += p, ++count;
+      mean /= count;
+      for (const Polygon& f : body)
+        for (std::size_t m = 1; m + 1 < f.size(); ++m) {
+          Eigen::Matrix3d M;
+          M << f[0] - mean, f[m] - mean, f[m + 1] - mean;
+          measure += std::abs(M.determinant()) / 6;
+        }
+      return alpha[t] * volume_ratio * measure;
+    }
+    Polygon polygon{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+    for (const HalfSpace& h : active)
+      if ((polygon = clip(polygon, h, nullptr)).size() < 3) return 0;
+    Eigen::Vector2d moment = Eigen::Vector2d::Zero();  // ∫ y over the piece
+    for (std::size_t m = 1; m + 1 < polygon.size(); ++m) {
+      const Eigen::Vector3d a = polygon[m] - polygon[0], b = polygon[m + 1] - polygon[0];
+      const double area = 0.5 * (a[0] * b[1] - a[1] * b[0]);
+      measure += area;
+      moment += area * (polygon[0] + polygon[m] + polygon[m + 1]).head(2) / 3;
+    }
+    if (n == 2) return alpha[t] * volume_ratio * measure;
+    // n = 3: Σ_faces α_f W_f(F_0, F_1) = Σ_i coefficient_i λ_i, affine in y.
+    const IndexMatrixView faces_of = K.top_simplex_faces(2);
+    const detail::LocalFaces& local = local_faces();
+    const auto pair = [&](int p, int q) { return D(p, 0) * D(q, 1) - D(q, 0) * D(p, 1); };  // (dλ_p ∧ dλ_q)(F_0, F_1)
+    Eigen::Vector4d coefficient = Eigen::Vector4d::Zero();
+    for (int j = 0; j < local.count(2); ++j) {
+      const int* abc = local.positions(2, j);
+      const double w = 2 * alpha[faces_of(t, j)];
+      coefficient[abc[0]] += w * pair(abc[1], abc[2]);
+      coefficient[abc[1]] -= w * pair(abc[0], abc[2]);
+      coefficient[abc[2]] += w * pair(abc[0], abc[1]);
+    }
+    double integral = 0;
+    for (int i = 0; i <= n; ++i) integral += coefficient[i] * (lambda0[i] * measure + D.row(i).dot(moment));
+    return integral;
+  }
+
   const detail::LocalFaces& local_faces() const {
     static thread_local std::unique_ptr<detail::LocalFaces> faces;
     if (!faces || faces->dimension() != n) faces = std::make_unique<detail::LocalFaces>(n);
@@ -294,8 +487,10 @@ PiecewiseLinearMap::~PiecewiseLinearMap() = default;
 
 Eigen::VectorXd PiecewiseLinearMap::pull_back(int k, const Eigen::VectorXd& alpha) const {
   const SimplicialComplex& L = *to_;
-  if (k != 0 && k != 1)
-    throw InputError("PiecewiseLinearMap::pull_back: degree " + std::to_string(k) + "; 0- and 1-cochains only");
+  const int highest = std::min(from_->dimension(), L.dimension());
+  if (k < 0 || k > highest)
+    throw InputError("PiecewiseLinearMap::pull_back: degree " + std::to_string(k) + " is outside 0.." +
+                     std::to_string(highest));
   if (alpha.size() != L.num_simplices(k)) {
     std::ostringstream message;
     message << "PiecewiseLinearMap::pull_back: the " << k << "-cochain has " << alpha.size()
@@ -314,17 +509,26 @@ Eigen::VectorXd PiecewiseLinearMap::pull_back(int k, const Eigen::VectorXd& alph
     }
     return result;
   }
-  const IndexMatrixView edges = from_->simplices(1);
-  Eigen::VectorXd result(edges.rows());
-  for (Index e = 0; e < edges.rows(); ++e) {
-    const Index a = edges(e, 0), b = edges(e, 1);
+  const IndexMatrixView simplices = from_->simplices(k);
+  Eigen::VectorXd result(simplices.rows());
+  std::vector<Index> seen(k >= 2 ? static_cast<std::size_t>(L.num_top_simplices()) : 0, -1);
+  Eigen::MatrixXd corners(L.dimension(), k + 1);
+  for (Index s = 0; s < simplices.rows(); ++s) {
     double value = 0;
-    if (!locator_->integrate(located_[a], images_.row(a).transpose(), images_.row(b).transpose(), alpha, value)) {
+    bool inside = false;
+    if (k == 1) {
+      const Index a = simplices(s, 0), b = simplices(s, 1);
+      inside = locator_->integrate(located_[a], images_.row(a).transpose(), images_.row(b).transpose(), alpha, value);
+    } else {
+      for (int j = 0; j <= k; ++j) corners.col(j) = images_.row(simplices(s, j)).transpose();
+      inside = locator_->integrate(k, corners, alpha, seen, s, value);
+    }
+    if (!inside) {
       std::ostringstream message;
-      message << "PiecewiseLinearMap::pull_back: the image of " << from_->describe(1, e) << " leaves the target";
+      message << "PiecewiseLinearMap::pull_back: the image of " << from_->describe(k, s) << " leaves the target";
       throw InputError(message.str());
     }
-    result[e] = value;
+    result[s] = value;
   }
   return result;
 }

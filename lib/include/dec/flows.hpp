@@ -42,17 +42,28 @@ class SimplicialMap {
   Eigen::VectorXi vertex_;
 };
 
-/// A piecewise-linear map f: K → |L| (DEC §13's discrete flows, off the
-/// vertices of L): the image of every vertex of `from` is a point of the
-/// flat complex `to` (n = N = 2 or 3), and f is linear on each simplex.
+/// A piecewise-linear map f: K → |L| (DEC paper §13, discrete flows, off
+/// the vertices of L): the image of every vertex of `from` is a point of
+/// the flat complex `to` (n = N = 2 or 3), and f is linear on each simplex.
 /// Cochains of L are pulled back through L's Whitney interpolant W:
-///     (f*α)(v) = (Wα)(f(v)),   (f*α)(e) = ∫_{f(e)} Wα,
-/// the segment f(e) walked through L's simplices and each piece integrated
-/// exactly (W of a 1-cochain is affine on a simplex: the midpoint rule).
-/// Hence f* d = d f* on 0-cochains exactly (W d = d W, and the fundamental
-/// theorem along each segment), to round-off; the identity map gives α
-/// back; and pulling back the de Rham map of an affine function or a
-/// constant 1-form is exact. A semi-Lagrangian step is f* with f(x) = x − X Δt.
+///     (f*α)(v) = (Wα)(f(v)),   (f*α)(σ) = ∫_{f(σ)} Wα   (k = 1 … min(dim K, n)),
+/// f(σ) the flat image simplex with the orientation of σ's reference
+/// (ascending) vertex order pushed forward, so that an image reversed
+/// against L's ambient orientation counts negatively and a degenerate one
+/// (zero k-volume) gives 0. Every integral is exact: the segment f(e) is
+/// walked through L's simplices, each piece by the midpoint rule (W of a
+/// 1-cochain is affine on a simplex); a triangle or tetrahedron image is
+/// clipped against each top simplex of L it meets (found through the
+/// bucket grid), as a convex polygon or polyhedron in σ's parameters, and
+/// each piece integrated exactly (a Whitney top form is constant, a
+/// Whitney 2-form in 3D affine: area and first moment). A piece lying in a
+/// facet of L (a triangle of a 3D map in a face) is counted once, for the
+/// simplex on a fixed generic side.
+/// Hence f* d = d f* exactly (W d = d W, and Stokes on each image: Whitney
+/// forms have continuous traces), to round-off; the identity map gives α
+/// back; pulling back the de Rham map of an affine function or a constant
+/// form is exact, and Σ f*ρ over an orientation-preserving bijection onto
+/// |L| is Σ ρ. A semi-Lagrangian step is f* with f(x) = x − X Δt.
 class PiecewiseLinearMap {
  public:
   /// @param[in] from    the complex mapped (its simplices; positions unused)
@@ -65,9 +76,12 @@ class PiecewiseLinearMap {
   PiecewiseLinearMap(const SimplicialComplex&, SimplicialComplex&&, Eigen::MatrixXd) = delete;
   ~PiecewiseLinearMap();
 
-  /// f*α for a 0- or 1-cochain of `to`: a cochain of `from` of that degree.
-  /// @throws InputError for another degree, a wrong size, or an edge whose
-  ///         image leaves |to| (naming it).
+  /// f*α for a k-cochain of `to`: a k-cochain of `from`. Cost per simplex:
+  /// k = 0 a barycentric evaluation; k = 1 one step per target simplex the
+  /// segment crosses; k ≥ 2 one clip per target top simplex listed in the
+  /// buckets the image's bounding box meets (a cheap test rejects most).
+  /// @throws InputError for k outside 0..min(dim from, dim to), a wrong
+  ///         size, or a simplex whose image leaves |to| (naming it).
   Eigen::VectorXd pull_back(int k, const Eigen::VectorXd& alpha) const;
 
  private:
