@@ -295,7 +295,8 @@ TEST(PiecewiseLinearMap, TotalMassIsTheImagesVolumeAndAReflectionNegatesIt) {
   for (int n = 2; n <= 3; ++n) {
     const Pair p(n, n == 2 ? 12 : 5, n == 2 ? 7 : 3);
     const Eigen::VectorXd volume = image_determinants(p.L, p.L.positions()) / (n == 2 ? 2 : 6);
-    const Eigen::VectorXd to_sign = volume.cwiseSign(), from_sign = image_determinants(p.K, p.K.positions()).cwiseSign();
+    const Eigen::VectorXd to_sign = volume.cwiseSign();
+    const Eigen::VectorXd from_sign = image_determinants(p.K, p.K.positions()).cwiseSign();
     const PiecewiseLinearMap f(p.K, p.L, bumped(p.K));
     EXPECT_NEAR(from_sign.dot(f.pull_back(n, volume)), 1.0, 1e-13) << n;
     const Eigen::VectorXd rho = test::random_cochain(p.L, n, 40);

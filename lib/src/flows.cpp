@@ -131,6 +131,7 @@ using Polyhedron = std::vector<Polygon>;       // its faces
 Polygon clip(const Polygon& polygon, const HalfSpace& h, Polygon* cap) {
   Polygon out;
   const std::size_t m = polygon.size();
+  out.reserve(m + 1);
   for (std::size_t i = 0; i < m; ++i) {
     const Eigen::Vector3d& a = polygon[i];
     const Eigen::Vector3d& b = polygon[(i + 1) % m];
@@ -161,6 +162,8 @@ Polyhedron clip(const Polyhedron& faces, const HalfSpace& h) {
   if (!outside) return faces;
   Polyhedron out;
   Polygon cap;
+  out.reserve(faces.size() + 1);
+  cap.reserve(2 * faces.size() + 2);
   for (const Polygon& f : faces) {
     Polygon g = clip(f, h, &cap);
     if (g.size() >= 3) out.push_back(std::move(g));
@@ -196,6 +199,9 @@ const double kGenericDirection[3] = {0.8660254037844386, 0.4472135954999579, 0.2
 }  // namespace
 
 
+// Small matrices (at most 4 × 4) without heap allocation.
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+
 // Point location and segment walks in a flat complex: a bucket grid over
 // the bounding box (each top simplex in the buckets its box overlaps), the
 // barycentric gradients of each simplex, and its neighbours across facets.
@@ -207,6 +213,7 @@ struct PiecewiseLinearMap::Locator {
   std::vector<std::vector<Index>> buckets;
   std::vector<Eigen::MatrixXd> gradients;  // per top simplex: N × (n+1), ∇λ of its sorted vertices
   std::vector<double> determinant;         // per top simplex: det[x_j − x_0] (n! × signed volume, sorted order)
+  Eigen::MatrixXd box_lo, box_hi;          // #T × n: each top simplex's bounding box
   Eigen::MatrixXi neighbour;               // #T × (n+1): across the facet opposite local vertex i, or −1
 
   explicit Locator(const SimplicialComplex& complex) : K(complex), n(complex.dimension()) {
@@ -224,6 +231,7 @@ struct PiecewiseLinearMap::Locator {
     buckets.resize(static_cast<std::size_t>(total));
     gradients.resize(static_cast<std::size_t>(T));
     determinant.resize(static_cast<std::size_t>(T));
+    box_lo.resize(T, n), box_hi.resize(T, n);
     for (Index t = 0; t < T; ++t) {
       Eigen::RowVectorXd a = x.row(top(t, 0)), b = a;
       Eigen::MatrixXd E(n, n);
@@ -237,6 +245,7 @@ struct PiecewiseLinearMap::Locator {
       g.col(0) = -g.rightCols(n).rowwise().sum();
       gradients[static_cast<std::size_t>(t)] = g;
       determinant[static_cast<std::size_t>(t)] = E.determinant();
+      box_lo.row(t) = a, box_hi.row(t) = b;
       Eigen::VectorXi first(n), last(n);
       for (int c = 0; c < n; ++c) first[c] = bucket_coordinate(a[c], c), last[c] = bucket_coordinate(b[c], c);
       for_each_bucket(first, last, [&](long long id) { buckets[static_cast<std::size_t>(id)].push_back(t); });
@@ -354,18 +363,24 @@ struct PiecewiseLinearMap::Locator {
   // (the image leaves |K|).
   bool integrate(int k, const Eigen::MatrixXd& P, const Eigen::VectorXd& alpha, std::vector<Index>& seen, Index stamp,
                  double& value) const {
-    const Eigen::MatrixXd F = P.rightCols(k).colwise() - P.col(0);
+    const Small F = P.rightCols(k).colwise() - P.col(0);
+    const double det_F = k == n ? F.determinant() : 0;
+    const Eigen::VectorXd low = P.rowwise().minCoeff(), high = P.rowwise().maxCoeff();
     Eigen::VectorXi first(n), last(n);
-    for (int c = 0; c < n; ++c)
-      first[c] = bucket_coordinate(P.row(c).minCoeff(), c), last[c] = bucket_coordinate(P.row(c).maxCoeff(), c);
+    for (int c = 0; c < n; ++c) first[c] = bucket_coordinate(low[c], c), last[c] = bucket_coordinate(high[c], c);
+    const double margin = 1e-9 * cell.maxCoeff();  // boxes touching to round-off are tested too
     double covered = 0;
     value = 0;
     for_each_bucket(first, last, [&](long long id) {
       for (Index t : buckets[static_cast<std::size_t>(id)]) {
         if (seen[static_cast<std::size_t>(t)] == stamp) continue;
         seen[static_cast<std::size_t>(t)] = stamp;
+        bool apart = false;
+        for (int c = 0; c < n && !apart; ++c)
+          apart = box_hi(t, c) < low[c] - margin || box_lo(t, c) > high[c] + margin;
+        if (apart) continue;
         double measure = 0;
-        value += piece(t, k, P, F, alpha, measure);
+        value += piece(t, k, P, F, det_F, alpha, measure);
         covered += measure;
       }
     });
@@ -374,16 +389,24 @@ struct PiecewiseLinearMap::Locator {
 
   // The part of the image in top simplex t: its parameter measure and the
   // integral of t's Whitney form of α over it (0 and 0 when they miss).
-  double piece(Index t, int k, const Eigen::MatrixXd& P, const Eigen::MatrixXd& F, const Eigen::VectorXd& alpha,
+  // det_F: det F when k = n (W_t, n! dλ_1 ∧ … ∧ dλ_n, on F is n! det F / det E_t).
+  double piece(Index t, int k, const Eigen::MatrixXd& P, const Small& F, double det_F, const Eigen::VectorXd& alpha,
                double& measure) const {
     const Eigen::MatrixXd& g = gradients[static_cast<std::size_t>(t)];
-    const Eigen::VectorXd lambda0 = barycentric(t, P.col(0));
-    const Eigen::MatrixXd D = g.transpose() * F;  // (n+1) × k: dλ_i(F_j)
-    std::vector<HalfSpace> active;
+    const Eigen::Index x0 = K.simplices(n)(t, 0);
+    const Small offset = P.col(0) - K.positions().row(x0).transpose();
+    Small lambda0 = g.transpose() * offset;  // (n+1) × 1, λ_i(P_0) − λ_i(x_0)
+    lambda0(0, 0) += 1;
+    const Small D = g.transpose() * F;  // (n+1) × k: dλ_i(F_j)
+    HalfSpace active[4];
+    int count = 0;
     for (int i = 0; i <= n; ++i) {
-      double low = lambda0[i], high = lambda0[i];
-      for (int j = 0; j < k; ++j) low = std::min(low, lambda0[i] + D(i, j)), high = std::max(high, lambda0[i] + D(i, j));
-      HalfSpace h{lambda0[i], Eigen::Vector3d::Zero(), 1e-12 * (1 + D.row(i).cwiseAbs().maxCoeff())};
+      double low = lambda0(i, 0), high = lambda0(i, 0);  // over the corners
+      for (int j = 0; j < k; ++j) {
+        low = std::min(low, lambda0(i, 0) + D(i, j));
+        high = std::max(high, lambda0(i, 0) + D(i, j));
+      }
+      HalfSpace h{lambda0(i, 0), Eigen::Vector3d::Zero(), 1e-12 * (1 + D.row(i).cwiseAbs().maxCoeff())};
       if (high < -h.tol) return 0;  // the image misses t
       if (low >= -h.tol) {
         // On the facet's plane throughout: t's unless the facet's other side
@@ -396,16 +419,15 @@ struct PiecewiseLinearMap::Locator {
         continue;
       }
       h.d.head(k) = D.row(i).transpose();
-      active.push_back(h);
+      active[count++] = h;
     }
-    const double volume_ratio = (k == n ? detail::factorial(n) * F.determinant() : 0) /
-                                determinant[static_cast<std::size_t>(t)];  // W_t on F: n! det F / det E_t
+    const double volume_ratio = detail::factorial(n) * det_F / determinant[static_cast<std::size_t>(t)];  // k = n
     if (k == 3) {
       const Eigen::Vector3d o = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
                             z = Eigen::Vector3d::UnitZ();
       Polyhedron body{{o, x, y}, {o, x, z}, {o, y, z}, {x, y, z}};
-      for (const HalfSpace& h : active)
-        if ((body = clip(body, h)).empty()) return 0;
+      for (int a = 0; a < count; ++a)
+        if ((body = clip(body, active[a])).empty()) return 0;
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       double count = 0;
       for (const Polygon& f : body)
@@ -420,8 +442,8 @@ struct PiecewiseLinearMap::Locator {
       return alpha[t] * volume_ratio * measure;
     }
     Polygon polygon{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
-    for (const HalfSpace& h : active)
-      if ((polygon = clip(polygon, h, nullptr)).size() < 3) return 0;
+    for (int a = 0; a < count; ++a)
+      if ((polygon = clip(polygon, active[a], nullptr)).size() < 3) return 0;
     Eigen::Vector2d moment = Eigen::Vector2d::Zero();  // ∫ y over the piece
     for (std::size_t m = 1; m + 1 < polygon.size(); ++m) {
       const Eigen::Vector3d a = polygon[m] - polygon[0], b = polygon[m + 1] - polygon[0];
@@ -443,7 +465,7 @@ struct PiecewiseLinearMap::Locator {
       coefficient[abc[2]] += w * pair(abc[0], abc[1]);
     }
     double integral = 0;
-    for (int i = 0; i <= n; ++i) integral += coefficient[i] * (lambda0[i] * measure + D.row(i).dot(moment));
+    for (int i = 0; i <= n; ++i) integral += coefficient[i] * (lambda0(i, 0) * measure + D.row(i).dot(moment));
     return integral;
   }
 
