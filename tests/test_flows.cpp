@@ -152,6 +152,22 @@ TEST(PiecewiseLinearMap, SaysWhereAnImageLeavesTheTarget) {
   test::expect_input_error([&] { f.pull_back(2, Eigen::VectorXd::Zero(3)); }, {"2-cochain has 3 values"});
 }
 
+// A target that is no embedding: an inner vertex moved past its neighbours
+// (the triangles around it fold over), or onto one (two triangles flat).
+TEST(PiecewiseLinearMap, RefusesAFoldedOrFlatTarget) {
+  Mesh grid = kuhn_grid(2, 3);
+  ASSERT_NEAR(grid.vertices(5, 0), 1.0 / 3, 1e-15);
+  ASSERT_NEAR(grid.vertices(5, 1), 1.0 / 3, 1e-15);
+  Mesh folded = grid;
+  folded.vertices.row(5) << 0.95, 0.9;
+  const SimplicialComplex F = folded.complex();
+  test::expect_input_error([&] { PiecewiseLinearMap(F, F, F.positions()); }, {"folds over itself", "triangle"});
+  Mesh flat = grid;
+  flat.vertices.row(5) = grid.vertices.row(6);
+  const SimplicialComplex Z = flat.complex();
+  test::expect_input_error([&] { PiecewiseLinearMap(Z, Z, Z.positions()); }, {"zero volume", "triangle"});
+}
+
 // --- PiecewiseLinearMap in degrees 2 and 3 ----------------------------------
 
 // A smooth map of the unit box into its interior, neither affine nor

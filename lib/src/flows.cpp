@@ -125,9 +125,9 @@ using Polygon = std::vector<Eigen::Vector3d>;  // parameter points in cyclic ord
 using Polyhedron = std::vector<Polygon>;       // its faces
 
 // Sutherland–Hodgman: the part of a convex polygon in h. A crossing is
-// computed from its kept end (or is that end, when on the plane to tol), so the two faces of a polyhedron through an
-// edge get the same point, bit for bit. `cap` collects the result's points
-// on the plane h = 0.
+// computed from its kept end (or is that end, when on the plane to tol),
+// so the two faces of a polyhedron through an edge get the same point, bit
+// for bit. `cap` collects the result's points on the plane h = 0.
 Polygon clip(const Polygon& polygon, const HalfSpace& h, Polygon* cap) {
   Polygon out;
   const std::size_t m = polygon.size();
@@ -196,11 +196,10 @@ Polyhedron clip(const Polyhedron& faces, const HalfSpace& h) {
 // not both count it.
 const double kGenericDirection[3] = {0.8660254037844386, 0.4472135954999579, 0.2236067977499790};
 
-}  // namespace
-
-
 // Small matrices (at most 4 × 4) without heap allocation.
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+
+}  // namespace
 
 // Point location and segment walks in a flat complex: a bucket grid over
 // the bounding box (each top simplex in the buckets its box overlaps), the
@@ -240,11 +239,14 @@ struct PiecewiseLinearMap::Locator {
         b = b.cwiseMax(x.row(top(t, j)));
         E.col(j - 1) = (x.row(top(t, j)) - x.row(top(t, 0))).transpose();
       }
+      const double det = E.determinant();
+      if (!(std::abs(det) > 1e-14 * E.colwise().norm().prod()))
+        throw InputError("PiecewiseLinearMap: the target's " + K.describe(n, t) + " has zero volume");
       Eigen::MatrixXd g(n, n + 1);
       g.rightCols(n) = E.inverse().transpose();  // ∇λ_j = rows of E⁻¹ (j ≥ 1)
       g.col(0) = -g.rightCols(n).rowwise().sum();
       gradients[static_cast<std::size_t>(t)] = g;
-      determinant[static_cast<std::size_t>(t)] = E.determinant();
+      determinant[static_cast<std::size_t>(t)] = det;
       box_lo.row(t) = a, box_hi.row(t) = b;
       Eigen::VectorXi first(n), last(n);
       for (int c = 0; c < n; ++c) first[c] = bucket_coordinate(a[c], c), last[c] = bucket_coordinate(b[c], c);
@@ -262,6 +264,20 @@ struct PiecewiseLinearMap::Locator {
         const Index f = facets_of(t, n - i);
         for (SparseMatrix::InnerIterator it(Bt, f); it; ++it)
           if (it.row() != t) neighbour(t, i) = static_cast<int>(it.row());
+      }
+    // An embedding: across each inner facet the neighbour lies on the far
+    // side. A fold would count pieces twice and send the walks back and forth.
+    for (Index t = 0; t < T; ++t)
+      for (int i = 0; i <= n; ++i) {
+        const Index u = neighbour(t, i);
+        if (u < 0) continue;
+        for (int j = 0; j <= n; ++j)
+          if (neighbour(u, j) == t && barycentric(t, x.row(top(u, j)).transpose())[i] > -1e-12) {
+            std::ostringstream message;
+            message << "PiecewiseLinearMap: the target folds over itself: " << K.describe(n, t) << " and "
+                    << K.describe(n, u) << " lie on the same side of their common facet";
+            throw InputError(message.str());
+          }
       }
   }
 
@@ -429,10 +445,10 @@ struct PiecewiseLinearMap::Locator {
       for (int a = 0; a < count; ++a)
         if ((body = clip(body, active[a])).empty()) return 0;
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      double count = 0;
+      double points = 0;
       for (const Polygon& f : body)
-        for (const Eigen::Vector3d& p : f) mean += p, ++count;
-      mean /= count;
+        for (const Eigen::Vector3d& p : f) mean += p, ++points;
+      mean /= points;
       for (const Polygon& f : body)
         for (std::size_t m = 1; m + 1 < f.size(); ++m) {
           Eigen::Matrix3d M;
