@@ -1,6 +1,9 @@
 // Cochains under simplicial maps (flows.hpp): d commutes with the
 // pull-back exactly, pull-back and push-forward are adjoint, and the
-// wedge is natural under an inclusion and a renumbering.
+// wedge is natural under an inclusion and a renumbering. Under
+// piecewise-linear maps (every degree through the target's Whitney
+// forms): d commutes to round-off, the identity and constant forms come
+// back, mass is kept, reversal negates, and images leaving are refused.
 
 #include <dec/flows.hpp>
 #include <dec/generators.hpp>

@@ -193,8 +193,10 @@ Polyhedron clip(const Polyhedron& faces, const HalfSpace& h) {
 // the target (a triangle of a 3D map in a face of L) belongs to the simplex
 // on the side this direction points to, as if the image were moved by an
 // infinitesimal multiple of it, so the two simplices through the facet do
-// not both count it.
-const double kGenericDirection[3] = {0.8660254037844386, 0.4472135954999579, 0.2236067977499790};
+// not both count it. (1, √2, √3)/√6: 1, √2 and √3 are independent over the
+// rationals, so no facet with a normal of integer (grid) directions is
+// parallel to it.
+const double kGenericDirection[3] = {0.4082482904638631, 0.5773502691896258, 0.7071067811865476};
 
 // Small matrices (at most 4 × 4) without heap allocation.
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;

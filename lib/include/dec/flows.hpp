@@ -1,7 +1,8 @@
 #pragma once
 /// @file flows.hpp
 /// Cochains under simplicial maps (DEC paper §13, discrete flows: the
-/// simplicial case; docs/calculus.md).
+/// simplicial case) and under piecewise-linear maps into a flat complex
+/// (PiecewiseLinearMap, below; docs/calculus.md).
 ///
 /// A simplicial map f: K → L sends vertices to vertices so that every
 /// simplex of K goes onto a simplex of L (possibly of lower dimension:
