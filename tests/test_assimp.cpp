@@ -10,10 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -214,6 +217,187 @@ TEST(Assimp, RegistersOnlyExtensionsWithoutABuiltInReader) {
   const fs::path quad = scratch("forced.obj");
   write_text(quad, "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
   EXPECT_TRUE(dec::io::read_mesh(quad.string(), forced).renumbered);
+}
+
+
+// --- Hard limits (issue 19): what assimp reads without bound or drops in silence -----------------------------------
+
+// Runs f with the address space limited to what the process has plus
+// `extra` bytes, so that a regression fails (assimp's std::bad_alloc
+// becomes its error) instead of growing to gigabytes. Not under ASan,
+// which reserves terabytes of address space.
+void with_address_space_limit(std::size_t extra, const std::function<void()>& f) {
+#if defined(__SANITIZE_ADDRESS__)
+  f();
+#else
+  long pages = 0;
+  std::ifstream("/proc/self/statm") >> pages;
+  rlimit old{};
+  getrlimit(RLIMIT_AS, &old);
+  rlimit limited = old;
+  limited.rlim_cur = static_cast<rlim_t>(pages) * 4096 + extra;
+  if (old.rlim_cur != RLIM_INFINITY && old.rlim_cur < limited.rlim_cur) limited.rlim_cur = old.rlim_cur;
+  setrlimit(RLIMIT_AS, &limited);
+  try {
+    f();
+  } catch (...) {
+    setrlimit(RLIMIT_AS, &old);
+    throw;
+  }
+  setrlimit(RLIMIT_AS, &old);
+#endif
+}
+
+// A COLLADA square of two triangles; `primitive` replaces its <triangles>
+// element, `positions` its float_array's attributes and values.
+std::string collada_square(const std::string& primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#verts" offset="0"/><p>0 1 2 0 2 3</p></triangles>)",
+                           const std::string& array = R"(count="12">0 0 0 1 0 0 1 1 0 0 1 0)",
+                           const std::string& accessor_count = "4") {
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <library_geometries>
+    <geometry id="sq" name="square">
+      <mesh>
+        <source id="pos">
+          <float_array id="pos-array" )" + array + R"(</float_array>
+          <technique_common><accessor source="#pos-array" count=")" + accessor_count + R"(" stride="3">
+            <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+          </accessor></technique_common>
+        </source>
+        <vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
+        <!-- a comment's <p>x</p> is not read -->
+        )" + primitive + R"(
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#sq"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+}
+
+std::string triangles(const std::string& count, const std::string& p) {
+  return R"(<triangles count=")" + count + R"("><input semantic="VERTEX" source="#verts" offset="0"/><p>)" + p +
+         "</p></triangles>";
+}
+
+TEST(AssimpLimits, ColladaReadsWhenItsCountsAgree) {
+  const fs::path path = scratch("square.dae");
+  write_text(path, collada_square());
+  EXPECT_EQ(dec::assimp::read(path.string()).simplices.rows(), 2);
+  const fs::path poly = scratch("polylist.dae");
+  write_text(poly, collada_square(R"(<polylist count="2"><input semantic="VERTEX" source="#verts" offset="0"/>)"
+                                  R"(<input semantic="NORMAL" source="#pos" offset="1"/>)"
+                                  "<vcount>3 3</vcount><p>0 0 1 1 2 2 0 0 2 2 3 3</p></polylist>"));
+  EXPECT_EQ(dec::assimp::read(poly.string()).simplices.rows(), 2);
+}
+
+TEST(AssimpLimits, ColladaIndexListsOfNonNumbersAreRefusedBeforeAssimpGrows) {
+  // assimp 5.2 does not advance past a token it cannot read as a number:
+  // one letter made its index list grow to 3 GB before std::bad_alloc.
+  for (const std::string& bad : {"x", "2.5", "-2"}) {
+    const fs::path path = scratch("letter.dae");
+    write_text(path, collada_square(triangles("2", "0 1 2 0 " + bad + " 3")));
+    with_address_space_limit(std::size_t{512} << 20, [&] {
+      dec::test::expect_input_error([&] { dec::assimp::read(path.string()); },
+                                    {path.string() + ":14:", "<triangles count=\"2\"> of geometry 'square'",
+                                     "<p> entry 5 '" + bad + "' is not a vertex index"});
+    });
+  }
+  const fs::path vcount = scratch("vcount.dae");
+  write_text(vcount, collada_square(R"(<polylist count="2"><input semantic="VERTEX" source="#verts" offset="0"/>)"
+                                    "<vcount>3 z</vcount><p>0 1 2 0 2 3</p></polylist>"));
+  dec::test::expect_input_error([&] { dec::assimp::read(vcount.string()); },
+                                {vcount.string(), "<polylist count=\"2\">", "<vcount> entry 2 'z' is not a corner count"});
+  const fs::path big = scratch("big_index.dae");
+  write_text(big, collada_square(triangles("2", "0 1 2 0 2 99999999999")));
+  dec::test::expect_input_error([&] { dec::assimp::read(big.string()); },
+                                {big.string(), "'99999999999' is not an index assimp holds"});
+}
+
+TEST(AssimpLimits, ColladaCountsThatDisagreeWithTheFileAreRefused) {
+  const auto refused = [](const std::string& name, const std::string& text, const std::vector<std::string>& why) {
+    const fs::path path = scratch(name);
+    write_text(path, text);
+    std::vector<std::string> fragments{path.string()};
+    fragments.insert(fragments.end(), why.begin(), why.end());
+    with_address_space_limit(std::size_t{512} << 20,
+                             [&] { dec::test::expect_input_error([&] { dec::assimp::read(path.string()); }, fragments); });
+  };
+  refused("three.dae", collada_square(triangles("3", "0 1 2 0 2 3")),
+          {"3 triangles need 9 indices in <p> (9 corners × 1 input), but <p> holds 6"});
+  refused("extra.dae", collada_square(triangles("2", "0 1 2 0 2 3 1")), {"need 6 indices", "<p> holds 7"});
+  // A count far beyond the file's size: assimp reserved from it (std::bad_alloc).
+  refused("huge.dae", collada_square(triangles("2000000000", "0 1 2 0 2 3")),
+          {"2,000,000,000 triangles need at least 6,000,000,000 indices", "more than the file's", "bytes can hold"});
+  refused("not_a_count.dae", collada_square(triangles("2e9", "0 1 2 0 2 3")),
+          {"<triangles count=\"2e9\">: not a count"});
+  refused("polylist.dae",
+          collada_square(R"(<polylist count="1"><input semantic="VERTEX" source="#verts" offset="0"/>)"
+                         "<vcount>3 3</vcount><p>0 1 2 0 2 3</p></polylist>"),
+          {"<vcount> holds 2 corner counts for the 1 polygons declared"});
+  refused("corners.dae",
+          collada_square(R"(<polylist count="2"><input semantic="VERTEX" source="#verts" offset="0"/>)"
+                         "<vcount>3 4</vcount><p>0 1 2 0 2 3</p></polylist>"),
+          {"the 2 polygons' 7 corners need 7 indices", "<p> holds 6"});
+  refused("array.dae", collada_square(triangles("2", "0 1 2 0 2 3"), R"(count="2000000000">0 0 0 1 0 0 1 1 0 0 1 0)"),
+          {"<float_array id=\"pos-array\" count=\"2000000000\">: declares 2,000,000,000 values, but holds 12"});
+  refused("accessor.dae", collada_square(triangles("2", "0 1 2 0 2 3"), R"(count="12">0 0 0 1 0 0 1 1 0 0 1 0)", "5"),
+          {"<accessor source=\"#pos-array\" count=\"5\" stride=\"3\">: 5 elements reach past the 12 values"});
+}
+
+// A glTF square of two triangles over four vertices with these indices,
+// as text (embedded buffer) or as a binary GLB (the buffer in its BIN chunk).
+std::string gltf_square(const std::vector<std::uint16_t>& indices, bool glb) {
+  const float positions[] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  std::vector<unsigned char> bytes(sizeof positions + 2 * indices.size());
+  std::memcpy(bytes.data(), positions, sizeof positions);
+  std::memcpy(bytes.data() + sizeof positions, indices.data(), 2 * indices.size());
+  while (bytes.size() % 4) bytes.push_back(0);
+  const std::string uri = glb ? "" : R"(,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + "\"";
+  std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+ "meshes":[{"name":"square","primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+ "buffers":[{"byteLength":)" + std::to_string(bytes.size()) + uri + R"(}],
+ "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":)" +
+                     std::to_string(2 * indices.size()) + R"(}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+              {"bufferView":1,"componentType":5123,"count":)" + std::to_string(indices.size()) + R"(,"type":"SCALAR"}]})";
+  if (!glb) return json;
+  while (json.size() % 4) json += ' ';
+  std::string out;
+  const auto word = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xff);
+  };
+  out += "glTF";
+  word(2);
+  word(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bytes.size()));
+  word(static_cast<std::uint32_t>(json.size()));
+  out += "JSON" + json;
+  word(static_cast<std::uint32_t>(bytes.size()));
+  out += std::string("BIN\0", 4) + std::string(bytes.begin(), bytes.end());
+  return out;
+}
+
+TEST(AssimpLimits, GltfIndexOutOfRangeIsRefusedNotDropped) {
+  // assimp 5.2 drops the triangle and succeeds: 1 triangle, exit 0, no warning.
+  for (const bool glb : {false, true}) {
+    const fs::path good = scratch(glb ? "square.glb" : "square.gltf");
+    write_text(good, gltf_square({0, 1, 2, 0, 2, 3}, glb));
+    EXPECT_EQ(dec::assimp::read(good.string()).simplices.rows(), 2);
+    for (const std::uint16_t bad : {std::uint16_t(4), std::uint16_t(9)}) {
+      const fs::path path = scratch(glb ? "range.glb" : "range.gltf");
+      write_text(path, gltf_square({0, 1, 2, 0, 2, bad}, glb));
+      dec::test::expect_input_error([&] { dec::assimp::read(path.string()); },
+                                    {path.string(), "mesh 0 ('square') primitive 0: indices (accessor 1)",
+                                     "index 5 (triangle 1) is " + std::to_string(bad), "out of range of the 4 vertices"});
+    }
+  }
+  // A leftover index (7 in triangle mode) was dropped in silence as well.
+  const fs::path odd = scratch("odd.gltf");
+  write_text(odd, gltf_square({0, 1, 2, 0, 2, 3, 1}, false));
+  dec::test::expect_input_error([&] { dec::assimp::read(odd.string()); },
+                                {odd.string(), "7 indices, not a multiple of 3", "drop the last 1"});
 }
 
 }  // namespace

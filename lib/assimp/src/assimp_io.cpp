@@ -1,9 +1,14 @@
 /// @file assimp/assimp_io.cpp
 /// assimp scene → dec::Mesh: walk the node tree with accumulated
 /// transformations, collect the triangles of the chosen meshes, then merge
-/// coincident corners with the core's merge (io/merge.hpp).
+/// coincident corners with the core's merge (io/merge.hpp). COLLADA and
+/// glTF files are pre-scanned for what assimp would read without bound or
+/// drop in silence (declared_counts.hpp); after the read, the faces are
+/// compared with what the file declares.
 
 #include <dec/assimp/assimp_io.hpp>
+
+#include "declared_counts.hpp"
 #include <dec/error.hpp>
 #include <dec/io/merge.hpp>
 
@@ -120,6 +125,19 @@ void check_against_header(const aiScene& scene, const std::string& path) {
                   ": it lost data; read it with dec's own reader (without --input-format assimp)");
 }
 
+// glTF: assimp imports every mesh primitive of the file, so it reads at
+// least the triangles the checked accessors declare; fewer is data lost.
+void check_against_accessors(const aiScene& scene, const detail::GltfDeclared& declared, const std::string& path) {
+  long long triangles = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f) triangles += scene.mMeshes[m]->mFaces[f].mNumIndices == 3;
+  }
+  if (triangles >= declared.triangles) return;
+  throw FileError(path + ": assimp read " + with_commas(triangles) + " triangles, but the file's accessors declare " +
+                  with_commas(declared.triangles) + " (mode 4 primitives): it dropped " +
+                  with_commas(declared.triangles - triangles));
+}
+
 struct Counts {
   long long triangles = 0, polygons = 0, points_or_lines = 0;
 };
@@ -215,12 +233,14 @@ void walk(const aiScene& scene, const aiNode* node, const aiMatrix4x4& parent, c
 
 Mesh read(const std::string& path, const io::ReadOptions& options) {
   if (!std::filesystem::exists(path)) throw FileError("cannot open '" + path + "': No such file or directory");
+  const std::optional<detail::GltfDeclared> gltf = detail::check_declared_counts(path);
   Assimp::Importer importer;
   // Validation catches malformed data structures before we walk them.
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr) throw FileError(path + ": assimp cannot read it: " + importer.GetErrorString());
   if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) throw FileError(path + ": the scene has no meshes");
   check_against_header(*scene, path);
+  if (gltf) check_against_accessors(*scene, *gltf, path);
   const std::vector<char> chosen = chosen_meshes(*scene, options, path);
 
   Collector first;
