@@ -10,13 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -222,32 +219,6 @@ TEST(Assimp, RegistersOnlyExtensionsWithoutABuiltInReader) {
 
 // --- Hard limits (issue 19): what assimp reads without bound or drops in silence -----------------------------------
 
-// Runs f with the address space limited to what the process has plus
-// `extra` bytes, so that a regression fails (assimp's std::bad_alloc
-// becomes its error) instead of growing to gigabytes. Not under ASan,
-// which reserves terabytes of address space.
-void with_address_space_limit(std::size_t extra, const std::function<void()>& f) {
-#if defined(__SANITIZE_ADDRESS__)
-  f();
-#else
-  long pages = 0;
-  std::ifstream("/proc/self/statm") >> pages;
-  rlimit old{};
-  getrlimit(RLIMIT_AS, &old);
-  rlimit limited = old;
-  limited.rlim_cur = static_cast<rlim_t>(pages) * 4096 + extra;
-  if (old.rlim_cur != RLIM_INFINITY && old.rlim_cur < limited.rlim_cur) limited.rlim_cur = old.rlim_cur;
-  setrlimit(RLIMIT_AS, &limited);
-  try {
-    f();
-  } catch (...) {
-    setrlimit(RLIMIT_AS, &old);
-    throw;
-  }
-  setrlimit(RLIMIT_AS, &old);
-#endif
-}
-
 // A COLLADA square of two triangles; `primitive` replaces its <triangles>
 // element, `positions` its float_array's attributes and values.
 std::string collada_square(const std::string& primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#verts" offset="0"/><p>0 1 2 0 2 3</p></triangles>)",
@@ -299,7 +270,7 @@ TEST(AssimpLimits, ColladaIndexListsOfNonNumbersAreRefusedBeforeAssimpGrows) {
   for (const std::string& bad : {"x", "2.5", "-2"}) {
     const fs::path path = scratch("letter.dae");
     write_text(path, collada_square(triangles("2", "0 1 2 0 " + bad + " 3")));
-    with_address_space_limit(std::size_t{512} << 20, [&] {
+    dec::test::with_address_space_limit(std::size_t{512} << 20, [&] {
       dec::test::expect_input_error([&] { dec::assimp::read(path.string()); },
                                     {path.string() + ":14:", "<triangles count=\"2\"> of geometry 'square'",
                                      "<p> entry 5 '" + bad + "' is not a vertex index"});
@@ -322,7 +293,7 @@ TEST(AssimpLimits, ColladaCountsThatDisagreeWithTheFileAreRefused) {
     write_text(path, text);
     std::vector<std::string> fragments{path.string()};
     fragments.insert(fragments.end(), why.begin(), why.end());
-    with_address_space_limit(std::size_t{512} << 20,
+    dec::test::with_address_space_limit(std::size_t{512} << 20,
                              [&] { dec::test::expect_input_error([&] { dec::assimp::read(path.string()); }, fragments); });
   };
   refused("three.dae", collada_square(triangles("3", "0 1 2 0 2 3")),

@@ -114,3 +114,48 @@ TEST(RefineLimits, OneTetrahedronFitsTenLevelsNotEleven) {
   EXPECT_NO_THROW(check_index_range(refined_size(two, 9), "refine", "levels = 9"));
   test::expect_input_error([&] { refine(two, 10); }, {"levels = 10 gives 6,442,450,944 tetrahedra"});
 }
+
+// The complex's face tables number each top simplex's local k-faces
+// (0 < k < n, "face occurrences") in 32 bits: T·C(n+1, k+1) ≤ 4,294,967,295,
+// refused exactly and before anything is allocated (it ended in
+// std::length_error after the top simplices were copied and sorted).
+TEST(ComplexLimits, FaceOccurrencesBeyond32BitsAreRefusedExactly) {
+  EXPECT_EQ(max_top_simplices(1), 2'147'483'647LL);  // no faces between: the index type
+  EXPECT_EQ(max_top_simplices(2), 1'431'655'765LL);  // 3 edges each
+  EXPECT_EQ(max_top_simplices(3), 715'827'882LL);    // 6 edges each
+  EXPECT_EQ(max_top_simplices(4), 429'496'729LL);    // 10 edges, 10 triangles each
+  EXPECT_EQ(max_top_simplices(21), 0);
+  EXPECT_NO_THROW(check_complex_size(715'827'882, 3));
+  test::expect_input_error([] { check_complex_size(715'827'883, 3, "big.mesh"); },
+                           {"big.mesh: 715,827,883 tetrahedra have 4,294,967,298 edge occurrences (6 each)",
+                            "beyond the 4,294,967,295 the face tables number in 32 bits",
+                            "at most 715,827,882 tetrahedra"});
+  EXPECT_NO_THROW(check_complex_size(1'431'655'765, 2));
+  test::expect_input_error([] { check_complex_size(1'431'655'766, 2); },
+                           {"1,431,655,766 triangles have 4,294,967,298 edge occurrences (3 each)"});
+  test::expect_input_error([] { check_complex_size(2'147'483'648LL, 1); },
+                           {"2,147,483,648 edges, beyond the 2,147,483,647 the index type holds"});
+  test::expect_input_error([] { check_complex_size(3'000'000'000LL, 3); },
+                           {"3,000,000,000 tetrahedra, beyond the 2,147,483,647 the index type holds"});
+  // box(710) fits the index type (a Mesh), not the complex's face tables.
+  EXPECT_NO_THROW(check_index_range(box_size(710), "box", "n = 710"));
+  test::expect_input_error([] { check_complex_size(box_size(710).top_simplices, 3); },
+                           {"2,147,466,000 tetrahedra have 12,884,796,000 edge occurrences"});
+  EXPECT_NO_THROW(check_complex_size(box_size(492).top_simplices, 3));
+  EXPECT_THROW(check_complex_size(box_size(493).top_simplices, 3), InputError);
+}
+
+TEST(ComplexLimits, TheConstructorRefusesBeforeAllocating) {
+  // 715,827,883 rows that are all one row's storage (outer stride 0): no
+  // #T × 4 array exists, and the 11 GB the complex would copy it into is
+  // never asked for (the address space is limited to 256 MB more).
+  const int row[4] = {0, 1, 2, 3};
+  const Eigen::Map<const IndexMatrix, 0, Eigen::OuterStride<>> rows(row, 715'827'883, 4, Eigen::OuterStride<>(0));
+  BuildOptions options;
+  options.source = "tall.mesh";
+  test::with_address_space_limit(std::size_t{256} << 20, [&] {
+    test::expect_input_error([&] { SimplicialComplex K(rows, 4, options); },
+                             {"tall.mesh: 715,827,883 tetrahedra have 4,294,967,298 edge occurrences",
+                              "at most 715,827,882 tetrahedra"});
+  });
+}

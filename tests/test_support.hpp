@@ -12,8 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <set>
@@ -43,6 +46,33 @@ inline void expect_input_error(const std::function<void()>& f, const std::vector
     for (const auto& frag : fragments)
       EXPECT_NE(what.find(frag), std::string::npos) << "message '" << what << "' lacks '" << frag << "'";
   }
+}
+
+/// Runs `f` with the address space limited to what the process has plus
+/// `extra` bytes, so that a regression of a refusal "before allocating"
+/// fails (std::bad_alloc) instead of growing to gigabytes on a shared
+/// machine. Not under ASan, which reserves terabytes of address space.
+inline void with_address_space_limit(std::size_t extra, const std::function<void()>& f) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)extra;
+  f();
+#else
+  long pages = 0;
+  std::ifstream("/proc/self/statm") >> pages;
+  rlimit old{};
+  getrlimit(RLIMIT_AS, &old);
+  rlimit limited = old;
+  limited.rlim_cur = static_cast<rlim_t>(pages) * 4096 + extra;
+  if (old.rlim_cur != RLIM_INFINITY && old.rlim_cur < limited.rlim_cur) limited.rlim_cur = old.rlim_cur;
+  setrlimit(RLIMIT_AS, &limited);
+  try {
+    f();
+  } catch (...) {
+    setrlimit(RLIMIT_AS, &old);
+    throw;
+  }
+  setrlimit(RLIMIT_AS, &old);
+#endif
 }
 
 /// A random pure complex: `count` distinct random n-simplices on

@@ -1,5 +1,8 @@
 #include <dec/complex.hpp>
 #include <dec/error.hpp>
+#include <dec/mesh.hpp>
+
+#include "count_text.hpp"
 
 #include "face_lookup.hpp"
 #include "face_sort.hpp"
@@ -140,6 +143,7 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   const int m = static_cast<int>(simplices.cols);
   if (T == 0 || m == 0) throw InputError(where + "empty mesh: no simplices");
   if (m > 21) throw InputError(where + "simplices of dimension " + std::to_string(m - 1) + " (at most 20 supported)");
+  check_complex_size(T, m - 1, options.source);  // before anything is allocated
   if (num_input_vertices < 0) {
     int largest = -1;
     for (Index t = 0; t < T; ++t)
@@ -241,6 +245,48 @@ SimplicialComplex::SimplicialComplex(SimplicialComplex&&) noexcept = default;
 SimplicialComplex& SimplicialComplex::operator=(SimplicialComplex&&) noexcept = default;
 SimplicialComplex::~SimplicialComplex() = default;
 
+// --- size limits -------------------------------------------------------------
+
+namespace {
+
+constexpr long long occurrence_limit = std::numeric_limits<std::uint32_t>::max();  // face_sort, face_lookup
+
+// The k (0 < k < n) with the most local k-faces, C(n+1, k+1); 0 if none (n ≤ 1).
+int most_local_faces(int n) {
+  int best = 0;
+  for (int k = 1; k < n; ++k)
+    if (best == 0 || detail::binomial(n + 1, k + 1) > detail::binomial(n + 1, best + 1)) best = k;
+  return best;
+}
+
+}  // namespace
+
+long long max_top_simplices(int dimension) {
+  if (dimension < 0 || dimension > 20) return 0;
+  const long long by_index = std::numeric_limits<Index>::max();
+  const int k = most_local_faces(dimension);
+  return k == 0 ? by_index : std::min(by_index, occurrence_limit / detail::binomial(dimension + 1, k + 1));
+}
+
+void check_complex_size(long long top_simplices, int dimension, const std::string& source) {
+  const std::string where = source.empty() ? std::string() : source + ": ";
+  const long long largest = max_top_simplices(dimension);
+  if (top_simplices <= largest) return;
+  const std::string tops = detail::with_commas(top_simplices) + " " + top_simplex_name(dimension);
+  const int k = most_local_faces(dimension);
+  const long long index_limit = std::numeric_limits<Index>::max();
+  if (k == 0 || top_simplices > index_limit) {
+    throw InputError(where + tops + ", beyond the " + detail::with_commas(index_limit) + " the index type holds");
+  }
+  const long long each = detail::binomial(dimension + 1, k + 1);
+  const std::string face = k < 4 ? simplex_noun(k) : std::to_string(k) + "-face";
+  // top_simplices ≤ 2^31 − 1 and each ≤ C(21, 10): the product fits in 64 bits.
+  throw InputError(where + tops + " have " + detail::with_commas(top_simplices * each) + " " + face +
+                   " occurrences (" + std::to_string(each) + " each), beyond the " +
+                   detail::with_commas(occurrence_limit) + " the face tables number in 32 bits: at most " +
+                   detail::with_commas(largest) + " " + top_simplex_name(dimension));
+}
+
 // --- faces -------------------------------------------------------------------
 
 void SimplicialComplex::check_degree(int k, int lo, int hi, const char* what) const {
@@ -263,12 +309,20 @@ const SimplicialComplex::FaceTable& SimplicialComplex::faces(int k) const {
       table.top_faces.resize(num_top_);
       std::iota(table.top_faces.begin(), table.top_faces.end(), 0);
     } else {
-      if (!detail::enumerate_faces_by_lookup(top_, n_, num_vertices(), *cache_->local, k, table.simplices,
-                                             table.top_faces, table.count)) {
-        auto e = detail::enumerate_faces(top_, n_, num_vertices(), *cache_->local, k);
-        table.simplices.assign(e.simplices.begin(), e.simplices.end());
-        table.top_faces.assign(e.top_faces.begin(), e.top_faces.end());
-        table.count = e.count;
+      // The sizes were checked at build (check_complex_size); what only the
+      // enumeration counts (distinct faces beyond the index type) is refused
+      // here, before the face table is allocated.
+      try {
+        if (!detail::enumerate_faces_by_lookup(top_, n_, num_vertices(), *cache_->local, k, table.simplices,
+                                               table.top_faces, table.count)) {
+          auto e = detail::enumerate_faces(top_, n_, num_vertices(), *cache_->local, k);
+          table.simplices.assign(e.simplices.begin(), e.simplices.end());
+          table.top_faces.assign(e.top_faces.begin(), e.top_faces.end());
+          table.count = e.count;
+        }
+      } catch (const std::length_error& e) {
+        throw InputError(prefix(options_) + "the " + std::to_string(k) + "-face table of " +
+                         detail::with_commas(num_top_) + " " + top_simplex_name(n_) + ": " + e.what());
       }
     }
   });
@@ -346,8 +400,12 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     const int* faces_hi = k == n_ ? nullptr : top_simplex_faces(k).data();
     const int* faces_lo = top_simplex_faces(k - 1).data();
     const long long nnz = static_cast<long long>(cols) * (k + 1);
-    if (nnz > std::numeric_limits<int>::max())
-      throw std::length_error("boundary: more than 2^31 non-zeros");
+    if (nnz > std::numeric_limits<int>::max()) {
+      throw InputError(prefix(options_) + "boundary(" + std::to_string(k) + "): " + detail::with_commas(cols) + " " +
+                       std::to_string(k) + "-simplices × " + std::to_string(k + 1) + " faces = " +
+                       detail::with_commas(nnz) + " non-zeros, beyond the 2,147,483,647 a sparse matrix's int " +
+                       "indices hold");
+    }
 
     // Every column has exactly k+1 entries, so column σ occupies
     // [σ(k+1), (σ+1)(k+1)) and columns can be filled in any order: take

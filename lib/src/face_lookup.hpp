@@ -15,6 +15,7 @@
 // buffers are advised as huge pages (huge_pages.hpp): on the machines we
 // measure on, first-touching fresh memory costs more than the sort.
 
+#include "count_text.hpp"
 #include "huge_pages.hpp"
 #include "local_faces.hpp"
 
@@ -63,7 +64,8 @@ struct SortedBuckets {
 template <class Key, class Count, class Each>
 SortedBuckets<Key> sort_buckets(std::size_t rows, int num_vertices, Count count, Each each) {
   if (rows > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("face enumeration: more than 2^32 face occurrences");
+    throw std::length_error(with_commas(static_cast<long long>(rows)) +
+                            " face occurrences, beyond the 4,294,967,295 the face tables number in 32 bits");
   SortedBuckets<Key> b;
   const std::size_t V = static_cast<std::size_t>(num_vertices);
   // Bucket v's rows go to [start, start + rows of v); `size` counts them,
@@ -154,7 +156,8 @@ inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int nu
           }
         });
     if (b.count > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-      throw std::length_error("face enumeration: more than 2^31 faces");
+      throw std::length_error(with_commas(static_cast<long long>(b.count)) + " distinct " + std::to_string(k) +
+                              "-faces, beyond the 2,147,483,647 the index type holds");
     count = static_cast<int>(b.count);
     simplices.resize(b.count * (k + 1));
     const Key mask = static_cast<Key>((Key(1) << bits) - 1);

@@ -1,5 +1,7 @@
 #include "face_sort.hpp"
 
+#include "count_text.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -113,7 +115,8 @@ template <class VertexOf, class Emit>
 void bucket_sort(std::size_t T, int L, int width, int num_vertices, VertexOf vertex, Emit emit) {
   const std::size_t num_rows = T * L;
   if (num_rows > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("face enumeration: more than 2^32 face occurrences");
+    throw std::length_error(with_commas(static_cast<long long>(num_rows)) +
+                            " face occurrences, beyond the 4,294,967,295 the face tables number in 32 bits");
   const int bits = bits_for(static_cast<std::uint64_t>(num_vertices));
   const int key_bits = (width - 1) * bits;
   const bool packed = key_bits <= 64;
@@ -141,6 +144,9 @@ FaceEnumeration enumerate_faces(const std::vector<int>& top, int n, int num_vert
   int face = -1;
   bucket_sort(T, L, k + 1, num_vertices, vertex, [&](std::uint32_t o, bool is_new) {
     if (is_new) {
+      if (face == std::numeric_limits<int>::max() - 1)
+        throw std::length_error("more than 2,147,483,647 distinct " + std::to_string(k) +
+                                "-faces, beyond what the index type holds");
       ++face;
       const std::size_t t = o / L;
       const int j = static_cast<int>(o % L);

@@ -284,4 +284,21 @@ class SimplicialComplex {
   std::unique_ptr<Cache, CacheDeleter> cache_;
 };
 
+/// The most top simplices an n-dimensional complex holds. Its face tables
+/// number the C(n+1, k+1) k-faces of every top simplex (0 < k < n: the
+/// "face occurrences", T·C(n+1, k+1) of them) in 32 bits, and the top
+/// simplices themselves with the index type: 2,147,483,647 for n ≤ 1,
+/// 1,431,655,765 triangles (3 edges each), 715,827,882 tetrahedra (6 edges
+/// each); 0 beyond dimension 20.
+long long max_top_simplices(int dimension);
+
+/// Refuses, exactly and before anything is allocated, more top simplices
+/// than max_top_simplices(dimension); the constructors of
+/// SimplicialComplex call it first.
+/// @param[in] source  prefix of the message, e.g. a file name (none if empty)
+/// @throws InputError "SOURCE: 715,827,883 tetrahedra have 4,294,967,298
+///         edge occurrences (6 each), beyond the 4,294,967,295 the face
+///         tables number in 32 bits: at most 715,827,882 tetrahedra"
+void check_complex_size(long long top_simplices, int dimension, const std::string& source = {});
+
 }  // namespace dec
