@@ -159,3 +159,17 @@ TEST(ComplexLimits, TheConstructorRefusesBeforeAllocating) {
                               "at most 715,827,882 tetrahedra"});
   });
 }
+
+// cube_grid holds one bit per cube and two planes of point ids, never an id
+// per grid point: a thin shell's memory is its mesh's (hollow_cube(600, 1):
+// 1,179 MB before, 335 MB for its 310 MB of arrays). One layer of a 400³
+// grid: the old dense ids alone were 257 MB, the mesh is about 30 MB.
+TEST(GeneratorLimits, ThinShellsTakeTheMemoryOfTheirMeshNotOfTheirBox) {
+  test::with_address_space_limit(std::size_t{160} << 20, [] {
+    const Mesh layer = cube_grid({400, 400, 400}, [](int i, int, int) { return i == 0; }, CubeSplit::example42,
+                                 {0, 0, 0}, {1, 1, 1});
+    EXPECT_EQ(layer.vertices.rows(), 2 * 401 * 401);
+    EXPECT_EQ(layer.simplices.rows(), 6 * 400 * 400);
+    EXPECT_EQ(layer.vertices.col(0).maxCoeff(), 1.0 / 400);
+  });
+}

@@ -6,9 +6,11 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <vector>
 
 namespace dec {
 namespace {
@@ -135,56 +137,86 @@ Mesh grid_of_cubes(std::array<int, 3> cells, const std::function<bool(int, int, 
   for (int c : cells)
     if (c < 1) throw InputError(generator + ": every cell count must be at least 1");
   const int nx = cells[0], ny = cells[1], nz = cells[2];
-  auto point = [&](int i, int j, int k) {
-    return (static_cast<std::size_t>(i) * (ny + 1) + j) * (nz + 1) + k;
-  };
   const auto tets = cube_tets(split);
+  // One bit per cube (keep is called once), then the points plane by plane
+  // (x index i): a point's id depends only on the cubes of the two layers
+  // beside its plane, so two planes of ids are all that is held, never a
+  // dense id over the whole grid (for a thin shell that was O(n³) ints
+  // beside an O(n²) mesh: 868 MB for hollow_cube(600, 1)'s 310 MB).
+  // Points are numbered in (i, j, k) order and cubes are read in that
+  // order, as before.
+  const std::size_t layer_cubes = static_cast<std::size_t>(ny) * nz;
+  std::vector<std::uint64_t> kept_bits((static_cast<std::size_t>(nx) * layer_cubes + 63) / 64, 0);
+  auto cube = [&](int i, int j, int k) { return (static_cast<std::size_t>(i) * ny + j) * nz + k; };
+  auto is_kept = [&](int i, int j, int k) { return (kept_bits[cube(i, j, k) / 64] >> (cube(i, j, k) % 64)) & 1U; };
   // Counted before anything is allocated: 6 tetrahedra per kept cube must
   // be numbered by Index (from n = 711 a box's 6n³ is beyond an int).
   long long kept_count = 0;
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k) kept_count += keep(i, j, k) ? 1 : 0;
+      for (int k = 0; k < nz; ++k)
+        if (keep(i, j, k)) {
+          kept_bits[cube(i, j, k) / 64] |= std::uint64_t{1} << (cube(i, j, k) % 64);
+          ++kept_count;
+        }
   if (kept_count == 0) throw InputError(generator + ": no cube is kept");
   check_index_range({0, times(kept_count, static_cast<long long>(tets.size())), 3}, generator, parameter);
 
-  std::vector<int> id(static_cast<std::size_t>(nx + 1) * (ny + 1) * (nz + 1), -1);
-  std::vector<std::array<int, 3>> kept;
-  kept.reserve(static_cast<std::size_t>(kept_count));
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k)
-        if (keep(i, j, k)) {
-          kept.push_back({i, j, k});
-          for (int c = 0; c < 8; ++c) id[point(i + (c >> 2), j + ((c >> 1) & 1), k + (c & 1))] = 0;
-        }
+  // Plane i's points used by a kept cube of layer i − 1 or i: 0 in `plane`,
+  // else −1.
+  const std::size_t plane_points = static_cast<std::size_t>(ny + 1) * (nz + 1);
+  auto at = [&](int j, int k) { return static_cast<std::size_t>(j) * (nz + 1) + k; };
+  auto mark_plane = [&](int i, std::vector<int>& plane) {
+    std::fill(plane.begin(), plane.end(), -1);
+    for (int layer = i - 1; layer <= i; ++layer) {
+      if (layer < 0 || layer >= nx) continue;
+      for (int j = 0; j < ny; ++j)
+        for (int k = 0; k < nz; ++k)
+          if (is_kept(layer, j, k))
+            for (int c = 0; c < 4; ++c) plane[at(j + (c >> 1), k + (c & 1))] = 0;
+    }
+  };
+  std::vector<int> lower_plane(plane_points), upper_plane(plane_points);
   long long used = 0;
-  for (int v : id) used += v == 0;
+  for (int i = 0; i <= nx; ++i) {
+    mark_plane(i, lower_plane);
+    for (int v : lower_plane) used += v == 0;
+  }
   check_index_range({used, 0, 3}, generator, parameter);
 
   Mesh mesh;
+  mesh.vertices.resize(static_cast<Index>(used), 3);
+  mesh.simplices.resize(static_cast<Index>(kept_count * static_cast<long long>(tets.size())), 4);
   int next = 0;
-  for (int& v : id)
-    if (v == 0) v = next++;
-  mesh.vertices.resize(next, 3);
-  for (int i = 0; i <= nx; ++i)
+  auto number_plane = [&](int i, std::vector<int>& plane) {
+    mark_plane(i, plane);
     for (int j = 0; j <= ny; ++j)
       for (int k = 0; k <= nz; ++k) {
-        const int v = id[point(i, j, k)];
+        int& v = plane[at(j, k)];
         if (v < 0) continue;
+        v = next++;
         const int g[3] = {i, j, k};
         for (int a = 0; a < 3; ++a)
-          mesh.vertices(v, a) =
-              g[a] == cells[a] ? upper[a] : lower[a] + (upper[a] - lower[a]) * g[a] / cells[a];
+          mesh.vertices(v, a) = g[a] == cells[a] ? upper[a] : lower[a] + (upper[a] - lower[a]) * g[a] / cells[a];
       }
-  mesh.simplices.resize(static_cast<Index>(kept.size() * tets.size()), 4);
+  };
+  number_plane(0, lower_plane);
   Index row = 0;
-  for (const auto& c : kept)
-    for (const auto& t : tets) {
-      for (int v = 0; v < 4; ++v)
-        mesh.simplices(row, v) = id[point(c[0] + t[v][0], c[1] + t[v][1], c[2] + t[v][2])];
-      ++row;
-    }
+  for (int i = 0; i < nx; ++i) {
+    number_plane(i + 1, upper_plane);
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        if (!is_kept(i, j, k)) continue;
+        for (const auto& t : tets) {
+          for (int v = 0; v < 4; ++v) {
+            const std::vector<int>& plane = t[v][0] == 0 ? lower_plane : upper_plane;
+            mesh.simplices(row, v) = plane[at(j + t[v][1], k + t[v][2])];
+          }
+          ++row;
+        }
+      }
+    std::swap(lower_plane, upper_plane);
+  }
   std::ostringstream src;
   src << "cube_grid(" << nx << "x" << ny << "x" << nz << ", " << to_string(split) << ")";
   mesh.source = src.str();
