@@ -162,7 +162,7 @@ TEST(ComplexLimits, TheConstructorRefusesBeforeAllocating) {
 
 // cube_grid holds one bit per cube and two planes of point ids, never an id
 // per grid point: a thin shell's memory is its mesh's (hollow_cube(600, 1):
-// 1,179 MB before, 335 MB for its 310 MB of arrays). One layer of a 400³
+// 1,207 MB before, 343 MB for its 310 MB of arrays). One layer of a 400³
 // grid: the old dense ids alone were 257 MB, the mesh is about 30 MB.
 TEST(GeneratorLimits, ThinShellsTakeTheMemoryOfTheirMeshNotOfTheirBox) {
   test::with_address_space_limit(std::size_t{160} << 20, [] {
