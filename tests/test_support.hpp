@@ -52,8 +52,15 @@ inline void expect_input_error(const std::function<void()>& f, const std::vector
 /// `extra` bytes, so that a regression of a refusal "before allocating"
 /// fails (std::bad_alloc) instead of growing to gigabytes on a shared
 /// machine. Not under ASan, which reserves terabytes of address space.
-inline void with_address_space_limit(std::size_t extra, const std::function<void()>& f) {
 #if defined(__SANITIZE_ADDRESS__)
+#define DEC_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DEC_TEST_UNDER_ASAN 1
+#endif
+#endif
+inline void with_address_space_limit(std::size_t extra, const std::function<void()>& f) {
+#if defined(DEC_TEST_UNDER_ASAN)
   (void)extra;
   f();
 #else
