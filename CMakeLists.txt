@@ -20,6 +20,7 @@ include(cmake/DecOptionalComponent.cmake)
 dec_optional_component(CGAL "CGAL tetrahedralisation (GPL-3.0-or-later)" CGAL)
 dec_optional_component(ASSIMP "assimp surface-mesh import" assimp)
 dec_optional_component(SUITESPARSE "SuiteSparse sparse direct solvers" SuiteSparse)
+dec_optional_component(PETSC "PETSc distributed assembly and solvers under MPI" PETSc)
 # The solver component's eigensolvers need Spectra (header-only,
 # libspectra-dev) as well.
 if(DEC_WITH_SUITESPARSE AND NOT TARGET Spectra::Spectra)

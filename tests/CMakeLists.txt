@@ -90,6 +90,19 @@ endif()
 dec_add_test(test_face_sort test_face_sort.cpp)
 target_include_directories(test_face_sort PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 # The demo applications' study library (apps/CMakeLists.txt: dec_study).
+# dec::petsc under MPI on 1 and 2 ranks (label mpi; oversubscribed where
+# the machine has fewer cores; OpenMPI refuses root unless told).
+if(TARGET dec::petsc)
+  add_executable(test_petsc test_petsc.cpp)
+  target_link_libraries(test_petsc PRIVATE dec::petsc GTest::gtest)
+  foreach(ranks 1 2)
+    add_test(NAME petsc_${ranks}_ranks
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:test_petsc>)
+    set_tests_properties(petsc_${ranks}_ranks PROPERTIES LABELS "mpi" TIMEOUT 300
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endif()
+
 if(TARGET dec_study)
   dec_add_test(test_report test_report.cpp LINK dec_study)
   dec_add_test(test_maxwell_reference test_maxwell_reference.cpp LINK dec_study)

@@ -1,0 +1,163 @@
+#pragma once
+/// @file petsc.hpp
+/// DEC operators assembled per partition and solved with PETSc under MPI
+/// (docs/petsc.md). First stage: every rank holds the whole complex and
+/// its Geometry (memory per rank as for a serial run); each rank adds the
+/// contributions of the top simplices it owns, and PETSc's MPIAIJ
+/// assembly sums them across ranks.
+///
+/// Ownership: the top simplices are partitioned (PT-Scotch through PETSc's
+/// MatPartitioning on their facet-adjacency graph, or contiguous blocks);
+/// a k-simplex belongs to the rank of the lowest-numbered top simplex that
+/// contains it. Each degree is numbered for PETSc so that every rank's
+/// simplices are contiguous, in complex order within the rank
+/// (`Layout::global`).
+
+#include <dec/geometry.hpp>
+
+#include <petscksp.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dec::petsc {
+
+/// A PETSc call failed: its error message.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// PetscInitialize / PetscFinalize around a program; PETSc's options in
+/// argv (-ksp_type, -pc_type, -ksp_monitor, -log_view, …) pass through.
+class Session {
+ public:
+  Session(int* argc, char*** argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  int rank() const;
+  int size() const;
+};
+
+/// A Mat / Vec owned (destroyed with the object).
+class Matrix {
+ public:
+  explicit Matrix(Mat m = nullptr) : m_(m) {}
+  ~Matrix();
+  Matrix(Matrix&& o) noexcept : m_(o.m_) { o.m_ = nullptr; }
+  Matrix& operator=(Matrix&& o) noexcept;
+  Matrix(const Matrix&) = delete;
+  Matrix& operator=(const Matrix&) = delete;
+  Mat get() const { return m_; }
+
+ private:
+  Mat m_;
+};
+
+class Vector {
+ public:
+  explicit Vector(Vec v = nullptr) : v_(v) {}
+  ~Vector();
+  Vector(Vector&& o) noexcept : v_(o.v_) { o.v_ = nullptr; }
+  Vector& operator=(Vector&& o) noexcept;
+  Vector(const Vector&) = delete;
+  Vector& operator=(const Vector&) = delete;
+  Vec get() const { return v_; }
+
+ private:
+  Vec v_;
+};
+
+enum class Partitioner {
+  ptscotch,  ///< PT-Scotch on the top simplices' facet-adjacency graph
+  blocks,    ///< contiguous blocks of the complex's top-simplex order
+};
+
+class Layout {
+ public:
+  /// @throws Error if the partitioner fails.
+  Layout(const SimplicialComplex& complex, MPI_Comm comm = PETSC_COMM_WORLD,
+         Partitioner partitioner = Partitioner::ptscotch);
+  const SimplicialComplex& complex() const { return *complex_; }
+  MPI_Comm comm() const { return comm_; }
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  /// The rank of each top simplex.
+  const Eigen::VectorXi& top_owner() const { return top_owner_; }
+  /// The rank of each k-simplex (complex numbering).
+  const Eigen::VectorXi& owner(int k) const { return owner_.at(static_cast<std::size_t>(k)); }
+  /// The PETSc index of each k-simplex.
+  const Eigen::VectorXi& global(int k) const { return global_.at(static_cast<std::size_t>(k)); }
+  /// This rank's PETSc rows of degree k: [begin(k), end(k)).
+  PetscInt begin(int k) const { return begin_.at(static_cast<std::size_t>(k)); }
+  PetscInt end(int k) const { return end_.at(static_cast<std::size_t>(k)); }
+  /// Top simplices owned by this rank, ascending.
+  const std::vector<Index>& own_top() const { return own_top_; }
+
+ private:
+  const SimplicialComplex* complex_;
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  Eigen::VectorXi top_owner_;
+  std::vector<Eigen::VectorXi> owner_, global_;
+  std::vector<PetscInt> begin_, end_;
+  std::vector<Index> own_top_;
+};
+
+/// The circumcentric operators of `geometry` on `layout`'s numbering.
+class Assembly {
+ public:
+  /// Both must outlive the assembly.
+  Assembly(const Geometry& geometry, const Layout& layout);
+  const Layout& layout() const { return *layout_; }
+  /// d_k (#F_{k+1} × #F_k): each rank inserts the rows it owns.
+  Matrix exterior_derivative(int k) const;
+  /// ⋆_k as a vector and as a diagonal matrix: Σ over the owned top
+  /// simplices t of |⋆σ ∩ t| / |σ| (dual_pieces), summed across ranks —
+  /// Geometry::hodge_star(k) to round-off.
+  Vector hodge_star(int k) const;
+  Matrix hodge_star_matrix(int k) const;
+  /// d_kᵀ ⋆_{k+1} d_k summed per top simplex (each contributes its pieces
+  /// of ⋆_{k+1}): k = 0 the weak Laplacian d_0ᵀ ⋆_1 d_0 (the cotan
+  /// stiffness), k = 1 the curl-curl operator d_1ᵀ ⋆_2 d_1.
+  Matrix stiffness(int k) const;
+  /// A k-cochain (complex numbering; every rank passes the whole vector)
+  /// as a PETSc vector, and back (every rank gets the whole vector).
+  Vector vector(int k, const Eigen::VectorXd& x) const;
+  Eigen::VectorXd gather(int k, Vec v) const;
+
+ private:
+  const Geometry* geometry_;
+  const Layout* layout_;
+};
+
+struct SolveOptions {
+  /// KSP's relative tolerance on the preconditioned residual norm.
+  double relative_tolerance = 1e-10;
+  int max_iterations = 10000;
+  /// "boomeramg" (hypre), "jacobi" or "none"; PETSc's options (-ksp_type,
+  /// -pc_type, …) override after these are set.
+  std::string preconditioner = "boomeramg";
+};
+
+struct SolveReport {
+  Eigen::VectorXd x;          ///< the full solution, complex numbering, on every rank
+  PetscInt iterations = 0;
+  std::string reason;         ///< KSPConvergedReason
+  bool converged = false;
+  double relative_residual = 0;  ///< ‖b − A x‖ / ‖b‖ of the reduced system, unpreconditioned
+  double seconds = 0;         ///< set-up (preconditioner included) and solve
+};
+
+/// A x = b on the k-cochains with x_B = g: the constrained rows and
+/// columns eliminated symmetrically (MatZeroRowsColumns: the reduced
+/// system A_II x_I = b_I − A_IB g_B of dec::solvers::DirichletProblem),
+/// solved by CG with `options.preconditioner`. `A` is not changed.
+/// @throws InputError on sizes or indices out of range; Error on PETSc failures.
+SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, const Eigen::VectorXd& b,
+                            const std::vector<Index>& constrained, const Eigen::VectorXd& values,
+                            const SolveOptions& options = {});
+
+}  // namespace dec::petsc

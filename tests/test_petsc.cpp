@@ -1,0 +1,200 @@
+// dec::petsc under MPI (ctest label mpi: run on 1 and 2 ranks): the
+// layout owns every simplex once; d_k, ⋆_k and the stiffness matrices
+// assembled per partition equal the serial ones entry by entry; the
+// Dirichlet Poisson solve with CG + BoomerAMG equals the serial reduced
+// system's solution. The same binary, the same answers, on any number of
+// ranks.
+
+#include <dec/generators.hpp>
+#include <dec/geometry.hpp>
+#include <dec/petsc.hpp>
+
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <cmath>
+
+namespace dec {
+namespace {
+
+using petsc::Assembly;
+using petsc::Layout;
+using petsc::Matrix;
+using petsc::Partitioner;
+
+int world_size() {
+  int s = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &s);
+  return s;
+}
+
+// The owned rows of a PETSc matrix against the serial matrix S (complex
+// numbering), entry by entry: the largest difference relative to S's
+// largest entry; every rank checks its rows and the maximum is shared.
+double difference(const Layout& L, int row_degree, int column_degree, const Matrix& A, const SparseMatrix& S) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> serial = S;
+  // PETSc index → complex id, per degree.
+  std::vector<Index> row_of(static_cast<std::size_t>(S.rows())), column_of(static_cast<std::size_t>(S.cols()));
+  for (Index i = 0; i < S.rows(); ++i) row_of[static_cast<std::size_t>(L.global(row_degree)[i])] = i;
+  for (Index i = 0; i < S.cols(); ++i) column_of[static_cast<std::size_t>(L.global(column_degree)[i])] = i;
+  double worst = 0;
+  PetscInt entries = 0;
+  for (PetscInt r = L.begin(row_degree); r < L.end(row_degree); ++r) {
+    const Index row = row_of[static_cast<std::size_t>(r)];
+    PetscInt count;
+    const PetscInt* cols;
+    const PetscScalar* values;
+    MatGetRow(A.get(), r, &count, &cols, &values);
+    Eigen::VectorXd got = Eigen::VectorXd::Zero(S.cols());
+    for (PetscInt j = 0; j < count; ++j) got[column_of[static_cast<std::size_t>(cols[j])]] += values[j];
+    entries += count;
+    MatRestoreRow(A.get(), r, &count, &cols, &values);
+    Eigen::VectorXd want = Eigen::VectorXd::Zero(S.cols());
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(serial, row); it; ++it) want[it.col()] = it.value();
+    worst = std::max(worst, (got - want).cwiseAbs().maxCoeff());
+  }
+  double all = 0;
+  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  const double scale = std::max(1e-300, Eigen::MatrixXd(S).cwiseAbs().maxCoeff());
+  return all / scale;
+}
+
+std::vector<Mesh> meshes() {
+  return {test::jittered(kuhn_grid(2, 6), 1.0 / 6, 3), test::jittered(kuhn_grid(3, 3), 1.0 / 3, 4)};
+}
+
+TEST(PetscLayout, OwnsEverySimplexOnceWithContiguousRanges) {
+  for (const Mesh& m : meshes())
+    for (Partitioner p : {Partitioner::ptscotch, Partitioner::blocks}) {
+      const SimplicialComplex K = m.complex();
+      const Layout L(K, PETSC_COMM_WORLD, p);
+      for (int k = 0; k <= K.dimension(); ++k) {
+        // Every PETSc index is used once, and this rank's are its range.
+        std::vector<int> seen(static_cast<std::size_t>(K.num_simplices(k)), 0);
+        PetscInt mine = 0;
+        for (Index i = 0; i < K.num_simplices(k); ++i) {
+          ++seen[static_cast<std::size_t>(L.global(k)[i])];
+          if (L.owner(k)[i] == L.rank()) {
+            ++mine;
+            EXPECT_GE(L.global(k)[i], L.begin(k));
+            EXPECT_LT(L.global(k)[i], L.end(k));
+          }
+        }
+        EXPECT_EQ(mine, L.end(k) - L.begin(k));
+        EXPECT_EQ(*std::min_element(seen.begin(), seen.end()), 1);
+        EXPECT_EQ(*std::max_element(seen.begin(), seen.end()), 1);
+        PetscInt total = 0;
+        MPI_Allreduce(&mine, &total, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD);
+        EXPECT_EQ(total, K.num_simplices(k));
+      }
+      // Each rank gets top simplices when there are enough of them.
+      const Index own = static_cast<Index>(L.own_top().size());
+      EXPECT_GT(own, 0) << "rank " << L.rank() << " of " << world_size();
+    }
+}
+
+TEST(PetscAssembly, EqualsTheSerialOperatorsEntryByEntry) {
+  for (const Mesh& m : meshes()) {
+    const SimplicialComplex K = m.complex();
+    const Geometry G(K);
+    const Layout L(K);
+    const Assembly A(G, L);
+    const int n = K.dimension();
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(difference(L, k + 1, k, A.exterior_derivative(k), K.coboundary(k)), 0.0) << "d" << k;
+    for (int k = 0; k <= n; ++k)
+      EXPECT_LT(difference(L, k, k, A.hodge_star_matrix(k), G.hodge_star_matrix(k)), 1e-13) << "star" << k;
+    EXPECT_LT(difference(L, 0, 0, A.stiffness(0), G.weak_laplacian(0)), 1e-13);
+    const SparseMatrix curl = SparseMatrix(K.coboundary(1).transpose()) * G.hodge_star_matrix(2) * K.coboundary(1);
+    EXPECT_LT(difference(L, 1, 1, A.stiffness(1), curl), 1e-13);
+    // A cochain there and back.
+    const Eigen::VectorXd x = test::random_cochain(K, 1, 5);
+    const petsc::Vector v = A.vector(1, x);
+    EXPECT_EQ(A.gather(1, v.get()), x);
+  }
+}
+
+// −Δu = f on a jittered box, u = x² + y z on the boundary: the PETSc solve
+// (CG + BoomerAMG, rtol 1e-12) against the serial reduced system solved
+// by a Cholesky factorisation: equal to 1e-10 relative.
+TEST(PetscSolve, DirichletPoissonEqualsTheSerialSolution) {
+  const SimplicialComplex K = test::jittered(box(6), 1.0 / 6, 8).complex();
+  const Geometry G(K);
+  const Layout L(K);
+  const Assembly A(G, L);
+  const SparseMatrix S = G.weak_laplacian(0);
+  std::vector<Index> constrained;
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    if (K.on_boundary(0)[v]) constrained.push_back(v);
+  Eigen::VectorXd g(static_cast<Index>(constrained.size())), f(K.num_vertices());
+  for (std::size_t i = 0; i < constrained.size(); ++i) {
+    const auto p = K.positions().row(constrained[i]);
+    g[static_cast<Index>(i)] = p[0] * p[0] + p[1] * p[2];
+  }
+  for (Index v = 0; v < K.num_vertices(); ++v) f[v] = -2.0 + std::sin(3 * K.positions()(v, 0));
+  const Eigen::VectorXd b = G.hodge_star(0).cwiseProduct(f);
+  // Serial: A_II x_I = b_I − A_IB g.
+  std::vector<Index> position(static_cast<std::size_t>(K.num_vertices()), -1);
+  std::vector<char> fixed(static_cast<std::size_t>(K.num_vertices()), 0);
+  for (Index c : constrained) fixed[static_cast<std::size_t>(c)] = 1;
+  std::vector<Index> free;
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    if (!fixed[static_cast<std::size_t>(v)]) position[static_cast<std::size_t>(v)] = static_cast<Index>(free.size()), free.push_back(v);
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(K.num_vertices());
+  for (std::size_t i = 0; i < constrained.size(); ++i) full[constrained[i]] = g[static_cast<Index>(i)];
+  const Eigen::VectorXd lifted = b - S * full;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Index c = 0; c < S.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(S, c); it; ++it) {
+      const Index i = position[static_cast<std::size_t>(it.row())], j = position[static_cast<std::size_t>(it.col())];
+      if (i >= 0 && j >= 0) entries.emplace_back(i, j, it.value());
+    }
+  SparseMatrix reduced(static_cast<Index>(free.size()), static_cast<Index>(free.size()));
+  reduced.setFromTriplets(entries.begin(), entries.end());
+  Eigen::VectorXd rhs(static_cast<Index>(free.size()));
+  for (std::size_t i = 0; i < free.size(); ++i) rhs[static_cast<Index>(i)] = lifted[free[i]];
+  const Eigen::SimplicialLDLT<SparseMatrix> ldlt(reduced);
+  const Eigen::VectorXd interior = ldlt.solve(rhs);
+  for (std::size_t i = 0; i < free.size(); ++i) full[free[i]] = interior[static_cast<Index>(i)];
+
+  petsc::SolveOptions options;
+  options.relative_tolerance = 1e-13;
+  const petsc::SolveReport r = petsc::solve_dirichlet(A, 0, A.stiffness(0), b, constrained, g, options);
+  EXPECT_TRUE(r.converged) << r.reason;
+  EXPECT_LT(r.relative_residual, 1e-11);
+  EXPECT_LT((r.x - full).cwiseAbs().maxCoeff(), 1e-10 * full.cwiseAbs().maxCoeff())
+      << r.iterations << " iterations, " << r.reason;
+  EXPECT_LT(r.iterations, 40) << "BoomerAMG on a 1,296-tetrahedron box";
+  for (std::size_t i = 0; i < constrained.size(); ++i) EXPECT_EQ(r.x[constrained[i]], g[static_cast<Index>(i)]);
+}
+
+TEST(PetscSolve, BadInputIsRefusedByName) {
+  const SimplicialComplex K = kuhn_grid(2, 2).complex();
+  const Geometry G(K);
+  const Layout L(K);
+  const Assembly A(G, L);
+  petsc::SolveOptions options;
+  options.preconditioner = "magic";
+  const Eigen::VectorXd b = Eigen::VectorXd::Zero(K.num_vertices());
+  test::expect_input_error([&] { petsc::solve_dirichlet(A, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
+                           {"preconditioner", "magic"});
+  test::expect_input_error([&] { petsc::solve_dirichlet(A, 0, A.stiffness(0), b, {99}, Eigen::VectorXd::Zero(1)); },
+                           {"constrained index 99"});
+  test::expect_input_error([&] { A.vector(0, Eigen::VectorXd::Zero(2)); }, {"2 values for 9 0-simplices"});
+}
+
+}  // namespace
+}  // namespace dec
+
+// PETSc around GoogleTest; a failure on any rank fails every rank.
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  dec::petsc::Session session(&argc, &argv);
+  const int failed = RUN_ALL_TESTS();
+  int any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, PETSC_COMM_WORLD);
+  return any;
+}
