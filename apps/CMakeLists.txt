@@ -23,6 +23,12 @@ if(TARGET dec::suitesparse)
     harmonic_hodge.cpp maxwell_common.cpp maxwell_cavity.cpp maxwell_pulse.cpp)
   target_link_libraries(dec_cli PRIVATE dec::suitesparse)
 endif()
+# With dec::petsc: the harmonic demos' --solver petsc-amg / petsc-jacobi
+# (docs/petsc.md), run under mpirun.
+if(TARGET dec::petsc AND TARGET dec::suitesparse)
+  target_link_libraries(dec_cli PRIVATE dec::petsc)
+  target_compile_definitions(dec_cli PRIVATE DEC_CLI_PETSC)
+endif()
 target_compile_options(dec_cli PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 # Installed next to lib/: find a shared libdec there.
 set_target_properties(dec_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

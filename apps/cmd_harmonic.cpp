@@ -45,7 +45,8 @@ Run add_harmonic(CLI::App& app) {
     sub->add_option("--split", o->split, "Built-in box: kuhn or ex42")->check(CLI::IsMember({"kuhn", "ex42"}));
     sub->add_option("--solver", o->solvers,
                     "Solvers, comma separated: automatic, cholmod, umfpack, cg, cg-ic, ldlt, spqr, or all "
-                    "(one curve each in the plot)")
+                    "(one curve each in the plot); poisson and laplace also petsc-amg, petsc-jacobi (PETSc's CG "
+                    "with BoomerAMG or Jacobi, under mpirun -n P; docs/petsc.md)")
         ->delimiter(',');
     harmonic::add_star_option(sub, o->star,
                     {InnerProduct::automatic, InnerProduct::diagonal, InnerProduct::intrinsic, InnerProduct::galerkin},

@@ -5,10 +5,22 @@
 #include "output_paths.hpp"
 
 #include <dec/error.hpp>
+#ifdef DEC_CLI_PETSC
+#include <dec/petsc.hpp>
+#endif
 
+#include <cstdio>
 #include <iostream>
 
 int main(int argc, char** argv) {
+#ifdef DEC_CLI_PETSC
+  // Under mpirun every rank runs the whole command (the PETSc solvers
+  // share the work); rank 0 speaks for them all. The files they write
+  // are the same, each renamed into place whole.
+  if (dec::petsc::launch_rank() != 0) {
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
+  }
+#endif
   CLI::App app{"dec: discrete exterior calculus on simplicial meshes"};
   app.require_subcommand(0, 1);
   dec::cli::Run run;

@@ -32,6 +32,9 @@
 #include <dec/solvers/dirichlet.hpp>
 #include <dec/inner_product.hpp>
 #include <dec/whitney.hpp>
+#ifdef DEC_CLI_PETSC
+#include <dec/petsc.hpp>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -85,8 +88,19 @@ Eigen::VectorXd lumped_volumes(const Geometry& G) {
   return w;
 }
 
+// The PETSc solvers of dec::petsc (docs/petsc.md): CG with hypre's
+// BoomerAMG or with Jacobi, on every rank of an mpirun.
+bool is_petsc(const std::string& name) { return name == "petsc-amg" || name == "petsc-jacobi"; }
+
 solvers::SolverOptions solver_options(const std::string& name) {
   solvers::SolverOptions s;
+  if (is_petsc(name)) {
+#ifdef DEC_CLI_PETSC
+    return s;
+#else
+    throw InputError("--solver " + name + ": this dec was built without the PETSc component (petsc-dev)");
+#endif
+  }
   if (name == "cg-ic") {
     s.method = solvers::Method::cg;
     s.preconditioner = solvers::Preconditioner::incomplete_cholesky;
@@ -492,22 +506,51 @@ int run_poisson(const Options& o, bool laplace) {
 
   const auto solve = [&](PoissonLevel& L, const std::string& name, Row& row) {
     const std::string star_note = row.note;
-    solvers::DirichletOptions d;
-    d.solver = solver_options(name);
-    if (L.closed) {  // the L² mean (lumped weights) of u is 0
-      d.constant_kernel = solvers::ConstantKernel::mean_zero;
-      d.mean_weights = L.weights;
+    Eigen::VectorXd x;
+    if (is_petsc(name)) {
+#ifdef DEC_CLI_PETSC
+      // The system as assembled here, its rows distributed over the ranks
+      // by a partition of the top simplices; the same elimination of the
+      // constrained values as DirichletProblem's.
+      if (L.closed)
+        throw InputError("--solver " + name + ": a closed mesh (no Dirichlet boundary) is not supported by the PETSc "
+                         "solvers yet; use cholmod or cg");
+      petsc::initialize_once();
+      const auto factor_start = std::chrono::steady_clock::now();
+      const petsc::Layout layout(L.D.complex());
+      const petsc::Matrix A = layout.distribute(0, L.A);
+      row.factor_s = seconds_since(factor_start);
+      petsc::SolveOptions options;
+      options.preconditioner = name == "petsc-amg" ? "boomeramg" : "jacobi";
+      const petsc::SolveReport r = petsc::solve_dirichlet(layout, 0, A, L.b, L.constrained, L.g, options);
+      if (!r.converged)
+        throw solvers::SolverError("--solver " + name + ": PETSc's CG stopped (" + r.reason + ") after " +
+                          std::to_string(r.iterations) + " iterations");
+      row.solve_s = r.seconds;
+      row.solver = name + (layout.size() > 1 ? " x" + std::to_string(layout.size()) : std::string());
+      row.iterations = static_cast<int>(r.iterations);
+      row.residual = r.relative_residual;
+      row.residual_history = r.residual_history;
+      x = r.x;
+#endif
+    } else {
+      solvers::DirichletOptions d;
+      d.solver = solver_options(name);
+      if (L.closed) {  // the L² mean (lumped weights) of u is 0
+        d.constant_kernel = solvers::ConstantKernel::mean_zero;
+        d.mean_weights = L.weights;
+      }
+      const auto factor_start = std::chrono::steady_clock::now();
+      solvers::DirichletProblem dirichlet(L.A, L.constrained, d);
+      row.factor_s = seconds_since(factor_start);
+      const auto solve_start = std::chrono::steady_clock::now();
+      x = dirichlet.solve(L.b, L.g);
+      row.solve_s = seconds_since(solve_start);
+      row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
+      row.iterations = dirichlet.report().iterations;
+      row.residual = dirichlet.report().relative_residual;
+      row.residual_history = dirichlet.report().residual_history;
     }
-    const auto factor_start = std::chrono::steady_clock::now();
-    solvers::DirichletProblem dirichlet(L.A, L.constrained, d);
-    row.factor_s = seconds_since(factor_start);
-    const auto solve_start = std::chrono::steady_clock::now();
-    const Eigen::VectorXd x = dirichlet.solve(L.b, L.g);
-    row.solve_s = seconds_since(solve_start);
-    row.solver = name == "automatic" ? std::string("auto:") + solvers::to_string(dirichlet.report().method) : name;
-    row.iterations = dirichlet.report().iterations;
-    row.residual = dirichlet.report().relative_residual;
-    row.residual_history = dirichlet.report().residual_history;
     if (!L.first_solution) L.first_solution = x;
     if (L.exact) {
       const Eigen::VectorXd& exact = *L.exact;

@@ -81,11 +81,16 @@ nlohmann::json rows_json(const std::vector<Row>& rows) {
 }
 
 void print_rows(std::ostream& out, const std::vector<Row>& rows, const std::string& error_name) {
-  out << "  level  solver        dofs        h          build_s   factor_s  solve_s   " << std::left << std::setw(11)
-      << error_name << std::setw(11) << "rel_max" << "order  status\n";
+  // The solver column fits the longest name ("petsc-jacobi x2").
+  std::size_t width = 14;
+  for (const Row& r : rows) width = std::max(width, r.solver.size() + 2);
+  out << "  level  " << std::left << std::setw(static_cast<int>(width)) << "solver"
+      << "dofs        h          build_s   factor_s  solve_s   " << std::setw(11) << error_name << std::setw(11)
+      << "rel_max" << "order  status\n";
   for (const Row& r : rows) {
     std::ostringstream line;
-    line << std::left << "  " << std::setw(7) << r.level << std::setw(14) << r.solver << std::setw(12) << r.dofs
+    line << std::left << "  " << std::setw(7) << r.level << std::setw(static_cast<int>(width)) << r.solver
+         << std::setw(12) << r.dofs
          << std::setprecision(3) << std::setw(11) << r.h << std::setw(10) << r.build_s << std::setw(10) << r.factor_s
          << std::setw(10) << r.solve_s;
     const auto cell = [&](double v) {

@@ -142,6 +142,15 @@ if(TARGET dec_cli)
     dec_add_cli_test(test_cli_harmonic)
     target_compile_definitions(test_cli_harmonic PRIVATE DEC_REAL_MESHES="${DEC_REAL_MESHES}")
     dec_add_cli_test(test_cli_maxwell)
+    # The PETSc solvers of dec harmonic under mpirun (docs/petsc.md).
+    if(TARGET dec::petsc)
+      dec_add_cli_test(test_cli_petsc LABELS mpi)
+      target_compile_definitions(test_cli_petsc PRIVATE DEC_PROGRAM="$<TARGET_FILE:dec_cli>")
+      # run() starts DEC_CLI: here the MPI launcher, the program its argument.
+      get_target_property(_dec_defs test_cli_petsc COMPILE_DEFINITIONS)
+      list(FILTER _dec_defs EXCLUDE REGEX "^DEC_CLI=")
+      set_target_properties(test_cli_petsc PROPERTIES COMPILE_DEFINITIONS "${_dec_defs};DEC_CLI=\"${MPIEXEC_EXECUTABLE}\"")
+    endif()
     # Every demo on every sample and real mesh; its largest runs are "slow".
     dec_add_cli_test(test_cli_corpus)
     target_compile_definitions(test_cli_corpus PRIVATE DEC_REAL_MESHES="${DEC_REAL_MESHES}")

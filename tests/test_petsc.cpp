@@ -110,6 +110,8 @@ TEST(PetscAssembly, EqualsTheSerialOperatorsEntryByEntry) {
     EXPECT_LT(difference(L, 0, 0, A.stiffness(0), G.weak_laplacian(0)), 1e-13);
     const SparseMatrix curl = SparseMatrix(K.coboundary(1).transpose()) * G.hodge_star_matrix(2) * K.coboundary(1);
     EXPECT_LT(difference(L, 1, 1, A.stiffness(1), curl), 1e-13);
+    // A matrix assembled serially, distributed by rows: the same bits.
+    EXPECT_EQ(difference(L, 0, 0, L.distribute(0, G.weak_laplacian(0)), G.weak_laplacian(0)), 0.0);
     // A cochain there and back.
     const Eigen::VectorXd x = test::random_cochain(K, 1, 5);
     const petsc::Vector v = A.vector(1, x);
@@ -162,7 +164,7 @@ TEST(PetscSolve, DirichletPoissonEqualsTheSerialSolution) {
 
   petsc::SolveOptions options;
   options.relative_tolerance = 1e-13;
-  const petsc::SolveReport r = petsc::solve_dirichlet(A, 0, A.stiffness(0), b, constrained, g, options);
+  const petsc::SolveReport r = petsc::solve_dirichlet(L, 0, A.stiffness(0), b, constrained, g, options);
   EXPECT_TRUE(r.converged) << r.reason;
   EXPECT_LT(r.relative_residual, 1e-11);
   EXPECT_LT((r.x - full).cwiseAbs().maxCoeff(), 1e-10 * full.cwiseAbs().maxCoeff())
@@ -179,11 +181,12 @@ TEST(PetscSolve, BadInputIsRefusedByName) {
   petsc::SolveOptions options;
   options.preconditioner = "magic";
   const Eigen::VectorXd b = Eigen::VectorXd::Zero(K.num_vertices());
-  test::expect_input_error([&] { petsc::solve_dirichlet(A, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
+  test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
                            {"preconditioner", "magic"});
-  test::expect_input_error([&] { petsc::solve_dirichlet(A, 0, A.stiffness(0), b, {99}, Eigen::VectorXd::Zero(1)); },
+  test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {99}, Eigen::VectorXd::Zero(1)); },
                            {"constrained index 99"});
   test::expect_input_error([&] { A.vector(0, Eigen::VectorXd::Zero(2)); }, {"2 values for 9 0-simplices"});
+  test::expect_input_error([&] { L.distribute(0, SparseMatrix(3, 3)); }, {"distribute", "3 x 3", "not 9 x 9"});
 }
 
 }  // namespace

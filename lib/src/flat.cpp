@@ -28,8 +28,15 @@ void check_field(const SimplicialComplex& K, const Eigen::MatrixXd& field, Index
 
 }  // namespace
 
-Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
+Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) { return dual_pieces(geometry, k, {}); }
+
+Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k, const std::vector<Index>& top_simplices) {
   const SimplicialComplex& K = geometry.complex();
+  const bool all = top_simplices.empty();
+  for (Index t : top_simplices)
+    if (t < 0 || t >= K.num_top_simplices())
+      throw InputError("dual_pieces: top simplex " + std::to_string(t) + " is outside 0.." +
+                       std::to_string(K.num_top_simplices() - 1));
   const int n = K.dimension();
   if (k < 0 || k > n) throw InputError("dual_pieces: degree " + std::to_string(k) + " is outside 0.." + std::to_string(n));
   const std::vector<Eigen::MatrixXi> tables = detail::facet_tables(K, n);
@@ -52,7 +59,8 @@ Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
     return false;
   });
   const IndexMatrixView top = K.simplices(n);
-  Eigen::MatrixXd pieces(K.num_top_simplices(), static_cast<Index>(faces.size()));
+  const Index rows = all ? K.num_top_simplices() : static_cast<Index>(top_simplices.size());
+  Eigen::MatrixXd pieces(rows, static_cast<Index>(faces.size()));
   // Per top simplex, once: the height h(ρ, u) = λ_u(c(ρ)) m |ρ| / |ρ∖u| of
   // every local face ρ (dimension m ≥ 1) over each of its facets ρ∖u.
   const unsigned masks = 1u << (n + 1);
@@ -62,7 +70,8 @@ Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
   std::vector<Index> id(masks);
   std::vector<double> piece(masks);
   std::vector<char> known(masks);
-  for (Index t = 0; t < top.rows(); ++t) {
+  for (Index row = 0; row < rows; ++row) {
+    const Index t = all ? row : top_simplices[static_cast<std::size_t>(row)];
     for (unsigned rho = 1; rho < masks; ++rho) id[rho] = detail::face_id(tables, t, n, rho);
     for (unsigned rho = 1; rho < masks; ++rho) {
       const int m = dimension[rho];
@@ -94,7 +103,7 @@ Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k) {
         known[rho] = 1;
         return piece[rho] = value;
       };
-      pieces(t, static_cast<Index>(f)) = P(P, masks - 1u);
+      pieces(row, static_cast<Index>(f)) = P(P, masks - 1u);
     }
   }
   return pieces;

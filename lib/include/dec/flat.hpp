@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace dec {
 
 /// How the dual flat weights the top simplices around an edge.
@@ -83,5 +85,9 @@ Eigen::VectorXd dual_flat_of_primal_field(const Geometry& geometry, const Eigen:
 /// of height λ_u(c(ρ)) · m|ρ|/|ρ∖u| (m = dim ρ).
 /// @throws InputError for k outside 0..n.
 Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k);
+/// The same for the listed top simplices only (one row each, in the
+/// list's order; an empty list means all).
+/// @throws InputError as above, or for a top simplex out of range.
+Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k, const std::vector<Index>& top_simplices);
 
 }  // namespace dec

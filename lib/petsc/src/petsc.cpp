@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -117,6 +118,27 @@ void assemble(Mat A) {
 
 }  // namespace
 
+void initialize_once() {
+  PetscBool done = PETSC_FALSE;
+  PetscInitialized(&done);
+  if (done) return;
+  check(PetscInitializeNoArguments(), "PetscInitializeNoArguments");
+  std::atexit([] { PetscFinalize(); });
+}
+
+int launch_rank() {
+  PetscBool done = PETSC_FALSE;
+  PetscInitialized(&done);
+  if (done) {
+    int r = 0;
+    MPI_Comm_rank(PETSC_COMM_WORLD, &r);
+    return r;
+  }
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+    if (const char* value = std::getenv(name)) return std::atoi(value);
+  return 0;
+}
+
 Session::Session(int* argc, char*** argv) { check(PetscInitialize(argc, argv, nullptr, nullptr), "PetscInitialize"); }
 Session::~Session() { PetscFinalize(); }
 int Session::rank() const {
@@ -213,7 +235,8 @@ Matrix Assembly::exterior_derivative(int k) const {
 Vector Assembly::hodge_star(int k) const {
   const SimplicialComplex& K = layout_->complex();
   if (k < 0 || k > K.dimension()) throw InputError("petsc::hodge_star: degree " + std::to_string(k));
-  const Eigen::MatrixXd pieces = dual_pieces(*geometry_, k);
+  const std::vector<Index>& own = layout_->own_top();
+  const Eigen::MatrixXd pieces = dual_pieces(*geometry_, k, own);  // a row per owned top simplex
   const Eigen::VectorXd& volume = geometry_->volume(k);
   const IndexMatrixView faces = K.top_simplex_faces(k);
   const Eigen::VectorXi& global = layout_->global(k);
@@ -222,11 +245,11 @@ Vector Assembly::hodge_star(int k) const {
         "VecCreateMPI");
   Vector star(v);
   check(VecSet(v, 0.0), "VecSet");
-  for (Index t : layout_->own_top())
+  for (std::size_t i = 0; i < own.size(); ++i)
     for (Index c = 0; c < faces.cols(); ++c) {
-      const Index f = faces(t, c);
+      const Index f = faces(own[i], c);
       const PetscInt row = global[f];
-      const PetscScalar value = pieces(t, c) / volume[f];
+      const PetscScalar value = pieces(static_cast<Index>(i), c) / volume[f];
       check(VecSetValues(v, 1, &row, &value, ADD_VALUES), "VecSetValues");
     }
   check(VecAssemblyBegin(v), "VecAssemblyBegin");
@@ -248,7 +271,8 @@ Matrix Assembly::stiffness(int k) const {
   if (k < 0 || k >= n) throw InputError("petsc::stiffness: degree " + std::to_string(k));
   // Per top simplex t and (k+1)-face ρ of t: w = |⋆ρ ∩ t| / |ρ| times
   // (d_k row ρ)ᵀ (d_k row ρ).
-  const Eigen::MatrixXd pieces = dual_pieces(*geometry_, k + 1);
+  const std::vector<Index>& own = layout_->own_top();
+  const Eigen::MatrixXd pieces = dual_pieces(*geometry_, k + 1, own);  // a row per owned top simplex
   const Eigen::VectorXd& volume = geometry_->volume(k + 1);
   const IndexMatrixView faces = K.top_simplex_faces(k + 1);
   const Eigen::SparseMatrix<double, Eigen::RowMajor> d = K.coboundary(k);
@@ -260,48 +284,83 @@ Matrix Assembly::stiffness(int k) const {
   for (Index c = 0; c < pattern.outerSize(); ++c)
     widest = std::max<PetscInt>(widest, static_cast<PetscInt>(pattern.outerIndexPtr()[c + 1] - pattern.outerIndexPtr()[c]));
   Matrix A(create_matrix(*layout_, k, k, widest, widest));
-  std::vector<PetscInt> index;
-  std::vector<PetscScalar> sign, block;
-  for (Index t : layout_->own_top())
+  // One block per top simplex over its k-faces: its local d_k (the
+  // (k+1)-faces' rows restricted to them) weighted by the pieces.
+  const IndexMatrixView kfaces = K.top_simplex_faces(k);
+  const Index F = kfaces.cols();
+  std::vector<PetscInt> index(static_cast<std::size_t>(F));
+  std::vector<PetscScalar> block(static_cast<std::size_t>(F * F));
+  std::vector<double> row(static_cast<std::size_t>(F));
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const Index t = own[i];
+    for (Index a = 0; a < F; ++a) index[static_cast<std::size_t>(a)] = global[kfaces(t, a)];
+    std::fill(block.begin(), block.end(), 0.0);
     for (Index c = 0; c < faces.cols(); ++c) {
       const Index rho = faces(t, c);
-      const double w = pieces(t, c) / volume[rho];
-      index.clear(), sign.clear();
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(d, rho); it; ++it) {
-        index.push_back(global[it.col()]);
-        sign.push_back(it.value());
+      const double w = pieces(static_cast<Index>(i), c) / volume[rho];
+      std::fill(row.begin(), row.end(), 0.0);
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(d, rho); it; ++it)
+        for (Index a = 0; a < F; ++a)
+          if (kfaces(t, a) == it.col()) row[static_cast<std::size_t>(a)] = it.value();
+      for (Index a = 0; a < F; ++a) {
+        if (row[static_cast<std::size_t>(a)] == 0) continue;
+        for (Index b = 0; b < F; ++b)
+          block[static_cast<std::size_t>(a * F + b)] += w * row[static_cast<std::size_t>(a)] * row[static_cast<std::size_t>(b)];
       }
-      const std::size_t m = index.size();
-      block.assign(m * m, 0.0);
-      for (std::size_t i = 0; i < m; ++i)
-        for (std::size_t j = 0; j < m; ++j) block[i * m + j] = w * sign[i] * sign[j];
-      check(MatSetValues(A.get(), static_cast<PetscInt>(m), index.data(), static_cast<PetscInt>(m), index.data(),
-                         block.data(), ADD_VALUES),
-            "MatSetValues");
     }
+    check(MatSetValues(A.get(), static_cast<PetscInt>(F), index.data(), static_cast<PetscInt>(F), index.data(),
+                       block.data(), ADD_VALUES),
+          "MatSetValues");
+  }
   assemble(A.get());
   return A;
 }
 
-Vector Assembly::vector(int k, const Eigen::VectorXd& x) const {
-  const SimplicialComplex& K = layout_->complex();
+Vector Layout::vector(int k, const Eigen::VectorXd& x) const {
+  const SimplicialComplex& K = *complex_;
   if (x.size() != K.num_simplices(k))
     throw InputError("petsc::vector: " + std::to_string(x.size()) + " values for " +
                      std::to_string(K.num_simplices(k)) + " " + std::to_string(k) + "-simplices");
   Vec v;
-  check(VecCreateMPI(layout_->comm(), layout_->end(k) - layout_->begin(k), to_petsc(K.num_simplices(k)), &v),
-        "VecCreateMPI");
+  check(VecCreateMPI(comm_, end(k) - begin(k), to_petsc(K.num_simplices(k)), &v), "VecCreateMPI");
   Vector result(v);
-  const Eigen::VectorXi &owner = layout_->owner(k), &global = layout_->global(k);
+  const Eigen::VectorXi &own = owner(k), &index = global(k);
   PetscScalar* local = nullptr;
   check(VecGetArray(v, &local), "VecGetArray");
   for (Index i = 0; i < x.size(); ++i)
-    if (owner[i] == layout_->rank()) local[global[i] - layout_->begin(k)] = x[i];
+    if (own[i] == rank_) local[index[i] - begin(k)] = x[i];
   check(VecRestoreArray(v, &local), "VecRestoreArray");
   return result;
 }
 
-Eigen::VectorXd Assembly::gather(int k, Vec v) const {
+Matrix Layout::distribute(int k, const SparseMatrix& A) const {
+  const Index F = complex_->num_simplices(k);
+  if (A.rows() != F || A.cols() != F)
+    throw InputError("petsc::distribute: the matrix is " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
+                     ", not " + std::to_string(F) + " x " + std::to_string(F) + " (the " + std::to_string(k) +
+                     "-simplices)");
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
+  const Eigen::VectorXi &own = owner(k), &index = global(k);
+  PetscInt widest = 1;
+  for (Index r = 0; r < R.rows(); ++r)
+    widest = std::max<PetscInt>(widest, static_cast<PetscInt>(R.outerIndexPtr()[r + 1] - R.outerIndexPtr()[r]));
+  Matrix M(create_matrix(*this, k, k, widest, widest));
+  std::vector<PetscInt> cols;
+  std::vector<PetscScalar> values;
+  for (Index r = 0; r < R.rows(); ++r) {
+    if (own[r] != rank_) continue;
+    cols.clear(), values.clear();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, r); it; ++it)
+      cols.push_back(index[it.col()]), values.push_back(it.value());
+    const PetscInt row = index[r];
+    check(MatSetValues(M.get(), 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), INSERT_VALUES),
+          "MatSetValues");
+  }
+  assemble(M.get());
+  return M;
+}
+
+Eigen::VectorXd Layout::gather(int k, Vec v) const {
   VecScatter scatter;
   Vec all;
   check(VecScatterCreateToAll(v, &scatter, &all), "VecScatterCreateToAll");
@@ -309,20 +368,19 @@ Eigen::VectorXd Assembly::gather(int k, Vec v) const {
   check(VecScatterEnd(scatter, v, all, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
   const PetscScalar* values = nullptr;
   check(VecGetArrayRead(all, &values), "VecGetArrayRead");
-  const Eigen::VectorXi& global = layout_->global(k);
-  Eigen::VectorXd x(global.size());
-  for (Index i = 0; i < x.size(); ++i) x[i] = values[global[i]];
+  const Eigen::VectorXi& index = global(k);
+  Eigen::VectorXd x(index.size());
+  for (Index i = 0; i < x.size(); ++i) x[i] = values[index[i]];
   check(VecRestoreArrayRead(all, &values), "VecRestoreArrayRead");
   VecScatterDestroy(&scatter);
   VecDestroy(&all);
   return x;
 }
 
-SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, const Eigen::VectorXd& b,
+SolveReport solve_dirichlet(const Layout& L, int k, const Matrix& A, const Eigen::VectorXd& b,
                             const std::vector<Index>& constrained, const Eigen::VectorXd& values,
                             const SolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const Layout& L = assembly.layout();
   const SimplicialComplex& K = L.complex();
   if (static_cast<Index>(constrained.size()) != values.size())
     throw InputError("petsc::solve_dirichlet: " + std::to_string(constrained.size()) + " constrained indices, " +
@@ -339,7 +397,7 @@ SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, co
   Mat reduced;
   check(MatDuplicate(A.get(), MAT_COPY_VALUES, &reduced), "MatDuplicate");
   Matrix owned(reduced);
-  Vector rhs = assembly.vector(k, b), x = assembly.vector(k, x0);
+  Vector rhs = L.vector(k, b), x = L.vector(k, x0);
   // Rows and columns of B: x_B = g, b_I −= A_IB g, b_B = g.
   check(MatZeroRowsColumns(reduced, static_cast<PetscInt>(rows.size()), rows.data(), 1.0, x.get(), rhs.get()),
         "MatZeroRowsColumns");
@@ -365,6 +423,7 @@ SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, co
                      "\" is not one of boomeramg, jacobi, none");
   }
   check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+  check(KSPSetResidualHistory(ksp, nullptr, PETSC_DECIDE, PETSC_TRUE), "KSPSetResidualHistory");
   const PetscErrorCode code = KSPSolve(ksp, rhs.get(), x.get());
   if (code) {
     KSPDestroy(&ksp);
@@ -375,6 +434,11 @@ SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, co
   check(KSPGetConvergedReason(ksp, &reason), "KSPGetConvergedReason");
   check(KSPGetIterationNumber(ksp, &report.iterations), "KSPGetIterationNumber");
   report.reason = KSPConvergedReasons[reason];
+  const PetscReal* history = nullptr;
+  PetscInt entries = 0;
+  check(KSPGetResidualHistory(ksp, &history, &entries), "KSPGetResidualHistory");
+  for (PetscInt i = 0; i < entries; ++i)
+    report.residual_history.push_back(history[0] > 0 ? history[i] / history[0] : history[i]);
   report.converged = reason > 0;
   // The true residual of the reduced system.
   Vec r;
@@ -387,7 +451,7 @@ SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, co
   check(VecNorm(rhs.get(), NORM_2, &bnorm), "VecNorm");
   report.relative_residual = bnorm > 0 ? rnorm / bnorm : rnorm;
   KSPDestroy(&ksp);
-  report.x = assembly.gather(k, x.get());
+  report.x = L.gather(k, x.get());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

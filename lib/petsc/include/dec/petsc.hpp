@@ -41,6 +41,17 @@ class Session {
   int size() const;
 };
 
+/// For programs that do not own main (the `dec` CLI): PetscInitialize
+/// once, with no arguments (PETSc reads its options from the PETSC_OPTIONS
+/// environment variable), and PetscFinalize at exit. A Session, if there
+/// is one, has already done it.
+void initialize_once();
+
+/// This process's rank in MPI_COMM_WORLD, before or after initialisation
+/// (read from the launcher's environment before it: OMPI_COMM_WORLD_RANK,
+/// PMI_RANK; 0 when not launched by mpirun).
+int launch_rank();
+
 /// A Mat / Vec owned (destroyed with the object).
 class Matrix {
  public:
@@ -95,6 +106,14 @@ class Layout {
   PetscInt end(int k) const { return end_.at(static_cast<std::size_t>(k)); }
   /// Top simplices owned by this rank, ascending.
   const std::vector<Index>& own_top() const { return own_top_; }
+  /// A k-cochain (complex numbering; every rank passes the whole vector)
+  /// as a PETSc vector, and back (every rank gets the whole vector).
+  Vector vector(int k, const Eigen::VectorXd& x) const;
+  Eigen::VectorXd gather(int k, Vec v) const;
+  /// A matrix on the k-cochains assembled elsewhere (e.g. serially, or on
+  /// a Discretization's complex) as MPIAIJ: each rank inserts its rows.
+  /// @throws InputError unless A is #F_k × #F_k.
+  Matrix distribute(int k, const SparseMatrix& A) const;
 
  private:
   const SimplicialComplex* complex_;
@@ -123,10 +142,8 @@ class Assembly {
   /// of ⋆_{k+1}): k = 0 the weak Laplacian d_0ᵀ ⋆_1 d_0 (the cotan
   /// stiffness), k = 1 the curl-curl operator d_1ᵀ ⋆_2 d_1.
   Matrix stiffness(int k) const;
-  /// A k-cochain (complex numbering; every rank passes the whole vector)
-  /// as a PETSc vector, and back (every rank gets the whole vector).
-  Vector vector(int k, const Eigen::VectorXd& x) const;
-  Eigen::VectorXd gather(int k, Vec v) const;
+  Vector vector(int k, const Eigen::VectorXd& x) const { return layout_->vector(k, x); }
+  Eigen::VectorXd gather(int k, Vec v) const { return layout_->gather(k, v); }
 
  private:
   const Geometry* geometry_;
@@ -149,6 +166,9 @@ struct SolveReport {
   bool converged = false;
   double relative_residual = 0;  ///< ‖b − A x‖ / ‖b‖ of the reduced system, unpreconditioned
   double seconds = 0;         ///< set-up (preconditioner included) and solve
+  /// ‖r_i‖ / ‖r_0‖ per iteration, as KSP records it (the preconditioned
+  /// norm for CG), entry 0 being 1.
+  std::vector<double> residual_history;
 };
 
 /// A x = b on the k-cochains with x_B = g: the constrained rows and
@@ -156,7 +176,7 @@ struct SolveReport {
 /// system A_II x_I = b_I − A_IB g_B of dec::solvers::DirichletProblem),
 /// solved by CG with `options.preconditioner`. `A` is not changed.
 /// @throws InputError on sizes or indices out of range; Error on PETSc failures.
-SolveReport solve_dirichlet(const Assembly& assembly, int k, const Matrix& A, const Eigen::VectorXd& b,
+SolveReport solve_dirichlet(const Layout& layout, int k, const Matrix& A, const Eigen::VectorXd& b,
                             const std::vector<Index>& constrained, const Eigen::VectorXd& values,
                             const SolveOptions& options = {});
 
