@@ -8,6 +8,7 @@
 #include <dec/generators.hpp>
 #include <dec/geometry.hpp>
 #include <dec/petsc.hpp>
+#include <dec/whitney.hpp>
 
 #include "test_support.hpp"
 
@@ -173,6 +174,53 @@ TEST(PetscSolve, DirichletPoissonEqualsTheSerialSolution) {
   for (std::size_t i = 0; i < constrained.size(); ++i) EXPECT_EQ(r.x[constrained[i]], g[static_cast<Index>(i)]);
 }
 
+// curl curl E + E = f with E × n = g on the boundary (box(6), the Whitney
+// mass): CG + hypre AMS against the serial Cholesky solution of the
+// reduced system, to 1e-9 relative.
+TEST(PetscSolve, CurlCurlWithAmsEqualsTheSerialSolution) {
+  const SimplicialComplex K = box(6).complex();
+  const Geometry G(K);
+  const Layout L(K);
+  const SparseMatrix S =
+      SparseMatrix(SparseMatrix(K.coboundary(1).transpose()) * G.hodge_star_matrix(2) * K.coboundary(1)) +
+      whitney_mass_matrix(G, 1);
+  std::vector<Index> constrained;
+  for (Index e = 0; e < K.num_simplices(1); ++e)
+    if (K.on_boundary(1)[e]) constrained.push_back(e);
+  Eigen::VectorXd g(static_cast<Index>(constrained.size()));
+  for (std::size_t i = 0; i < constrained.size(); ++i) g[static_cast<Index>(i)] = std::cos(static_cast<double>(i));
+  const Eigen::VectorXd b = whitney_mass_matrix(G, 1) * test::random_cochain(K, 1, 9);
+  std::vector<char> fixed(static_cast<std::size_t>(K.num_simplices(1)), 0);
+  for (Index c : constrained) fixed[static_cast<std::size_t>(c)] = 1;
+  std::vector<Index> free, position(static_cast<std::size_t>(K.num_simplices(1)), -1);
+  for (Index e = 0; e < K.num_simplices(1); ++e)
+    if (!fixed[static_cast<std::size_t>(e)]) position[static_cast<std::size_t>(e)] = static_cast<Index>(free.size()), free.push_back(e);
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(K.num_simplices(1));
+  for (std::size_t i = 0; i < constrained.size(); ++i) full[constrained[i]] = g[static_cast<Index>(i)];
+  const Eigen::VectorXd lifted = b - S * full;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Index c = 0; c < S.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(S, c); it; ++it) {
+      const Index i = position[static_cast<std::size_t>(it.row())], j = position[static_cast<std::size_t>(it.col())];
+      if (i >= 0 && j >= 0) entries.emplace_back(i, j, it.value());
+    }
+  SparseMatrix reduced(static_cast<Index>(free.size()), static_cast<Index>(free.size()));
+  reduced.setFromTriplets(entries.begin(), entries.end());
+  Eigen::VectorXd rhs(static_cast<Index>(free.size()));
+  for (std::size_t i = 0; i < free.size(); ++i) rhs[static_cast<Index>(i)] = lifted[free[i]];
+  const Eigen::VectorXd interior = Eigen::SimplicialLDLT<SparseMatrix>(reduced).solve(rhs);
+  for (std::size_t i = 0; i < free.size(); ++i) full[free[i]] = interior[static_cast<Index>(i)];
+
+  petsc::SolveOptions options;
+  options.preconditioner = "ams";
+  options.relative_tolerance = 1e-12;
+  const petsc::SolveReport r = petsc::solve_dirichlet(L, 1, L.distribute(1, S), b, constrained, g, options);
+  EXPECT_TRUE(r.converged) << r.reason;
+  EXPECT_LT((r.x - full).cwiseAbs().maxCoeff(), 1e-9 * full.cwiseAbs().maxCoeff()) << r.iterations << " iterations";
+  EXPECT_LT(r.iterations, 40) << "AMS on box(6)";
+  std::printf("curl-curl + mass, box(6), %d rank(s): %d AMS iterations\n", L.size(), static_cast<int>(r.iterations));
+}
+
 TEST(PetscSolve, BadInputIsRefusedByName) {
   const SimplicialComplex K = kuhn_grid(2, 2).complex();
   const Geometry G(K);
@@ -187,6 +235,9 @@ TEST(PetscSolve, BadInputIsRefusedByName) {
                            {"constrained index 99"});
   test::expect_input_error([&] { A.vector(0, Eigen::VectorXd::Zero(2)); }, {"2 values for 9 0-simplices"});
   test::expect_input_error([&] { L.distribute(0, SparseMatrix(3, 3)); }, {"distribute", "3 x 3", "not 9 x 9"});
+  options.preconditioner = "ams";
+  test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
+                           {"ams", "1-forms"});
 }
 
 }  // namespace

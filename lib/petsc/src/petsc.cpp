@@ -211,16 +211,17 @@ Assembly::Assembly(const Geometry& geometry, const Layout& layout) : geometry_(&
     throw InputError("petsc::Assembly: the geometry and the layout are of different complexes");
 }
 
-Matrix Assembly::exterior_derivative(int k) const {
-  const SimplicialComplex& K = layout_->complex();
+namespace {
+
+// d_k on the layout: each rank inserts the rows it owns.
+Matrix coboundary_matrix(const Layout& L, int k) {
+  const SimplicialComplex& K = L.complex();
   if (k < 0 || k >= K.dimension()) throw InputError("petsc::exterior_derivative: degree " + std::to_string(k));
-  const SparseMatrix& d = K.coboundary(k);  // rows: (k+1)-simplices
-  Matrix A(create_matrix(*layout_, k + 1, k, k + 2, k + 2));
-  const Eigen::VectorXi &rows = layout_->global(k + 1), &cols = layout_->global(k),
-                        &owner = layout_->owner(k + 1);
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> dr = d;
+  Matrix A(create_matrix(L, k + 1, k, k + 2, k + 2));
+  const Eigen::VectorXi &rows = L.global(k + 1), &cols = L.global(k), &owner = L.owner(k + 1);
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> dr = K.coboundary(k);
   for (Index r = 0; r < dr.rows(); ++r) {
-    if (owner[r] != layout_->rank()) continue;
+    if (owner[r] != L.rank()) continue;
     const PetscInt row = rows[r];
     for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(dr, r); it; ++it) {
       const PetscInt col = cols[it.col()];
@@ -231,6 +232,10 @@ Matrix Assembly::exterior_derivative(int k) const {
   assemble(A.get());
   return A;
 }
+
+}  // namespace
+
+Matrix Assembly::exterior_derivative(int k) const { return coboundary_matrix(*layout_, k); }
 
 Vector Assembly::hodge_star(int k) const {
   const SimplicialComplex& K = layout_->complex();
@@ -410,9 +415,29 @@ SolveReport solve_dirichlet(const Layout& L, int k, const Matrix& A, const Eigen
   check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
   PC pc;
   check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  Matrix gradient;  // AMS's discrete gradient, alive until the solve ends
   if (options.preconditioner == "boomeramg") {
     check(PCSetType(pc, PCHYPRE), "PCSetType(hypre)");
     check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType(boomeramg)");
+  } else if (options.preconditioner == "ams") {
+    // hypre's auxiliary-space Maxwell solver: the discrete gradient d_0
+    // and the coordinates of this rank's vertices.
+    if (k != 1 || !K.has_positions() || K.dimension() < 2) {
+      KSPDestroy(&ksp);
+      throw InputError("petsc::solve_dirichlet: the ams preconditioner is for 1-forms (edges) of a complex with "
+                       "positions, n >= 2");
+    }
+    gradient = coboundary_matrix(L, 0);
+    check(PCSetType(pc, PCHYPRE), "PCSetType(hypre)");
+    check(PCHYPRESetType(pc, "ams"), "PCHYPRESetType(ams)");
+    check(PCHYPRESetDiscreteGradient(pc, gradient.get()), "PCHYPRESetDiscreteGradient");
+    const int dim = static_cast<int>(K.ambient_dimension());
+    std::vector<PetscReal> coordinates(static_cast<std::size_t>((L.end(0) - L.begin(0)) * dim));
+    for (Index v = 0; v < K.num_vertices(); ++v)
+      if (L.owner(0)[v] == L.rank())
+        for (int c = 0; c < dim; ++c)
+          coordinates[static_cast<std::size_t>((L.global(0)[v] - L.begin(0)) * dim + c)] = K.positions()(v, c);
+    check(PCSetCoordinates(pc, dim, L.end(0) - L.begin(0), coordinates.data()), "PCSetCoordinates");
   } else if (options.preconditioner == "jacobi") {
     check(PCSetType(pc, PCJACOBI), "PCSetType(jacobi)");
   } else if (options.preconditioner == "none") {
@@ -420,7 +445,7 @@ SolveReport solve_dirichlet(const Layout& L, int k, const Matrix& A, const Eigen
   } else {
     KSPDestroy(&ksp);
     throw InputError("petsc::solve_dirichlet: preconditioner \"" + options.preconditioner +
-                     "\" is not one of boomeramg, jacobi, none");
+                     "\" is not one of boomeramg, ams, jacobi, none");
   }
   check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
   check(KSPSetResidualHistory(ksp, nullptr, PETSC_DECIDE, PETSC_TRUE), "KSPSetResidualHistory");

@@ -154,8 +154,10 @@ struct SolveOptions {
   /// KSP's relative tolerance on the preconditioned residual norm.
   double relative_tolerance = 1e-10;
   int max_iterations = 10000;
-  /// "boomeramg" (hypre), "jacobi" or "none"; PETSc's options (-ksp_type,
-  /// -pc_type, …) override after these are set.
+  /// "boomeramg" (hypre; 0-forms), "ams" (hypre's auxiliary-space Maxwell
+  /// solver for curl-curl + mass on 1-forms: given d_0 as the discrete
+  /// gradient and the vertex coordinates), "jacobi" or "none"; PETSc's
+  /// options (-ksp_type, -pc_type, …) override after these are set.
   std::string preconditioner = "boomeramg";
 };
 
