@@ -186,7 +186,10 @@ Run add_demo(CLI::App& app) {
       if (skipped.empty()) std::cout << ", harmonic " << harmonic_time << " s, cavity " << cavity_time << " s";
       std::cout << ")\n";
     }
-    return all ? 0 : 1;
+    std::vector<Check> every = checks;
+    every.insert(every.end(), harmonic_checks.begin(), harmonic_checks.end());
+    every.insert(every.end(), cavity_checks.begin(), cavity_checks.end());
+    return exit_status(mesh.source, every);
   };
 }
 

@@ -8,6 +8,7 @@
 // fails with one line saying so.
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "mesh_input.hpp"
 #include "resources.hpp"
@@ -258,7 +259,13 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
     } else {
       print_surface(t.input.path, report);
     }
-    return report.meshable() ? 0 : 1;
+    if (report.meshable()) return 0;
+    try {  // the first defect as the error line, the report above it on stdout
+      cgal::require_closed_volume_boundary(surface, report);
+    } catch (const InputError& e) {
+      std::cerr << "dec: error: " << e.what() << "\n";
+    }
+    return 1;
   }
 
   Mesh mesh;
@@ -381,20 +388,20 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_option("--size", t->size,
                   "Uniform target edge length h (default: a field from the surface's local feature size, "
                   "between a tenth of the bounding-box diagonal and a vertex budget)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--cell-size", t->cell_size, "Upper bound on tetrahedra's circumradius (default h)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--facet-size", t->facet_size, "Upper bound on boundary facets' Delaunay-ball radius (default h)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--facet-distance", t->facet_distance, "Upper bound on facets' distance to the surface (default h/10)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--facet-angle", t->facet_angle, "Lower bound on boundary facets' angles, degrees (default 25)")
       ->check(CLI::Range(0.0, 30.0));
   cmd->add_option("--radius-edge", t->radius_edge,
                   "Upper bound on tetrahedra's circumradius / shortest edge (default 3; 0: none)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--edge-size", t->edge_size, "Upper bound on edge length along sharp features (default h)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--feature-angle", t->feature_angle,
                   "Sharp features: edges whose face normals differ by more than this, degrees (default 60, and "
                   "without protection, announced, where Mesh_3 fails to protect them; 0: none)")
@@ -406,18 +413,18 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_option("--time-limit", t->time_limit,
                   "Time limit of each optimiser, seconds; 0: none (default: odt, lloyd 20, perturb, exude 10; a "
                   "limit reached makes the mesh timing-dependent, and is warned about)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--sliver-bound", t->sliver_bound,
                   "perturb and exude stop once every dihedral angle is at least this, degrees; 0: improve as far as "
                   "they can (default 0)")
       ->check(CLI::Range(0.0, 89.9));
   cmd->add_option("--seed", t->seed, "Seed of Mesh_3's random numbers (default 0): same seed, same mesh");
   cmd->add_option("--max-vertices", t->max_vertices, "Fail when the mesh would need more vertices (default 0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--max-cells", t->max_cells,
                   "Refuse, before meshing, a volume estimated at more tetrahedra than this (4.4 per h^3 of the "
                   "volume at --cell-size or --size h; default 2e7)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_flag("--force", t->force, "Mesh even when the estimate exceeds --max-cells");
   cmd->add_flag("--json", t->json, "Print one JSON document (docs/cli-tetrahedralize.md)");
   return [t, cmd]() -> int {

@@ -2,6 +2,7 @@
 // subcommand and its options. Needs the core library only.
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "transport.hpp"
 
@@ -77,7 +78,7 @@ Run add_transport(CLI::App& app) {
   cmd->add_option("--time", o->time,
                   "Final time (default: one turn on a sphere, 1 in a box, the "
                   "diameter on a surface)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--jitter", o->jitter,
                   "Move interior vertices randomly by up to this fraction of "
                   "their shortest edge")
@@ -85,7 +86,7 @@ Run add_transport(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of --jitter and of the stability estimate");
   cmd->add_option("--stretch", o->stretch, "Per-axis factors applied to every level (needles), comma separated")
       ->delimiter(',');
-  cmd->add_option("--scale", o->scale, "Positions multiplied by this")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", o->scale, "Positions multiplied by this")->check(positive_number);
   add_output_file(cmd, "--csv", o->csv, "Write one CSV row per run to this file");
   add_output_file(cmd, "--plot", o->plot, "Write the work-precision diagram (error against run time) as SVG");
   add_output_file(cmd, "-o,--output", o->output,

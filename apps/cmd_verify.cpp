@@ -277,7 +277,7 @@ Run add_verify(CLI::App& app) {
       std::cout << (all ? "all identities hold" : "AN IDENTITY IS BROKEN") << " (read " << build_s << " s, verify "
                 << verify_s << " s, matching " << homotopy.matching_seconds << " s)\n";
     }
-    return all ? 0 : 1;
+    return exit_status(o->input.path, checks);
   };
 }
 

@@ -51,6 +51,10 @@ nlohmann::json to_json(const std::vector<Check>& checks);
 /// "  ok    name  (detail)" lines ("FAIL", "n/a" for the others).
 void print_checks(const std::vector<Check>& checks);
 void print_checks(std::ostream& out, const std::vector<Check>& checks);
+/// 0 when every check passed; else 1, after one line on stderr naming
+/// `source` and the first failed check: "dec: error: k.mesh: 2 of 12 checks
+/// failed, the first: NAME (DETAIL)" (the report itself stays on stdout).
+int exit_status(const std::string& source, const std::vector<Check>& checks);
 
 double seconds_since(std::chrono::steady_clock::time_point start);
 

@@ -6,7 +6,70 @@
 
 #include <dec/error.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <regex>
+#include <string>
+
+namespace {
+
+// CLI11 prints the bounds of a Range with std::to_string ("0.000000 to
+// 179769313486231570814527423731704356798070567525844996598917476803157..."):
+// every number in its message is printed short (%g: "0 to 0.45"; the
+// open-ended checks are option_checks.hpp's).
+std::string short_numbers(const std::string& message) {
+  static const std::regex number(R"(-?[0-9]+\.[0-9]+|-?[0-9]{16,})");
+  std::string out;
+  auto last = message.cbegin();
+  for (std::sregex_iterator it(message.begin(), message.end(), number), end; it != end; ++it) {
+    out.append(last, (*it)[0].first);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", std::stod(it->str()));
+    out += text;
+    last = (*it)[0].second;
+  }
+  out.append(last, message.cend());
+  return out;
+}
+
+// A usage error as one line, like every other failure (docs/cli-json.md):
+// `dec: error: --n: Value 0 not in range 1 to 1000 (dec generate --help)`,
+// exit status 2. --help and --version still go through CLI11 (status 0).
+int usage_error(const CLI::App& app, const CLI::ParseError& e) {
+  std::string message = short_numbers(e.what());
+  for (char& c : message)
+    if (c == '\n') c = ' ';
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  std::string command = "dec";
+  for (const CLI::App* sub = &app; sub != nullptr;) {
+    const auto subs = sub->get_subcommands();
+    sub = subs.empty() ? nullptr : subs.front();
+    if (sub != nullptr) command += " " + sub->get_name();
+  }
+  std::cerr << "dec: error: " << message << " (" << command << " --help)\n";
+  return 2;
+}
+
+// CLI11's number checks (CLI::Range) let nan through
+// (every comparison with it is false) and inf through an open end: every
+// floating-point option of every subcommand is also checked finite, with
+// the flag named.
+void require_finite_numbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        if (CLI::detail::lexical_cast(text, value) && !std::isfinite(value))
+          return "Value " + text + " is not a finite number";
+        return {};
+      },
+      "");
+  for (CLI::Option* option : app.get_options([](CLI::Option*) { return true; }))
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_finite_numbers(*sub);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"dec: discrete exterior calculus on simplicial meshes"};
@@ -28,10 +91,13 @@ int main(int argc, char** argv) {
   const auto harmonic = dec::cli::add_harmonic(app);
   const auto maxwell = dec::cli::add_maxwell(app);
   const auto transport = dec::cli::add_transport(app);
+  require_finite_numbers(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return usage_error(app, e);
   }
   if (app.get_subcommands().empty()) {
     std::cerr << app.help();

@@ -492,7 +492,7 @@ int run_hodge(const Options& o) {
   write_outputs(o, "hodge", study.rows, "reconstruction error");
   if (o.json) print_json(result.to_json());
   else result.print(std::cout);
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::harmonic

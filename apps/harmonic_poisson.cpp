@@ -599,7 +599,7 @@ int run_poisson(const Options& o, bool laplace) {
   write_outputs(o, problem, rows, "L2 error");
   if (o.json) print_json(result.to_json());
   else result.print(std::cout);
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::harmonic

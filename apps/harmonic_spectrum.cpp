@@ -333,7 +333,7 @@ int run_spectrum(const Options& o) {
   }
   if (o.json) print_json(result.to_json());
   else result.print(std::cout);
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::harmonic

@@ -412,7 +412,7 @@ int run_cavity(const Options& o) {
   }
   if (b.json) print_json(result.to_json());
   else result.print(std::cout);
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::maxwell

@@ -315,9 +315,8 @@ int run_pulse(const Options& o) {
         rows.push_back(row);
         runs.push_back(run);
         std::ostringstream name;
-      name << "level " << level << ", dt = " << fraction << " dt_max: the run stays bounded";
-      checks.push_back({name.str(), false, failure});
-        std::cerr << "dec maxwell pulse: " << failure << "\n";
+        name << "level " << level << ", dt = " << fraction << " dt_max: the run stays bounded";
+        checks.push_back({name.str(), false, failure});  // the error line names it (Study::exit_status)
         stopped = true;
         break;
       }
@@ -456,7 +455,7 @@ int run_pulse(const Options& o) {
     study.print_runs(std::cout, "dt_err");
     study.print_checks(std::cout);
   }
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::maxwell

@@ -1,5 +1,7 @@
 #include "mesh_input.hpp"
 
+#include "option_checks.hpp"
+
 #include <dec/error.hpp>
 #include <dec/version.hpp>
 #if DEC_WITH_ASSIMP
@@ -24,7 +26,7 @@ void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& descript
   cmd->add_option("--merge-tolerance", input.options.merge_tolerance,
                   "STL/assimp: also merge vertices closer than this fraction of the bounding-box diagonal "
                   "(default 0: exactly equal positions only)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--mesh", input.mesh,
                   "Files with several meshes (OBJ objects, STL solids, assimp scenes): read only the one of this "
                   "name, or #N for the N-th (0-based); default: all of them");

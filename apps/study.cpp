@@ -37,6 +37,18 @@ void print_checks(std::ostream& out, const std::vector<Check>& checks) {
 
 void print_checks(const std::vector<Check>& checks) { print_checks(std::cout, checks); }
 
+int exit_status(const std::string& source, const std::vector<Check>& checks) {
+  const auto failed = std::count_if(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
+  if (failed == 0) return 0;
+  const Check& first = *std::find_if(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
+  std::string line = source + ": " + std::to_string(failed) + " of " + std::to_string(checks.size()) +
+                     (checks.size() == 1 ? " check" : " checks") + " failed" + (failed == 1 ? ": " : ", the first: ") + first.name +
+                     (first.detail.empty() ? "" : " (" + first.detail + ")");
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::cerr << "dec: error: " << line << "\n";
+  return 1;
+}
+
 }  // namespace dec::cli
 
 namespace dec::cli::study {
@@ -282,6 +294,11 @@ Row Study::add_level(int level, const Mesh& mesh, const SimplicialComplex& compl
 
 bool Study::passed() const {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.passed; });
+}
+
+int Study::exit_status() const {
+  return dec::cli::exit_status(rows.empty() ? (levels.empty() ? command : levels.front().mesh) : rows.front().mesh,
+                               checks);
 }
 
 std::vector<std::string> Study::notes() const {

@@ -143,6 +143,8 @@ struct Study {
   Row add_level(int level, const Mesh& mesh, const SimplicialComplex& complex, long long dofs, double build_s);
 
   bool passed() const;
+  /// exit_status(the first mesh, checks): 0, or 1 with one error line.
+  int exit_status() const;
   /// "refinement changed the mesh's shape class …", one per change between
   /// consecutive levels: an order across such levels compares meshes of two
   /// families, not one mesh at two sizes.

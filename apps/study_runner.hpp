@@ -3,11 +3,12 @@
 // of a failed solve that every demo shares. Needs the solver component
 // (solvers::SolverError).
 
-#include <cmath>
 #include "study.hpp"
 
+#include <dec/error.hpp>
 #include <dec/solvers/linear_solver.hpp>
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +19,9 @@ namespace dec::cli::study {
 /// 1. `prepare(l, mesh)` assembles what the solvers share and returns it as
 ///    a state whose member `row` is the row every run of the level starts
 ///    from (mesh, level, h, unknowns, build time, note). An exception here
-///    (InputError) ends the study: the mesh does not fit the problem.
+///    (InputError) ends the study: the mesh does not fit the problem. Its
+///    message is prefixed with the mesh's source ("k.obj: geometry: edge 3
+///    [2 3] has zero volume") unless it names it already.
 /// 2. per solver name, `solve(state, name, row)` fills a copy of the row;
 ///    a solvers::SolverError marks that run failed, its message in the note
 ///    in front of what was there, and the other runs go on.
@@ -30,7 +33,15 @@ void run_levels(const MeshSequence& sequence, const std::vector<std::string>& so
                 std::vector<Row>& rows, Prepare&& prepare, Solve&& solve, Finish&& finish) {
   for (int level = 0; level < sequence.levels(); ++level) {
     const Mesh mesh = sequence.level(level);
-    auto state = prepare(level, mesh);
+    auto state = [&] {
+      try {
+        return prepare(level, mesh);
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        if (what.find(mesh.source) != std::string::npos) throw;
+        throw InputError(mesh.source + ": " + what);
+      }
+    }();
     for (const std::string& name : solvers) {
       Row row = state.row;
       row.solver = name;

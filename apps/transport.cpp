@@ -661,7 +661,7 @@ int run(const Options& o) {
       if (order) std::cout << "  order in h of " << series << ": " << *order << "\n";
     study.print_checks(std::cout);
   }
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::transport

@@ -792,13 +792,14 @@ TEST(CliHarmonicErrors, MoreModesThanVerticesIsAnError) {
   ASSERT_EQ(run({"generate", "icosphere", "--level", "1", "-o", ico}).status, 0);
   expect_one_line_error({"harmonic", "spectrum", ico, "--modes", "100"}, {"--modes 100", "42 vertices"});
   expect_one_line_error({"harmonic", "spectrum", "--n", "1", "--refine", "0", "--modes", "42"}, {"42 vertices"});
-  // Beyond the option's range (1..400) it is a usage error of CLI11
-  // (docs/cli-json.md: status 100-127), not a "dec: error:".
+  // Beyond the option's range (1..400) it is a usage error (docs/cli-json.md:
+  // status 2), in one line too.
   const std::vector<std::string> args{"harmonic", "spectrum", ico, "--modes", "1000"};
   const Result r = run(args);
-  EXPECT_GE(r.status, 100) << show(args, r);
+  EXPECT_EQ(r.status, 2) << show(args, r);
   EXPECT_EQ(r.out, "") << show(args, r);
-  EXPECT_NE(r.err.find("--modes"), std::string::npos) << show(args, r);
+  EXPECT_EQ(r.err.rfind("dec: error: --modes", 0), 0u) << show(args, r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
 }
 
 TEST(CliHarmonicErrors, TransformationsAreChecked) {
