@@ -474,6 +474,9 @@ int run_poisson(const Options& o, bool laplace) {
     // What the circumcentric ⋆1 looks like here (the diagonal star's
     // behaviour depends on it; the Galerkin star does not).
     result.inner_products.push_back({level, D.name(), D.summary()});
+    if (static_cast<Index>(constrained.size()) == K.num_vertices())
+      throw InputError(mesh.source + ": every vertex carries Dirichlet data u = g, so nothing is left to solve; refine "
+                                     "the mesh (a larger --n or --refine)");
     Row& row = L.row = study.add_level(level, mesh, K, K.num_vertices() - static_cast<long long>(constrained.size()), 0);
     if (!D.galerkin(1)) {
       const StarReport s1 = G.star_report(1);

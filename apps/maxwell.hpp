@@ -77,6 +77,10 @@ nlohmann::json write_mode_pictures(const Options& options, const Mesh& mesh, con
                                    const solvers::MaxwellSystem& system, const Eigen::Ref<const Eigen::MatrixXd>& states,
                                    const std::vector<std::string>& prefixes, const std::string& title);
 int default_modes(const Options& options, int dimension);
+/// Refuses `count` modes (--modes, or its default) beyond what the
+/// eigensolver reports on `system`: "--modes 11: box(n=2, kuhn) has 5
+/// nonzero cavity modes (...)".
+void check_mode_count(int count, const Mesh& mesh, const solvers::MaxwellSystem& system);
 
 int run_cavity(const Options& options);
 int run_pulse(const Options& options);

@@ -266,15 +266,7 @@ int run_cavity(const Options& o) {
     const solvers::MaxwellSystem& system = L.system;
     const double build = seconds_since(start);
     const int count = result.modes = default_modes(o, K.dimension());
-    const Index nonzero = system.unknowns.size() - system.null_space_dimension();
-    if (count > nonzero - 1) {
-      std::ostringstream message;
-      message << "--modes " << count << ": " << mesh.source << " has " << nonzero << " nonzero cavity modes ("
-              << system.unknowns.size() << " unknown edges less a null space of " << system.null_space_dimension()
-              << "), and the eigensolver reports at most " << std::max<Index>(nonzero - 1, 0)
-              << ": ask for fewer or refine the mesh";
-      throw InputError(message.str());
-    }
+    check_mode_count(count, mesh, system);
     L.reference = reference_modes(o, K, static_cast<std::size_t>(count), result.reference);
     // The structured grids are Yee's scheme: exact to roundoff against its values.
     L.cells = grid_cells(o, from_file, level);

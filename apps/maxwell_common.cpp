@@ -41,6 +41,17 @@ bool unit_box(const SimplicialComplex& K) {
 
 int default_modes(const Options& o, int dimension) { return o.modes > 0 ? o.modes : (dimension == 2 ? 8 : 11); }
 
+void check_mode_count(int count, const Mesh& mesh, const solvers::MaxwellSystem& system) {
+  const Index nonzero = system.unknowns.size() - system.null_space_dimension();
+  if (count <= nonzero - 1) return;
+  std::ostringstream message;
+  message << "--modes " << count << ": " << mesh.source << " has " << nonzero << " nonzero cavity modes ("
+          << system.unknowns.size() << " unknown edges less a null space of " << system.null_space_dimension()
+          << "), and the eigensolver reports at most " << std::max<Index>(nonzero - 1, 0)
+          << ": ask for fewer or refine the mesh";
+  throw InputError(message.str());
+}
+
 int grid_cells(const Options& o, bool from_file, int level) {
   if (from_file) return 0;
   return (o.base.n > 0 ? o.base.n : 4) << level;

@@ -161,7 +161,13 @@ int run_pulse(const Options& o) {
     const solvers::MaxwellSystem system = cavity_system(
         o, mesh, G, ": M⁻¹S can then have negative eigenvalues (imaginary frequencies) and the leapfrog then grows "
                     "at any time step");
-    const solvers::StabilityBound bound = solvers::stability_bound(system);
+    const solvers::StabilityBound bound = [&] {
+      try {
+        return solvers::stability_bound(system);
+      } catch (const std::exception& e) {  // InputError or SolverError: name the mesh
+        throw InputError(mesh.source + ": the stability bound: " + e.what());
+      }
+    }();
     StabilityReport report;
     report.level = level;
     report.mesh = mesh.source;
@@ -172,8 +178,15 @@ int run_pulse(const Options& o) {
     // The discrete frequencies the leapfrog should show, from the
     // eigenproblem on the same mesh.
     const int count = default_modes(o, K.dimension());
+    check_mode_count(count, mesh, system);
     solvers::CavityOptions cavity_options;
-    const solvers::CavityModes modes = solvers::cavity_modes(system, count, cavity_options);
+    const solvers::CavityModes modes = [&] {
+      try {
+        return solvers::cavity_modes(system, count, cavity_options);
+      } catch (const std::exception& e) {
+        throw InputError(mesh.source + ": the cavity's modes: " + e.what());
+      }
+    }();
     const std::vector<ExactMode> reference = reference_modes(o, K, static_cast<std::size_t>(count), reference_name);
     const double build = seconds_since(start);
     const Eigen::VectorXd a = initial_potential(K, system);

@@ -118,6 +118,7 @@ std::string format_bytes(double bytes) {
 
 std::string format_count(double count) {
   char text[64];
+  if (!std::isfinite(count)) return "more than 1e308";  // h³ underflowed: no count to print
   if (count < 1e6) {
     std::string digits = std::to_string(static_cast<long long>(count));
     for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");

@@ -24,7 +24,8 @@ namespace dec::cli::study {
 ///    [2 3] has zero volume") unless it names it already.
 /// 2. per solver name, `solve(state, name, row)` fills a copy of the row;
 ///    a solvers::SolverError marks that run failed, its message in the note
-///    in front of what was there, and the other runs go on.
+///    in front of what was there, and the other runs go on; an InputError
+///    ends the study, with the mesh's source in front as in 1.
 ///    row.total_s = build + factor + solve.
 /// 3. `finish(state, l)`: after the level's runs (outputs of the finest).
 /// Progress shows one step per run.
@@ -51,6 +52,10 @@ void run_levels(const MeshSequence& sequence, const std::vector<std::string>& so
       } catch (const solvers::SolverError& e) {
         row.status = "failed";
         row.note = e.what() + (row.note.empty() ? std::string() : "; " + row.note);
+      } catch (const InputError& e) {  // ends the study, as in prepare
+        const std::string what = e.what();
+        if (what.find(mesh.source) != std::string::npos) throw;
+        throw InputError(mesh.source + ": " + what);
       }
       // A NaN or infinite error or residual (the scale of the mesh or the
       // data overflowed) is never "ok": the run's checks fail with it.

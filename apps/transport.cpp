@@ -273,8 +273,11 @@ RunResult integrate(const SparseMatrix& A, const SparseMatrix& A_back, const Eig
     if (mass_weights) r.mass_drift = std::max(r.mass_drift, std::abs(mass_weights->dot(a) - mass0) / std::abs(mass0));
     if (!std::isfinite(norm) || norm > 1e3 * norm0) {
       std::ostringstream message;
-      message << "the solution grew by a factor " << norm / norm0 << " in " << s + 1 << " steps of " << r.dt
-              << "; stopped";
+      if (std::isfinite(norm))
+        message << "the solution grew by a factor " << norm / norm0 << " in " << s + 1 << " steps of " << r.dt;
+      else
+        message << "the solution is no longer finite (nan or inf) after " << s + 1 << " steps of " << r.dt;
+      message << "; stopped";
       r.failure = message.str();
       r.steps = s + 1;
       break;
@@ -574,7 +577,6 @@ int run(const Options& o) {
                        fraction_name(dt_limit) + ")";
             study.checks.push_back({name + ": the run stays bounded", false, row.note});
             study.rows.push_back(row);
-            if (!o.json) std::cerr << "dec transport: " << row.note << "\n";
             stopped = true;
             break;
           }

@@ -121,6 +121,8 @@ if(TARGET dec_cli)
   dec_add_cli_test(test_cli_robust LABELS robust)
   # Jobs beyond the memory estimate or the index type, refused in one line, fast.
   dec_add_cli_test(test_cli_limits LABELS robust)
+  # Every subcommand's options fuzzed with extreme values: one line or success, fast.
+  dec_add_cli_test(test_cli_options LABELS robust)
   target_compile_definitions(test_cli_io PRIVATE DEC_REAL_MESHES="${DEC_REAL_MESHES}")
   # dec harmonic (docs/harmonic.md): only with the solver component.
   if(TARGET dec::suitesparse)

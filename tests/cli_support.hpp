@@ -46,11 +46,12 @@ struct Result {
 /// Limits a run of DEC_CLI lives under (setrlimit in the child): a
 /// largest file it may write, which makes every write past it fail with
 /// EFBIG ("File too large"), as a full disk does, on any file system and
-/// for root too; and a largest address space, so that a runaway read fails
-/// instead of taking the machine's memory. Negative: no limit.
+/// for root too; a largest address space, so that a runaway read fails
+/// instead of taking the machine's memory; and a CPU time. Negative: no limit.
 struct Limits {
   long long file_bytes = -1;
   long long address_space_bytes = -1;
+  long long cpu_seconds = -1;  ///< past it the kernel sends SIGXCPU: a run that would hang ends, status −SIGXCPU
 };
 
 // The child of a limited run: only async-signal-safe calls until exec.
@@ -65,7 +66,8 @@ struct Limits {
   ::dup2(out, STDOUT_FILENO);
   ::dup2(err, STDERR_FILENO);
   ::signal(SIGXFSZ, SIG_IGN);
-  const std::pair<int, long long> limit[] = {{RLIMIT_FSIZE, limits.file_bytes}, {RLIMIT_AS, limits.address_space_bytes}};
+  const std::pair<int, long long> limit[] = {
+      {RLIMIT_FSIZE, limits.file_bytes}, {RLIMIT_AS, limits.address_space_bytes}, {RLIMIT_CPU, limits.cpu_seconds}};
   for (const auto& [resource, bytes] : limit) {
     const rlimit l{static_cast<rlim_t>(bytes), static_cast<rlim_t>(bytes)};
     if (bytes >= 0 && ::setrlimit(resource, &l) != 0) ::_exit(126);
@@ -90,7 +92,7 @@ inline Result run(const std::vector<std::string>& args, const Limits& limits = {
 
   Result r;
   pid_t pid = 0;
-  if (limits.file_bytes >= 0 || limits.address_space_bytes >= 0) {
+  if (limits.file_bytes >= 0 || limits.address_space_bytes >= 0 || limits.cpu_seconds >= 0) {
     pid = ::fork();
     if (pid == 0) exec_limited(argv.data(), out_path.c_str(), err_path.c_str(), limits);
     if (pid < 0) {
