@@ -86,9 +86,10 @@ Run add_maxwell(CLI::App& app) {
                                                         "separated (default 0.9; one curve point each)")
           ->delimiter(',');
       sub->add_option("--steps", o->steps, "Leapfrog steps at the largest --dt-fraction (default 100000); the other fractions run for the same simulated time")->check(CLI::Range(1LL, 100000000LL));
-      sub->add_flag("--force", o->force, "Run anyway where the run is otherwise refused before it starts: a time step at or "
-                                         "above the stability bound, a mesh beyond the memory estimate (docs/harmonic.md, "
-                                         "\"Resource limits\"); a run that then grows is stopped and fails (exit 1)");
+      sub->add_flag("--force", o->force,
+                    "Run anyway where the run is otherwise refused before it starts: a time step at or above the "
+                    "stability bound, a mesh beyond the memory estimate (docs/harmonic.md, \"Resource limits\"); a "
+                    "run that then grows is stopped and fails (exit 1)");
       sub->add_option("--excitation", o->excitation, "pulse: initial B = curl of a Gaussian vector potential, E = 0; "
                                                      "current: a Gaussian current pulse on one edge, fields 0")
           ->check(CLI::IsMember({"pulse", "current"}));

@@ -71,8 +71,9 @@ void check_cell_estimate(const TetrahedralizeOptions& t, double volume, const st
   const double cells = cells_per_cubed_size * volume / (h * h * h);
   if (cells <= t.max_cells) return;
   std::ostringstream message;
-  message << what << ": " << (std::isfinite(cells) ? "about " : "") << resources::format_count(cells) << " tetrahedra (" << cells_per_cubed_size
-          << " per h^3 of the volume " << volume << ", h = " << h << "), above the cap of "
+  message << what << ": " << (std::isfinite(cells) ? "about " : "") << resources::format_count(cells)
+          << " tetrahedra (" << cells_per_cubed_size << " per h^3 of the volume " << volume << ", h = " << h
+          << "), above the cap of "
           << resources::format_count(t.max_cells)
           << " (pass --max-cells N or --force to mesh anyway, or a larger --size)";
   throw InputError(message.str());

@@ -247,8 +247,8 @@ int run_hodge(const Options& o) {
   // The built-in torus is n × n/2 quads: torus_surface_staggered needs n/2
   // even and at least 4 (refinement doubles both, which keeps that).
   if (!from_file && o.n > 0 && (o.n < 8 || (o.n / 2) % 2 != 0))
-    throw InputError("hodge: --n " + std::to_string(o.n) + ": the built-in torus is n × n/2 quads, which needs n ≥ 8 "
-                     "and n/2 even (8, 9, 12, 13, 16, ...)");
+    throw InputError("hodge: --n " + std::to_string(o.n) +
+                     ": the built-in torus is n × n/2 quads, which needs n ≥ 8 and n/2 even (8, 9, 12, 13, 16, ...)");
 
   // An explicit projection applies to degrees 0, 1 and n only: the
   // others then take the spectrum, as automatic does.

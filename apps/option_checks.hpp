@@ -6,24 +6,27 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <string>
 
 namespace dec::cli {
 
-/// A number ≥ 0: "Value -1 must be >= 0".
+/// A finite number ≥ 0: "Value -1 must be >= 0".
 inline const CLI::Validator non_negative_number(
     [](std::string& text) -> std::string {
       double value = 0;
       if (!CLI::detail::lexical_cast(text, value)) return "Value " + text + " is not a number";
+      if (!std::isfinite(value)) return "Value " + text + " is not a finite number";
       return value >= 0 ? std::string() : "Value " + text + " must be >= 0";
     },
     "NONNEGATIVE");
 
-/// A number > 0: "Value 0 must be > 0".
+/// A finite number > 0: "Value 0 must be > 0".
 inline const CLI::Validator positive_number(
     [](std::string& text) -> std::string {
       double value = 0;
       if (!CLI::detail::lexical_cast(text, value)) return "Value " + text + " is not a number";
+      if (!std::isfinite(value)) return "Value " + text + " is not a finite number";
       return value > 0 ? std::string() : "Value " + text + " must be > 0";
     },
     "POSITIVE");

@@ -42,8 +42,8 @@ int exit_status(const std::string& source, const std::vector<Check>& checks) {
   if (failed == 0) return 0;
   const Check& first = *std::find_if(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
   std::string line = source + ": " + std::to_string(failed) + " of " + std::to_string(checks.size()) +
-                     (checks.size() == 1 ? " check" : " checks") + " failed" + (failed == 1 ? ": " : ", the first: ") + first.name +
-                     (first.detail.empty() ? "" : " (" + first.detail + ")");
+                     (checks.size() == 1 ? " check" : " checks") + " failed" + (failed == 1 ? ": " : ", the first: ") +
+                     first.name + (first.detail.empty() ? "" : " (" + first.detail + ")");
   std::replace(line.begin(), line.end(), '\n', ' ');
   std::cerr << "dec: error: " << line << "\n";
   return 1;

@@ -21,7 +21,8 @@ namespace dec::cli::study {
 ///    from (mesh, level, h, unknowns, build time, note). An exception here
 ///    (InputError) ends the study: the mesh does not fit the problem. Its
 ///    message is prefixed with the mesh's source ("k.obj: geometry: edge 3
-///    [2 3] has zero volume") unless it names it already.
+///    [2 3] has zero volume") unless it names it already or is a FileError
+///    (which names its own file).
 /// 2. per solver name, `solve(state, name, row)` fills a copy of the row;
 ///    a solvers::SolverError marks that run failed, its message in the note
 ///    in front of what was there, and the other runs go on; an InputError
@@ -37,6 +38,8 @@ void run_levels(const MeshSequence& sequence, const std::vector<std::string>& so
     auto state = [&] {
       try {
         return prepare(level, mesh);
+      } catch (const FileError&) {  // names its own file (a value file, an output)
+        throw;
       } catch (const InputError& e) {
         const std::string what = e.what();
         if (what.find(mesh.source) != std::string::npos) throw;
@@ -52,6 +55,8 @@ void run_levels(const MeshSequence& sequence, const std::vector<std::string>& so
       } catch (const solvers::SolverError& e) {
         row.status = "failed";
         row.note = e.what() + (row.note.empty() ? std::string() : "; " + row.note);
+      } catch (const FileError&) {
+        throw;
       } catch (const InputError& e) {  // ends the study, as in prepare
         const std::string what = e.what();
         if (what.find(mesh.source) != std::string::npos) throw;

@@ -100,11 +100,14 @@ std::vector<Command> commands(const std::string& surface, const std::string& out
     return own;
   };
   const std::vector<std::pair<std::string, std::string>> small_study{{"--n", "2"}, {"--refine", "0"}};
-  const std::vector<std::pair<std::string, std::string>> small_cavity{{"--n", "2"}, {"--refine", "0"}, {"--modes", "3"}};
+  const std::vector<std::pair<std::string, std::string>> small_cavity{
+      {"--n", "2"}, {"--refine", "0"}, {"--modes", "3"}};
   return {
       {{"info", cube}, {}, with_input({{"--vertex-weights", Kind::text}})},
       {{"info", surface, "--topology-only"}, {}, input},
-      {{"verify", cube}, {}, with_input({{"--root", Kind::text}, {"--seed", Kind::integer}, {"--retries", Kind::integer}})},
+      {{"verify", cube},
+       {},
+       with_input({{"--root", Kind::text}, {"--seed", Kind::integer}, {"--retries", Kind::integer}})},
       {{"export", cube, "-o", out_dir},
        {{"--ops", "d0"}},
        with_input({{"--ops", Kind::member, {"d0,star1", "laplacian0", "d3", "star0inv"}},

@@ -372,3 +372,138 @@ TEST(CliRobustScale, InfoReportsStarsOutOfRangeWithTheUnitCounts) {
   }
   EXPECT_NEAR(stars[1]["max"].get<double>() / 1e150, u["geometry"]["stars"][1]["max"].get<double>(), 1e-12);
 }
+
+// --- every failure says why in one line (issue 19) -------------------------------
+
+namespace {
+
+// A usage error: exit 2, nothing on stdout, one line "dec: error: ..." with
+// every fragment and no number printed in full.
+void expect_usage_error(const std::vector<std::string>& args, const std::vector<std::string>& fragments) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 2) << show(args, r);
+  EXPECT_EQ(r.out, "") << show(args, r);
+  EXPECT_EQ(r.err.rfind("dec: error: ", 0), 0u) << show(args, r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
+  EXPECT_EQ(r.err.find("179769313486"), std::string::npos) << show(args, r);
+  EXPECT_EQ(r.err.find(".000000"), std::string::npos) << show(args, r);
+  for (const std::string& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << f << "\n" << show(args, r);
+}
+
+// The lines of `err` that start "dec: error: ".
+long error_lines(const std::string& err) {
+  long count = 0;
+  std::istringstream lines(err);
+  for (std::string line; std::getline(lines, line);) count += line.rfind("dec: error: ", 0) == 0;
+  return count;
+}
+
+}  // namespace
+
+TEST(CliMessages, UsageErrorsAreOneLineWithTheFlagAndShortNumbers) {
+  const std::string cube = std::string(DEC_SOURCE_DIR) + "/meshes/cube.mesh";
+  // Before: CLI11's two lines, exit 105, "not in range 0.000000 to 1797693134862315708...".
+  expect_usage_error({"info", cube, "--merge-tolerance", "-1"}, {"--merge-tolerance", "Value -1 must be >= 0"});
+  // Before: accepted, then "ReadOptions::merge_tolerance nan must be finite" from an STL reader.
+  expect_usage_error({"info", cube, "--merge-tolerance", "nan"}, {"--merge-tolerance", "nan is not a finite number"});
+#if DEC_WITH_SUITESPARSE
+  expect_usage_error({"maxwell", "pulse", "--jitter", "1e400"}, {"--jitter", "not in range 0 to 0.45"});
+  expect_usage_error({"maxwell", "pulse", "--jitter", "nan"}, {"--jitter", "not a finite number"});
+  expect_usage_error({"harmonic", "poisson", "--stretch", "1,inf,1"}, {"--stretch", "not a finite number"});
+#endif
+  expect_usage_error({"generate", "cube", "--n", "99999999999999999999", "-o", temp_path("u.mesh")},
+                     {"--n", "(dec generate --help)"});
+  expect_usage_error({"info"}, {"mesh is required", "(dec info --help)"});
+  expect_usage_error({"frobnicate"}, {"frobnicate"});
+#if DEC_WITH_CGAL
+  expect_usage_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0", "-o", temp_path("u.mesh")},
+                     {"--size", "Value 0 must be > 0"});
+#endif
+  EXPECT_EQ(run({"info", "--help"}).status, 0);
+}
+
+TEST(CliMessages, GeometryErrorsNameTheFile) {
+  // Before: "dec: error: geometry: edge 3 [2 3] has zero volume", no file.
+  const std::string zero = write_temp("messages_zero_edge.obj", "v 0 0 0\nv 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
+#if DEC_WITH_SUITESPARSE
+  expect_one_line_error({"harmonic", "poisson", zero, "--quiet"}, {zero + ": geometry: ", "zero volume"});
+  expect_one_line_error({"harmonic", "hodge", zero, "--quiet"}, {zero + ": geometry: ", "zero volume"});
+#endif
+  expect_one_line_error({"info", zero}, {zero + ": geometry: ", "zero volume"});
+}
+
+#if DEC_WITH_SUITESPARSE
+TEST(CliMessages, BuiltInMeshesTooSmallAreNamedByTheirOption) {
+  // Before: "torus_surface_staggered: needs n_major ≥ 3 and an even n_minor ≥ 4 (got 1, 0)".
+  expect_one_line_error({"harmonic", "hodge", "--n", "1", "--quiet"}, {"--n 1", "torus", "n ≥ 8"});
+  // Before: "DirichletProblem: every unknown is constrained; nothing to solve".
+  expect_one_line_error({"harmonic", "poisson", "--n", "1", "--refine", "0", "--quiet"},
+                        {"box(n=1, kuhn): ", "every vertex carries Dirichlet data", "--n"});
+  // Before: "cavity_modes: 11 modes asked, ..." (the cavity already said --modes).
+  expect_one_line_error({"maxwell", "pulse", "--n", "2", "--refine", "0", "--quiet"},
+                        {"--modes 11", "box(n=2, kuhn)", "nonzero cavity modes"});
+}
+#endif
+
+TEST(CliMessages, HugeCountsArePrintedShort) {
+#if DEC_WITH_CGAL
+  // Before: "about infe-2147483647 tetrahedra".
+  expect_one_line_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "1e-300", "-o", temp_path("t.mesh")},
+                        {"more than 1e308 tetrahedra", "--max-cells"});
+#endif
+}
+
+#if DEC_WITH_SUITESPARSE
+TEST(CliMessages, AFailedCheckIsAnErrorLineAfterTheReport) {
+  // --force runs a step above the stability bound (refused without it);
+  // the run then grows and fails its check. Before: exit 1 with the
+  // report, a "dec maxwell pulse:" line and no "dec: error:".
+  const std::vector<std::string> args{"maxwell", "pulse", "--n", "3", "--dt-fraction", "1.5", "--force", "--quiet"};
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 1) << show(args, r);
+  EXPECT_NE(r.out.find("the run stays bounded"), std::string::npos) << show(args, r);
+  EXPECT_EQ(error_lines(r.err), 1) << show(args, r);
+  EXPECT_NE(r.err.find("dec: error: box(n=3, kuhn): 1 of 1 check failed: level 0, dt = 1.5 dt_max: the run stays "
+                       "bounded (the energy grew"),
+            std::string::npos)
+      << show(args, r);
+  EXPECT_EQ(r.err.find("dec maxwell pulse: the energy"), std::string::npos) << show(args, r);
+}
+#endif
+
+TEST(CliMessages, AnUnstableTransportRunIsOneErrorLine) {
+  // A time step that overflows at once. Before: "grew by a factor -nan",
+  // twice (a "dec transport:" line, then the report's).
+  const std::vector<std::string> t{"transport", "--domain", "square", "--n", "2", "--refine", "0", "--time", "1e308",
+                                   "--quiet"};
+  const Result tr = run(t);
+  EXPECT_EQ(tr.status, 1) << show(t, tr);
+  EXPECT_EQ(std::count(tr.err.begin(), tr.err.end(), '\n'), 1) << show(t, tr);
+  EXPECT_NE(tr.err.find("no longer finite (nan or inf)"), std::string::npos) << show(t, tr);
+}
+
+#if DEC_WITH_SUITESPARSE
+TEST(CliMessages, HodgeOnABowTieAndAMoebiusStripSucceedsOrSaysWhy) {
+  // Before: exit 1 with a report and no error line (Lefschetz duality
+  // "failed" on a non-manifold / non-orientable mesh; now n/a).
+  const std::string bowtie =
+      write_temp("messages_bowtie.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3\nf 1 4 5\n");
+  std::ostringstream mobius;
+  const int n = 8;
+  for (int k = 0; k < n; ++k)
+    for (double t : {-0.3, 0.3}) {
+      const double a = 2 * 3.14159265358979323846 * k / n, r = 1 + t * std::cos(a / 2);
+      mobius << "v " << r * std::cos(a) << " " << r * std::sin(a) << " " << t * std::sin(a / 2) << "\n";
+    }
+  for (int k = 0; k < n; ++k) {
+    const int a0 = 2 * k + 1, b0 = 2 * k + 2, a1 = k < n - 1 ? 2 * k + 3 : 2, b1 = k < n - 1 ? 2 * k + 4 : 1;
+    mobius << "f " << a0 << " " << b0 << " " << b1 << "\nf " << a0 << " " << b1 << " " << a1 << "\n";
+  }
+  for (const std::string& mesh : {bowtie, write_temp("messages_mobius.obj", mobius.str())}) {
+    const std::vector<std::string> args{"harmonic", "hodge", mesh, "--quiet"};
+    const Result r = run(args);
+    EXPECT_TRUE(r.status == 0 || (r.status == 1 && error_lines(r.err) == 1)) << show(args, r);
+    EXPECT_EQ(error_lines(r.err), r.status == 0 ? 0 : 1) << show(args, r);
+  }
+}
+#endif

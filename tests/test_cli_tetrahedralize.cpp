@@ -25,7 +25,12 @@ using namespace dec::test;  // cli_support.hpp
 json document(const std::vector<std::string>& args, const std::string& command, int status = 0) {
   const Result r = run(args);
   EXPECT_EQ(r.status, status) << show(args, r);
-  EXPECT_EQ(r.err, "") << show(args, r);
+  if (status == 0) {
+    EXPECT_EQ(r.err, "") << show(args, r);
+  } else {  // a failed --check: the report, then the first defect as one error line
+    EXPECT_EQ(r.err.rfind("dec: error: ", 0), 0u) << show(args, r);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
+  }
   try {
     const json doc = json::parse(r.out);
     EXPECT_EQ(at(doc, "/schema"), "dec-cli/1");
