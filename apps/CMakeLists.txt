@@ -24,6 +24,8 @@ if(TARGET dec::suitesparse)
   target_link_libraries(dec_cli PRIVATE dec::suitesparse)
 endif()
 target_compile_options(dec_cli PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+# The core's count_text.hpp (counts with commas in messages), its one internal header used here.
+target_include_directories(dec_cli PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 # Installed next to lib/: find a shared libdec there.
 set_target_properties(dec_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS dec_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

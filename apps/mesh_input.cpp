@@ -1,5 +1,6 @@
 #include "mesh_input.hpp"
 
+#include "count_text.hpp"  // lib/src
 #include "option_checks.hpp"
 
 #include <dec/error.hpp>
@@ -51,12 +52,6 @@ io::ReadOptions options_of(const MeshInput& input) {
     options.mesh_name = input.mesh;
   }
   return options;
-}
-
-std::string thousands(Index count) {
-  std::string digits = std::to_string(count);
-  for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");
-  return digits;
 }
 
 }  // namespace
@@ -117,10 +112,11 @@ ComponentChoice select_component(Mesh& mesh, const std::string& requested) {
   }
   c.top_simplices = static_cast<Index>(rows.size());
   for (Index v = 0; v < K.num_vertices(); ++v) c.vertices += components.label[v] == c.index;
+  using dec::detail::with_commas;
   mesh.warnings.push_back("--component " + requested + ": kept connected component " + std::to_string(c.index) +
-                          " of " + std::to_string(c.count) + ", " + thousands(c.top_simplices) + " of " +
-                          thousands(c.all_top_simplices) + " " + elements + " (numbered within the component) and " +
-                          "their " + thousands(c.vertices) + " of " + thousands(c.all_vertices) +
+                          " of " + std::to_string(c.count) + ", " + with_commas(c.top_simplices) + " of " +
+                          with_commas(c.all_top_simplices) + " " + elements + " (numbered within the component) and " +
+                          "their " + with_commas(c.vertices) + " of " + with_commas(c.all_vertices) +
                           " used vertices; vertex rows keep the file's numbering");
   return c;
 }

@@ -3,6 +3,8 @@
 
 #include "resources.hpp"
 
+#include "count_text.hpp"  // lib/src
+
 #include <dec/error.hpp>
 #include <dec/mesh.hpp>
 
@@ -119,11 +121,7 @@ std::string format_bytes(double bytes) {
 std::string format_count(double count) {
   char text[64];
   if (!std::isfinite(count)) return "more than 1e308";  // h³ underflowed: no count to print
-  if (count < 1e6) {
-    std::string digits = std::to_string(static_cast<long long>(count));
-    for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");
-    return digits;
-  }
+  if (count < 1e6) return dec::detail::with_commas(static_cast<long long>(count));
   const int exponent = static_cast<int>(std::floor(std::log10(count)));
   int exponent_shown = exponent;
   double mantissa = count / std::pow(10.0, exponent);

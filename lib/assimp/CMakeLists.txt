@@ -10,6 +10,8 @@ set_target_properties(dec_assimp PROPERTIES EXPORT_NAME assimp POSITION_INDEPEND
 target_include_directories(dec_assimp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The core's internal headers (count_text.hpp), not installed.
+target_include_directories(dec_assimp PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_link_libraries(dec_assimp PUBLIC dec::dec PRIVATE assimp::assimp)
 target_compile_options(dec_assimp PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 install(TARGETS dec_assimp EXPORT decTargets

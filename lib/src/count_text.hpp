@@ -1,5 +1,7 @@
 #pragma once
-// Counts as people read them in messages: 6,000,000,000.
+// Counts as people read them in messages: 6,000,000,000. The one helper
+// for it: the core and its readers, the assimp and CGAL components and the
+// dec program (apps/) all include this internal header.
 
 #include <string>
 

@@ -7,6 +7,8 @@
 #include <dec/error.hpp>
 #include <dec/io/merge.hpp>
 
+#include "count_text.hpp"  // lib/src
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -23,11 +25,7 @@
 namespace dec::assimp {
 namespace {
 
-std::string with_commas(long long n) {
-  std::string digits = std::to_string(n < 0 ? -n : n);
-  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(static_cast<std::size_t>(i), ",");
-  return (n < 0 ? "-" : "") + digits;
-}
+using dec::detail::with_commas;
 
 // What a file's own header declares, for the formats that have counts in
 // it (PLY, OFF, binary STL). assimp can read such a file as far fewer

@@ -7,6 +7,7 @@
 #include <dec/complex.hpp>
 #include <dec/error.hpp>
 
+#include "count_text.hpp"  // lib/src
 #include "numbering.hpp"
 #include "union_find.hpp"  // lib/src
 
@@ -78,7 +79,7 @@ std::optional<SurfaceMesh> surface_mesh(const Mesh& mesh, const std::vector<Inde
 }
 
 std::string count_text(Index count, const char* one, const char* many) {
-  return std::to_string(count) + " " + (count == 1 ? one : many);
+  return dec::detail::with_commas(count) + " " + (count == 1 ? one : many);
 }
 
 }  // namespace

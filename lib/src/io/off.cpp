@@ -8,6 +8,7 @@
 
 #include "io_support.hpp"
 #include "surface_support.hpp"
+#include "../count_text.hpp"
 #include "text_io.hpp"
 
 #include <algorithm>
@@ -22,6 +23,7 @@ namespace dec::io {
 
 // Written in terms of the shared pieces (surface_support.hpp, text_io.hpp).
 using namespace detail;
+using dec::detail::with_commas;
 
 namespace {
 
@@ -59,7 +61,7 @@ class OffReader {
     read_vertices();
     read_faces();
     if (const std::string_view token = tokens_.next(); !token.empty()) {
-      fail("data after the last of the " + count_text(num_faces_) + " faces (" + quote(token) +
+      fail("data after the last of the " + with_commas(num_faces_) + " faces (" + quote(token) +
            "): the counts line announces fewer faces than the file has");
     }
     faces_.triangulate_polygons(coordinates_, dimension_, 0, [&](const PendingPolygon& polygon, const std::string& reason) {
@@ -146,7 +148,7 @@ class OffReader {
       for (int c = 0; c < dimension_; ++c) {
         const std::string_view token = c == 0 ? tokens_.next() : tokens_.next_in_line();
         if (token.empty() && c == 0) {
-          fail("unexpected end of file in the vertices (read " + count_text(i) + " of " + count_text(num_vertices_) +
+          fail("unexpected end of file in the vertices (read " + with_commas(i) + " of " + with_commas(num_vertices_) +
                ")");
         }
         if (token.empty()) {
@@ -169,7 +171,7 @@ class OffReader {
     for (long long f = 0; f < num_faces_; ++f) {
       const std::string_view size = tokens_.next();
       if (size.empty()) {
-        fail("unexpected end of file in the faces (read " + count_text(f) + " of " + count_text(num_faces_) + ")");
+        fail("unexpected end of file in the faces (read " + with_commas(f) + " of " + with_commas(num_faces_) + ")");
       }
       long long corners = 0;
       const Parsed parsed = parse_integer(size, corners);

@@ -8,6 +8,7 @@
 #include <dec/io/surface.hpp>
 
 #include "surface_support.hpp"
+#include "../count_text.hpp"
 #include "text_io.hpp"
 
 #include <algorithm>
@@ -22,6 +23,7 @@ namespace dec::io {
 
 // Written in terms of the shared pieces (surface_support.hpp, text_io.hpp).
 using namespace detail;
+using dec::detail::with_commas;
 
 namespace {
 
@@ -136,7 +138,7 @@ class PlyAsciiData {
     const std::string_view token = tokens_.next();
     if (token.empty()) {
       fail("unexpected end of file in property " + property.name + " (the header announces " +
-           count_text(element_->count) + " " + element_->name + " elements)");
+           with_commas(element_->count) + " " + element_->name + " elements)");
     }
     return token;
   }
@@ -235,7 +237,7 @@ class PlyBinaryData {
  private:
   [[noreturn]] void truncated(const PlyProperty& property) const {
     fail(std::string("unexpected end of file in property ") + property.name + " (" + format_ + " data ends at byte " +
-         std::to_string(end_ - begin_) + "; the header announces " + count_text(element_->count) + " " +
+         std::to_string(end_ - begin_) + "; the header announces " + with_commas(element_->count) + " " +
          element_->name + " elements)");
   }
 
@@ -466,7 +468,7 @@ class PlyReader {
       if (&element != vertex_ && &element != face_ && &element != strips_) {
         if (element.count > 0) {
           ignored_elements +=
-              (ignored_elements.empty() ? "" : ", ") + element.name + " (" + count_text(element.count) + ")";
+              (ignored_elements.empty() ? "" : ", ") + element.name + " (" + with_commas(element.count) + ")";
         }
       } else if (!skipped.empty() && element.count > 0) {
         ignored_properties += (ignored_properties.empty() ? "" : "; ") + element.name + skipped;

@@ -13,6 +13,7 @@
 #include "position_index.hpp"
 #include "io_support.hpp"
 #include "surface_support.hpp"
+#include "../count_text.hpp"
 #include "text_io.hpp"
 
 #include <algorithm>
@@ -30,6 +31,7 @@ namespace dec::io {
 
 // Written in terms of the shared pieces (surface_support.hpp, text_io.hpp).
 using namespace detail;
+using dec::detail::with_commas;
 
 namespace {
 
@@ -57,8 +59,8 @@ Mesh finish_stl(StlFacets& facets, const std::string& name, const ReadOptions& o
   mesh.warnings = std::move(facets.warnings);
   const std::vector<double>& exact_positions = facets.vertices.positions();
   const int exact = facets.vertices.size();
-  mesh.warnings.push_back("merged " + count_text(static_cast<long long>(facets.triangles.size())) + " corners into " +
-                          count_text(exact) + " vertices at exactly equal positions");
+  mesh.warnings.push_back("merged " + with_commas(static_cast<long long>(facets.triangles.size())) + " corners into " +
+                          with_commas(exact) + " vertices at exactly equal positions");
   mesh.vertices = positions_from(exact_positions, 3);
   mesh.simplices = simplices_from(facets.triangles, 3);
   if (options.merge_tolerance > 0 && exact > 1) {
@@ -67,8 +69,8 @@ Mesh finish_stl(StlFacets& facets, const std::string& name, const ReadOptions& o
       fail_in(name, "merge_tolerance: the bounding-box diagonal of the facets overflows a double");
     }
     const MergeReport report = merge_coincident_vertices(mesh.vertices, mesh.simplices, options.merge_tolerance);
-    mesh.warnings.push_back("merged " + count_text(report.vertices_before) + " vertices into " +
-                            count_text(report.vertices_after) + " closer than merge_tolerance " +
+    mesh.warnings.push_back("merged " + with_commas(report.vertices_before) + " vertices into " +
+                            with_commas(report.vertices_after) + " closer than merge_tolerance " +
                             number_text(options.merge_tolerance) + " × the bounding-box diagonal " +
                             number_text(diagonal) + " = " + number_text(options.merge_tolerance * diagonal));
   }
@@ -113,7 +115,7 @@ Mesh read_binary_stl(std::string_view bytes, const std::string& name, const Read
   require_single_mesh(name, "binary STL", options);
   if (count == 0) fail_in(name, "binary STL with 0 triangles: empty mesh");
   if (count > static_cast<std::uint32_t>(std::numeric_limits<int>::max() / 3)) {
-    fail_in(name, "binary STL: " + count_text(count) + " triangles are more than an int can number");
+    fail_in(name, "binary STL: " + with_commas(count) + " triangles are more than an int can number");
   }
   StlFacets facets;
   facets.triangles.reserve(3 * static_cast<std::size_t>(count));
@@ -267,7 +269,7 @@ Extent stl_extent(std::string_view start) {
   const unsigned long long bytes = 84 + 50ULL * count;
   Extent e;
   e.bytes = static_cast<std::size_t>(std::min<unsigned long long>(bytes, Extent::unknown - 1));
-  e.declared = "a binary STL of " + count_text(count) + " triangles: 84 + 50 × " + count_text(count) + " bytes";
+  e.declared = "a binary STL of " + with_commas(count) + " triangles: 84 + 50 × " + with_commas(count) + " bytes";
   return e;
 }
 
@@ -284,17 +286,17 @@ Mesh read_stl_bytes(std::string_view bytes, const std::string& name, const ReadO
       if (bytes.size() < 84 || !has_binary_bytes(bytes)) throw;
       throw FileError(std::string(e.what()) +
                       " (read as ascii STL since it starts with 'solid'; as binary STL its size " +
-                      count_text(static_cast<long long>(bytes.size())) + " would need to be 84 + 50 × " +
-                      count_text(count) + " = " + count_text(static_cast<long long>(binary_size)) + " bytes)");
+                      with_commas(static_cast<long long>(bytes.size())) + " would need to be 84 + 50 × " +
+                      with_commas(count) + " = " + with_commas(static_cast<long long>(binary_size)) + " bytes)");
     }
   }
   if (bytes.empty()) fail_in(name, "empty file: not an STL file");
   if (bytes.size() < 84) {
     fail_in(name, "not an STL file: no 'solid' at the start, and too short for binary STL (84 bytes at least)");
   }
-  fail_in(name, "binary STL: the header announces " + count_text(count) + " triangles, which take 84 + 50 × " +
-                    count_text(count) + " = " + count_text(static_cast<long long>(binary_size)) +
-                    " bytes, but the file has " + count_text(static_cast<long long>(bytes.size())) +
+  fail_in(name, "binary STL: the header announces " + with_commas(count) + " triangles, which take 84 + 50 × " +
+                    with_commas(count) + " = " + with_commas(static_cast<long long>(binary_size)) +
+                    " bytes, but the file has " + with_commas(static_cast<long long>(bytes.size())) +
                     " (truncated, or not an STL file)");
 }
 

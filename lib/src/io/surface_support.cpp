@@ -3,6 +3,8 @@
 
 #include "surface_support.hpp"
 
+#include "../count_text.hpp"
+
 #include <dec/error.hpp>
 
 #include <charconv>
@@ -17,16 +19,6 @@ namespace dec::io::detail {
   throw FileError(name + ":" + std::to_string(line) + ": " + what);
 }
 
-std::string count_text(long long n) {
-  const std::string digits = std::to_string(n < 0 ? -n : n);
-  std::string text = n < 0 ? "-" : "";
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) text += ',';
-    text += digits[i];
-  }
-  return text;
-}
-
 std::string number_text(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
@@ -34,7 +26,7 @@ std::string number_text(double value) {
 }
 
 std::string plural(long long n, const char* one, const char* many) {
-  return count_text(n) + " " + (n == 1 ? one : many);
+  return dec::detail::with_commas(n) + " " + (n == 1 ? one : many);
 }
 
 std::string range_text(long long count, int base) {

@@ -33,8 +33,6 @@ namespace dec::io::detail {
 [[noreturn]] void fail_in(const std::string& name, const std::string& what);
 [[noreturn]] void fail_at(const std::string& name, int line, const std::string& what);
 
-/// 3000000 → "3,000,000": counts in warnings are read by people.
-std::string count_text(long long n);
 /// The shortest text that reads back as `value`.
 std::string number_text(double value);
 /// "1 triangle", "3,000 triangles".
