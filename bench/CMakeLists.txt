@@ -28,3 +28,16 @@ if(TARGET dec::cgal)
   add_executable(bench_weighted_duals bench_weighted_duals.cpp)
   target_link_libraries(bench_weighted_duals PRIVATE dec::cgal)
 endif()
+
+# Their arguments (bench_support.hpp, Arguments): --help prints the usage
+# line (exit 0), a bad argument the usage line with exit 2, never an
+# uncaught exception (std::atoi read "--help" as 0, and box(0) threw).
+if(DEC_BUILD_TESTS)
+  foreach(case "--help=0" "abc=2" "0=2" "-5=2" "99999999999999999999=2" "1.5=2" "4 4 4=2")
+    string(REGEX MATCH "^(.*)=([0-9]+)$" _ "${case}")
+    string(MAKE_C_IDENTIFIER "bench_arguments_${CMAKE_MATCH_1}" name)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bench_geometry> "-DARGS=${CMAKE_MATCH_1}"
+             -DSTATUS=${CMAKE_MATCH_2} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_arguments.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS robust TIMEOUT 30)
+  endforeach()
+endif()

@@ -16,6 +16,8 @@
 #include <dec/complex.hpp>
 #include <dec/generators.hpp>
 
+#include "bench_support.hpp"
+
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -120,8 +122,10 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 56;
-  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const dec::bench::Arguments args(argc, argv, "bench_build [N=56 (1..400)] [REPS=5 (1..1000)]");
+  args.at_most(2);
+  const int n = static_cast<int>(args.integer(1, 56, 1, 400));
+  const int reps = static_cast<int>(args.integer(2, 5, 1, 1000));
 
   const ColdResult cold = cold_run(n);
 

@@ -1,7 +1,7 @@
 // All circumcentric Hodge stars ⋆0..⋆n of the unit box (Example 42 split),
 // against building the complex with all d_k in the same run.
 //
-//   bench_geometry [N=56] [repetitions=3]
+//   bench_geometry [N=56] [repetitions=4]
 
 #include <dec/complex.hpp>
 #include <dec/generators.hpp>
@@ -25,8 +25,10 @@ using dec::bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 56;
-  const int reps = argc > 2 ? std::max(2, std::atoi(argv[2])) : 4;
+  const dec::bench::Arguments args(argc, argv, "bench_geometry [N=56 (1..400)] [REPS=4 (2..1000)]");
+  args.at_most(2);
+  const int n = static_cast<int>(args.integer(1, 56, 1, 400));
+  const int reps = static_cast<int>(args.integer(2, 4, 2, 1000));
   // Repetitions after the first reuse the heap's pages (as a long-running
   // program would): the first is reported as cold, the median of the rest
   // as warm.

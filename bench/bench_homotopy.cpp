@@ -10,6 +10,8 @@
 #include <dec/generators.hpp>
 #include <dec/homotopy.hpp>
 
+#include "bench_support.hpp"
+
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -39,8 +41,10 @@ Eigen::VectorXd random_vector(dec::Index size, std::mt19937& rng) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 56;
-  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const dec::bench::Arguments args(argc, argv, "bench_homotopy [N=56 (1..400)] [REPS=3 (1..1000)]");
+  args.at_most(2);
+  const int n = static_cast<int>(args.integer(1, 56, 1, 400));
+  const int reps = static_cast<int>(args.integer(2, 3, 1, 1000));
   const dec::Mesh mesh = dec::box(n);
   const dec::SimplicialComplex K = mesh.complex();
   for (int k = 1; k <= 3; ++k) K.boundary(k);

@@ -29,8 +29,10 @@ using dec::bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int subdivisions = argc > 1 ? std::atoi(argv[1]) : 7;
-  const int reps = argc > 2 ? std::max(2, std::atoi(argv[2])) : 4;
+  const dec::bench::Arguments args(argc, argv, "bench_intrinsic [SUBDIVISIONS=7 (0..9)] [REPS=4 (2..1000)]");
+  args.at_most(2);
+  const int subdivisions = static_cast<int>(args.integer(1, 7, 0, 9));
+  const int reps = static_cast<int>(args.integer(2, 4, 2, 1000));
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, -1);
   const dec::Mesh mesh = dec::irregular_icosphere(subdivisions);

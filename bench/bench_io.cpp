@@ -18,6 +18,8 @@
 #if DEC_WITH_ASSIMP
 #include <dec/assimp/assimp_io.hpp>
 
+#include "bench_support.hpp"
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -57,9 +59,12 @@ long long build_all(const dec::Mesh& mesh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n_major = argc > 1 ? std::atoi(argv[1]) : 1000;
-  const int n_minor = argc > 2 ? std::atoi(argv[2]) : 500;
-  const int repetitions = argc > 3 ? std::atoi(argv[3]) : 3;
+  const dec::bench::Arguments args(argc, argv,
+                                  "bench_io [N_MAJOR=1000 (3..20000)] [N_MINOR=500 (3..20000)] [REPS=3 (1..1000)]");
+  args.at_most(3);
+  const int n_major = static_cast<int>(args.integer(1, 1000, 3, 20000));
+  const int n_minor = static_cast<int>(args.integer(2, 500, 3, 20000));
+  const int repetitions = static_cast<int>(args.integer(3, 3, 1, 1000));
   const dec::Mesh torus = dec::torus_surface(n_major, n_minor);
   const auto dir = std::filesystem::temp_directory_path() / "dec_bench_io";
   std::filesystem::create_directories(dir);

@@ -29,8 +29,10 @@ using dec::bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 56;
-  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const dec::bench::Arguments args(argc, argv, "bench_lie [N=56 (1..400)] [REPS=3 (1..1000)]");
+  args.at_most(2);
+  const int n = static_cast<int>(args.integer(1, 56, 1, 400));
+  const int reps = static_cast<int>(args.integer(2, 3, 1, 1000));
   const dec::SimplicialComplex K = dec::box(n, dec::CubeSplit::kuhn).complex();
   const dec::Geometry G(K);
   std::mt19937 rng(1);

@@ -319,10 +319,14 @@ struct Triad {
 
 int main(int argc, char** argv) {
   const auto program_start = Clock::now();
-  const int cavity_n = argc > 1 ? std::atoi(argv[1]) : 26;
-  const int time_n = argc > 2 ? std::atoi(argv[2]) : 55;
-  const int steps = argc > 3 ? std::atoi(argv[3]) : 200;
-  const double galerkin_limit = argc > 4 ? std::atof(argv[4]) : 120;
+  const dec::bench::Arguments args(argc, argv,
+                                  "bench_maxwell [CAVITY_N=26 (0..200, 0 skips)] [TIME_N=55 (0..400, 0 skips)] "
+                                  "[STEPS=200 (1..10000000)] [GALERKIN_LIMIT_S=120 (0..1e6)]");
+  args.at_most(4);
+  const int cavity_n = static_cast<int>(args.integer(1, 26, 0, 200));
+  const int time_n = static_cast<int>(args.integer(2, 55, 0, 400));
+  const int steps = static_cast<int>(args.integer(3, 200, 1, 10000000));
+  const double galerkin_limit = args.number(4, 120, 0, 1e6);
   const int warmup = 20, rounds = 5;
   const std::size_t triad_n = 20000000;
   std::printf("BLAS:\n%s", blas_in_use().c_str());

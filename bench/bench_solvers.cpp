@@ -225,16 +225,19 @@ void sweep(const std::vector<int>& sizes) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const dec::bench::Arguments args(argc, argv, "bench_solvers [N=56 (1..400)] [SMALL=16 (1..400)] | bench_solvers "
+                                              "sweep [N (1..400)]...");
   if (argc > 1 && std::strcmp(argv[1], "sweep") == 0) {
     std::vector<int> sizes;
-    for (int i = 2; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+    for (int i = 2; i < argc; ++i) sizes.push_back(static_cast<int>(args.integer(i, 0, 1, 400)));
     if (sizes.empty()) sizes = {8, 12, 16, 24, 32, 40};
     std::printf("BLAS:\n%s", blas_in_use().c_str());
     sweep(sizes);
     return 0;
   }
-  const int n = argc > 1 ? std::atoi(argv[1]) : 56;
-  const int small = argc > 2 ? std::atoi(argv[2]) : 16;
+  args.at_most(2);
+  const int n = static_cast<int>(args.integer(1, 56, 1, 400));
+  const int small = static_cast<int>(args.integer(2, 16, 1, 400));
   std::printf("BLAS:\n%s", blas_in_use().c_str());
   table(small, {method(Method::automatic), method(Method::cholmod), method(Method::umfpack), method(Method::ldlt), method(Method::spqr),
                 method(Method::cg, Preconditioner::incomplete_cholesky), method(Method::cg, Preconditioner::diagonal)});

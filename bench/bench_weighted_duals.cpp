@@ -14,7 +14,10 @@
 #include <dec/geometry.hpp>
 #include <dec/io/mesh_io.hpp>
 
+#include "bench_support.hpp"
+
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -35,9 +38,8 @@ void row(const std::string& mesh, const std::string& route, const dec::Geometry&
 
 std::string base_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The table of every mesh on the command line.
+void table(int argc, char** argv) {
   std::printf("| mesh | duals | vertices / tets | interior ⋆0 | ⋆1 | ⋆2 | ⋆3 | boundary ⋆0 | ⋆1 | ⋆2 | ⋆3 |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool volumes = false;
@@ -70,5 +72,21 @@ int main(int argc, char** argv) {
       weighted.vertex_weights = stats.vertex_weights;
       row(name, "power (Mesh_3 weights)", dec::Geometry(K, weighted));
     }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const dec::bench::Arguments args(argc, argv, "bench_weighted_duals SURFACE... [-- VOLUME.mesh...]");
+  if (args.count() == 0) {
+    std::fprintf(stderr, "usage: bench_weighted_duals SURFACE... [-- VOLUME.mesh...]\n");
+    return 2;
+  }
+  try {
+    table(argc, argv);
+  } catch (const std::exception& e) {  // an unreadable mesh, a surface Mesh_3 refuses
+    std::fprintf(stderr, "bench_weighted_duals: error: %s\n", e.what());
+    return 1;
   }
 }
