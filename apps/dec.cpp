@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <regex>
 #include <string>
 
@@ -117,6 +118,10 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "maxwell") return maxwell();
       if (sub->get_name() == "transport") return transport();
     }
+  } catch (const std::bad_alloc&) {  // past the estimate (resources.hpp), or with --force
+    std::cerr << "dec: error: out of memory (std::bad_alloc): the job needs more than the machine could give it; try a "
+                 "smaller mesh or fewer --refine levels\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";
     return 1;

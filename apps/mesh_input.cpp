@@ -121,8 +121,29 @@ ComponentChoice select_component(Mesh& mesh, const std::string& requested) {
   return c;
 }
 
+namespace {
+
+// The readers' messages name the ReadOptions field; the user typed the flag.
+std::string with_flag_names(std::string text) {
+  const std::string flag = "--merge-tolerance";
+  for (const std::string field : {"ReadOptions::merge_tolerance", "merge_tolerance"})
+    for (std::size_t at = text.find(field); at != std::string::npos; at = text.find(field, at + flag.size()))
+      text.replace(at, field.size(), flag);
+  return text;
+}
+
+}  // namespace
+
 Mesh load_mesh(const MeshInput& input, bool quiet) {
-  Mesh mesh = io::read_mesh(input.path, options_of(input));
+  Mesh mesh;
+  try {
+    mesh = io::read_mesh(input.path, options_of(input));
+  } catch (const FileError& e) {
+    throw FileError(with_flag_names(e.what()));
+  } catch (const InputError& e) {
+    throw InputError(with_flag_names(e.what()));
+  }
+  for (std::string& warning : mesh.warnings) warning = with_flag_names(warning);
   input.chosen.reset();
   if (!input.component.empty()) input.chosen = select_component(mesh, input.component);
   if (!quiet) {

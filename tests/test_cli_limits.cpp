@@ -116,3 +116,13 @@ TEST(CliLimits, TransportIsRefusedAtItsFinestLevel) {
   const ScopedEnvironment small("DEC_MEMORY_AVAILABLE", "1000");
   expect_fast_refusal({"transport", "--n", "2", "--refine", "0"}, {"--n 2 --refine 0", "320 triangles"});
 }
+
+TEST(CliLimits, RunningOutOfMemoryIsOneLine) {
+  // --force past the estimate, under a 256 MiB address space: the
+  // allocation fails. Before: "dec: error: std::bad_alloc".
+  const std::vector<std::string> args{"generate", "cube", "--n", "200", "--force", "-o", temp_path("oom.mesh")};
+  const Result r = run(args, Limits{-1, 256LL << 20});
+  EXPECT_EQ(r.status, 1) << show(args, r);
+  EXPECT_EQ(r.err.rfind("dec: error: out of memory (std::bad_alloc): ", 0), 0u) << show(args, r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << show(args, r);
+}

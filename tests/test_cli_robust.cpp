@@ -422,6 +422,23 @@ TEST(CliMessages, UsageErrorsAreOneLineWithTheFlagAndShortNumbers) {
   EXPECT_EQ(run({"info", "--help"}).status, 0);
 }
 
+TEST(CliMessages, ReaderMessagesNameTheFlagAndPrintNumbersShort) {
+  // Two facets whose corners 1e-7 apart merge under --merge-tolerance 1e-3.
+  // Before: "closer than merge_tolerance 0.001 × the bounding-box diagonal
+  // 1.4142136330837751 = 0.0014142136330837752".
+  const std::string stl = write_temp("messages_close.stl",
+                                     "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                     "vertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
+                                     "vertex 1.0000001 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  const std::vector<std::string> args{"info", stl, "--merge-tolerance", "0.001", "--topology-only"};
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 0) << show(args, r);
+  EXPECT_NE(r.err.find("closer than --merge-tolerance 0.001 × the bounding-box diagonal 1.41421 = 0.00141421\n"),
+            std::string::npos)
+      << show(args, r);
+  EXPECT_EQ(r.err.find("merge_tolerance"), std::string::npos) << show(args, r);
+}
+
 TEST(CliMessages, GeometryErrorsNameTheFile) {
   // Before: "dec: error: geometry: edge 3 [2 3] has zero volume", no file.
   const std::string zero = write_temp("messages_zero_edge.obj", "v 0 0 0\nv 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");

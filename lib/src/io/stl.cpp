@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -69,10 +70,15 @@ Mesh finish_stl(StlFacets& facets, const std::string& name, const ReadOptions& o
       fail_in(name, "merge_tolerance: the bounding-box diagonal of the facets overflows a double");
     }
     const MergeReport report = merge_coincident_vertices(mesh.vertices, mesh.simplices, options.merge_tolerance);
+    const auto short_number = [](double x) {  // a message's figures to 6 digits
+      char text[32];
+      std::snprintf(text, sizeof text, "%.6g", x);
+      return std::string(text);
+    };
     mesh.warnings.push_back("merged " + with_commas(report.vertices_before) + " vertices into " +
                             with_commas(report.vertices_after) + " closer than merge_tolerance " +
                             number_text(options.merge_tolerance) + " × the bounding-box diagonal " +
-                            number_text(diagonal) + " = " + number_text(options.merge_tolerance * diagonal));
+                            short_number(diagonal) + " = " + short_number(options.merge_tolerance * diagonal));
   }
   for (Index t = 0; t < mesh.simplices.rows(); ++t) {
     const int* exact_ids = &facets.triangles[3 * static_cast<std::size_t>(t)];
