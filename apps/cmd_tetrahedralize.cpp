@@ -288,6 +288,12 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
   } else if (has_box) {
     if (cmd->get_option("--size")->count() == 0) throw InputError("--box needs --size h");
     const Eigen::Vector3d lower(t.box[0], t.box[1], t.box[2]), upper(t.box[3], t.box[4], t.box[5]);
+    if (!(lower.array() < upper.array()).all()) {
+      std::ostringstream message;
+      message << "--box " << t.box[0] << "," << t.box[1] << "," << t.box[2] << "," << t.box[3] << "," << t.box[4]
+              << "," << t.box[5] << ": needs x0 < x1, y0 < y1 and z0 < z1 (the corners x0,y0,z0,x1,y1,z1)";
+      throw InputError(message.str());
+    }
     check_cell_estimate(t, (upper - lower).cwiseAbs().prod(), "--box");
     mesh = cgal::tetrahedralize_box(lower, upper, t.size, meshing_options(t, cmd), &stats);
     doc["input"] = {{"kind", "box"}, {"box", t.box}};

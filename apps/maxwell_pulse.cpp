@@ -124,6 +124,13 @@ int run_pulse(const Options& o) {
       message << "--dt-fraction " << f << ": the time step must be a positive fraction of the stability bound";
       throw InputError(message.str());
     }
+  for (std::size_t i = 0; i < fractions.size(); ++i)
+    if (std::find(fractions.begin(), fractions.begin() + static_cast<std::ptrdiff_t>(i), fractions[i]) !=
+        fractions.begin() + static_cast<std::ptrdiff_t>(i)) {
+      std::ostringstream message;
+      message << "--dt-fraction: " << fractions[i] << " is given twice (each fraction is one run of the order in dt)";
+      throw InputError(message.str());
+    }
   const double largest_fraction = *std::max_element(fractions.begin(), fractions.end());
   if (o.steps < 64) throw InputError("--steps " + std::to_string(o.steps) + ": at least 64 steps are needed for a spectrum");
 

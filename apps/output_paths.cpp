@@ -72,7 +72,7 @@ void check_outputs(int argc, const char* const* argv) {
     const std::string flag = typed_name(*output.option, argc, argv);
     const std::string problem =
         output.folder ? io::cannot_write_folder(path, output.replaceable) : io::cannot_write_file(path);
-    if (!problem.empty()) throw FileError(path + ": " + flag + ": " + problem);
+    if (!problem.empty()) throw FileError((path.empty() ? "" : path + ": ") + flag + ": " + problem);
     std::error_code error;
     const auto status = std::filesystem::status(path, error);
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) && !output.folder)

@@ -429,7 +429,8 @@ TEST(CliMessages, ReaderMessagesNameTheFlagAndPrintNumbersShort) {
   const std::string stl = write_temp("messages_close.stl",
                                      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
                                      "vertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
-                                     "vertex 1.0000001 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+                                     "vertex 1.0000001 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\n"
+                                     "endsolid t\n");
   const std::vector<std::string> args{"info", stl, "--merge-tolerance", "0.001", "--topology-only"};
   const Result r = run(args);
   EXPECT_EQ(r.status, 0) << show(args, r);
@@ -461,6 +462,21 @@ TEST(CliMessages, BuiltInMeshesTooSmallAreNamedByTheirOption) {
                         {"--modes 11", "box(n=2, kuhn)", "nonzero cavity modes"});
 }
 #endif
+
+TEST(CliMessages, OptionValuesThatDoNotFitAreNamedByTheFlag) {
+  // Before: "dec: error: : -o: no file name given".
+  expect_one_line_error({"generate", "cube", "-o", ""}, {"dec: error: -o: no file name given"});
+#if DEC_WITH_CGAL
+  // Before: "box_surface: need lower < upper in every coordinate (finite), ...".
+  expect_one_line_error({"tetrahedralize", "--box", "1,1,1,0,0,0", "--size", "0.5", "-o", temp_path("t.mesh")},
+                        {"--box 1,1,1,0,0,0: needs x0 < x1"});
+#endif
+#if DEC_WITH_SUITESPARSE
+  // Before: ran both, then failed the order-in-dt check "not enough steps with a measurable error".
+  expect_one_line_error({"maxwell", "pulse", "--n", "3", "--modes", "1", "--dt-fraction", "0.5,0.5", "--quiet"},
+                        {"--dt-fraction: 0.5 is given twice"});
+#endif
+}
 
 TEST(CliMessages, HugeCountsArePrintedShort) {
 #if DEC_WITH_CGAL
