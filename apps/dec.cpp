@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <new>
 #include <regex>
@@ -15,19 +16,42 @@
 
 namespace {
 
+// A number of a message printed short: %g, 6 digits.
+std::string short_number(const std::string& number) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", std::strtod(number.c_str(), nullptr));  // strtod: never throws
+  return text;
+}
+
 // CLI11 prints the bounds of a Range with std::to_string ("0.000000 to
 // 179769313486231570814527423731704356798070567525844996598917476803157..."):
-// every number in its message is printed short (%g: "0 to 0.45"; the
-// open-ended checks are option_checks.hpp's).
+// every number in its message is printed short ("0 to 0.45"; the
+// open-ended checks are option_checks.hpp's), and a value that is no number
+// of the range's type says so (CLI11: "Value abc not in range 1 to 1000").
 std::string short_numbers(const std::string& message) {
+  static const std::regex range(R"(Value (.*) not in range (-?[0-9.]+) to (-?[0-9.]+))");
+  std::smatch m;
+  if (std::regex_search(message, m, range)) {
+    const std::string low = m[2], high = m[3], value = m[1].length() > 0 ? m[1].str() : "''";
+    const std::string bounds = short_number(low) + " to " + short_number(high);
+    // std::to_string prints a double with 6 decimals, an integer without.
+    const bool integers = low.find('.') == std::string::npos && high.find('.') == std::string::npos;
+    char* end = nullptr;
+    std::strtod(value.c_str(), &end);
+    const bool number = m[1].length() > 0 && *end == '\0';
+    std::string why = "Value " + value + " not in range " + bounds;
+    if (integers && !std::regex_match(value, std::regex("[+-]?[0-9]+")))
+      why = "Value " + value + " is not an integer (the range is " + bounds + ")";
+    else if (!integers && !number)
+      why = "Value " + value + " is not a number (the range is " + bounds + ")";
+    return m.prefix().str() + why + m.suffix().str();
+  }
   static const std::regex number(R"(-?[0-9]+\.[0-9]+|-?[0-9]{16,})");
   std::string out;
   auto last = message.cbegin();
   for (std::sregex_iterator it(message.begin(), message.end(), number), end; it != end; ++it) {
     out.append(last, (*it)[0].first);
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", std::stod(it->str()));
-    out += text;
+    out += short_number(it->str());
     last = (*it)[0].second;
   }
   out.append(last, message.cend());

@@ -413,6 +413,10 @@ TEST(CliMessages, UsageErrorsAreOneLineWithTheFlagAndShortNumbers) {
 #endif
   expect_usage_error({"generate", "cube", "--n", "99999999999999999999", "-o", temp_path("u.mesh")},
                      {"--n", "(dec generate --help)"});
+  // Before: "Value abc not in range 1 to 1000" for a value that is no integer at all.
+  expect_usage_error({"generate", "cube", "--n", "abc", "-o", temp_path("u.mesh")},
+                     {"--n: Value abc is not an integer (the range is 1 to 1000)"});
+  expect_usage_error({"generate", "cube", "--n", "1.5", "-o", temp_path("u.mesh")}, {"1.5 is not an integer"});
   expect_usage_error({"info"}, {"mesh is required", "(dec info --help)"});
   expect_usage_error({"frobnicate"}, {"frobnicate"});
 #if DEC_WITH_CGAL
