@@ -26,9 +26,11 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -238,6 +240,20 @@ std::vector<std::string> meshing_flags_given(const CLI::App* cmd) {
   return given;
 }
 
+// Mesh_3's messages name MeshingOptions' fields ("max_vertices = 16"); the
+// user typed the flags ("--max-vertices").
+std::string with_flag_names(std::string text) {
+  for (const char* field : {"max_vertices", "feature_angle", "facet_angle", "facet_size", "facet_distance",
+                            "cell_size", "edge_size", "radius_edge", "sliver_bound", "time_limit"}) {
+    std::string flag = std::string("--") + field;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    const std::string name = field;
+    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + flag.size()))
+      text.replace(at, name.size(), flag);
+  }
+  return text;
+}
+
 int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
   const bool has_surface = !t.input.path.empty(), has_box = !t.box.empty(), has_points = !t.points.empty();
   if (has_surface + has_box + has_points != 1)
@@ -427,7 +443,7 @@ Run add_tetrahedralize(CLI::App& app) {
       ->check(CLI::Range(0.0, 89.9));
   cmd->add_option("--seed", t->seed, "Seed of Mesh_3's random numbers (default 0): same seed, same mesh");
   cmd->add_option("--max-vertices", t->max_vertices, "Fail when the mesh would need more vertices (default 0: no limit)")
-      ->check(non_negative_number);
+      ->check(CLI::Range(0LL, static_cast<long long>(std::numeric_limits<Index>::max())));  // as an Index, no wrap
   cmd->add_option("--max-cells", t->max_cells,
                   "Refuse, before meshing, a volume estimated at more tetrahedra than this (4.4 per h^3 of the "
                   "volume at --cell-size or --size h; default 2e7)")
@@ -436,7 +452,13 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_flag("--json", t->json, "Print one JSON document (docs/cli-tetrahedralize.md)");
   return [t, cmd]() -> int {
 #if DEC_WITH_CGAL
-    return run(*t, cmd);
+    try {
+      return run(*t, cmd);
+    } catch (const FileError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw InputError(with_flag_names(e.what()));
+    }
 #else
     (void)cmd;
     throw std::runtime_error("dec was built without the CGAL component (DEC_WITH_CGAL=OFF)");

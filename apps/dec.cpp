@@ -33,9 +33,11 @@ std::string short_numbers(const std::string& message) {
   std::smatch m;
   if (std::regex_search(message, m, range)) {
     const std::string low = m[2], high = m[3], value = m[1].length() > 0 ? m[1].str() : "''";
-    const std::string bounds = short_number(low) + " to " + short_number(high);
-    // std::to_string prints a double with 6 decimals, an integer without.
+    // std::to_string prints a double with 6 decimals, an integer without
+    // (which stays exact: "0 to 2147483647").
     const bool integers = low.find('.') == std::string::npos && high.find('.') == std::string::npos;
+    const auto bound = [&](const std::string& b) { return integers && b.size() < 16 ? b : short_number(b); };
+    const std::string bounds = bound(low) + " to " + bound(high);
     char* end = nullptr;
     std::strtod(value.c_str(), &end);
     const bool number = m[1].length() > 0 && *end == '\0';
@@ -67,10 +69,31 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e) {
     if (c == '\n') c = ' ';
   while (!message.empty() && message.back() == ' ') message.pop_back();
   std::string command = "dec";
+  const CLI::App* deepest = &app;
   for (const CLI::App* sub = &app; sub != nullptr;) {
     const auto subs = sub->get_subcommands();
     sub = subs.empty() ? nullptr : subs.front();
-    if (sub != nullptr) command += " " + sub->get_name();
+    if (sub != nullptr) command += " " + sub->get_name(), deepest = sub;
+  }
+  std::smatch m;
+  // CLI11's CheckedTransformer: "Check bogus value in {algebraic->1,extrusion->0} OR {1,0} FAILED".
+  static const std::regex member(R"(Check (.*) value in \{([^}]*)\} OR \{[^}]*\} FAILED)");
+  if (std::regex_search(message, m, member)) {
+    std::string names = m[2];
+    names = std::regex_replace(names, std::regex("->[^,]*"), "");
+    names = std::regex_replace(names, std::regex(","), ", ");
+    message = m.prefix().str() + "Value " + m[1].str() + " is not one of " + names + m.suffix().str();
+  }
+  // A failed conversion: "Could not convert: --seed = -1", said with the option's type.
+  static const std::regex convert(R"(Could not convert: (\S+) = (.*))");
+  if (std::regex_match(message, m, convert)) {
+    const CLI::Option* option = deepest->get_option_no_throw(m[1]);
+    const std::string type = option != nullptr ? option->get_type_name() : std::string();
+    const std::string kind = type.rfind("UINT", 0) == 0  ? "a non-negative integer the option can hold"
+                             : type.rfind("INT", 0) == 0 ? "an integer the option can hold"
+                             : type.rfind("FLOAT", 0) == 0 ? "a number"
+                                                          : "a value of this option";
+    message = m[1].str() + ": Value " + m[2].str() + " is not " + kind;
   }
   std::cerr << "dec: error: " << message << " (" << command << " --help)\n";
   return 2;

@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <fstream>
 #include <iostream>
@@ -337,7 +338,15 @@ int run_poisson(const Options& o, bool laplace) {
     const auto per_vertex = [&](const std::string& spec, const std::string& what) {
       if (spec == "zero") return Eigen::VectorXd(Eigen::VectorXd::Zero(K.num_vertices()));
       if (spec == "one") return Eigen::VectorXd(Eigen::VectorXd::Ones(K.num_vertices()));
-      const Eigen::VectorXd rows = read_values(spec, mesh, what);
+      const Eigen::VectorXd rows = [&] {
+        try {
+          return read_values(spec, mesh, what);
+        } catch (const FileError& e) {  // no such file: name the option and what else it takes
+          if (std::filesystem::exists(spec)) throw;
+          throw FileError((what == "source" ? "--source " : "--boundary-data ") + spec +
+                          ": neither manufactured, zero, one nor a file of values (" + e.what() + ")");
+        }
+      }();
       Eigen::VectorXd out(input.num_vertices());
       for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rows[input.input_vertex()[v]];
       return D.transfer(0, out);

@@ -234,7 +234,11 @@ int run_cavity(const Options& o) {
   if (from_file) file_mesh = load_mesh(b.input, b.json);
   const std::vector<std::string> names = harmonic::solver_names(b, {"cholmod", "umfpack", "ldlt"});
   std::map<std::string, solvers::Method> methods;
-  for (const std::string& s : names) methods[s] = solvers::method_from_name(s);
+  for (const std::string& s : names) {
+    if (s != "automatic" && s != "cholmod" && s != "umfpack" && s != "ldlt")
+      throw InputError("--solver " + s + ": unknown factorisation (automatic, cholmod, umfpack, ldlt, or all)");
+    methods[s] = solvers::method_from_name(s);
+  }
 
   CavityResult result;
   result.star = b.star;

@@ -232,12 +232,18 @@ TEST(CliOptionFuzz, EveryOptionRefusesBadValuesInOneLine) {
         const Result r = run(args, limits);
         const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
         ++runs;
+        if (std::getenv("DEC_TEST_SHOW_ERRORS") != nullptr && r.status != 0)  // for reading the messages over
+          std::cout << r.status << "  " << r.err.substr(r.err.find("dec: error: "));
         if (took > slowest) slowest = took, slowest_run = show(args, r).substr(0, show(args, r).find('\n'));
         refused += r.status == 1;
         usage += r.status == 2;
         EXPECT_TRUE(r.status == 0 || r.status == 1 || r.status == 2) << show(args, r);
         EXPECT_EQ(error_lines(r.err), r.status == 0 ? 0u : 1u) << show(args, r);
         if (r.status == 2) EXPECT_EQ(r.out, "") << show(args, r);
+        // CLI11's and the library's raw phrasings, which dec's messages replace (docs/cli-json.md).
+        for (const char* raw : {"Run with --help", "Could not convert", "FAILED", ".000000", "179769313486",
+                                "ReadOptions::", "not in range 0 to 1.79769e+308"})
+          EXPECT_EQ(r.err.find(raw), std::string::npos) << raw << "\n" << show(args, r);
         EXPECT_LT(took, 10.0) << show(args, r);
       }
     }

@@ -418,6 +418,10 @@ TEST(CliMessages, UsageErrorsAreOneLineWithTheFlagAndShortNumbers) {
                      {"--n: Value abc is not an integer (the range is 1 to 1000)"});
   expect_usage_error({"generate", "cube", "--n", "1.5", "-o", temp_path("u.mesh")}, {"1.5 is not an integer"});
   expect_usage_error({"info"}, {"mesh is required", "(dec info --help)"});
+  // Before: "Could not convert: --seed = -1" and "Check bogus value in {algebraic->1,extrusion->0} OR {1,0} FAILED".
+  expect_usage_error({"verify", cube, "--seed", "-1"}, {"--seed: Value -1 is not a non-negative integer"});
+  expect_usage_error({"transport", "--contraction", "bogus"},
+                     {"--contraction: Value bogus is not one of algebraic, extrusion"});
   expect_usage_error({"frobnicate"}, {"frobnicate"});
 #if DEC_WITH_CGAL
   expect_usage_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0", "-o", temp_path("u.mesh")},
@@ -475,7 +479,26 @@ TEST(CliMessages, OptionValuesThatDoNotFitAreNamedByTheFlag) {
   expect_one_line_error({"tetrahedralize", "--box", "1,1,1,0,0,0", "--size", "0.5", "-o", temp_path("t.mesh")},
                         {"--box 1,1,1,0,0,0: needs x0 < x1"});
 #endif
+#if DEC_WITH_CGAL
+  // Before: 2147483648 wrapped to a negative Index ("meshing options: max_vertices is negative").
+  expect_usage_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0.5", "--max-vertices", "2147483648", "-o",
+                      temp_path("t.mesh")},
+                     {"--max-vertices: Value 2147483648 not in range 0 to 2147483647"});
+  // Before: "max_vertices = 16", "tetrahedralize_box: feature_angle 0 must be in (0, 90)".
+  expect_one_line_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0.5", "--max-vertices", "16", "-o",
+                         temp_path("t.mesh")},
+                        {"--max-vertices = 16"});
+  expect_one_line_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0.5", "--feature-angle", "0", "-o",
+                         temp_path("t.mesh")},
+                        {"--feature-angle 0 must be in (0, 90)"});
+#endif
 #if DEC_WITH_SUITESPARSE
+  // Before: "cannot open 'ALL': No such file or directory", no flag.
+  expect_one_line_error({"harmonic", "poisson", "--n", "2", "--refine", "0", "--source", "ALL", "--quiet"},
+                        {"--source ALL: neither manufactured, zero, one nor a file of values"});
+  // Before: "unknown solver method \"1\" (methods: ...)", no flag.
+  expect_one_line_error({"maxwell", "cavity", "--n", "2", "--refine", "0", "--modes", "3", "--solver", "1", "--quiet"},
+                        {"--solver 1: unknown factorisation"});
   // Before: ran both, then failed the order-in-dt check "not enough steps with a measurable error".
   expect_one_line_error({"maxwell", "pulse", "--n", "3", "--modes", "1", "--dt-fraction", "0.5,0.5", "--quiet"},
                         {"--dt-fraction: 0.5 is given twice"});
