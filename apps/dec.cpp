@@ -84,6 +84,13 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e) {
     names = std::regex_replace(names, std::regex(","), ", ");
     message = m.prefix().str() + "Value " + m[1].str() + " is not one of " + names + m.suffix().str();
   }
+  // CLI::IsMember: "--domain: bogus not in {cube,square}", as the CheckedTransformer above.
+  static const std::regex in_set(R"(^(\S+): (.*) not in \{([^}]*)\}$)");
+  if (std::regex_match(message, m, in_set)) {
+    const std::string value = m[2].length() > 0 ? m[2].str() : "''";
+    message = m[1].str() + ": Value " + value + " is not one of " +
+              std::regex_replace(m[3].str(), std::regex(","), ", ");
+  }
   // A failed conversion: "Could not convert: --seed = -1", said with the option's type.
   static const std::regex convert(R"(Could not convert: (\S+) = (.*))");
   if (std::regex_match(message, m, convert)) {

@@ -422,6 +422,7 @@ TEST(CliMessages, UsageErrorsAreOneLineWithTheFlagAndShortNumbers) {
   expect_usage_error({"verify", cube, "--seed", "-1"}, {"--seed: Value -1 is not a non-negative integer"});
   expect_usage_error({"transport", "--contraction", "bogus"},
                      {"--contraction: Value bogus is not one of algebraic, extrusion"});
+  expect_usage_error({"transport", "--flow", ""}, {"--flow: Value '' is not one of rotation, swirl"});
   expect_usage_error({"frobnicate"}, {"frobnicate"});
 #if DEC_WITH_CGAL
   expect_usage_error({"tetrahedralize", "--box", "0,0,0,1,1,1", "--size", "0", "-o", temp_path("u.mesh")},
