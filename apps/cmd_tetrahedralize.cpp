@@ -8,6 +8,7 @@
 // fails with one line saying so.
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "mesh_input.hpp"
 #include "resources.hpp"
@@ -25,9 +26,11 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -70,8 +73,9 @@ void check_cell_estimate(const TetrahedralizeOptions& t, double volume, const st
   const double cells = cells_per_cubed_size * volume / (h * h * h);
   if (cells <= t.max_cells) return;
   std::ostringstream message;
-  message << what << ": about " << resources::format_count(cells) << " tetrahedra (" << cells_per_cubed_size
-          << " per h^3 of the volume " << volume << ", h = " << h << "), above the cap of "
+  message << what << ": " << (std::isfinite(cells) ? "about " : "") << resources::format_count(cells)
+          << " tetrahedra (" << cells_per_cubed_size << " per h^3 of the volume " << volume << ", h = " << h
+          << "), above the cap of "
           << resources::format_count(t.max_cells)
           << " (pass --max-cells N or --force to mesh anyway, or a larger --size)";
   throw InputError(message.str());
@@ -236,6 +240,20 @@ std::vector<std::string> meshing_flags_given(const CLI::App* cmd) {
   return given;
 }
 
+// Mesh_3's messages name MeshingOptions' fields ("max_vertices = 16"); the
+// user typed the flags ("--max-vertices").
+std::string with_flag_names(std::string text) {
+  for (const char* field : {"max_vertices", "feature_angle", "facet_angle", "facet_size", "facet_distance",
+                            "cell_size", "edge_size", "radius_edge", "sliver_bound", "time_limit"}) {
+    std::string flag = std::string("--") + field;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    const std::string name = field;
+    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + flag.size()))
+      text.replace(at, name.size(), flag);
+  }
+  return text;
+}
+
 int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
   const bool has_surface = !t.input.path.empty(), has_box = !t.box.empty(), has_points = !t.points.empty();
   if (has_surface + has_box + has_points != 1)
@@ -258,7 +276,13 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
     } else {
       print_surface(t.input.path, report);
     }
-    return report.meshable() ? 0 : 1;
+    if (report.meshable()) return 0;
+    try {  // the first defect as the error line, the report above it on stdout
+      cgal::require_closed_volume_boundary(surface, report);
+    } catch (const InputError& e) {
+      std::cerr << "dec: error: " << e.what() << "\n";
+    }
+    return 1;
   }
 
   Mesh mesh;
@@ -280,6 +304,12 @@ int run(const TetrahedralizeOptions& t, const CLI::App* cmd) {
   } else if (has_box) {
     if (cmd->get_option("--size")->count() == 0) throw InputError("--box needs --size h");
     const Eigen::Vector3d lower(t.box[0], t.box[1], t.box[2]), upper(t.box[3], t.box[4], t.box[5]);
+    if (!(lower.array() < upper.array()).all()) {
+      std::ostringstream message;
+      message << "--box " << t.box[0] << "," << t.box[1] << "," << t.box[2] << "," << t.box[3] << "," << t.box[4]
+              << "," << t.box[5] << ": needs x0 < x1, y0 < y1 and z0 < z1 (the corners x0,y0,z0,x1,y1,z1)";
+      throw InputError(message.str());
+    }
     check_cell_estimate(t, (upper - lower).cwiseAbs().prod(), "--box");
     mesh = cgal::tetrahedralize_box(lower, upper, t.size, meshing_options(t, cmd), &stats);
     doc["input"] = {{"kind", "box"}, {"box", t.box}};
@@ -381,20 +411,20 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_option("--size", t->size,
                   "Uniform target edge length h (default: a field from the surface's local feature size, "
                   "between a tenth of the bounding-box diagonal and a vertex budget)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--cell-size", t->cell_size, "Upper bound on tetrahedra's circumradius (default h)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--facet-size", t->facet_size, "Upper bound on boundary facets' Delaunay-ball radius (default h)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--facet-distance", t->facet_distance, "Upper bound on facets' distance to the surface (default h/10)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--facet-angle", t->facet_angle, "Lower bound on boundary facets' angles, degrees (default 25)")
       ->check(CLI::Range(0.0, 30.0));
   cmd->add_option("--radius-edge", t->radius_edge,
                   "Upper bound on tetrahedra's circumradius / shortest edge (default 3; 0: none)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--edge-size", t->edge_size, "Upper bound on edge length along sharp features (default h)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_option("--feature-angle", t->feature_angle,
                   "Sharp features: edges whose face normals differ by more than this, degrees (default 60, and "
                   "without protection, announced, where Mesh_3 fails to protect them; 0: none)")
@@ -406,23 +436,29 @@ Run add_tetrahedralize(CLI::App& app) {
   cmd->add_option("--time-limit", t->time_limit,
                   "Time limit of each optimiser, seconds; 0: none (default: odt, lloyd 20, perturb, exude 10; a "
                   "limit reached makes the mesh timing-dependent, and is warned about)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--sliver-bound", t->sliver_bound,
                   "perturb and exude stop once every dihedral angle is at least this, degrees; 0: improve as far as "
                   "they can (default 0)")
       ->check(CLI::Range(0.0, 89.9));
   cmd->add_option("--seed", t->seed, "Seed of Mesh_3's random numbers (default 0): same seed, same mesh");
   cmd->add_option("--max-vertices", t->max_vertices, "Fail when the mesh would need more vertices (default 0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0LL, static_cast<long long>(std::numeric_limits<Index>::max())));  // as an Index, no wrap
   cmd->add_option("--max-cells", t->max_cells,
                   "Refuse, before meshing, a volume estimated at more tetrahedra than this (4.4 per h^3 of the "
                   "volume at --cell-size or --size h; default 2e7)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   cmd->add_flag("--force", t->force, "Mesh even when the estimate exceeds --max-cells");
   cmd->add_flag("--json", t->json, "Print one JSON document (docs/cli-tetrahedralize.md)");
   return [t, cmd]() -> int {
 #if DEC_WITH_CGAL
-    return run(*t, cmd);
+    try {
+      return run(*t, cmd);
+    } catch (const FileError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw InputError(with_flag_names(e.what()));
+    }
 #else
     (void)cmd;
     throw std::runtime_error("dec was built without the CGAL component (DEC_WITH_CGAL=OFF)");

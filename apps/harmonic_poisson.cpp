@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <fstream>
 #include <iostream>
@@ -351,7 +352,15 @@ int run_poisson(const Options& o, bool laplace) {
     const auto per_vertex = [&](const std::string& spec, const std::string& what) {
       if (spec == "zero") return Eigen::VectorXd(Eigen::VectorXd::Zero(K.num_vertices()));
       if (spec == "one") return Eigen::VectorXd(Eigen::VectorXd::Ones(K.num_vertices()));
-      const Eigen::VectorXd rows = read_values(spec, mesh, what);
+      const Eigen::VectorXd rows = [&] {
+        try {
+          return read_values(spec, mesh, what);
+        } catch (const FileError& e) {  // no such file: name the option and what else it takes
+          if (std::filesystem::exists(spec)) throw;
+          throw FileError((what == "source" ? "--source " : "--boundary-data ") + spec +
+                          ": neither manufactured, zero, one nor a file of values (" + e.what() + ")");
+        }
+      }();
       Eigen::VectorXd out(input.num_vertices());
       for (Index v = 0; v < input.num_vertices(); ++v) out[v] = rows[input.input_vertex()[v]];
       return D.transfer(0, out);
@@ -488,6 +497,9 @@ int run_poisson(const Options& o, bool laplace) {
     // What the circumcentric ⋆1 looks like here (the diagonal star's
     // behaviour depends on it; the Galerkin star does not).
     result.inner_products.push_back({level, D.name(), D.summary()});
+    if (static_cast<Index>(constrained.size()) == K.num_vertices())
+      throw InputError(mesh.source + ": every vertex carries Dirichlet data u = g, so nothing is left to solve; refine "
+                                     "the mesh (a larger --n or --refine)");
     Row& row = L.row = study.add_level(level, mesh, K, K.num_vertices() - static_cast<long long>(constrained.size()), 0);
     if (!D.galerkin(1)) {
       const StarReport s1 = G.star_report(1);
@@ -642,7 +654,7 @@ int run_poisson(const Options& o, bool laplace) {
   write_outputs(o, problem, rows, "L2 error");
   if (o.json) print_json(result.to_json());
   else result.print(std::cout);
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::harmonic

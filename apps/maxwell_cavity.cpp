@@ -234,7 +234,11 @@ int run_cavity(const Options& o) {
   if (from_file) file_mesh = load_mesh(b.input, b.json);
   const std::vector<std::string> names = harmonic::solver_names(b, {"cholmod", "umfpack", "ldlt"});
   std::map<std::string, solvers::Method> methods;
-  for (const std::string& s : names) methods[s] = solvers::method_from_name(s);
+  for (const std::string& s : names) {
+    if (s != "automatic" && s != "cholmod" && s != "umfpack" && s != "ldlt")
+      throw InputError("--solver " + s + ": unknown factorisation (automatic, cholmod, umfpack, ldlt, or all)");
+    methods[s] = solvers::method_from_name(s);
+  }
 
   CavityResult result;
   result.star = b.star;
@@ -266,15 +270,7 @@ int run_cavity(const Options& o) {
     const solvers::MaxwellSystem& system = L.system;
     const double build = seconds_since(start);
     const int count = result.modes = default_modes(o, K.dimension());
-    const Index nonzero = system.unknowns.size() - system.null_space_dimension();
-    if (count > nonzero - 1) {
-      std::ostringstream message;
-      message << "--modes " << count << ": " << mesh.source << " has " << nonzero << " nonzero cavity modes ("
-              << system.unknowns.size() << " unknown edges less a null space of " << system.null_space_dimension()
-              << "), and the eigensolver reports at most " << std::max<Index>(nonzero - 1, 0)
-              << ": ask for fewer or refine the mesh";
-      throw InputError(message.str());
-    }
+    check_mode_count(count, mesh, system);
     L.reference = reference_modes(o, K, static_cast<std::size_t>(count), result.reference);
     // The structured grids are Yee's scheme: exact to roundoff against its values.
     L.cells = grid_cells(o, from_file, level);
@@ -394,8 +390,14 @@ int run_cavity(const Options& o) {
   std::vector<Row>& rows = study.rows;
   fill_orders(rows);
   bool all_ok = true;
-  for (const Row& r : rows) all_ok = all_ok && r.status == "ok";
-  study.checks.push_back({"every eigensolve converged", all_ok, std::to_string(rows.size()) + " runs"});
+  std::string converged = std::to_string(rows.size()) + " runs";
+  for (const Row& r : rows) {
+    if (all_ok && r.status != "ok")  // the first failure says why (it is the error line's detail)
+      converged += "; the first that did not: level " + std::to_string(r.level) + ", " + r.solver + ", " + r.status +
+                   (r.note.empty() ? "" : ": " + r.note);
+    all_ok = all_ok && r.status == "ok";
+  }
+  study.checks.push_back({"every eigensolve converged", all_ok, converged});
   study.checks.insert(study.checks.end(), checks.begin(), checks.end());
   result.orders = study::fitted_orders(rows, "observed order of the eigenvalue error of ", &study.checks);
   if (!result.reference.empty() || b.plot.empty()) {
@@ -412,7 +414,7 @@ int run_cavity(const Options& o) {
   }
   if (b.json) print_json(result.to_json());
   else result.print(std::cout);
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::maxwell

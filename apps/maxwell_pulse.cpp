@@ -124,6 +124,13 @@ int run_pulse(const Options& o) {
       message << "--dt-fraction " << f << ": the time step must be a positive fraction of the stability bound";
       throw InputError(message.str());
     }
+  for (std::size_t i = 0; i < fractions.size(); ++i)
+    if (std::find(fractions.begin(), fractions.begin() + static_cast<std::ptrdiff_t>(i), fractions[i]) !=
+        fractions.begin() + static_cast<std::ptrdiff_t>(i)) {
+      std::ostringstream message;
+      message << "--dt-fraction: " << fractions[i] << " is given twice (each fraction is one run of the order in dt)";
+      throw InputError(message.str());
+    }
   const double largest_fraction = *std::max_element(fractions.begin(), fractions.end());
   if (o.steps < 64) throw InputError("--steps " + std::to_string(o.steps) + ": at least 64 steps are needed for a spectrum");
 
@@ -161,7 +168,13 @@ int run_pulse(const Options& o) {
     const solvers::MaxwellSystem system = cavity_system(
         o, mesh, G, ": M⁻¹S can then have negative eigenvalues (imaginary frequencies) and the leapfrog then grows "
                     "at any time step");
-    const solvers::StabilityBound bound = solvers::stability_bound(system);
+    const solvers::StabilityBound bound = [&] {
+      try {
+        return solvers::stability_bound(system);
+      } catch (const std::exception& e) {  // InputError or SolverError: name the mesh
+        throw InputError(mesh.source + ": the stability bound: " + e.what());
+      }
+    }();
     StabilityReport report;
     report.level = level;
     report.mesh = mesh.source;
@@ -172,8 +185,15 @@ int run_pulse(const Options& o) {
     // The discrete frequencies the leapfrog should show, from the
     // eigenproblem on the same mesh.
     const int count = default_modes(o, K.dimension());
+    check_mode_count(count, mesh, system);
     solvers::CavityOptions cavity_options;
-    const solvers::CavityModes modes = solvers::cavity_modes(system, count, cavity_options);
+    const solvers::CavityModes modes = [&] {
+      try {
+        return solvers::cavity_modes(system, count, cavity_options);
+      } catch (const std::exception& e) {
+        throw InputError(mesh.source + ": the cavity's modes: " + e.what());
+      }
+    }();
     const std::vector<ExactMode> reference = reference_modes(o, K, static_cast<std::size_t>(count), reference_name);
     const double build = seconds_since(start);
     const Eigen::VectorXd a = initial_potential(K, system);
@@ -315,9 +335,8 @@ int run_pulse(const Options& o) {
         rows.push_back(row);
         runs.push_back(run);
         std::ostringstream name;
-      name << "level " << level << ", dt = " << fraction << " dt_max: the run stays bounded";
-      checks.push_back({name.str(), false, failure});
-        std::cerr << "dec maxwell pulse: " << failure << "\n";
+        name << "level " << level << ", dt = " << fraction << " dt_max: the run stays bounded";
+        checks.push_back({name.str(), false, failure});  // the error line names it (Study::exit_status)
         stopped = true;
         break;
       }
@@ -456,7 +475,7 @@ int run_pulse(const Options& o) {
     study.print_runs(std::cout, "dt_err");
     study.print_checks(std::cout);
   }
-  return study.passed() ? 0 : 1;
+  return study.exit_status();
 }
 
 }  // namespace dec::cli::maxwell

@@ -1,5 +1,8 @@
 #include "mesh_input.hpp"
 
+#include "count_text.hpp"  // lib/src
+#include "option_checks.hpp"
+
 #include <dec/error.hpp>
 #include <dec/version.hpp>
 #if DEC_WITH_ASSIMP
@@ -24,7 +27,7 @@ void add_mesh_input(CLI::App* cmd, MeshInput& input, const std::string& descript
   cmd->add_option("--merge-tolerance", input.options.merge_tolerance,
                   "STL/assimp: also merge vertices closer than this fraction of the bounding-box diagonal "
                   "(default 0: exactly equal positions only)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   cmd->add_option("--mesh", input.mesh,
                   "Files with several meshes (OBJ objects, STL solids, assimp scenes): read only the one of this "
                   "name, or #N for the N-th (0-based); default: all of them");
@@ -49,12 +52,6 @@ io::ReadOptions options_of(const MeshInput& input) {
     options.mesh_name = input.mesh;
   }
   return options;
-}
-
-std::string thousands(Index count) {
-  std::string digits = std::to_string(count);
-  for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");
-  return digits;
 }
 
 }  // namespace
@@ -115,16 +112,38 @@ ComponentChoice select_component(Mesh& mesh, const std::string& requested) {
   }
   c.top_simplices = static_cast<Index>(rows.size());
   for (Index v = 0; v < K.num_vertices(); ++v) c.vertices += components.label[v] == c.index;
+  using dec::detail::with_commas;
   mesh.warnings.push_back("--component " + requested + ": kept connected component " + std::to_string(c.index) +
-                          " of " + std::to_string(c.count) + ", " + thousands(c.top_simplices) + " of " +
-                          thousands(c.all_top_simplices) + " " + elements + " (numbered within the component) and " +
-                          "their " + thousands(c.vertices) + " of " + thousands(c.all_vertices) +
+                          " of " + std::to_string(c.count) + ", " + with_commas(c.top_simplices) + " of " +
+                          with_commas(c.all_top_simplices) + " " + elements + " (numbered within the component) and " +
+                          "their " + with_commas(c.vertices) + " of " + with_commas(c.all_vertices) +
                           " used vertices; vertex rows keep the file's numbering");
   return c;
 }
 
+namespace {
+
+// The readers' messages name the ReadOptions field; the user typed the flag.
+std::string with_flag_names(std::string text) {
+  const std::string flag = "--merge-tolerance";
+  for (const std::string field : {"ReadOptions::merge_tolerance", "merge_tolerance"})
+    for (std::size_t at = text.find(field); at != std::string::npos; at = text.find(field, at + flag.size()))
+      text.replace(at, field.size(), flag);
+  return text;
+}
+
+}  // namespace
+
 Mesh load_mesh(const MeshInput& input, bool quiet) {
-  Mesh mesh = io::read_mesh(input.path, options_of(input));
+  Mesh mesh;
+  try {
+    mesh = io::read_mesh(input.path, options_of(input));
+  } catch (const FileError& e) {
+    throw FileError(with_flag_names(e.what()));
+  } catch (const InputError& e) {
+    throw InputError(with_flag_names(e.what()));
+  }
+  for (std::string& warning : mesh.warnings) warning = with_flag_names(warning);
   input.chosen.reset();
   if (!input.component.empty()) input.chosen = select_component(mesh, input.component);
   if (!quiet) {
