@@ -78,6 +78,10 @@ Run add_maxwell(CLI::App& app) {
       sub->add_option("--solver", b.solvers, "Factorisations of K - sigma M, comma separated: automatic, cholmod, "
                                              "umfpack, ldlt, or all (one curve each in the plot)")
           ->delimiter(',');
+      sub->add_option("--inertia", o->inertia,
+                      "The Sylvester inertia count of K - sigma M: mumps (MUMPS's LDL^T through PETSc, with pivoting; "
+                      "the default where dec::petsc is built) or cholmod (CHOLMOD's simplicial LDL^T)")
+          ->check(CLI::IsMember({"mumps", "cholmod"}));
       add_output_file(sub, "--residual-plot", b.residual_plot,
                       "Write each run's final eigenpair residual as SVG (one point per run: Lanczos keeps no "
                       "history)");

@@ -186,7 +186,14 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {  // past the estimate (resources.hpp), or with --force
     std::cerr << "dec: error: out of memory (std::bad_alloc): the job needs more than the machine could give it; try a "
                  "smaller mesh or fewer --refine levels\n";
-    return 1;
+    // Out of memory, the libraries' exit handlers may not finish: under an
+    // address-space limit OpenBLAS's shutdown waits for a worker thread
+    // that cannot allocate (measured: 10 minutes at full CPU). Every file
+    // is written whole or not at all (AtomicFile), so nothing is lost by
+    // leaving at once.
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(1);
   } catch (const std::exception& e) {
     std::cerr << "dec: error: " << e.what() << "\n";
     return 1;

@@ -29,6 +29,16 @@ struct Options {
   double permeability = 1;        ///< μ everywhere
   double slab_height = 0.5;       ///< slab: ε for (normalised) last coordinate below this
   std::string vtu, slice;         ///< the finest mesh's modes as VTU (cavity: every mode), an SVG slice of the first's |E|
+  /// cavity: the inertia count, "mumps" (dec::petsc; the default where
+  /// built) or "cholmod" (CHOLMOD's simplicial LDLᵀ).
+  std::string inertia = default_inertia();
+  static std::string default_inertia() {
+#ifdef DEC_CLI_PETSC
+    return "mumps";
+#else
+    return "cholmod";
+#endif
+  }
   // pulse
   std::vector<double> dt_fractions;  ///< of the certified Δt_max; empty: 0.9
   long long steps = 100000;        ///< at the largest fraction; the others run as long in time

@@ -9,6 +9,9 @@
 #include "report.hpp"
 #include "study_runner.hpp"
 
+#ifdef DEC_CLI_PETSC
+#include <dec/petsc.hpp>
+#endif
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 
@@ -21,6 +24,27 @@
 
 namespace dec::cli::maxwell {
 namespace {
+
+// The cavity's inertia count: MUMPS's LDLᵀ through dec::petsc (with
+// pivoting; docs/petsc.md has the timings against the simplicial one)
+// or CHOLMOD's simplicial one.
+solvers::CavityOptions inertia_options(const std::string& method) {
+  solvers::CavityOptions c;
+  c.inertia_method = method == "mumps" ? "mumps-ldlt" : "cholmod-ldlt";
+#ifdef DEC_CLI_PETSC
+  if (method == "mumps")
+    c.inertia_count = [](const SparseMatrix& A) {
+      const petsc::Inertia in = petsc::symmetric_inertia(A);
+      solvers::Inertia out;
+      out.negative = in.negative, out.zero = in.zero, out.positive = in.positive;
+      out.nnz_factor = in.factor_entries, out.seconds = in.seconds;
+      return out;
+    };
+#else
+  if (method == "mumps") throw InputError("--inertia mumps: this dec was built without the PETSc component (petsc-dev)");
+#endif
+  return c;
+}
 
 using study::Row;
 using study::fill_orders;
@@ -157,7 +181,8 @@ struct CavitySpectrum {
                       {"negative_pivots", in.negative}, {"null_space", in.null_space},
                       {"counted_below", in.counted_below()}, {"computed_below", in.computed_below},
                       {"passed", in.passed()},     {"note", in.note},
-                      {"seconds", in.seconds},     {"nnz_factor", in.nnz_factor}};
+                      {"seconds", in.seconds},     {"nnz_factor", in.nnz_factor},
+                      {"method", in.method}};
     }
     if (!multiplicities.is_null()) j["multiplicities"] = multiplicities;
     return j;
@@ -291,7 +316,7 @@ int run_cavity(const Options& o) {
     const int level = row.level, count = result.modes;
     // The level's first solve does the checks (the same pencil for every solver).
     const bool first = result.spectra.empty() || result.spectra.back().level != level;
-    solvers::CavityOptions c;
+    solvers::CavityOptions c = inertia_options(o.inertia);
     c.eigen.method = methods.at(name);
     c.inertia_check = first;
     const solvers::CavityModes r = solvers::cavity_modes(system, count, c);
@@ -344,7 +369,8 @@ int run_cavity(const Options& o) {
       spectrum.inertia = in;
       std::ostringstream d;
       if (in.done)
-        d << in.negative << " negative pivots of LDL^T(K - sigma M), sigma = " << in.shift << ", less the null space "
+        d << in.negative << " negative pivots of LDL^T(K - sigma M) (" << in.method << ", " << in.seconds
+          << " s), sigma = " << in.shift << ", less the null space "
           << in.null_space << " = " << in.counted_below() << " modes below sigma; computed " << in.computed_below;
       else
         d << in.note;
@@ -431,7 +457,7 @@ std::vector<Check> demo_cavity(int n, CubeSplit split, nlohmann::json& json) {
   const Geometry G(K);
   const solvers::MaxwellSystem system = solvers::maxwell_system(G);
   const int count = 11;
-  const solvers::CavityModes r = solvers::cavity_modes(system, count);
+  const solvers::CavityModes r = solvers::cavity_modes(system, count, inertia_options(Options::default_inertia()));
   const double seconds = seconds_since(start);
   const std::vector<ExactMode> exact = cavity_exact_modes(3, count);
   const std::vector<ExactMode> yee = yee_modes(3, n, count);

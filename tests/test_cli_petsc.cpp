@@ -60,7 +60,8 @@ TEST_F(PetscCli, AClosedMeshIsRefusedInOneLine) {
                                      "--solver", "petsc-amg"});
   const dec::test::Result r = run(args);
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("dec: error: --solver petsc-amg: a closed mesh"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dec: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sphere.obj: --solver petsc-amg: a closed mesh"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
 #include <cmath>
@@ -219,6 +220,27 @@ TEST(PetscSolve, CurlCurlWithAmsEqualsTheSerialSolution) {
   EXPECT_LT((r.x - full).cwiseAbs().maxCoeff(), 1e-9 * full.cwiseAbs().maxCoeff()) << r.iterations << " iterations";
   EXPECT_LT(r.iterations, 40) << "AMS on box(6)";
   std::printf("curl-curl + mass, box(6), %d rank(s): %d AMS iterations\n", L.size(), static_cast<int>(r.iterations));
+}
+
+// MUMPS's inertia of an indefinite shifted Laplacian equals the count of
+// its dense eigenvalues below and above zero (exact integers).
+TEST(PetscInertia, CountsTheDenseSpectrumExactly) {
+  const SimplicialComplex K = test::jittered(kuhn_grid(2, 8), 1.0 / 8, 6).complex();
+  const Geometry G(K);
+  const SparseMatrix W = G.weak_laplacian(0);
+  SparseMatrix I(W.rows(), W.cols());
+  I.setIdentity();
+  const Eigen::VectorXd spectrum = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(W)).eigenvalues();
+  for (double shift : {0.37, 5.3, 41.0}) {
+    const SparseMatrix A = W - shift * I;
+    const Eigen::VectorXd shifted = spectrum.array() - shift;
+    const petsc::Inertia in = petsc::symmetric_inertia(A);
+    EXPECT_EQ(in.negative, (shifted.array() < 0).count()) << shift;
+    EXPECT_EQ(in.positive, (shifted.array() > 0).count()) << shift;
+    EXPECT_EQ(in.zero, 0) << shift;
+    EXPECT_GT(in.factor_entries, 0);
+  }
+  test::expect_input_error([&] { petsc::symmetric_inertia(SparseMatrix(2, 3)); }, {"symmetric_inertia", "not square"});
 }
 
 TEST(PetscSolve, BadInputIsRefusedByName) {

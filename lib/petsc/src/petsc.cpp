@@ -123,6 +123,9 @@ void initialize_once() {
   PetscInitialized(&done);
   if (done) return;
   check(PetscInitializeNoArguments(), "PetscInitializeNoArguments");
+  // Errors come back as codes and leave as one Error each, without
+  // PETSc's traceback on stderr (a CLI prints one line).
+  check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
   std::atexit([] { PetscFinalize(); });
 }
 
@@ -479,6 +482,53 @@ SolveReport solve_dirichlet(const Layout& L, int k, const Matrix& A, const Eigen
   report.x = L.gather(k, x.get());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
+}
+
+Inertia symmetric_inertia(const SparseMatrix& A) {
+  if (A.rows() != A.cols())
+    throw InputError("petsc::symmetric_inertia: the matrix is " + std::to_string(A.rows()) + " x " +
+                     std::to_string(A.cols()) + ", not square");
+  initialize_once();
+  const auto start = std::chrono::steady_clock::now();
+  // CSR arrays that outlive the PETSc matrix built on them.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
+  R.makeCompressed();
+  const Index n = R.rows();
+  std::vector<PetscInt> rows(static_cast<std::size_t>(n) + 1), cols(static_cast<std::size_t>(R.nonZeros()));
+  for (Index i = 0; i <= n; ++i) rows[static_cast<std::size_t>(i)] = to_petsc(R.outerIndexPtr()[i]);
+  for (Index j = 0; j < R.nonZeros(); ++j) cols[static_cast<std::size_t>(j)] = to_petsc(R.innerIndexPtr()[j]);
+  Mat M = nullptr, F = nullptr;
+  check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, to_petsc(n), to_petsc(n), rows.data(), cols.data(), R.valuePtr(), &M),
+        "MatCreateSeqAIJWithArrays");
+  Matrix owned(M);
+  check(MatSetOption(M, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption(MAT_SYMMETRIC)");
+  check(MatGetFactor(M, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &F), "MatGetFactor(mumps, cholesky)");
+  Matrix factor(F);
+  check(MatMumpsSetIcntl(F, 13, 1), "MatMumpsSetIcntl(13)");  // no ScaLAPACK root: the inertia is exact
+  check(MatMumpsSetIcntl(F, 24, 1), "MatMumpsSetIcntl(24)");  // null pivots detected: the zero count
+  IS row_order, column_order;
+  check(MatGetOrdering(M, MATORDERINGNATURAL, &row_order, &column_order), "MatGetOrdering");
+  MatFactorInfo info;
+  check(MatFactorInfoInitialize(&info), "MatFactorInfoInitialize");
+  const PetscErrorCode symbolic = MatCholeskyFactorSymbolic(F, M, row_order, &info);
+  ISDestroy(&row_order);
+  ISDestroy(&column_order);
+  check(symbolic, "MatCholeskyFactorSymbolic (MUMPS analysis)");
+  const PetscErrorCode numeric = MatCholeskyFactorNumeric(F, M, &info);
+  if (numeric) {
+    PetscInt infog1 = 0;
+    MatMumpsGetInfog(F, 1, &infog1);
+    throw Error("petsc::symmetric_inertia: MUMPS's LDLᵀ of the " + std::to_string(n) + " x " + std::to_string(n) +
+                " matrix failed (INFOG(1) = " + std::to_string(infog1) + ")");
+  }
+  PetscInt negative = 0, zero = 0, positive = 0;
+  check(MatGetInertia(F, &negative, &zero, &positive), "MatGetInertia");
+  Inertia result;
+  result.negative = negative, result.zero = zero, result.positive = positive;
+  PetscInt entries = 0;
+  if (MatMumpsGetInfog(F, 29, &entries) == 0) result.factor_entries = entries;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 }  // namespace dec::petsc

@@ -487,7 +487,9 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
     } else {
       check.shift = 0.5 * (nonzero[gap - 1] + nonzero[gap]);
       check.computed_below = gap;
-      const Inertia inertia = symmetric_inertia(system.stiffness - check.shift * M);
+      const SparseMatrix shifted = system.stiffness - check.shift * M;
+      const Inertia inertia = options.inertia_count ? options.inertia_count(shifted) : symmetric_inertia(shifted);
+      check.method = options.inertia_method;
       check.done = true;
       check.negative = inertia.negative;
       check.seconds = inertia.seconds;

@@ -182,4 +182,17 @@ SolveReport solve_dirichlet(const Layout& layout, int k, const Matrix& A, const 
                             const std::vector<Index>& constrained, const Eigen::VectorXd& values,
                             const SolveOptions& options = {});
 
+/// The Sylvester inertia of a symmetric matrix from MUMPS's LDLᵀ (with
+/// pivoting; PETSc's MatGetInertia, ICNTL(13) = 1 so that the count is
+/// exact, ICNTL(24) = 1 so that null pivots are counted), on this process alone (PETSC_COMM_SELF). Initialises PETSc if
+/// needed (initialize_once). A symmetric matrix with its full pattern.
+struct Inertia {
+  Index negative = 0, zero = 0, positive = 0;
+  long long factor_entries = 0;  ///< MUMPS's INFOG(29): entries in the factors
+  double seconds = 0;
+};
+/// @throws InputError for a non-square matrix; Error when MUMPS fails
+///         (naming its INFOG(1)).
+Inertia symmetric_inertia(const SparseMatrix& A);
+
 }  // namespace dec::petsc

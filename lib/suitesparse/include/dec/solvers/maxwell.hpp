@@ -43,6 +43,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -144,6 +145,11 @@ struct CavityOptions {
   /// Above this many unknowns the inertia check is skipped (the LDLᵀ
   /// fills in like a 3D direct factorisation), and the result says so.
   Index inertia_max_unknowns = 400000;
+  /// The count used: empty, symmetric_inertia (CHOLMOD's simplicial
+  /// LDLᵀ); else e.g. MUMPS's through dec::petsc (the CLI's default when
+  /// that component is built), named by `inertia_method`.
+  std::function<Inertia(const SparseMatrix&)> inertia_count;
+  std::string inertia_method = "cholmod-ldlt";
 };
 
 struct CavityModes {
@@ -171,6 +177,7 @@ struct CavityModes {
     bool passed() const { return done && counted_below() == computed_below; }
     double seconds = 0;
     long long nnz_factor = 0;
+    std::string method;         ///< CavityOptions::inertia_method
     std::string note;           ///< why it was not done, or what it found
   } inertia;
   EigenResult eigen;            ///< the Lanczos run (timings, factorisation, verified)
