@@ -64,6 +64,34 @@ double difference(const Layout& L, int row_degree, int column_degree, const Matr
   return all / scale;
 }
 
+// The serial reference: A_II x_I = b_I − A_IB g by a sparse Cholesky
+// (LDLᵀ) factorisation, x_B = g; the full vector.
+Eigen::VectorXd serial_dirichlet(const SparseMatrix& S, const Eigen::VectorXd& b, const std::vector<Index>& constrained,
+                                 const Eigen::VectorXd& g) {
+  const Index N = S.rows();
+  std::vector<char> fixed(static_cast<std::size_t>(N), 0);
+  for (Index c : constrained) fixed[static_cast<std::size_t>(c)] = 1;
+  std::vector<Index> free, position(static_cast<std::size_t>(N), -1);
+  for (Index v = 0; v < N; ++v)
+    if (!fixed[static_cast<std::size_t>(v)]) position[static_cast<std::size_t>(v)] = static_cast<Index>(free.size()), free.push_back(v);
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(N);
+  for (std::size_t i = 0; i < constrained.size(); ++i) full[constrained[i]] = g[static_cast<Index>(i)];
+  const Eigen::VectorXd lifted = b - S * full;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Index c = 0; c < S.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(S, c); it; ++it) {
+      const Index i = position[static_cast<std::size_t>(it.row())], j = position[static_cast<std::size_t>(it.col())];
+      if (i >= 0 && j >= 0) entries.emplace_back(i, j, it.value());
+    }
+  SparseMatrix reduced(static_cast<Index>(free.size()), static_cast<Index>(free.size()));
+  reduced.setFromTriplets(entries.begin(), entries.end());
+  Eigen::VectorXd rhs(static_cast<Index>(free.size()));
+  for (std::size_t i = 0; i < free.size(); ++i) rhs[static_cast<Index>(i)] = lifted[free[i]];
+  const Eigen::VectorXd interior = Eigen::SimplicialLDLT<SparseMatrix>(reduced).solve(rhs);
+  for (std::size_t i = 0; i < free.size(); ++i) full[free[i]] = interior[static_cast<Index>(i)];
+  return full;
+}
+
 std::vector<Mesh> meshes() {
   return {test::jittered(kuhn_grid(2, 6), 1.0 / 6, 3), test::jittered(kuhn_grid(3, 3), 1.0 / 3, 4)};
 }
@@ -140,29 +168,7 @@ TEST(PetscSolve, DirichletPoissonEqualsTheSerialSolution) {
   }
   for (Index v = 0; v < K.num_vertices(); ++v) f[v] = -2.0 + std::sin(3 * K.positions()(v, 0));
   const Eigen::VectorXd b = G.hodge_star(0).cwiseProduct(f);
-  // Serial: A_II x_I = b_I − A_IB g.
-  std::vector<Index> position(static_cast<std::size_t>(K.num_vertices()), -1);
-  std::vector<char> fixed(static_cast<std::size_t>(K.num_vertices()), 0);
-  for (Index c : constrained) fixed[static_cast<std::size_t>(c)] = 1;
-  std::vector<Index> free;
-  for (Index v = 0; v < K.num_vertices(); ++v)
-    if (!fixed[static_cast<std::size_t>(v)]) position[static_cast<std::size_t>(v)] = static_cast<Index>(free.size()), free.push_back(v);
-  Eigen::VectorXd full = Eigen::VectorXd::Zero(K.num_vertices());
-  for (std::size_t i = 0; i < constrained.size(); ++i) full[constrained[i]] = g[static_cast<Index>(i)];
-  const Eigen::VectorXd lifted = b - S * full;
-  std::vector<Eigen::Triplet<double>> entries;
-  for (Index c = 0; c < S.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(S, c); it; ++it) {
-      const Index i = position[static_cast<std::size_t>(it.row())], j = position[static_cast<std::size_t>(it.col())];
-      if (i >= 0 && j >= 0) entries.emplace_back(i, j, it.value());
-    }
-  SparseMatrix reduced(static_cast<Index>(free.size()), static_cast<Index>(free.size()));
-  reduced.setFromTriplets(entries.begin(), entries.end());
-  Eigen::VectorXd rhs(static_cast<Index>(free.size()));
-  for (std::size_t i = 0; i < free.size(); ++i) rhs[static_cast<Index>(i)] = lifted[free[i]];
-  const Eigen::SimplicialLDLT<SparseMatrix> ldlt(reduced);
-  const Eigen::VectorXd interior = ldlt.solve(rhs);
-  for (std::size_t i = 0; i < free.size(); ++i) full[free[i]] = interior[static_cast<Index>(i)];
+  const Eigen::VectorXd full = serial_dirichlet(S, b, constrained, g);
 
   petsc::SolveOptions options;
   options.relative_tolerance = 1e-13;
@@ -191,26 +197,7 @@ TEST(PetscSolve, CurlCurlWithAmsEqualsTheSerialSolution) {
   Eigen::VectorXd g(static_cast<Index>(constrained.size()));
   for (std::size_t i = 0; i < constrained.size(); ++i) g[static_cast<Index>(i)] = std::cos(static_cast<double>(i));
   const Eigen::VectorXd b = whitney_mass_matrix(G, 1) * test::random_cochain(K, 1, 9);
-  std::vector<char> fixed(static_cast<std::size_t>(K.num_simplices(1)), 0);
-  for (Index c : constrained) fixed[static_cast<std::size_t>(c)] = 1;
-  std::vector<Index> free, position(static_cast<std::size_t>(K.num_simplices(1)), -1);
-  for (Index e = 0; e < K.num_simplices(1); ++e)
-    if (!fixed[static_cast<std::size_t>(e)]) position[static_cast<std::size_t>(e)] = static_cast<Index>(free.size()), free.push_back(e);
-  Eigen::VectorXd full = Eigen::VectorXd::Zero(K.num_simplices(1));
-  for (std::size_t i = 0; i < constrained.size(); ++i) full[constrained[i]] = g[static_cast<Index>(i)];
-  const Eigen::VectorXd lifted = b - S * full;
-  std::vector<Eigen::Triplet<double>> entries;
-  for (Index c = 0; c < S.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(S, c); it; ++it) {
-      const Index i = position[static_cast<std::size_t>(it.row())], j = position[static_cast<std::size_t>(it.col())];
-      if (i >= 0 && j >= 0) entries.emplace_back(i, j, it.value());
-    }
-  SparseMatrix reduced(static_cast<Index>(free.size()), static_cast<Index>(free.size()));
-  reduced.setFromTriplets(entries.begin(), entries.end());
-  Eigen::VectorXd rhs(static_cast<Index>(free.size()));
-  for (std::size_t i = 0; i < free.size(); ++i) rhs[static_cast<Index>(i)] = lifted[free[i]];
-  const Eigen::VectorXd interior = Eigen::SimplicialLDLT<SparseMatrix>(reduced).solve(rhs);
-  for (std::size_t i = 0; i < free.size(); ++i) full[free[i]] = interior[static_cast<Index>(i)];
+  const Eigen::VectorXd full = serial_dirichlet(S, b, constrained, g);
 
   petsc::SolveOptions options;
   options.preconditioner = "ams";
