@@ -316,15 +316,7 @@ int run_spectrum(const Options& o) {
   progress.done();
   std::vector<Row>& rows = study.rows;
   fill_orders(rows);
-  bool all_ok = true;
-  std::string converged = std::to_string(rows.size()) + " runs";
-  for (const Row& r : rows) {
-    if (all_ok && r.status != "ok")  // the first failure says why (it is the error line's detail)
-      converged += "; the first that did not: level " + std::to_string(r.level) + ", " + r.solver + ", " + r.status +
-                   (r.note.empty() ? "" : ": " + r.note);
-    all_ok = all_ok && r.status == "ok";
-  }
-  study.checks.push_back({"every eigensolve converged", all_ok, converged});
+  study.checks.push_back(study::every_run_ok(rows, "every eigensolve converged"));
   result.orders = fitted_orders(rows, "observed order of the eigenvalue error of ", &study.checks);
   if (result.radius > 0 || o.plot.empty()) {
     write_outputs(o, "spectrum", rows, "max eigenvalue error");

@@ -415,15 +415,7 @@ int run_cavity(const Options& o) {
   progress.done();
   std::vector<Row>& rows = study.rows;
   fill_orders(rows);
-  bool all_ok = true;
-  std::string converged = std::to_string(rows.size()) + " runs";
-  for (const Row& r : rows) {
-    if (all_ok && r.status != "ok")  // the first failure says why (it is the error line's detail)
-      converged += "; the first that did not: level " + std::to_string(r.level) + ", " + r.solver + ", " + r.status +
-                   (r.note.empty() ? "" : ": " + r.note);
-    all_ok = all_ok && r.status == "ok";
-  }
-  study.checks.push_back({"every eigensolve converged", all_ok, converged});
+  study.checks.push_back(study::every_run_ok(rows, "every eigensolve converged"));
   study.checks.insert(study.checks.end(), checks.begin(), checks.end());
   result.orders = study::fitted_orders(rows, "observed order of the eigenvalue error of ", &study.checks);
   if (!result.reference.empty() || b.plot.empty()) {

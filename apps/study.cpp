@@ -365,6 +365,18 @@ std::optional<double> fitted_order(const std::vector<double>& h, const std::vect
   return (m * sxy - sx * sy) / (m * sxx - sx * sx);
 }
 
+Check every_run_ok(const std::vector<Row>& rows, const std::string& name) {
+  bool all_ok = true;
+  std::string detail = std::to_string(rows.size()) + " runs";
+  for (const Row& r : rows) {
+    if (all_ok && r.status != "ok")  // the first failure says why (it is the error line's detail)
+      detail += "; the first that did not: level " + std::to_string(r.level) + ", " + r.solver + ", " + r.status +
+                (r.note.empty() ? "" : ": " + r.note);
+    all_ok = all_ok && r.status == "ok";
+  }
+  return {name, all_ok, detail};
+}
+
 Orders fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks) {
   // Per solver: every level with an error, and those in the asymptotic
   // range (at least asymptotic_unknowns unknowns).

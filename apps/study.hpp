@@ -175,6 +175,10 @@ using Orders = std::map<std::string, std::optional<double>>;
 Orders fitted_orders(const std::vector<Row>& rows, const std::string& check_name, std::vector<Check>* checks);
 nlohmann::json to_json(const Orders& orders);
 
+/// The check `name` that every row's status is "ok", its detail counting
+/// the runs and naming the first that was not (level, solver, status, note).
+Check every_run_ok(const std::vector<Row>& rows, const std::string& name);
+
 /// Longest edge of a complex (the h of the error tables).
 double longest_edge(const SimplicialComplex& complex);
 
