@@ -2,7 +2,7 @@
 // layout owns every simplex once; d_k, ⋆_k and the stiffness matrices
 // assembled per partition equal the serial ones entry by entry; the
 // Dirichlet Poisson solve with CG + BoomerAMG equals the serial reduced
-// system's solution. The same binary, the same answers, on any number of
+// system's solution; SLEPc's eigenpairs equal the dense spectrum. The same binary, the same answers, on any number of
 // ranks.
 
 #include <dec/generators.hpp>
@@ -247,6 +247,125 @@ TEST(PetscSolve, BadInputIsRefusedByName) {
   options.preconditioner = "ams";
   test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
                            {"ams", "1-forms"});
+}
+
+// Rows and columns of A at the given indices.
+SparseMatrix restricted(const SparseMatrix& A, const std::vector<Index>& rows, const std::vector<Index>& cols) {
+  std::vector<Index> row_of(static_cast<std::size_t>(A.rows()), -1), col_of(static_cast<std::size_t>(A.cols()), -1);
+  for (std::size_t i = 0; i < rows.size(); ++i) row_of[static_cast<std::size_t>(rows[i])] = static_cast<Index>(i);
+  for (std::size_t i = 0; i < cols.size(); ++i) col_of[static_cast<std::size_t>(cols[i])] = static_cast<Index>(i);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Index c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+      const Index r = row_of[static_cast<std::size_t>(it.row())], k = col_of[static_cast<std::size_t>(it.col())];
+      if (r >= 0 && k >= 0) entries.emplace_back(r, k, it.value());
+    }
+  SparseMatrix R(static_cast<Index>(rows.size()), static_cast<Index>(cols.size()));
+  R.setFromTriplets(entries.begin(), entries.end());
+  return R;
+}
+
+// ‖UᵀMU − I‖max: the returned vectors' M-orthonormality.
+double orthonormality(const Eigen::MatrixXd& U, const SparseMatrix& M) {
+  return (U.transpose() * (M * U) - Eigen::MatrixXd::Identity(U.cols(), U.cols())).cwiseAbs().maxCoeff();
+}
+
+// SLEPc's Krylov–Schur (shift-and-invert, MUMPS) against the dense
+// generalized spectrum of the cotan Laplacian with the Whitney mass on a
+// symmetric grid (the cube's Kuhn grid, symmetric under the permutations
+// of the axes: double eigenvalues, which one Krylov run from one vector
+// sees one copy at a time): below the spectrum
+// and inside it, the same values to 1e-10 of the largest returned, every
+// copy of each multiple eigenvalue, and K − σM factored once for the run
+// and all its deflated checks.
+TEST(PetscEigen, PairsNearTheShiftEqualTheDenseSpectrum) {
+  const SimplicialComplex K = kuhn_grid(3, 4).complex();
+  const Geometry G(K);
+  const SparseMatrix W = G.weak_laplacian(0), M = whitney_mass_matrix(G, 0);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(W), Eigen::MatrixXd(M)};
+  const Eigen::VectorXd& spectrum = dense.eigenvalues();
+  const Index count = 12;
+  int repeated = 0;
+  for (Index i = 1; i < count; ++i) repeated += spectrum[i] - spectrum[i - 1] < 1e-9 * spectrum[count - 1];
+  ASSERT_GE(repeated, 3) << "the test needs multiple eigenvalues among the first " << count;
+  for (const double shift : {-0.1, 0.5 * (spectrum[20] + spectrum[21])}) {
+    petsc::EigenOptions options;
+    options.shift = shift;
+    const petsc::EigenReport r = petsc::eigenpairs(W, M, count, options);
+    // The dense values nearest σ, ascending.
+    std::vector<double> nearest(spectrum.data(), spectrum.data() + spectrum.size());
+    std::stable_sort(nearest.begin(), nearest.end(),
+                     [&](double a, double b) { return std::abs(a - shift) < std::abs(b - shift); });
+    nearest.resize(count);
+    std::sort(nearest.begin(), nearest.end());
+    ASSERT_EQ(r.eigenvalues.size(), count);
+    const double scale = r.eigenvalues.cwiseAbs().maxCoeff();
+    for (Index j = 0; j < count; ++j)
+      EXPECT_NEAR(r.eigenvalues[j], nearest[static_cast<std::size_t>(j)], 1e-10 * scale) << "σ = " << shift << ", pair " << j;
+    EXPECT_LT(orthonormality(r.eigenvectors, M), 1e-10);
+    EXPECT_LT(r.relative_residuals.maxCoeff(), 1e-10);
+    EXPECT_TRUE(r.verified) << r.deflation_rounds << " deflated runs";
+    EXPECT_EQ(r.factorizations, 1) << "the deflated checks refactored K − σM";
+    EXPECT_EQ(r.ranks, world_size());
+    std::printf("eigenpairs, σ = %.3g, %d rank(s): %d restarts, %lld solves, %d deflated runs\n", shift, r.ranks,
+                r.restarts, r.operator_applications, r.deflation_rounds);
+  }
+}
+
+// With the divergence constraint (a cavity's curl-curl pencil on the
+// interior edges of a box, the Whitney 1- and 2-form masses): the
+// eigenvalues are the pencil's nonzero ones (the dense spectrum less its
+// #interior-vertices zeros), the vectors M-orthogonal to every gradient.
+TEST(PetscEigen, ConstrainedPairsAreTheNonzeroSpectrum) {
+  const SimplicialComplex K = test::jittered(box(3), 1.0 / 3, 4).complex();
+  const Geometry G(K);
+  std::vector<Index> edges, vertices;
+  for (Index e = 0; e < K.num_simplices(1); ++e)
+    if (!K.on_boundary(1)[e]) edges.push_back(e);
+  for (Index v = 0; v < K.num_vertices(); ++v)
+    if (!K.on_boundary(0)[v]) vertices.push_back(v);
+  const SparseMatrix d1 = K.coboundary(1);
+  const SparseMatrix curl_curl = SparseMatrix(d1.transpose()) * whitney_mass_matrix(G, 2) * d1;
+  const SparseMatrix S = restricted(curl_curl, edges, edges), M = restricted(whitney_mass_matrix(G, 1), edges, edges);
+  const SparseMatrix D = restricted(K.coboundary(0), edges, vertices);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(S), Eigen::MatrixXd(M)};
+  const Eigen::VectorXd& spectrum = dense.eigenvalues();
+  const Index zeros = static_cast<Index>(vertices.size());  // a contractible box: b_2 = 0
+  ASSERT_LT(std::abs(spectrum[zeros - 1]), 1e-8 * spectrum[zeros]) << "the gradients are the null space";
+  const Index count = 8;
+  petsc::EigenOptions options;
+  options.shift = -0.01 * spectrum[zeros];
+  options.constraint = &D;
+  const petsc::EigenReport r = petsc::eigenpairs(S, M, count, options);
+  for (Index j = 0; j < count; ++j)
+    EXPECT_NEAR(r.eigenvalues[j], spectrum[zeros + j], 1e-10 * spectrum[zeros + count - 1]) << "pair " << j;
+  EXPECT_LT(orthonormality(r.eigenvectors, M), 1e-10);
+  EXPECT_LT((Eigen::MatrixXd(D.transpose()) * (M * r.eigenvectors)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_TRUE(r.verified);
+  EXPECT_GT(r.projector_seconds, 0);
+  // Without the constraint the gradients come first (ω² = 0).
+  options.constraint = nullptr;
+  options.max_deflation_rounds = 0;
+  const petsc::EigenReport free = petsc::eigenpairs(S, M, 2, options);
+  EXPECT_LT(free.eigenvalues.cwiseAbs().maxCoeff(), 1e-8 * spectrum[zeros]);
+}
+
+TEST(PetscEigen, BadInputIsRefusedByName) {
+  const SimplicialComplex K = kuhn_grid(2, 2).complex();
+  const Geometry G(K);
+  const SparseMatrix W = G.weak_laplacian(0), M = whitney_mass_matrix(G, 0);
+  petsc::EigenOptions options;
+  test::expect_input_error([&] { petsc::eigenpairs(W, M, 9, options); }, {"eigenpairs", "count = 9", "n = 9"});
+  test::expect_input_error([&] { petsc::eigenpairs(W, SparseMatrix(3, 3), 2, options); }, {"same size"});
+  options.ncv = 3;
+  test::expect_input_error([&] { petsc::eigenpairs(W, M, 4, options); }, {"ncv = 3"});
+  options.ncv = 0;
+  options.shift = std::nan("");
+  test::expect_input_error([&] { petsc::eigenpairs(W, M, 2, options); }, {"shift", "finite"});
+  options.shift = -1;
+  const SparseMatrix D(4, 2);
+  options.constraint = &D;
+  test::expect_input_error([&] { petsc::eigenpairs(W, M, 2, options); }, {"constraint has 4 rows"});
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // DEC operators assembled per partition, PETSc solvers (petsc.hpp).
 
-#include <dec/petsc.hpp>
+#include "support.hpp"
+
+#include <slepcsys.h>
 
 #include <dec/error.hpp>
 #include <dec/flat.hpp>
@@ -14,7 +16,7 @@
 #include <sstream>
 
 namespace dec::petsc {
-namespace {
+namespace detail {
 
 void check(PetscErrorCode code, const char* what) {
   if (code == 0) return;
@@ -29,6 +31,13 @@ PetscInt to_petsc(Index i) {
                      std::to_string(sizeof(PetscInt) * 8) + "-bit indices)");
   return static_cast<PetscInt>(i);
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::check;
+using detail::to_petsc;
 
 // The rank of each top simplex: PT-Scotch on the facet-adjacency graph of
 // an initial block distribution, gathered to every rank.
@@ -120,13 +129,15 @@ void assemble(Mat A) {
 
 void initialize_once() {
   PetscBool done = PETSC_FALSE;
-  PetscInitialized(&done);
+  SlepcInitialized(&done);
   if (done) return;
-  check(PetscInitializeNoArguments(), "PetscInitializeNoArguments");
+  // SLEPc's initialisation initialises PETSc too (unless it already was)
+  // and registers the eigensolvers.
+  check(SlepcInitializeNoArguments(), "SlepcInitializeNoArguments");
   // Errors come back as codes and leave as one Error each, without
   // PETSc's traceback on stderr (a CLI prints one line).
   check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
-  std::atexit([] { PetscFinalize(); });
+  std::atexit([] { SlepcFinalize(); });
 }
 
 int launch_rank() {
@@ -142,8 +153,8 @@ int launch_rank() {
   return 0;
 }
 
-Session::Session(int* argc, char*** argv) { check(PetscInitialize(argc, argv, nullptr, nullptr), "PetscInitialize"); }
-Session::~Session() { PetscFinalize(); }
+Session::Session(int* argc, char*** argv) { check(SlepcInitialize(argc, argv, nullptr, nullptr), "SlepcInitialize"); }
+Session::~Session() { SlepcFinalize(); }
 int Session::rank() const {
   int r = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &r);

@@ -29,8 +29,9 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// PetscInitialize / PetscFinalize around a program; PETSc's options in
-/// argv (-ksp_type, -pc_type, -ksp_monitor, -log_view, …) pass through.
+/// SlepcInitialize / SlepcFinalize (PETSc's and SLEPc's) around a program;
+/// the options in argv (-ksp_type, -pc_type, -eps_monitor, -log_view, …)
+/// pass through.
 class Session {
  public:
   Session(int* argc, char*** argv);
@@ -41,9 +42,9 @@ class Session {
   int size() const;
 };
 
-/// For programs that do not own main (the `dec` CLI): PetscInitialize
+/// For programs that do not own main (the `dec` CLI): SlepcInitialize
 /// once, with no arguments (PETSc reads its options from the PETSC_OPTIONS
-/// environment variable), and PetscFinalize at exit. A Session, if there
+/// environment variable), and SlepcFinalize at exit. A Session, if there
 /// is one, has already done it.
 void initialize_once();
 
@@ -194,5 +195,67 @@ struct Inertia {
 /// @throws InputError for a non-square matrix; Error when MUMPS fails
 ///         (naming its INFOG(1)).
 Inertia symmetric_inertia(const SparseMatrix& A);
+
+/// K u = λ M u near a shift σ by SLEPc's Krylov–Schur with shift-and-
+/// invert (EPSKRYLOVSCHUR on the GHEP (K, M), STSINVERT: the eigenvalues
+/// ν = 1/(λ − σ) of (K − σM)⁻¹M in the M-inner product; Stewart, SIAM J.
+/// Matrix Anal. Appl. 23 (2001); Hernandez, Roman & Vidal, ACM TOMS 31
+/// (2005)), K − σM factored once by MUMPS (its LDLᵀ: with pivoting for
+/// σ ≥ 0, Cholesky for σ < 0, where K − σM is SPD). The serial reference
+/// is dec::solvers::smallest_eigenpairs (Spectra's Lanczos, CHOLMOD or
+/// UMFPACK), with the same options and checks.
+struct EigenOptions {
+  /// σ, finite. dec::solvers::default_shift(K, M) is the serial default.
+  double shift = 0;
+  /// SLEPc's convergence test (EPS_CONV_REL on the transformed problem).
+  double tolerance = 1e-10;
+  int max_iterations = 1000;  ///< Krylov–Schur restarts
+  /// Basis size, count < ncv ≤ n; 0 = min(n, max(2·count + 1, 20)), the serial rule.
+  Index ncv = 0;
+  /// A constraint on the eigenvectors (the Maxwell cavity's divergence
+  /// constraint d0ᵀ⋆1 e = 0): with G (n × m, full column rank), the start
+  /// vector and every result of (K − σM)⁻¹ are projected, x ← x −
+  /// G (GᵀMG)⁻¹ GᵀM x (GᵀMG formed by PETSc and factored once by MUMPS),
+  /// so eigenvectors in range(G) never appear. Null: no constraint.
+  const SparseMatrix* constraint = nullptr;
+  /// After the run, up to this many runs deflated against the pairs found
+  /// (EPSSetDeflationSpace, the same factorisation) look for eigenvalues
+  /// nearer σ than the farthest kept and merge them, as the serial
+  /// solver's check (dec::solvers::EigenOptions::max_deflation_rounds).
+  int max_deflation_rounds = 8;
+};
+
+struct EigenReport {
+  Eigen::VectorXd eigenvalues;   ///< the `count` nearest σ, ascending
+  /// n × count, on every rank; M-orthonormal (a final Rayleigh–Ritz step).
+  Eigen::MatrixXd eigenvectors;
+  /// ‖Ku − λMu‖₂ / ((‖K‖∞ + |λ|‖M‖∞) ‖u‖₂) per pair.
+  Eigen::VectorXd relative_residuals;
+  double shift = 0;
+  int ranks = 1;
+  int restarts = 0;                     ///< Krylov–Schur restarts, all runs
+  long long operator_applications = 0;  ///< solves with K − σM, all runs
+  int factorizations = 0;               ///< of K − σM (1: the checks reuse it)
+  long long factor_entries = 0;         ///< MUMPS's INFOG(29)
+  double factor_seconds = 0;            ///< MUMPS's analysis + factorisation of K − σM
+  double projector_seconds = 0;         ///< forming and factoring GᵀMG
+  double solve_seconds = 0;             ///< the solves with K − σM and the projections
+  double total_seconds = 0;
+  int deflation_rounds = 0;
+  bool verified = false;  ///< the last deflated run found nothing nearer σ
+  Index count_below_shift = 0, count_above_shift = 0;
+};
+
+/// The `count` eigenpairs of K u = λ M u nearest `options.shift`, on
+/// `comm` (every rank passes the same K and M; their rows are distributed
+/// in contiguous blocks). Initialises PETSc and SLEPc if needed.
+/// @param[in] K  n × n symmetric
+/// @param[in] M  n × n symmetric positive definite
+/// @throws InputError on sizes, count outside [1, n), ncv outside
+///         (count, n], a non-finite shift, or a constraint of n rows.
+/// @throws Error when MUMPS or SLEPc fail, or fewer than `count` pairs
+///         converge (naming how many did).
+EigenReport eigenpairs(const SparseMatrix& K, const SparseMatrix& M, Index count, const EigenOptions& options,
+                       MPI_Comm comm = PETSC_COMM_WORLD);
 
 }  // namespace dec::petsc
