@@ -20,7 +20,7 @@ if(TARGET dec::assimp)
 endif()
 if(TARGET dec::suitesparse)
   target_sources(dec_cli PRIVATE harmonic_common.cpp harmonic_poisson.cpp boundary_parts.cpp harmonic_spectrum.cpp
-    harmonic_hodge.cpp maxwell_common.cpp maxwell_cavity.cpp maxwell_pulse.cpp)
+    harmonic_hodge.cpp maxwell_common.cpp maxwell_cavity.cpp maxwell_pulse.cpp petsc_backend.cpp)
   target_link_libraries(dec_cli PRIVATE dec::suitesparse)
 endif()
 # With dec::petsc: the harmonic demos' --solver petsc-amg / petsc-jacobi

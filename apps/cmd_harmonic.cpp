@@ -46,8 +46,14 @@ Run add_harmonic(CLI::App& app) {
     sub->add_option("--solver", o->solvers,
                     "Solvers, comma separated: automatic, cholmod, umfpack, cg, cg-ic, ldlt, spqr, or all "
                     "(one curve each in the plot); poisson and laplace also petsc-amg, petsc-jacobi (PETSc's CG "
-                    "with BoomerAMG or Jacobi, under mpirun -n P; docs/petsc.md)")
+                    "with BoomerAMG or Jacobi), spectrum also slepc (SLEPc's Krylov-Schur with MUMPS), under mpirun "
+                    "-n P; docs/petsc.md")
         ->delimiter(',');
+    if (std::string(p.name) != "hodge")
+      sub->add_option("--backend", o->backend,
+                      "suitesparse (default: the serial solvers) or petsc: the PETSc solver of the demo (poisson, "
+                      "laplace: petsc-amg; spectrum: slepc, SLEPc's Krylov-Schur), under mpirun -n P; docs/petsc.md")
+          ->check(CLI::IsMember({"suitesparse", "petsc"}));
     harmonic::add_star_option(sub, o->star,
                     {InnerProduct::automatic, InnerProduct::diagonal, InnerProduct::intrinsic, InnerProduct::galerkin},
                     "Inner product: automatic (default: the first positive of diagonal, intrinsic, galerkin), "

@@ -76,8 +76,13 @@ Run add_maxwell(CLI::App& app) {
     sub->add_flag("--progress", b.progress, "Progress lines on stderr also with --json");
     if (name == "cavity") {
       sub->add_option("--solver", b.solvers, "Factorisations of K - sigma M, comma separated: automatic, cholmod, "
-                                             "umfpack, ldlt, or all (one curve each in the plot)")
+                                             "umfpack, ldlt, or all (one curve each in the plot), or slepc (SLEPc's "
+                                             "Krylov-Schur with MUMPS, under mpirun -n P; docs/petsc.md)")
           ->delimiter(',');
+      sub->add_option("--backend", b.backend,
+                      "suitesparse (default: Spectra's Lanczos on a SuiteSparse factorisation) or petsc (--solver "
+                      "slepc and the MUMPS inertia count, under mpirun -n P; docs/petsc.md)")
+          ->check(CLI::IsMember({"suitesparse", "petsc"}));
       sub->add_option("--inertia", o->inertia,
                       "The Sylvester inertia count of K - sigma M: mumps (MUMPS's LDL^T through PETSc, with pivoting; "
                       "the default where dec::petsc is built) or cholmod (CHOLMOD's simplicial LDL^T)")

@@ -30,6 +30,9 @@ struct Options {
   int n = 0;        // built-in box: cubes per side of the coarsest mesh (0 = default)
   std::string split = "kuhn";
   std::vector<std::string> solvers;  // method names, or "all"; empty = automatic
+  /// suitesparse (the serial solvers) or petsc (--backend petsc: the demo's
+  /// PETSc solver unless --solver names PETSc ones; docs/petsc.md).
+  std::string backend = "suitesparse";
   // The inner product (inner_product.hpp): automatic picks a positive one per mesh.
   InnerProduct star = InnerProduct::automatic;
   bool json = false, quiet = false;
@@ -112,8 +115,11 @@ inline bool show_progress(const Options& options) { return !options.quiet && (!o
 void check_render(const Options& options, int n);
 void write_render(const Options& options, const SimplicialComplex& mesh_complex, const Eigen::VectorXd& values,
                   const std::string& title, const std::string& label);
-/// Method names to run: the --solver list ("all" expanded), or {"automatic"}.
-std::vector<std::string> solver_names(const Options& options, const std::vector<std::string>& all);
+/// Method names to run: the --solver list ("all" expanded), or {"automatic"};
+/// under --backend petsc the PETSc ones (petsc_backend::backend_solvers
+/// with `petsc_solver` the demo's).
+std::vector<std::string> solver_names(const Options& options, const std::vector<std::string>& all,
+                                      const std::string& petsc_solver = "");
 using study::asymptotic_unknowns;
 using study::fill_orders;
 using study::fitted_order;

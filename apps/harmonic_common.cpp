@@ -3,6 +3,7 @@
 // work-precision SVG, pictures).
 
 #include "harmonic.hpp"
+#include "petsc_backend.hpp"
 #include "report.hpp"
 
 #include <dec/error.hpp>
@@ -70,7 +71,9 @@ CLI::Option* add_star_option(CLI::App* app, InnerProduct& star, const std::vecto
   return app->add_option("--star", star, help)->transform(CLI::CheckedTransformer(names));
 }
 
-std::vector<std::string> solver_names(const Options& o, const std::vector<std::string>& all) {
+std::vector<std::string> solver_names(const Options& o, const std::vector<std::string>& all,
+                                      const std::string& petsc_solver) {
+  if (o.backend == "petsc") return petsc_backend::backend_solvers(o.solvers, petsc_solver);
   std::vector<std::string> names;
   for (const std::string& s : o.solvers) {
     if (s == "all") names.insert(names.end(), all.begin(), all.end());

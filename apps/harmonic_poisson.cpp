@@ -265,7 +265,7 @@ int run_poisson(const Options& o, bool laplace) {
   const bool files = o.source != "manufactured" || o.boundary_data != "manufactured";
   if (files && (o.refine >= 0 ? o.refine : refine_default) > 0)
     throw InputError("--source/--boundary-data files hold values of the mesh as read: not with --refine");
-  const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "cg", "cg-ic", "ldlt", "spqr"});
+  const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "cg", "cg-ic", "ldlt", "spqr"}, "petsc-amg");
   for (const std::string& s : names) solver_options(s);  // unknown names fail before any work
   const bool default_laplace = laplace && o.dirichlet.empty() && !from_file;
   if (laplace && o.dirichlet.empty() && from_file) {

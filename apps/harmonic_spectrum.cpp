@@ -7,6 +7,7 @@
 // each computed value is compared with the exact one of the same rank.
 
 #include "harmonic.hpp"
+#include "petsc_backend.hpp"
 #include "report.hpp"
 #include "study_runner.hpp"
 
@@ -133,9 +134,10 @@ int run_spectrum(const Options& o) {
   const bool from_file = !o.input.path.empty();
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(o.input, o.json);
-  const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "ldlt"});
+  const std::vector<std::string> names = solver_names(o, {"cholmod", "umfpack", "ldlt"}, "slepc");
   std::map<std::string, solvers::Method> methods;
-  for (const std::string& s : names) methods[s] = solvers::method_from_name(s);
+  for (const std::string& s : names)
+    if (s != "slepc") methods[s] = solvers::method_from_name(s);
   const bool dirichlet = o.boundary == "dirichlet";
 
   SpectrumResult result;
@@ -229,8 +231,13 @@ int run_spectrum(const Options& o) {
     const bool finest = level == levels - 1;
     const double radius = result.radius;
     solvers::EigenOptions e;
-    e.method = methods.at(name);
-    const solvers::EigenResult r = solvers::smallest_eigenpairs(L.stiffness, L.mass, L.modes, e);
+    // slepc: SLEPc's Krylov–Schur through dec::petsc, shared by the ranks
+    // of an mpirun (docs/petsc.md); else Spectra's Lanczos on a factorisation.
+    const bool slepc = name == "slepc";
+    if (!slepc) e.method = methods.at(name);
+    const solvers::EigenResult r = slepc ? petsc_backend::slepc_eigenpairs(L.stiffness, L.mass, nullptr, L.modes, e)
+                                         : solvers::smallest_eigenpairs(L.stiffness, L.mass, L.modes, e);
+    if (slepc) row.solver = petsc_backend::with_ranks(name);
     row.factor_s = r.factor_seconds;
     row.solve_s = r.total_seconds - r.factor_seconds;
     row.iterations = static_cast<int>(r.operator_applications);

@@ -6,6 +6,7 @@
 // meshes against the exact values where they are known.
 
 #include "maxwell.hpp"
+#include "petsc_backend.hpp"
 #include "report.hpp"
 #include "study_runner.hpp"
 
@@ -34,7 +35,11 @@ solvers::CavityOptions inertia_options(const std::string& method) {
 #ifdef DEC_CLI_PETSC
   if (method == "mumps")
     c.inertia_count = [](const SparseMatrix& A) {
-      const petsc::Inertia in = petsc::symmetric_inertia(A);
+      // Under mpirun every rank has the matrix: MUMPS factors it on all.
+      petsc::initialize_once();
+      int ranks = 1;
+      MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+      const petsc::Inertia in = petsc::symmetric_inertia(A, ranks > 1 ? PETSC_COMM_WORLD : MPI_COMM_NULL);
       solvers::Inertia out;
       out.negative = in.negative, out.zero = in.zero, out.positive = in.positive;
       out.nnz_factor = in.factor_entries, out.seconds = in.seconds;
@@ -257,11 +262,12 @@ int run_cavity(const Options& o) {
   const bool from_file = !b.input.path.empty();
   std::optional<Mesh> file_mesh;
   if (from_file) file_mesh = load_mesh(b.input, b.json);
-  const std::vector<std::string> names = harmonic::solver_names(b, {"cholmod", "umfpack", "ldlt"});
+  const std::vector<std::string> names = harmonic::solver_names(b, {"cholmod", "umfpack", "ldlt"}, "slepc");
   std::map<std::string, solvers::Method> methods;
   for (const std::string& s : names) {
+    if (s == "slepc") continue;
     if (s != "automatic" && s != "cholmod" && s != "umfpack" && s != "ldlt")
-      throw InputError("--solver " + s + ": unknown factorisation (automatic, cholmod, umfpack, ldlt, or all)");
+      throw InputError("--solver " + s + ": unknown factorisation (automatic, cholmod, umfpack, ldlt, slepc, or all)");
     methods[s] = solvers::method_from_name(s);
   }
 
@@ -317,7 +323,13 @@ int run_cavity(const Options& o) {
     // The level's first solve does the checks (the same pencil for every solver).
     const bool first = result.spectra.empty() || result.spectra.back().level != level;
     solvers::CavityOptions c = inertia_options(o.inertia);
-    c.eigen.method = methods.at(name);
+    if (name == "slepc") {  // SLEPc's Krylov–Schur, shared by the ranks of an mpirun (docs/petsc.md)
+      c.eigensolver = [](const SparseMatrix& S, const SparseMatrix& M, const SparseMatrix& G, Index wanted,
+                         const solvers::EigenOptions& e) { return petsc_backend::slepc_eigenpairs(S, M, &G, wanted, e); };
+      row.solver = petsc_backend::with_ranks(name);
+    } else {
+      c.eigen.method = methods.at(name);
+    }
     c.inertia_check = first;
     const solvers::CavityModes r = solvers::cavity_modes(system, count, c);
     row.factor_s = r.eigen.factor_seconds + r.projector_seconds;

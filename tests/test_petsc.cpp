@@ -55,7 +55,8 @@ double difference(const Layout& L, int row_degree, int column_degree, const Matr
     entries += count;
     MatRestoreRow(A.get(), r, &count, &cols, &values);
     Eigen::VectorXd want = Eigen::VectorXd::Zero(S.cols());
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(serial, row); it; ++it) want[it.col()] = it.value();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(serial, row); it; ++it)
+      want[it.col()] = it.value();
     worst = std::max(worst, (got - want).cwiseAbs().maxCoeff());
   }
   double all = 0;
@@ -73,7 +74,8 @@ Eigen::VectorXd serial_dirichlet(const SparseMatrix& S, const Eigen::VectorXd& b
   for (Index c : constrained) fixed[static_cast<std::size_t>(c)] = 1;
   std::vector<Index> free, position(static_cast<std::size_t>(N), -1);
   for (Index v = 0; v < N; ++v)
-    if (!fixed[static_cast<std::size_t>(v)]) position[static_cast<std::size_t>(v)] = static_cast<Index>(free.size()), free.push_back(v);
+    if (!fixed[static_cast<std::size_t>(v)])
+      position[static_cast<std::size_t>(v)] = static_cast<Index>(free.size()), free.push_back(v);
   Eigen::VectorXd full = Eigen::VectorXd::Zero(N);
   for (std::size_t i = 0; i < constrained.size(); ++i) full[constrained[i]] = g[static_cast<Index>(i)];
   const Eigen::VectorXd lifted = b - S * full;
@@ -210,7 +212,8 @@ TEST(PetscSolve, CurlCurlWithAmsEqualsTheSerialSolution) {
 }
 
 // MUMPS's inertia of an indefinite shifted Laplacian equals the count of
-// its dense eigenvalues below and above zero (exact integers).
+// its dense eigenvalues below and above zero (exact integers), on one
+// process and factored by all ranks together.
 TEST(PetscInertia, CountsTheDenseSpectrumExactly) {
   const SimplicialComplex K = test::jittered(kuhn_grid(2, 8), 1.0 / 8, 6).complex();
   const Geometry G(K);
@@ -218,15 +221,16 @@ TEST(PetscInertia, CountsTheDenseSpectrumExactly) {
   SparseMatrix I(W.rows(), W.cols());
   I.setIdentity();
   const Eigen::VectorXd spectrum = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(W)).eigenvalues();
-  for (double shift : {0.37, 5.3, 41.0}) {
-    const SparseMatrix A = W - shift * I;
-    const Eigen::VectorXd shifted = spectrum.array() - shift;
-    const petsc::Inertia in = petsc::symmetric_inertia(A);
-    EXPECT_EQ(in.negative, (shifted.array() < 0).count()) << shift;
-    EXPECT_EQ(in.positive, (shifted.array() > 0).count()) << shift;
-    EXPECT_EQ(in.zero, 0) << shift;
-    EXPECT_GT(in.factor_entries, 0);
-  }
+  for (double shift : {0.37, 5.3, 41.0})
+    for (const MPI_Comm comm : {MPI_COMM_NULL, PETSC_COMM_WORLD}) {  // this process alone, all ranks together
+      const SparseMatrix A = W - shift * I;
+      const Eigen::VectorXd shifted = spectrum.array() - shift;
+      const petsc::Inertia in = petsc::symmetric_inertia(A, comm);
+      EXPECT_EQ(in.negative, (shifted.array() < 0).count()) << shift;
+      EXPECT_EQ(in.positive, (shifted.array() > 0).count()) << shift;
+      EXPECT_EQ(in.zero, 0) << shift;
+      EXPECT_GT(in.factor_entries, 0);
+    }
   test::expect_input_error([&] { petsc::symmetric_inertia(SparseMatrix(2, 3)); }, {"symmetric_inertia", "not square"});
 }
 
@@ -238,15 +242,17 @@ TEST(PetscSolve, BadInputIsRefusedByName) {
   petsc::SolveOptions options;
   options.preconditioner = "magic";
   const Eigen::VectorXd b = Eigen::VectorXd::Zero(K.num_vertices());
-  test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
-                           {"preconditioner", "magic"});
+  test::expect_input_error(
+      [&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
+      {"preconditioner", "magic"});
   test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {99}, Eigen::VectorXd::Zero(1)); },
                            {"constrained index 99"});
   test::expect_input_error([&] { A.vector(0, Eigen::VectorXd::Zero(2)); }, {"2 values for 9 0-simplices"});
   test::expect_input_error([&] { L.distribute(0, SparseMatrix(3, 3)); }, {"distribute", "3 x 3", "not 9 x 9"});
   options.preconditioner = "ams";
-  test::expect_input_error([&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
-                           {"ams", "1-forms"});
+  test::expect_input_error(
+      [&] { petsc::solve_dirichlet(L, 0, A.stiffness(0), b, {0}, Eigen::VectorXd::Zero(1), options); },
+      {"ams", "1-forms"});
 }
 
 // Rows and columns of A at the given indices.
@@ -301,11 +307,14 @@ TEST(PetscEigen, PairsNearTheShiftEqualTheDenseSpectrum) {
     ASSERT_EQ(r.eigenvalues.size(), count);
     const double scale = r.eigenvalues.cwiseAbs().maxCoeff();
     for (Index j = 0; j < count; ++j)
-      EXPECT_NEAR(r.eigenvalues[j], nearest[static_cast<std::size_t>(j)], 1e-10 * scale) << "σ = " << shift << ", pair " << j;
+      EXPECT_NEAR(r.eigenvalues[j], nearest[static_cast<std::size_t>(j)], 1e-10 * scale)
+          << "σ = " << shift << ", pair " << j;
     EXPECT_LT(orthonormality(r.eigenvectors, M), 1e-10);
     EXPECT_LT(r.relative_residuals.maxCoeff(), 1e-10);
     EXPECT_TRUE(r.verified) << r.deflation_rounds << " deflated runs";
     EXPECT_EQ(r.factorizations, 1) << "the deflated checks refactored K − σM";
+    // One rank, SPD (σ < 0): CHOLMOD; else MUMPS's LDLᵀ.
+    EXPECT_EQ(r.factorization, world_size() == 1 && shift < 0 ? "cholmod" : "mumps") << "σ = " << shift;
     EXPECT_EQ(r.ranks, world_size());
     std::printf("eigenpairs, σ = %.3g, %d rank(s): %d restarts, %lld solves, %d deflated runs\n", shift, r.ranks,
                 r.restarts, r.operator_applications, r.deflation_rounds);

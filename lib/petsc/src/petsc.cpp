@@ -32,6 +32,56 @@ PetscInt to_petsc(Index i) {
   return static_cast<PetscInt>(i);
 }
 
+namespace {
+
+// This rank's contiguous block [begin, end) of n rows (PETSc's split).
+struct Block {
+  PetscInt begin = 0, end = 0;
+  PetscInt size() const { return end - begin; }
+};
+
+Block block_of(MPI_Comm comm, Index n) {
+  PetscInt local = PETSC_DECIDE, global = to_petsc(n);
+  check(PetscSplitOwnership(comm, &local, &global), "PetscSplitOwnership");
+  PetscInt end = 0;
+  MPI_Scan(&local, &end, 1, MPIU_INT, MPI_SUM, comm);
+  return {end - local, end};
+}
+
+// A matrix every rank holds whole as MPIAIJ: each rank inserts its block
+// of rows, preallocated exactly.
+}  // namespace
+
+Matrix distributed(const SparseMatrix& A, MPI_Comm comm) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
+  const Block rows = block_of(comm, R.rows()), cols = block_of(comm, R.cols());
+  std::vector<PetscInt> diagonal(static_cast<std::size_t>(rows.size()), 0), off(diagonal);
+  for (PetscInt r = rows.begin; r < rows.end; ++r)
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, r); it; ++it)
+      ++(it.col() >= cols.begin && it.col() < cols.end ? diagonal : off)[static_cast<std::size_t>(r - rows.begin)];
+  Mat X;
+  check(MatCreate(comm, &X), "MatCreate");
+  Matrix result(X);
+  check(MatSetSizes(X, rows.size(), cols.size(), to_petsc(R.rows()), to_petsc(R.cols())), "MatSetSizes");
+  check(MatSetType(X, MATAIJ), "MatSetType");
+  std::vector<PetscInt> all(diagonal);
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] += off[i];
+  check(MatSeqAIJSetPreallocation(X, 0, all.data()), "MatSeqAIJSetPreallocation");
+  check(MatMPIAIJSetPreallocation(X, 0, diagonal.data(), 0, off.data()), "MatMPIAIJSetPreallocation");
+  std::vector<PetscInt> index;
+  std::vector<PetscScalar> value;
+  for (PetscInt r = rows.begin; r < rows.end; ++r) {
+    index.clear(), value.clear();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, r); it; ++it)
+      index.push_back(static_cast<PetscInt>(it.col())), value.push_back(it.value());
+    check(MatSetValues(X, 1, &r, static_cast<PetscInt>(index.size()), index.data(), value.data(), INSERT_VALUES),
+          "MatSetValues");
+  }
+  check(MatAssemblyBegin(X, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(X, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  return result;
+}
+
 }  // namespace detail
 
 namespace {
@@ -111,8 +161,7 @@ Mat create_matrix(const Layout& L, int row_degree, int column_degree, PetscInt d
                     to_petsc(K.num_simplices(row_degree)), to_petsc(K.num_simplices(column_degree))),
         "MatSetSizes");
   check(MatSetType(A, MATAIJ), "MatSetType");
-  check(MatSeqAIJSetPreallocation(A, diagonal_nonzeros + off_diagonal_nonzeros, nullptr),
-        "MatSeqAIJSetPreallocation");
+  check(MatSeqAIJSetPreallocation(A, diagonal_nonzeros + off_diagonal_nonzeros, nullptr), "MatSeqAIJSetPreallocation");
   check(MatMPIAIJSetPreallocation(A, diagonal_nonzeros, nullptr, off_diagonal_nonzeros, nullptr),
         "MatMPIAIJSetPreallocation");
   // Bounds, not exact counts: a new entry beyond them is allowed (slower).
@@ -301,7 +350,8 @@ Matrix Assembly::stiffness(int k) const {
   const SparseMatrix pattern = SparseMatrix(d.transpose()) * d;
   PetscInt widest = 1;
   for (Index c = 0; c < pattern.outerSize(); ++c)
-    widest = std::max<PetscInt>(widest, static_cast<PetscInt>(pattern.outerIndexPtr()[c + 1] - pattern.outerIndexPtr()[c]));
+    widest =
+        std::max<PetscInt>(widest, static_cast<PetscInt>(pattern.outerIndexPtr()[c + 1] - pattern.outerIndexPtr()[c]));
   Matrix A(create_matrix(*layout_, k, k, widest, widest));
   // One block per top simplex over its k-faces: its local d_k (the
   // (k+1)-faces' rows restricted to them) weighted by the pieces.
@@ -324,7 +374,8 @@ Matrix Assembly::stiffness(int k) const {
       for (Index a = 0; a < F; ++a) {
         if (row[static_cast<std::size_t>(a)] == 0) continue;
         for (Index b = 0; b < F; ++b)
-          block[static_cast<std::size_t>(a * F + b)] += w * row[static_cast<std::size_t>(a)] * row[static_cast<std::size_t>(b)];
+          block[static_cast<std::size_t>(a * F + b)] +=
+              w * row[static_cast<std::size_t>(a)] * row[static_cast<std::size_t>(b)];
       }
     }
     check(MatSetValues(A.get(), static_cast<PetscInt>(F), index.data(), static_cast<PetscInt>(F), index.data(),
@@ -438,8 +489,9 @@ SolveReport solve_dirichlet(const Layout& L, int k, const Matrix& A, const Eigen
     // and the coordinates of this rank's vertices.
     if (k != 1 || !K.has_positions() || K.dimension() < 2) {
       KSPDestroy(&ksp);
-      throw InputError("petsc::solve_dirichlet: the ams preconditioner is for 1-forms (edges) of a complex with "
-                       "positions, n >= 2");
+      throw InputError(
+          "petsc::solve_dirichlet: the ams preconditioner is for 1-forms (edges) of a complex with "
+          "positions, n >= 2");
     }
     gradient = coboundary_matrix(L, 0);
     check(PCSetType(pc, PCHYPRE), "PCSetType(hypre)");
@@ -495,36 +547,25 @@ SolveReport solve_dirichlet(const Layout& L, int k, const Matrix& A, const Eigen
   return report;
 }
 
-Inertia symmetric_inertia(const SparseMatrix& A) {
+Inertia symmetric_inertia(const SparseMatrix& A, MPI_Comm comm) {
   if (A.rows() != A.cols())
     throw InputError("petsc::symmetric_inertia: the matrix is " + std::to_string(A.rows()) + " x " +
                      std::to_string(A.cols()) + ", not square");
   initialize_once();
+  if (comm == MPI_COMM_NULL) comm = PETSC_COMM_SELF;
   const auto start = std::chrono::steady_clock::now();
-  // CSR arrays that outlive the PETSc matrix built on them.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> R = A;
-  R.makeCompressed();
-  const Index n = R.rows();
-  std::vector<PetscInt> rows(static_cast<std::size_t>(n) + 1), cols(static_cast<std::size_t>(R.nonZeros()));
-  for (Index i = 0; i <= n; ++i) rows[static_cast<std::size_t>(i)] = to_petsc(R.outerIndexPtr()[i]);
-  for (Index j = 0; j < R.nonZeros(); ++j) cols[static_cast<std::size_t>(j)] = to_petsc(R.innerIndexPtr()[j]);
-  Mat M = nullptr, F = nullptr;
-  check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, to_petsc(n), to_petsc(n), rows.data(), cols.data(), R.valuePtr(), &M),
-        "MatCreateSeqAIJWithArrays");
-  Matrix owned(M);
+  const Index n = A.rows();
+  const Matrix owned = detail::distributed(A, comm);
+  Mat M = owned.get(), F = nullptr;
   check(MatSetOption(M, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption(MAT_SYMMETRIC)");
   check(MatGetFactor(M, MATSOLVERMUMPS, MAT_FACTOR_CHOLESKY, &F), "MatGetFactor(mumps, cholesky)");
   Matrix factor(F);
   check(MatMumpsSetIcntl(F, 13, 1), "MatMumpsSetIcntl(13)");  // no ScaLAPACK root: the inertia is exact
   check(MatMumpsSetIcntl(F, 24, 1), "MatMumpsSetIcntl(24)");  // null pivots detected: the zero count
-  IS row_order, column_order;
-  check(MatGetOrdering(M, MATORDERINGNATURAL, &row_order, &column_order), "MatGetOrdering");
   MatFactorInfo info;
   check(MatFactorInfoInitialize(&info), "MatFactorInfoInitialize");
-  const PetscErrorCode symbolic = MatCholeskyFactorSymbolic(F, M, row_order, &info);
-  ISDestroy(&row_order);
-  ISDestroy(&column_order);
-  check(symbolic, "MatCholeskyFactorSymbolic (MUMPS analysis)");
+  // MUMPS orders the matrix itself (ICNTL(7)): no permutation given.
+  check(MatCholeskyFactorSymbolic(F, M, nullptr, &info), "MatCholeskyFactorSymbolic (MUMPS analysis)");
   const PetscErrorCode numeric = MatCholeskyFactorNumeric(F, M, &info);
   if (numeric) {
     PetscInt infog1 = 0;

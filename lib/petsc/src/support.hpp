@@ -11,4 +11,8 @@ void check(PetscErrorCode code, const char* what);
 /// An index as PetscInt. @throws InputError beyond PetscInt's range.
 PetscInt to_petsc(Index i);
 
+/// A matrix every rank holds whole, as MPIAIJ on `comm`: each rank inserts
+/// its contiguous block of rows (PETSc's split), preallocated exactly.
+Matrix distributed(const SparseMatrix& A, MPI_Comm comm);
+
 }  // namespace dec::petsc::detail

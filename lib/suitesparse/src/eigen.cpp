@@ -221,6 +221,11 @@ double farthest_from(const Eigen::VectorXd& values, double sigma) {
 
 }  // namespace
 
+double default_shift(const SparseMatrix& K, const SparseMatrix& M) {
+  const double scale = K.diagonal().sum() / (M.diagonal().sum() * static_cast<double>(std::max<Index>(K.rows(), 1)));
+  return -0.01 * (scale > 0 ? scale : 1.0);
+}
+
 EigenResult smallest_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, Index count,
                                 const EigenOptions& options) {
   const Clock::time_point start = Clock::now();
@@ -264,13 +269,7 @@ EigenResult smallest_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, In
       throw InputError(message.str());
     }
 
-  double sigma = 0;
-  if (options.shift) {
-    sigma = *options.shift;
-  } else {
-    const double scale = K.diagonal().sum() / (mass_diagonal.sum() * n);
-    sigma = -0.01 * (scale > 0 ? scale : 1.0);
-  }
+  const double sigma = options.shift ? *options.shift : default_shift(K, M);
   const MatrixKind kind = sigma < 0 ? MatrixKind::spd : MatrixKind::symmetric_indefinite;
   Method method = options.method;
   if (method == Method::automatic) method = kind == MatrixKind::spd ? Method::cholmod : Method::umfpack;

@@ -403,25 +403,28 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
   check_positive_mass(system, "cavity_modes: ");
   CavityModes result;
 
-  // The divergence constraint: x ← x − G (GᵀMG)⁻¹ GᵀM x.
+  // The divergence constraint: x ← x − G (GᵀMG)⁻¹ GᵀM x, here unless an
+  // external eigensolver applies it itself.
   const Clock::time_point projector_start = Clock::now();
   const SparseMatrix& G = system.gradient;
   const SparseMatrix& M = system.mass;
-  const SparseMatrix MG = M * G;
-  const SparseMatrix laplacian = SparseMatrix(G.transpose()) * MG;
-  SolverOptions projector_options;
-  projector_options.method = Method::cholmod;
-  projector_options.constant_kernel_tolerance = 0;  // Dirichlet: no constant kernel
-  auto projector_solver = std::make_shared<LinearSolver>(projector_options);
-  if (gradients > 0) projector_solver->factor(laplacian, MatrixKind::spd);
-  result.projector_seconds = seconds_since(projector_start);
-
+  const bool external = static_cast<bool>(options.eigensolver);
   EigenOptions eigen = options.eigen;
-  if (gradients > 0)
+  SparseMatrix MG;
+  if (external && !eigen.shift) eigen.shift = default_shift(system.stiffness, M);
+  if (gradients > 0 && !external) {
+    MG = M * G;
+    SolverOptions projector_options;
+    projector_options.method = Method::cholmod;
+    projector_options.constant_kernel_tolerance = 0;  // Dirichlet: no constant kernel
+    auto projector_solver = std::make_shared<LinearSolver>(projector_options);
+    projector_solver->factor(SparseMatrix(G.transpose()) * MG, MatrixKind::spd);
     eigen.projector = [projector_solver, &G, &MG](Eigen::Ref<Eigen::VectorXd> x) {
       const Eigen::VectorXd potential = projector_solver->solve(MG.transpose() * x);
       x -= G * potential;
     };
+  }
+  result.projector_seconds = seconds_since(projector_start);
   // Past the reported modes a few more, to see where the last multiplet
   // ends (the inertia shift goes into the next gap).
   // The inertia shift needs a gap after the last reported multiplet: if
@@ -435,7 +438,8 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
   for (int attempt = 0;; ++attempt) {
     const Index requested = count + h + extra;
     if (!fixed_ncv) eigen.ncv = std::min<Index>(searched, std::max<Index>(2 * requested + 1, 20));
-    result.eigen = smallest_eigenpairs(system.stiffness, M, requested, eigen);
+    result.eigen = external ? options.eigensolver(system.stiffness, M, G, requested, eigen)
+                            : smallest_eigenpairs(system.stiffness, M, requested, eigen);
     const Eigen::VectorXd& v = result.eigen.eigenvalues;
     gap = -1;
     for (Index j = count; j < count + extra && gap < 0; ++j)
@@ -443,6 +447,7 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
     if (gap >= 0 || !options.inertia_check || extra >= most || attempt == 2) break;
     extra = std::min<Index>(most, extra + 8);
   }
+  if (external) result.projector_seconds += result.eigen.constraint_seconds;
   const Eigen::VectorXd& values = result.eigen.eigenvalues;
 
   // The first h are the harmonic fields: ≈ 0 next to the first resonance.

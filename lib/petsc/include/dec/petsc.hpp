@@ -185,8 +185,11 @@ SolveReport solve_dirichlet(const Layout& layout, int k, const Matrix& A, const 
 
 /// The Sylvester inertia of a symmetric matrix from MUMPS's LDLᵀ (with
 /// pivoting; PETSc's MatGetInertia, ICNTL(13) = 1 so that the count is
-/// exact, ICNTL(24) = 1 so that null pivots are counted), on this process alone (PETSC_COMM_SELF). Initialises PETSc if
-/// needed (initialize_once). A symmetric matrix with its full pattern.
+/// exact, ICNTL(24) = 1 so that null pivots are counted), on `comm`
+/// (MPI_COMM_NULL: this process alone, PETSC_COMM_SELF; else every rank
+/// passes the same matrix and MUMPS factors it in parallel). Initialises
+/// PETSc if needed (initialize_once). A symmetric matrix with its full
+/// pattern.
 struct Inertia {
   Index negative = 0, zero = 0, positive = 0;
   long long factor_entries = 0;  ///< MUMPS's INFOG(29): entries in the factors
@@ -194,14 +197,17 @@ struct Inertia {
 };
 /// @throws InputError for a non-square matrix; Error when MUMPS fails
 ///         (naming its INFOG(1)).
-Inertia symmetric_inertia(const SparseMatrix& A);
+Inertia symmetric_inertia(const SparseMatrix& A, MPI_Comm comm = MPI_COMM_NULL);
 
 /// K u = λ M u near a shift σ by SLEPc's Krylov–Schur with shift-and-
 /// invert (EPSKRYLOVSCHUR on the GHEP (K, M), STSINVERT: the eigenvalues
 /// ν = 1/(λ − σ) of (K − σM)⁻¹M in the M-inner product; Stewart, SIAM J.
 /// Matrix Anal. Appl. 23 (2001); Hernandez, Roman & Vidal, ACM TOMS 31
-/// (2005)), K − σM factored once by MUMPS (its LDLᵀ: with pivoting for
-/// σ ≥ 0, Cholesky for σ < 0, where K − σM is SPD). The serial reference
+/// (2005)), K − σM factored once: by MUMPS (LDLᵀ with pivoting for σ ≥ 0,
+/// Cholesky for σ < 0, where K − σM is SPD), or on one rank with σ < 0 by
+/// CHOLMOD through PETSc (whose solves are faster; PETSc's options with
+/// the prefix dec_shift_ choose another, e.g. -dec_shift_pc_factor_mat_
+/// solver_type mumps, and dec_projector_ for GᵀMG). The serial reference
 /// is dec::solvers::smallest_eigenpairs (Spectra's Lanczos, CHOLMOD or
 /// UMFPACK), with the same options and checks.
 struct EigenOptions {
@@ -215,7 +221,7 @@ struct EigenOptions {
   /// A constraint on the eigenvectors (the Maxwell cavity's divergence
   /// constraint d0ᵀ⋆1 e = 0): with G (n × m, full column rank), the start
   /// vector and every result of (K − σM)⁻¹ are projected, x ← x −
-  /// G (GᵀMG)⁻¹ GᵀM x (GᵀMG formed by PETSc and factored once by MUMPS),
+  /// G (GᵀMG)⁻¹ GᵀM x (GᵀMG formed by PETSc and factored once as K − σM is),
   /// so eigenvectors in range(G) never appear. Null: no constraint.
   const SparseMatrix* constraint = nullptr;
   /// After the run, up to this many runs deflated against the pairs found
@@ -236,8 +242,9 @@ struct EigenReport {
   int restarts = 0;                     ///< Krylov–Schur restarts, all runs
   long long operator_applications = 0;  ///< solves with K − σM, all runs
   int factorizations = 0;               ///< of K − σM (1: the checks reuse it)
-  long long factor_entries = 0;         ///< MUMPS's INFOG(29)
-  double factor_seconds = 0;            ///< MUMPS's analysis + factorisation of K − σM
+  std::string factorization;            ///< PETSc's solver type used for it: "cholmod", "mumps"
+  long long factor_entries = 0;         ///< MUMPS's INFOG(29) (0 for another solver)
+  double factor_seconds = 0;            ///< analysis + factorisation of K − σM
   double projector_seconds = 0;         ///< forming and factoring GᵀMG
   double solve_seconds = 0;             ///< the solves with K − σM and the projections
   double total_seconds = 0;
@@ -247,8 +254,9 @@ struct EigenReport {
 };
 
 /// The `count` eigenpairs of K u = λ M u nearest `options.shift`, on
-/// `comm` (every rank passes the same K and M; their rows are distributed
-/// in contiguous blocks). Initialises PETSc and SLEPc if needed.
+/// `comm` (MPI_COMM_NULL: PETSC_COMM_WORLD; every rank passes the same K
+/// and M, their rows distributed in contiguous blocks). Initialises PETSc
+/// and SLEPc if needed (initialize_once).
 /// @param[in] K  n × n symmetric
 /// @param[in] M  n × n symmetric positive definite
 /// @throws InputError on sizes, count outside [1, n), ncv outside
@@ -256,6 +264,6 @@ struct EigenReport {
 /// @throws Error when MUMPS or SLEPc fail, or fewer than `count` pairs
 ///         converge (naming how many did).
 EigenReport eigenpairs(const SparseMatrix& K, const SparseMatrix& M, Index count, const EigenOptions& options,
-                       MPI_Comm comm = PETSC_COMM_WORLD);
+                       MPI_Comm comm = MPI_COMM_NULL);
 
 }  // namespace dec::petsc

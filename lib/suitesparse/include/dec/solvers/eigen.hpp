@@ -89,11 +89,19 @@ struct EigenResult {
   /// nearer σ (false when max_deflation_rounds ran out or is 0).
   int deflation_rounds = 0;
   bool verified = false;
+  /// Set-up of a constraint that an external eigensolver applies itself
+  /// (CavityOptions::eigensolver: dec::petsc forms and factors GᵀMG);
+  /// 0 for smallest_eigenpairs, whose projector is the caller's.
+  double constraint_seconds = 0;
   /// Counts among the *returned* eigenvalues below and above σ. No
   /// inertia (Sylvester) count of K − σM is made, so an eigenvalue the
   /// Lanczos run missed is not detected.
   Index count_below_shift = 0, count_above_shift = 0;
 };
+
+/// The default shift of smallest_eigenpairs: −0.01 · trace(K)/(trace(M)·n)
+/// (−0.01 if trace(K) = 0), just below the spectrum.
+double default_shift(const SparseMatrix& K, const SparseMatrix& M);
 
 /// The `count` eigenpairs of K u = λ M u nearest the shift (by default the
 /// smallest ones).

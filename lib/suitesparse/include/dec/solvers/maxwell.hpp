@@ -150,6 +150,15 @@ struct CavityOptions {
   /// that component is built), named by `inertia_method`.
   std::function<Inertia(const SparseMatrix&)> inertia_count;
   std::string inertia_method = "cholmod-ldlt";
+  /// The eigensolver: empty, smallest_eigenpairs (Spectra's Lanczos, the
+  /// projector's GᵀMG factored by CHOLMOD); else one given the pencil
+  /// (S, M), the gradients G (the divergence constraint, which it applies
+  /// itself: x ← x − G (GᵀMG)⁻¹ GᵀM x), the pairs wanted and the options
+  /// with their shift set — e.g. SLEPc's Krylov–Schur through dec::petsc
+  /// (the CLI's --solver slepc). The checks that follow are the same.
+  std::function<EigenResult(const SparseMatrix& S, const SparseMatrix& M, const SparseMatrix& G, Index count,
+                            const EigenOptions& options)>
+      eigensolver;
 };
 
 struct CavityModes {
