@@ -138,7 +138,10 @@ TEST(PetscAssembly, EqualsTheSerialOperatorsEntryByEntry) {
     for (int k = 0; k < n; ++k)
       EXPECT_EQ(difference(L, k + 1, k, A.exterior_derivative(k), K.coboundary(k)), 0.0) << "d" << k;
     for (int k = 0; k <= n; ++k)
+    {
       EXPECT_LT(difference(L, k, k, A.hodge_star_matrix(k), G.hodge_star_matrix(k)), 1e-13) << "star" << k;
+      EXPECT_LT(difference(L, k, k, A.whitney_mass(k), whitney_mass_matrix(G, k)), 1e-13) << "Whitney star" << k;
+    }
     EXPECT_LT(difference(L, 0, 0, A.stiffness(0), G.weak_laplacian(0)), 1e-13);
     const SparseMatrix curl = SparseMatrix(K.coboundary(1).transpose()) * G.hodge_star_matrix(2) * K.coboundary(1);
     EXPECT_LT(difference(L, 1, 1, A.stiffness(1), curl), 1e-13);

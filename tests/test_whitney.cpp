@@ -592,3 +592,33 @@ TEST(LeastSquaresSharp, ReproducesConstantFieldsWithEdgesLeftOutAndAgreesWithWhi
 
 }  // namespace
 }  // namespace dec
+
+// The element matrices sum to the assembled mass matrix, entry by entry
+// (the same kernel, summed over the top simplices in the same order), each
+// symmetric positive definite; bad arguments are refused by name.
+TEST(WhitneyMass, ElementMatricesSumToTheMassMatrix) {
+  for (const Mesh& m : {perturbed(box(2), 0.05, 3), perturbed(kuhn_grid(2, 3), 0.05, 4)}) {
+    const SimplicialComplex K = m.complex();
+    const Geometry G(K);
+    for (int k = 0; k <= K.dimension(); ++k) {
+      const IndexMatrixView faces = K.top_simplex_faces(k);
+      std::vector<Eigen::Triplet<double>> entries;
+      for (Index t = 0; t < K.num_top_simplices(); ++t) {
+        const Eigen::MatrixXd local = whitney_mass_element(G, k, t);
+        ASSERT_EQ(local.rows(), faces.cols());
+        EXPECT_EQ(local, local.transpose());
+        EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(local).info(), Eigen::Success) << m.source << ", t = " << t;
+        for (Index a = 0; a < local.rows(); ++a)
+          for (Index b = 0; b < local.cols(); ++b) entries.emplace_back(faces(t, a), faces(t, b), local(a, b));
+      }
+      SparseMatrix sum(K.num_simplices(k), K.num_simplices(k));
+      sum.setFromTriplets(entries.begin(), entries.end());
+      EXPECT_EQ((Eigen::MatrixXd(sum) - Eigen::MatrixXd(whitney_mass_matrix(G, k))).cwiseAbs().maxCoeff(), 0.0)
+          << m.source << ", k = " << k;
+    }
+  }
+  const SimplicialComplex K = box(1).complex();
+  const Geometry G(K);
+  test::expect_input_error([&] { whitney_mass_element(G, 4, 0); }, {"whitney_mass_element", "degree 4"});
+  test::expect_input_error([&] { whitney_mass_element(G, 1, 99); }, {"whitney_mass_element", "top simplex 99"});
+}

@@ -18,7 +18,96 @@ namespace {
 
 using detail::factorial;
 
+// The local Whitney k-form mass matrices ∫_t ⟨W_a, W_b⟩ (Whitney, Geometric
+// Integration Theory, 1957; the element matrices of lowest-order Nédélec
+// and Raviart–Thomas elements), C × C row-major for the C local k-faces
+// in the order of top_simplex_faces(k), for a given |t| (times a weight).
+// Entries for a ≤ b are computed and mirrored, so each is exactly symmetric.
+class ElementMass {
+ public:
+  ElementMass(const Geometry& geometry, int k)
+      : geometry_(geometry), k_(k), n_(geometry.complex().dimension()), local_(n_) {
+    C_ = local_.count(k);
+    if (k > 0) {
+      Cm_ = local_.count(k - 1);
+      D_.resize(static_cast<std::size_t>(Cm_) * Cm_);
+      buffer_.resize(static_cast<std::size_t>(k) * k);
+    }
+  }
+
+  void operator()(Index t, double volume, double* out) const {
+    const int n = n_, k = k_, C = C_, Cm = Cm_;
+    const double mass_scale = 1.0 / ((n + 1.0) * (n + 2.0));  // ∫_T λ_a λ_b = |T|(1+δ_ab)·this
+    if (k == 0) {
+      const double w = volume * mass_scale;
+      for (int a = 0; a <= n; ++a)
+        for (int b = 0; b <= n; ++b) out[a * C + b] = a == b ? 2 * w : w;
+      return;
+    }
+    // Gram determinants D[p][q] = det[⟨∇λ_a, ∇λ_b⟩], a ∈ S_p, b ∈ S_q, for
+    // the local (k−1)-faces S_p, S_q (k vertices each): the inner products
+    // of the k-covectors dλ_{S_p} = dλ_{p_1} ∧ … ∧ dλ_{p_k}.
+    const Eigen::MatrixXd G = geometry_.gradient_inner_products(t);
+    for (int p = 0; p < Cm; ++p) {
+      const int* sp = local_.positions(k - 1, p);
+      for (int q = p; q < Cm; ++q) {
+        const int* sq = local_.positions(k - 1, q);
+        for (int i = 0; i < k; ++i)
+          for (int j = 0; j < k; ++j) buffer_[i * k + j] = G(sp[i], sq[j]);
+        D_[p * Cm + q] = D_[q * Cm + p] = detail::determinant(buffer_.data(), k);
+      }
+    }
+    // ∫_T ⟨W_a, W_b⟩ = (k!)² Σ_{i,j} (−1)^{i+j} ∫_T λ_{a_i} λ_{b_j} · D[a∖a_i][b∖b_j].
+    const double w = volume * mass_scale * (factorial(k) * factorial(k));
+    for (int a = 0; a < C; ++a) {
+      const int* pa = local_.positions(k, a);
+      for (int b = a; b < C; ++b) {
+        const int* pb = local_.positions(k, b);
+        double sum = 0;
+        for (int i = 0; i <= k; ++i) {
+          const int da = local_.drop(k, a, i);
+          for (int j = 0; j <= k; ++j) {
+            const double m = pa[i] == pb[j] ? 2.0 : 1.0;
+            const double term = m * D_[da * Cm + local_.drop(k, b, j)];
+            sum += (i + j) % 2 ? -term : term;
+          }
+        }
+        out[a * C + b] = out[b * C + a] = w * sum;
+      }
+    }
+  }
+
+ private:
+  const Geometry& geometry_;
+  int k_, n_;
+  detail::LocalFaces local_;
+  int C_ = 0, Cm_ = 0;
+  mutable std::vector<double> D_, buffer_;
+};
+
+void check_degree(const SimplicialComplex& K, int k, const char* who) {
+  if (k < 0 || k > K.dimension()) {
+    std::ostringstream msg;
+    msg << who << ": degree " << k << " is outside 0.." << K.dimension();
+    throw InputError(msg.str());
+  }
+}
+
 }  // namespace
+
+Eigen::MatrixXd whitney_mass_element(const Geometry& geometry, int k, Index t) {
+  const SimplicialComplex& K = geometry.complex();
+  check_degree(K, k, "whitney_mass_element");
+  if (t < 0 || t >= K.num_top_simplices())
+    throw InputError("whitney_mass_element: top simplex " + std::to_string(t) + " is outside 0.." +
+                     std::to_string(K.num_top_simplices() - 1));
+  const double volume = geometry.volume(K.dimension())[t];
+  const ElementMass element(geometry, k);
+  const Index C = K.top_simplex_faces(k).cols();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> local(C, C);
+  element(t, volume, local.data());
+  return local;
+}
 
 SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k) {
   return whitney_mass_matrix(geometry, k, Eigen::VectorXd::Ones(geometry.complex().num_top_simplices()));
@@ -27,11 +116,7 @@ SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k) {
 SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k, const Eigen::VectorXd& top_weights) {
   const SimplicialComplex& K = geometry.complex();
   const int n = K.dimension();
-  if (k < 0 || k > n) {
-    std::ostringstream msg;
-    msg << "whitney_mass_matrix: degree " << k << " is outside 0.." << n;
-    throw InputError(msg.str());
-  }
+  check_degree(K, k, "whitney_mass_matrix");
   if (top_weights.size() != K.num_top_simplices())
     throw InputError("whitney_mass_matrix: " + std::to_string(top_weights.size()) + " weights for " +
                      std::to_string(K.num_top_simplices()) + " top simplices");
@@ -49,60 +134,14 @@ SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k, const Eigen::V
   const IndexMatrixView faces = K.top_simplex_faces(k);
   const Index T = K.num_top_simplices();
   const int C = static_cast<int>(faces.cols());  // C(n+1, k+1) local k-faces
-  const detail::LocalFaces local(n);
-
-  // Per top simplex, local matrix entries for a ≤ b (mirrored, so that the
-  // assembled matrix is exactly symmetric).
+  const ElementMass element(geometry, k);
   std::vector<Eigen::Triplet<double, int>> triplets;
   triplets.reserve(static_cast<std::size_t>(T) * C * C);
-  const double mass_scale = 1.0 / ((n + 1.0) * (n + 2.0));  // ∫_T λ_a λ_b = |T|(1+δ_ab)·this
   std::vector<double> local_matrix(static_cast<std::size_t>(C) * C);
-
-  if (k == 0) {
-    for (Index t = 0; t < T; ++t) {
-      const double w = volume[t] * mass_scale;
-      for (int a = 0; a <= n; ++a)
-        for (int b = 0; b <= n; ++b) triplets.emplace_back(faces(t, a), faces(t, b), a == b ? 2 * w : w);
-    }
-  } else {
-    // Gram determinants D[p][q] = det[⟨∇λ_a, ∇λ_b⟩], a ∈ S_p, b ∈ S_q, for
-    // the local (k−1)-faces S_p, S_q (k vertices each): the inner products
-    // of the k-covectors dλ_{S_p} = dλ_{p_1} ∧ … ∧ dλ_{p_k}.
-    const int Cm = local.count(k - 1);
-    std::vector<double> D(static_cast<std::size_t>(Cm) * Cm), buffer(static_cast<std::size_t>(k) * k);
-    const double kf2 = factorial(k) * factorial(k);
-    for (Index t = 0; t < T; ++t) {
-      const Eigen::MatrixXd G = geometry.gradient_inner_products(t);
-      for (int p = 0; p < Cm; ++p) {
-        const int* sp = local.positions(k - 1, p);
-        for (int q = p; q < Cm; ++q) {
-          const int* sq = local.positions(k - 1, q);
-          for (int i = 0; i < k; ++i)
-            for (int j = 0; j < k; ++j) buffer[i * k + j] = G(sp[i], sq[j]);
-          D[p * Cm + q] = D[q * Cm + p] = detail::determinant(buffer.data(), k);
-        }
-      }
-      // ∫_T ⟨W_a, W_b⟩ = (k!)² Σ_{i,j} (−1)^{i+j} ∫_T λ_{a_i} λ_{b_j} · D[a∖a_i][b∖b_j].
-      const double w = volume[t] * mass_scale * kf2;
-      for (int a = 0; a < C; ++a) {
-        const int* pa = local.positions(k, a);
-        for (int b = a; b < C; ++b) {
-          const int* pb = local.positions(k, b);
-          double sum = 0;
-          for (int i = 0; i <= k; ++i) {
-            const int da = local.drop(k, a, i);
-            for (int j = 0; j <= k; ++j) {
-              const double m = pa[i] == pb[j] ? 2.0 : 1.0;
-              const double term = m * D[da * Cm + local.drop(k, b, j)];
-              sum += (i + j) % 2 ? -term : term;
-            }
-          }
-          local_matrix[a * C + b] = local_matrix[b * C + a] = w * sum;
-        }
-      }
-      for (int a = 0; a < C; ++a)
-        for (int b = 0; b < C; ++b) triplets.emplace_back(faces(t, a), faces(t, b), local_matrix[a * C + b]);
-    }
+  for (Index t = 0; t < T; ++t) {
+    element(t, volume[t], local_matrix.data());
+    for (int a = 0; a < C; ++a)
+      for (int b = 0; b < C; ++b) triplets.emplace_back(faces(t, a), faces(t, b), local_matrix[a * C + b]);
   }
   // setFromTriplets sums duplicates in insertion order, the same for
   // (σ, τ) and (τ, σ): the result is exactly symmetric.

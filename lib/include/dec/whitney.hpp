@@ -66,6 +66,15 @@ SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k);
 ///         non-finite (naming the top simplex).
 SparseMatrix whitney_mass_matrix(const Geometry& geometry, int k, const Eigen::VectorXd& top_weights);
 
+/// The element matrix of whitney_mass_matrix(G, k) on top simplex t:
+/// ∫_t ⟨W_a, W_b⟩ for its C(n+1, k+1) k-faces, rows and columns in the
+/// order of `complex.top_simplex_faces(k)`'s row t, so that the mass matrix
+/// is the sum of these over the top simplices (what a per-partition
+/// assembly adds, dec::petsc). Symmetric, positive definite.
+/// @throws InputError for a degree outside 0..n or t out of range, or a
+///         degenerate simplex (as whitney_mass_matrix).
+Eigen::MatrixXd whitney_mass_element(const Geometry& geometry, int k, Index t);
+
 /// The P1 (linear Lagrange) stiffness matrix Σ_T |T| ⟨∇λ_i, ∇λ_j⟩,
 /// #V × #V, symmetric positive semidefinite, constants in its kernel; it
 /// equals d_0ᵀ M_1 d_0. Needs n ≥ 1.

@@ -6,6 +6,7 @@
 
 #include <dec/error.hpp>
 #include <dec/flat.hpp>
+#include <dec/whitney.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -329,6 +330,33 @@ Matrix Assembly::hodge_star_matrix(int k) const {
   const Vector star = hodge_star(k);
   Matrix A(create_matrix(*layout_, k, k, 1, 0));
   check(MatDiagonalSet(A.get(), star.get(), INSERT_VALUES), "MatDiagonalSet");
+  assemble(A.get());
+  return A;
+}
+
+Matrix Assembly::whitney_mass(int k) const {
+  const SimplicialComplex& K = layout_->complex();
+  if (k < 0 || k > K.dimension()) throw InputError("petsc::whitney_mass: degree " + std::to_string(k));
+  const IndexMatrixView faces = K.top_simplex_faces(k);
+  const Index F = faces.cols();
+  // A k-simplex couples with the k-faces of the top simplices around it:
+  // bound the row lengths by the largest such count over the complex.
+  std::vector<Index> around(static_cast<std::size_t>(K.num_simplices(k)), 0);
+  for (Index t = 0; t < faces.rows(); ++t)
+    for (Index c = 0; c < F; ++c) ++around[static_cast<std::size_t>(faces(t, c))];
+  const Index most = around.empty() ? 1 : *std::max_element(around.begin(), around.end());
+  const PetscInt widest = static_cast<PetscInt>(std::min<Index>(most * F, K.num_simplices(k)));
+  Matrix A(create_matrix(*layout_, k, k, widest, widest));
+  const Eigen::VectorXi& global = layout_->global(k);
+  std::vector<PetscInt> index(static_cast<std::size_t>(F));
+  for (const Index t : layout_->own_top()) {
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> local =
+        whitney_mass_element(*geometry_, k, t);
+    for (Index a = 0; a < F; ++a) index[static_cast<std::size_t>(a)] = global[faces(t, a)];
+    check(MatSetValues(A.get(), static_cast<PetscInt>(F), index.data(), static_cast<PetscInt>(F), index.data(),
+                       local.data(), ADD_VALUES),
+          "MatSetValues");
+  }
   assemble(A.get());
   return A;
 }

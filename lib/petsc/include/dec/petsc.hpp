@@ -139,6 +139,11 @@ class Assembly {
   /// Geometry::hodge_star(k) to round-off.
   Vector hodge_star(int k) const;
   Matrix hodge_star_matrix(int k) const;
+  /// The Whitney (Galerkin) star, the k-form mass matrix: each rank adds
+  /// the element matrices of its top simplices (whitney_mass_element) —
+  /// whitney_mass_matrix(G, k) to round-off. Positive definite on any mesh,
+  /// also where the circumcentric ⋆_k has negative entries.
+  Matrix whitney_mass(int k) const;
   /// d_kᵀ ⋆_{k+1} d_k summed per top simplex (each contributes its pieces
   /// of ⋆_{k+1}): k = 0 the weak Laplacian d_0ᵀ ⋆_1 d_0 (the cotan
   /// stiffness), k = 1 the curl-curl operator d_1ᵀ ⋆_2 d_1.
