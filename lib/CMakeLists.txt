@@ -59,7 +59,7 @@ set_target_properties(dec PROPERTIES
 
 # <dec/version.hpp>: version and built components, generated into the
 # build tree (never the source tree) and installed with the headers.
-foreach(_c CGAL ASSIMP SUITESPARSE)
+foreach(_c CGAL ASSIMP SUITESPARSE PETSC)
   if(DEC_WITH_${_c})
     set(DEC_WITH_${_c}_BOOL ON)
   else()
@@ -98,6 +98,11 @@ if(DEC_WITH_SUITESPARSE)
   # decConfig.cmake finds SuiteSparse with this module (no upstream config).
   install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindSuiteSparse.cmake
     DESTINATION ${DEC_INSTALL_CMAKEDIR})
+endif()
+if(DEC_WITH_PETSC)
+  # decConfig.cmake finds PETSc, SLEPc and MPI with this module (PETSc and
+  # SLEPc ship pkg-config files, no CMake config).
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/FindPETSc.cmake DESTINATION ${DEC_INSTALL_CMAKEDIR})
 endif()
 
 # Optional components: separate libraries (dec::cgal, dec::assimp), so the

@@ -16,7 +16,7 @@ if(WANT_COMPONENT)
 else()
   find_package(dec ${WANT_VERSION} REQUIRED)
 endif()
-message(STATUS "consumer: dec ${dec_VERSION} at ${dec_DIR}: CGAL=${dec_WITH_CGAL} assimp=${dec_WITH_ASSIMP} SuiteSparse=${dec_WITH_SUITESPARSE}")
+message(STATUS "consumer: dec ${dec_VERSION} at ${dec_DIR}: CGAL=${dec_WITH_CGAL} assimp=${dec_WITH_ASSIMP} SuiteSparse=${dec_WITH_SUITESPARSE} PETSc=${dec_WITH_PETSC}")
 
 # Every installed public header compiles on its own (none needs a file
 # that was not installed, or an include path the package does not give).
@@ -37,6 +37,12 @@ if(NOT _headers_cpp)
 endif()
 add_library(consumer_headers OBJECT ${_headers_cpp})
 target_link_libraries(consumer_headers PRIVATE dec::dec)
+# <dec/petsc.hpp> needs PETSc's headers: they come with dec::petsc.
+if(TARGET dec::petsc)
+  target_link_libraries(consumer_headers PRIVATE dec::petsc)
+  add_executable(consumer_petsc petsc_main.cpp)
+  target_link_libraries(consumer_petsc PRIVATE dec::petsc)
+endif()
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE dec::dec)

@@ -99,6 +99,14 @@ message("${out}")
 if(NOT out MATCHES "dec ${DEC_VERSION} ")
   message(FATAL_ERROR "[run] the consumer did not print \"dec ${DEC_VERSION}\"")
 endif()
+# With dec::petsc: a program that links it alone (PETSc, SLEPc and MPI
+# come with the target).
+get_filename_component(petsc_exe "${exe}" DIRECTORY)
+set(petsc_exe "${petsc_exe}/consumer_petsc")
+if(EXISTS "${petsc_exe}")
+  run(run-petsc COMMAND "${petsc_exe}")
+  message("${out}")
+endif()
 
 # 3. What must not configure.
 # A component the library was built without: a clear error, no crash.
