@@ -10,9 +10,6 @@
 #include "report.hpp"
 #include "study_runner.hpp"
 
-#ifdef DEC_CLI_PETSC
-#include <dec/petsc.hpp>
-#endif
 #include <dec/error.hpp>
 #include <dec/geometry.hpp>
 
@@ -32,22 +29,7 @@ namespace {
 solvers::CavityOptions inertia_options(const std::string& method) {
   solvers::CavityOptions c;
   c.inertia_method = method == "mumps" ? "mumps-ldlt" : "cholmod-ldlt";
-#ifdef DEC_CLI_PETSC
-  if (method == "mumps")
-    c.inertia_count = [](const SparseMatrix& A) {
-      // Under mpirun every rank has the matrix: MUMPS factors it on all.
-      petsc::initialize_once();
-      int ranks = 1;
-      MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
-      const petsc::Inertia in = petsc::symmetric_inertia(A, ranks > 1 ? PETSC_COMM_WORLD : MPI_COMM_NULL);
-      solvers::Inertia out;
-      out.negative = in.negative, out.zero = in.zero, out.positive = in.positive;
-      out.nnz_factor = in.factor_entries, out.seconds = in.seconds;
-      return out;
-    };
-#else
-  if (method == "mumps") throw InputError("--inertia mumps: this dec was built without the PETSc component (petsc-dev)");
-#endif
+  if (method == "mumps") c.inertia_count = petsc_backend::mumps_inertia("--inertia mumps");
   return c;
 }
 

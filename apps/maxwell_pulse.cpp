@@ -13,6 +13,7 @@
 //    stopped when its energy grows.
 
 #include "maxwell.hpp"
+#include "petsc_backend.hpp"
 #include "report.hpp"
 
 #include <dec/error.hpp>
@@ -170,7 +171,9 @@ int run_pulse(const Options& o) {
                     "at any time step");
     const solvers::StabilityBound bound = [&] {
       try {
-        return solvers::stability_bound(system);
+        // The certificate's inertia by MUMPS where dec::petsc is built.
+        return solvers::stability_bound(system, 400000,
+                                        petsc_backend::available() ? petsc_backend::mumps_inertia("") : nullptr);
       } catch (const std::exception& e) {  // InputError or SolverError: name the mesh
         throw InputError(mesh.source + ": the stability bound: " + e.what());
       }

@@ -64,6 +64,25 @@ solvers::EigenResult slepc_eigenpairs(const SparseMatrix& K, const SparseMatrix&
 #endif
 }
 
+std::function<solvers::Inertia(const SparseMatrix&)> mumps_inertia(const std::string& option) {
+#ifdef DEC_CLI_PETSC
+  (void)option;
+  return [](const SparseMatrix& A) {
+    // Under mpirun every rank has the matrix: MUMPS factors it on all.
+    petsc::initialize_once();
+    int ranks = 1;
+    MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+    const petsc::Inertia in = petsc::symmetric_inertia(A, ranks > 1 ? PETSC_COMM_WORLD : MPI_COMM_NULL);
+    solvers::Inertia out;
+    out.negative = in.negative, out.zero = in.zero, out.positive = in.positive;
+    out.nnz_factor = in.factor_entries, out.seconds = in.seconds;
+    return out;
+  };
+#else
+  throw InputError(option + ": " + not_built);
+#endif
+}
+
 std::string with_ranks(const std::string& name) {
 #ifdef DEC_CLI_PETSC
   petsc::initialize_once();

@@ -4,6 +4,9 @@
 // `--backend petsc` selects.
 
 #include <dec/solvers/eigen.hpp>
+#include <dec/solvers/maxwell.hpp>
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -24,6 +27,11 @@ bool is_petsc_solver(const std::string& name);
 /// @throws InputError when dec was built without dec::petsc.
 solvers::EigenResult slepc_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const SparseMatrix* G, Index count,
                                       const solvers::EigenOptions& options);
+
+/// MUMPS's inertia count through dec::petsc (LDLᵀ with pivoting; on all
+/// ranks under mpirun) in the serial solvers' form.
+/// @throws InputError naming `option` when dec was built without dec::petsc.
+std::function<solvers::Inertia(const SparseMatrix&)> mumps_inertia(const std::string& option);
 
 /// "slepc x2" under two ranks, the name alone on one.
 std::string with_ranks(const std::string& name);

@@ -513,7 +513,8 @@ CavityModes cavity_modes(const MaxwellSystem& system, Index count, const CavityO
 
 double StabilityBound::dt_max() const { return upper_bound > 0 ? 2 / std::sqrt(upper_bound) : 0; }
 
-StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_unknowns) {
+StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_unknowns,
+                               const std::function<Inertia(const SparseMatrix&)>& inertia_count) {
   const Clock::time_point start = Clock::now();
   check_positive_mass(system, "stability_bound: ");
   const SparseMatrix& S = system.stiffness;
@@ -582,7 +583,8 @@ StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_un
   const double tau = bound.ritz_value + bound.residual + 1e-9 * std::abs(bound.ritz_value);
   bool certified = false;
   if (n <= inertia_max_unknowns) {
-    const Inertia inertia = symmetric_inertia(S - tau * M);
+    const SparseMatrix shifted = S - tau * M;
+    const Inertia inertia = inertia_count ? inertia_count(shifted) : symmetric_inertia(shifted);
     certified = inertia.positive == 0 && inertia.zero == 0;
   }
   if (certified) {

@@ -235,7 +235,11 @@ struct StabilityBound {
 /// @throws SolverError when no certificate is possible (Galerkin mass
 ///         above inertia_max_unknowns, or a failed inertia check with a
 ///         Galerkin mass), or the mass is not positive definite.
-StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_unknowns = 400000);
+/// `inertia_count` replaces symmetric_inertia (CHOLMOD's simplicial LDLᵀ)
+/// for the certificate, e.g. MUMPS's through dec::petsc (CavityOptions::
+/// inertia_count).
+StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_unknowns = 400000,
+                               const std::function<Inertia(const SparseMatrix&)>& inertia_count = {});
 
 /// The staggered leapfrog (Yee's scheme on a simplicial mesh): e on the
 /// unknown edges at integer steps, b on the curl faces at half steps.
