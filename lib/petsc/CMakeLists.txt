@@ -12,6 +12,8 @@ add_library(dec_petsc src/petsc.cpp src/eigen.cpp)
 add_library(dec::petsc ALIAS dec_petsc)
 set_target_properties(dec_petsc PROPERTIES EXPORT_NAME petsc POSITION_INDEPENDENT_CODE ON
   VERSION ${dec_VERSION} SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR})
+# The core's internal rayleigh_ritz.hpp, shared with dec::suitesparse.
+target_include_directories(dec_petsc PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_include_directories(dec_petsc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

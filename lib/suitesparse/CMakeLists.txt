@@ -28,6 +28,8 @@ add_library(dec_suitesparse
 add_library(dec::suitesparse ALIAS dec_suitesparse)
 set_target_properties(dec_suitesparse PROPERTIES EXPORT_NAME suitesparse POSITION_INDEPENDENT_CODE ON
   VERSION ${dec_VERSION} SOVERSION ${dec_VERSION_MAJOR}.${dec_VERSION_MINOR})
+# The core's internal rayleigh_ritz.hpp, shared with dec::petsc.
+target_include_directories(dec_suitesparse PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_include_directories(dec_suitesparse PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

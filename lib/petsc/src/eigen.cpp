@@ -9,6 +9,7 @@
 // range(P) (the serial dec::solvers::smallest_eigenpairs does the same
 // with Spectra's Lanczos).
 
+#include "rayleigh_ritz.hpp"
 #include "support.hpp"
 
 #include <dec/error.hpp>
@@ -189,37 +190,13 @@ struct Solver {
   }
 };
 
-// Rayleigh–Ritz in span V: (VᵀKV) y = λ (VᵀMV) y; the `keep` λ nearest σ,
-// ascending, with M-orthonormal vectors.
-struct Ritz {
-  Eigen::VectorXd values;
-  Eigen::MatrixXd vectors, K_vectors, M_vectors;
-};
+using Ritz = dec::detail::RitzPairs;
 
 Ritz rayleigh_ritz(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& V, Index keep, double sigma) {
-  const Eigen::MatrixXd KV = K * V, MV = M * V;
-  Eigen::MatrixXd k = V.transpose() * KV, m = V.transpose() * MV;
-  k = 0.5 * (k + k.transpose()).eval();
-  m = 0.5 * (m + m.transpose()).eval();
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> small(k, m);
-  if (small.info() != Eigen::Success)
+  Ritz pairs;
+  if (!dec::detail::rayleigh_ritz(K, M, V, keep, sigma, pairs))
     throw Error(std::string(who) + "the converged vectors are linearly dependent in the M-inner product");
-  const Eigen::VectorXd& lambda = small.eigenvalues();
-  std::vector<Index> order(static_cast<std::size_t>(V.cols()));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](Index a, Index b) { return std::abs(lambda[a] - sigma) < std::abs(lambda[b] - sigma); });
-  order.resize(static_cast<std::size_t>(std::min<Index>(keep, V.cols())));
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return lambda[a] < lambda[b]; });
-  Eigen::MatrixXd Y(V.cols(), static_cast<Index>(order.size()));
-  Ritz r;
-  r.values.resize(Y.cols());
-  for (Index j = 0; j < Y.cols(); ++j) {
-    Y.col(j) = small.eigenvectors().col(order[static_cast<std::size_t>(j)]);
-    r.values[j] = lambda[order[static_cast<std::size_t>(j)]];
-  }
-  r.vectors = V * Y, r.K_vectors = KV * Y, r.M_vectors = MV * Y;
-  return r;
+  return pairs;
 }
 
 double norm_inf(const SparseMatrix& A) {

@@ -175,12 +175,27 @@ void assemble(Mat A) {
   check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
 }
 
+// The rank as a launcher (mpirun, mpiexec, srun with PMI) sets it in the
+// environment of the processes it starts.
+constexpr const char* launcher_rank_variables[] = {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"};
+
+bool launched() {
+  for (const char* name : launcher_rank_variables)
+    if (std::getenv(name)) return true;
+  return false;
+}
+
 }  // namespace
 
 void initialize_once() {
   PetscBool done = PETSC_FALSE;
   SlepcInitialized(&done);
   if (done) return;
+  // A process that no launcher started (no mpirun) runs as an isolated
+  // MPI singleton: OpenMPI then starts no helper daemon and no PMIx
+  // shared-memory store, which under a file-size limit (a full disk)
+  // aborted MPI_Init and printed a dozen lines. The user's setting wins.
+  if (!launched()) setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   // SLEPc's initialisation initialises PETSc too (unless it already was)
   // and registers the eigensolvers.
   check(SlepcInitializeNoArguments(), "SlepcInitializeNoArguments");
@@ -198,7 +213,7 @@ int launch_rank() {
     MPI_Comm_rank(PETSC_COMM_WORLD, &r);
     return r;
   }
-  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+  for (const char* name : launcher_rank_variables)
     if (const char* value = std::getenv(name)) return std::atoi(value);
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <dec/solvers/eigen.hpp>
 
 #include "backend.hpp"
+#include "rayleigh_ritz.hpp"
 
 #include <dec/error.hpp>
 
@@ -177,41 +178,13 @@ LanczosRun run_lanczos(ShiftSolve& shift_solve, MassProduct& mass_product, Index
   throw SolverError(message.str());
 }
 
-// Rayleigh–Ritz in span V: (VᵀKV) y = λ (VᵀMV) y, keeping the `keep` λ
-// nearest σ. It makes U = VY M-orthonormal to roundoff (Lanczos keeps V
-// only as orthogonal as its reorthogonalisation) and the λ Rayleigh
-// quotients.
-struct RitzPairs {
-  Eigen::VectorXd values;
-  Eigen::MatrixXd vectors, K_vectors, M_vectors;  // U, KU, MU
-};
+using detail::RitzPairs;
 
 RitzPairs rayleigh_ritz(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& V, Index keep,
                         double sigma) {
-  const Eigen::MatrixXd KV = K * V, MV = M * V;
-  Eigen::MatrixXd projected_K = V.transpose() * KV, projected_M = V.transpose() * MV;
-  projected_K = 0.5 * (projected_K + projected_K.transpose()).eval();
-  projected_M = 0.5 * (projected_M + projected_M.transpose()).eval();
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> projected(projected_K, projected_M);
-  if (projected.info() != Eigen::Success)
-    throw SolverError(std::string(who) + "the Ritz vectors are linearly dependent in the M-inner product");
-  std::vector<Index> order(static_cast<std::size_t>(V.cols()));
-  std::iota(order.begin(), order.end(), 0);
-  const Eigen::VectorXd& lambda = projected.eigenvalues();
-  std::stable_sort(order.begin(), order.end(),
-                   [&](Index a, Index b) { return std::abs(lambda[a] - sigma) < std::abs(lambda[b] - sigma); });
-  order.resize(static_cast<std::size_t>(std::min<Index>(keep, static_cast<Index>(V.cols()))));
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return lambda[a] < lambda[b]; });
-  Eigen::MatrixXd Y(V.cols(), static_cast<Eigen::Index>(order.size()));
   RitzPairs pairs;
-  pairs.values.resize(Y.cols());
-  for (Eigen::Index j = 0; j < Y.cols(); ++j) {
-    Y.col(j) = projected.eigenvectors().col(order[static_cast<std::size_t>(j)]);
-    pairs.values[j] = lambda[order[static_cast<std::size_t>(j)]];
-  }
-  pairs.vectors = V * Y;
-  pairs.K_vectors = KV * Y;
-  pairs.M_vectors = MV * Y;
+  if (!detail::rayleigh_ritz(K, M, V, keep, sigma, pairs))
+    throw SolverError(std::string(who) + "the Ritz vectors are linearly dependent in the M-inner product");
   return pairs;
 }
 
