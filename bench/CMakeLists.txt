@@ -1,6 +1,9 @@
 # Benchmarks: not tests. Run with scripts/dev bench (or build the target
 # and run it); each reports ratios against a baseline measured in the same
 # run.
+find_package(Threads REQUIRED)
+add_executable(bench_floors bench_floors.cpp)
+target_link_libraries(bench_floors PRIVATE Threads::Threads)
 add_executable(bench_build bench_build.cpp)
 target_link_libraries(bench_build PRIVATE dec::dec)
 add_executable(bench_homotopy bench_homotopy.cpp)
