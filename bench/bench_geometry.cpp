@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   build.erase(build.begin());
   stars.erase(stars.begin());
   if (build.empty()) return 0;
-  std::printf("warm (median of %zu): complex + all d_k %.3f s; all stars star0..star3 (volumes, circumcenters, dual"
+  std::printf("warm (median of %zu): complex + all d_k %.3f s; all stars star0..star3 (volumes and dual"
               " volumes) %.3f s; ratio stars / complex %.2f\n",
               build.size(), median(build), median(stars), median(stars) / median(build));
   std::printf("peak RSS: %.0f bytes/tet after the complex, %.0f with the stars (checksum %.6g)\n", rss_complex / T,

@@ -371,7 +371,9 @@ TEST(Geometry, TopologyOnlyWorkNeverComputesAMetric) {
   const SimplicialComplex P = box(2).complex();
   const Geometry G(P);
   EXPECT_TRUE(G.computed_quantities().empty());
-  G.volume(1);
+  G.volume(1);  // the edge lengths alone, no circumcentres
+  EXPECT_EQ(G.computed_quantities(), (std::vector<std::string>{"volume(1)"}));
+  G.circumcenters(1);
   EXPECT_EQ(G.computed_quantities(), (std::vector<std::string>{"volume(1)", "circumcenter(1)"}));
   G.hodge_star(2);
   const auto names = G.computed_quantities();
@@ -735,14 +737,15 @@ TEST(Geometry, DegenerateSimplicesAreNamedByEveryStar) {
 TEST(Geometry, DualVolumesNeedNoPerFaceTablesOfOtherDegrees) {
   // ⋆1 needs |σ^1| and the flag sums; the flag sums compute each face's
   // volume and circumcenter on the spot, so volume(2) and volume(3) (with
-  // their circumcenter tables) stay unbuilt.
+  // their circumcenter tables) stay unbuilt, and |σ^1| needs no
+  // circumcentre table either.
   const SimplicialComplex K = perturbed(box(2, CubeSplit::kuhn), 0.05, 16);
   const Geometry G(K);
   G.hodge_star(1);
   const auto names = G.computed_quantities();
-  for (const char* built : {"volume(1)", "circumcenter(1)", "dual_volume(0)", "dual_volume(3)", "hodge_star(1)"})
+  for (const char* built : {"volume(1)", "dual_volume(0)", "dual_volume(3)", "hodge_star(1)"})
     EXPECT_NE(std::find(names.begin(), names.end(), built), names.end()) << built;
-  for (const char* unbuilt : {"volume(2)", "volume(3)", "circumcenter(2)", "hodge_star(0)"})
+  for (const char* unbuilt : {"volume(2)", "volume(3)", "circumcenter(1)", "circumcenter(2)", "hodge_star(0)"})
     EXPECT_EQ(std::find(names.begin(), names.end(), unbuilt), names.end()) << unbuilt;
 }
 

@@ -34,9 +34,10 @@ struct Geometry::Cache {
   std::recursive_mutex mutex;
   std::vector<std::shared_ptr<const Shapes>> shapes;
   std::shared_ptr<const DualSums> dual;
-  std::vector<std::shared_ptr<const Eigen::VectorXd>> volume, dual_volume, star;
+  std::vector<std::shared_ptr<const Eigen::VectorXd>> unit_volume, volume, dual_volume, star;
   detail::LocalFaces local;
-  explicit Cache(int n) : shapes(n + 1), volume(n + 1), dual_volume(n + 1), star(n + 1), local(n) {}
+  explicit Cache(int n)
+      : shapes(n + 1), unit_volume(n + 1), volume(n + 1), dual_volume(n + 1), star(n + 1), local(n) {}
 };
 
 namespace {
@@ -577,9 +578,88 @@ const Eigen::VectorXd& Geometry::volume(int k) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
-  if (unit_exponent_ == 0 || k == 0) return shapes(k).volume;
+  if (unit_exponent_ == 0 || k == 0) return unit_volume(k);
   return detail::lazy(cache_->mutex, cache_->volume[k], [&](Eigen::VectorXd& v) {
-    v = from_unit(shapes(k).volume, k, k, "the volume", nullptr);
+    v = from_unit(unit_volume(k), k, k, "the volume", nullptr);
+  });
+}
+
+const Eigen::VectorXd& Geometry::unit_volume(int k) const {
+  const SimplicialComplex& K = *complex_;
+  const int N = from_positions() ? static_cast<int>(K.positions().cols()) : 0;
+  // Closed forms for edges, triangles in R² and R³ and tetrahedra in R³;
+  // anything else (and intrinsic geometries) from the frames.
+  if (k == 0 || !(N == 3 || (N == 2 && k <= 2))) return shapes(k).volume;
+  return detail::lazy(cache_->mutex, cache_->unit_volume[k], [&](Eigen::VectorXd& volume) {
+    // The textbook formulas on the edge vectors from vertex 0 (in the
+    // unit): |e|, |u × w| / 2, |a · (b × c)| / 6. They cancel on needles
+    // and slivers, so they are taken only where the simplex is well shaped
+    // (2|t| ≥ 10⁻² l_max², 6|T| ≥ 10⁻² l_max³, the gate of the closed-form
+    // flag sums, where their relative error stays below ~10² ε); elsewhere
+    // the volume comes from the Householder frame, as the circumcentre
+    // does. ~4× cheaper than the frames for the volumes the stars need.
+    const Index F = K.num_simplices(k);
+    volume.resize(F);
+    detail::advise_huge_pages(volume.data(), static_cast<std::size_t>(F) * sizeof(double));
+    const PositionMatrix& X = K.positions();
+    const IndexMatrixView S = K.simplices(k);
+    const double unit = std::ldexp(1.0, -unit_exponent_);
+    const ShapeFunction shape = shape_function(N, k);
+    double E[9], bary[4];
+    constexpr double gate = 1e-2;
+    for (Index f = 0; f < F; ++f) {
+      const int v0 = S(f, 0);
+      for (int j = 0; j < k; ++j)
+        for (int r = 0; r < N; ++r) E[j * N + r] = (X(S(f, j + 1), r) - X(v0, r)) * unit;
+      double v = -1;
+      if (k == 1) {
+        double s = 0;
+        for (int r = 0; r < N; ++r) s += E[r] * E[r];
+        v = std::sqrt(s);
+        if (!(v > 0) || !std::isfinite(v)) v = -1;
+      } else if (k == 2) {
+        const double* u = E;
+        const double* w = E + N;
+        double uu = 0, ww = 0, dd = 0;
+        for (int r = 0; r < N; ++r) uu += u[r] * u[r], ww += w[r] * w[r], dd += (u[r] - w[r]) * (u[r] - w[r]);
+        double twice = 0;
+        if (N == 3) {
+          const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
+          twice = std::sqrt(cx * cx + cy * cy + cz * cz);
+        } else {
+          twice = std::abs(u[0] * w[1] - u[1] * w[0]);
+        }
+        if (twice >= gate * std::max({uu, ww, dd}) && std::isfinite(twice) && twice > 0) v = 0.5 * twice;
+      } else {  // k == 3, N == 3
+        const double* a = E;
+        const double* b = E + 3;
+        const double* c = E + 6;
+        const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+                           a[2] * (b[0] * c[1] - b[1] * c[0]);
+        double l2 = 0;  // the longest of the six edges, squared
+        const double* p[4] = {nullptr, a, b, c};
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j) {
+            double s = 0;
+            for (int r = 0; r < 3; ++r) {
+              const double d = (p[j][r]) - (i == 0 ? 0.0 : p[i][r]);
+              s += d * d;
+            }
+            l2 = std::max(l2, s);
+          }
+        const double six = std::abs(det);
+        if (six >= gate * l2 * std::sqrt(l2) && std::isfinite(six) && six > 0) v = six / 6;
+      }
+      if (v < 0) {
+        // Not well shaped: the frame's volume; a degenerate simplex is
+        // refused by shapes(k), naming its first occurrence.
+        if (!shape(E, N, k, nullptr, &v, bary)) {
+          shapes(k);
+          throw InputError("geometry: " + K.describe(k, static_cast<Index>(f)) + " has zero volume");
+        }
+      }
+      volume[f] = v;
+    }
   });
 }
 
@@ -719,7 +799,7 @@ Eigen::VectorXd Geometry::weighted_hodge_star(int k, const Eigen::VectorXd& top_
       throw InputError(msg.str());
     }
   const DualSums sums = accumulate_dual_volumes(&top_weights);
-  const Eigen::VectorXd& v = shapes(k).volume;
+  const Eigen::VectorXd& v = unit_volume(k);
   const std::string what = "the weighted ⋆" + std::to_string(k);
   const Eigen::VectorXd zero_scale = sums.scale[k].cwiseQuotient(v);
   return from_unit(sums.dual[k].cwiseQuotient(v), n - 2 * k, k, what.c_str(), &zero_scale);
@@ -782,7 +862,7 @@ Eigen::VectorXd Geometry::support_volume(int k) const {
   const int n = complex_->dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
   const DualSums& sums = dual_sums();
-  const Eigen::VectorXd& v = shapes(k).volume;
+  const Eigen::VectorXd& v = unit_volume(k);
   const double c = factorial(k) * factorial(n - k) / factorial(n);
   const Eigen::VectorXd zero_scale = v.cwiseProduct(sums.scale[k]) * c;
   return from_unit(v.cwiseProduct(sums.dual[k]) * c, n, k, "the support volume", &zero_scale);
@@ -793,7 +873,7 @@ const Eigen::VectorXd& Geometry::hodge_star(int k) const {
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
   const DualSums& sums = dual_sums();
   const Eigen::VectorXd& d = sums.dual[k];
-  const Eigen::VectorXd& v = shapes(k).volume;
+  const Eigen::VectorXd& v = unit_volume(k);
   return detail::lazy(cache_->mutex, cache_->star[k], [&](Eigen::VectorXd& star) {
     star.resize(d.size());
     detail::advise_huge_pages(star.data(), static_cast<std::size_t>(d.size()) * sizeof(double));
@@ -822,7 +902,7 @@ Eigen::VectorXi Geometry::zero_star_entries(int k) const {
 
 Eigen::VectorXd Geometry::unit_hodge_star(int k) const {
   if (k < 0 || k > complex_->dimension()) throw InputError("geometry: degree out of range");
-  return dual_sums().dual[k].cwiseQuotient(shapes(k).volume);
+  return dual_sums().dual[k].cwiseQuotient(unit_volume(k));
 }
 
 StarReport Geometry::star_report(int k) const {
@@ -1059,8 +1139,11 @@ std::vector<std::string> Geometry::computed_quantities() const {
   std::vector<std::string> names;
   const int n = complex_->dimension();
   auto add = [&](const char* what, int k) { names.push_back(std::string(what) + "(" + std::to_string(k) + ")"); };
-  for (int k = 0; k <= n; ++k)
-    if (detail::built(cache_->mutex, cache_->shapes[k])) add("volume", k), add(power_dual() ? "power_center" : "circumcenter", k);
+  for (int k = 0; k <= n; ++k) {
+    const bool frames = detail::built(cache_->mutex, cache_->shapes[k]);
+    if (frames || detail::built(cache_->mutex, cache_->unit_volume[k])) add("volume", k);
+    if (frames) add(power_dual() ? "power_center" : "circumcenter", k);
+  }
   if (detail::built(cache_->mutex, cache_->dual))
     for (int k = 0; k <= n; ++k) add("dual_volume", k);
   for (int k = 0; k <= n; ++k)

@@ -231,6 +231,9 @@ class Geometry {
   struct Shapes;    // a degree's volumes (in the unit) and circumcentres
   struct DualSums;  // every degree's dual volumes and zero-test scales (in the unit)
   const Shapes& shapes(int k) const;
+  // A degree's volumes in the unit: closed forms for well-shaped simplices
+  // with positions, else the frames' (shapes(k)); no circumcentres.
+  const Eigen::VectorXd& unit_volume(int k) const;
   const DualSums& dual_sums() const;
   // |⋆σ^j| for every degree j in one pass over the top simplices, each
   // top simplex's flags scaled by its weight when given.
