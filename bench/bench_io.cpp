@@ -6,6 +6,14 @@
 // (which dec does not use). All in one process, in one run.
 //
 //   bench_io [n_major=1000] [n_minor=500] [repetitions=3]
+//   bench_io --read FILE        (one read in this process: its peak memory)
+//
+// --read reads FILE once with read_mesh (the format from its extension)
+// and prints its size, the mesh's own arrays (positions, simplices,
+// labels, label blocks), the peak resident memory of the process before
+// and after the read (getrusage), their difference, its ratio to the
+// arrays, and the seconds. Run it in a fresh process per file
+// (docs/performance.md, "Readers").
 //
 // The torus surface has 2·n_major·n_minor triangles (10^6 by default).
 // Reported: median seconds of each step and the ratios reader / build
@@ -30,6 +38,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sys/resource.h>
 #include <functional>
 #include <string>
 #include <vector>
@@ -56,9 +65,42 @@ long long build_all(const dec::Mesh& mesh) {
   return nnz;
 }
 
+long long array_bytes(const dec::Mesh& mesh) {
+  long long bytes = static_cast<long long>(mesh.vertices.size()) * 8 + mesh.vertex_labels.size() * 4 +
+                    static_cast<long long>(mesh.simplices.size()) * 4 + mesh.simplex_labels.size() * 4;
+  for (const dec::LabelBlock& block : mesh.label_blocks) {
+    bytes += static_cast<long long>(block.simplices.size()) * 4 + block.labels.size() * 4;
+  }
+  return bytes;
+}
+
+long peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss * 1024L;
+}
+
+// bench_io --read FILE: one read, its peak memory against the mesh's arrays.
+int read_once(const std::string& path) {
+  const long before = peak_rss_bytes();
+  const auto start = Clock::now();
+  const dec::Mesh mesh = dec::io::read_mesh(path);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const long after = peak_rss_bytes();
+  const long long arrays = array_bytes(mesh);
+  std::printf(
+      "bench_io --read %s: file %.1f MB, %lld vertices, %lld simplices; arrays %.1f MB; "
+      "peak RSS %.1f MB before the read, %.1f MB after (+%.1f MB = %.2f x the arrays); %.3f s\n",
+      path.c_str(), std::filesystem::file_size(path) / 1e6, static_cast<long long>(mesh.vertices.rows()),
+      static_cast<long long>(mesh.simplices.rows()), arrays / 1e6, before / 1e6, after / 1e6, (after - before) / 1e6,
+      static_cast<double>(after - before) / static_cast<double>(arrays), seconds);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--read") return read_once(argv[2]);
   const dec::bench::Arguments args(argc, argv,
                                   "bench_io [N_MAJOR=1000 (3..20000)] [N_MINOR=500 (3..20000)] [REPS=3 (1..1000)]");
   args.at_most(3);

@@ -25,6 +25,7 @@ add_library(dec
   src/intrinsic.cpp
   src/inner_product.cpp
   src/io/atomic_file.cpp
+  src/io/mapped_file.cpp
   src/io/read_file.cpp
   src/io/medit.cpp
   src/io/mesh_io.cpp

@@ -9,6 +9,7 @@
 #include <dec/examples.hpp>
 #include <dec/generators.hpp>
 #include <dec/io/atomic_file.hpp>
+#include <dec/io/medit.hpp>
 #include <dec/io/mesh_io.hpp>
 #include <dec/io/read_file.hpp>
 #include <dec/io/surface.hpp>
@@ -422,4 +423,108 @@ TEST(BoundedRead, TextFileOfValuesIsReadAndAStreamOfZerosRefused) {
     const std::string message = message_of([] { dec::io::read_text_file("/dev/zero"); });
     EXPECT_EQ(message, "/dev/zero: not a text file: a NUL byte at byte 0 (the format is text)");
   }
+}
+
+// --- mapped files (lib/src/io/mapped_file.hpp) ------------------------------
+//
+// A regular file is mapped and its parsed pages given back as it is read;
+// a FIFO is read into memory. Both must give the same mesh, and a file
+// cut in the middle of a record the same message as the same bytes read
+// from a stream. The files are larger than the 1 MiB step at which pages
+// are given back, so that the messages come after some were.
+
+namespace {
+
+// Writes `bytes` into a FIFO at `fifo` from a thread and reads it as `format`.
+Mesh read_through_fifo(const std::string& fifo, const std::string& bytes, const std::string& format) {
+  fs::remove(fifo);
+  EXPECT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << bytes; });
+  dec::io::ReadOptions options;
+  options.format = format;
+  Mesh mesh;
+  try {
+    mesh = dec::io::read_mesh(fifo, options);
+  } catch (...) {
+    writer.join();
+    fs::remove(fifo);
+    throw;
+  }
+  writer.join();
+  fs::remove(fifo);
+  return mesh;
+}
+
+struct MappedCase {
+  const char* file;
+  const char* format;
+  bool binary;
+  Mesh mesh;
+};
+
+std::vector<MappedCase> mapped_cases() {
+  return {{"mapped.mesh", "medit", false, dec::box(20, dec::CubeSplit::kuhn)},
+          {"mapped_ascii.stl", "stl", false, dec::torus_surface(80, 40)},
+          {"mapped_binary.stl", "stl", true, dec::torus_surface(150, 100)},
+          {"mapped_ascii.ply", "ply", false, dec::torus_surface(150, 100)},
+          {"mapped_binary.ply", "ply", true, dec::torus_surface(300, 150)}};
+}
+
+}  // namespace
+
+TEST(MappedRead, AFileAndTheSameBytesThroughAFifoGiveTheSameMesh) {
+  for (const MappedCase& c : mapped_cases()) {
+    const std::string path = temp_path(c.file);
+    dec::io::WriteOptions write;
+    write.binary = c.binary;
+    dec::io::write_mesh(path, c.mesh, write);
+    const std::string bytes = read_whole(path);
+    ASSERT_GT(bytes.size(), std::size_t{1} << 20) << c.file << ": past the step at which pages are given back";
+    const Mesh mapped = dec::io::read_mesh(path);
+    const Mesh piped = read_through_fifo(temp_path(std::string(c.file) + ".fifo"), bytes, c.format);
+    EXPECT_EQ(mapped.vertices, piped.vertices) << c.file;
+    EXPECT_EQ(mapped.simplices, piped.simplices) << c.file;
+    EXPECT_EQ(mapped.vertex_labels, piped.vertex_labels) << c.file;
+    EXPECT_EQ(mapped.simplex_labels, piped.simplex_labels) << c.file;
+    EXPECT_EQ(mapped.warnings, piped.warnings) << c.file;
+    EXPECT_EQ(mapped.simplices.rows(), c.mesh.simplices.rows()) << c.file;
+  }
+}
+
+TEST(MappedRead, AFileCutInARecordGivesTheMessageOfTheSameBytesFromAStream) {
+  for (const MappedCase& c : mapped_cases()) {
+    const std::string whole_path = temp_path(c.file);
+    dec::io::WriteOptions write;
+    write.binary = c.binary;
+    dec::io::write_mesh(whole_path, c.mesh, write);
+    const std::string whole = read_whole(whole_path);
+    // Cut 40 % of the way through, one byte past a record's start: in the
+    // middle of a vertex or element, after more than 1 MiB.
+    std::size_t cut = whole.size() * 2 / 5;
+    if (!c.binary) cut = whole.find('\n', cut) + 3;
+    const std::string cut_bytes = whole.substr(0, cut);
+    const std::string path = write_temp(std::string("cut_") + c.file, cut_bytes);
+    dec::io::ReadOptions options;
+    options.format = c.format;
+    const std::string from_file = message_of([&] { dec::io::read_mesh(path, options); });
+    std::istringstream in(cut_bytes);
+    const std::string format = c.format;
+    const std::string from_stream = message_of([&] {
+      if (format == "medit") dec::io::read_medit(in, path);
+      if (format == "stl") dec::io::read_stl(in, path);
+      if (format == "ply") dec::io::read_ply(in, path);
+    });
+    EXPECT_NE(from_file, "(no FileError)") << c.file << ": a cut file must be refused";
+    EXPECT_EQ(from_file, from_stream) << c.file;
+    EXPECT_EQ(from_file.rfind(path + ":", 0), 0u) << from_file;
+    EXPECT_NE(from_file.find(c.binary && std::string(c.format) == "stl" ? "truncated" : "unexpected end of file"),
+              std::string::npos)
+        << from_file;
+  }
+}
+
+TEST(MappedRead, AnEmptyFileIsRefusedAsBefore) {
+  // Size 0: not mapped (mmap refuses it), read as a stream that ends at once.
+  const std::string path = write_temp("empty_mapped.stl", "");
+  EXPECT_EQ(message_of([&] { dec::io::read_mesh(path); }), path + ": empty file: not an STL file");
 }

@@ -1,13 +1,15 @@
 /// @file io/medit.cpp
-/// Medit `.mesh` ASCII reader and writer. The reader loads the whole file
-/// and tokenizes it with pointers (files of millions of tetrahedra must
-/// read in about a second); it checks syntax, counts, index ranges and
+/// Medit `.mesh` ASCII reader and writer. The reader maps the file
+/// (mapped_file.hpp: read into memory when it is not a regular file),
+/// tokenizes it with pointers (files of millions of tetrahedra must read
+/// in about a second) and gives back the pages it has parsed; it checks syntax, counts, index ranges and
 /// finiteness, and leaves combinatorial checks (repeated vertices,
 /// duplicate simplices) to Mesh::complex().
 
 #include <dec/error.hpp>
 #include <dec/io/medit.hpp>
 
+#include "mapped_file.hpp"
 #include "text_io.hpp"
 
 #include <algorithm>
@@ -26,12 +28,12 @@ namespace {
 
 using detail::BufferedWriter;
 using detail::equals_ignoring_case;
-using detail::Parsed;
 using detail::parse_double;
 using detail::parse_integer;
-using detail::real_problem;
+using detail::Parsed;
 using detail::quote;
-using detail::read_file;
+using detail::real_problem;
+using detail::release_read;
 using detail::Tokenizer;
 
 // --- keywords -----------------------------------------------------------
@@ -259,6 +261,7 @@ class MeditReader {
     vertices_.resize(rows, dimension_);
     vertex_labels_.resize(rows);
     for (Index i = 0; i < count; ++i) {
+      if ((i & release_mask) == 0) release_read(tokens_.position());
       double coordinates[3];
       for (int c = 0; c < dimension_; ++c) {
         const std::string_view token = entry("Vertices", i, count, "vertices");
@@ -279,6 +282,7 @@ class MeditReader {
     block.simplices.resize(rows, keyword.arity);
     block.labels.resize(rows);
     for (Index i = 0; i < count; ++i) {
+      if ((i & release_mask) == 0) release_read(tokens_.position());
       int simplex[4];
       for (int j = 0; j < keyword.arity; ++j) {
         simplex[j] = read_vertex_index(entry(keyword.name, i, count, "elements"), keyword.name, i);
@@ -292,12 +296,16 @@ class MeditReader {
   void read_vertex_list(const Keyword& keyword) {
     require_vertices(keyword.name);
     const Index count = read_count(keyword.name);
-    for (Index i = 0; i < count; ++i) read_vertex_index(entry(keyword.name, i, count, "entries"), keyword.name, i);
+    for (Index i = 0; i < count; ++i) {
+      if ((i & release_mask) == 0) release_read(tokens_.position());
+      read_vertex_index(entry(keyword.name, i, count, "entries"), keyword.name, i);
+    }
   }
 
   void read_edge_list(const Keyword& keyword) {
     const Index count = read_count(keyword.name);
     for (Index i = 0; i < count; ++i) {
+      if ((i & release_mask) == 0) release_read(tokens_.position());
       const std::string_view token = entry(keyword.name, i, count, "entries");
       long long index = 0;
       const Parsed parsed = parse_integer(token, index);
@@ -345,6 +353,9 @@ class MeditReader {
   }
 
   static constexpr int edges_block = 0;
+  // Records between calls of release_read(), which gives back the pages of
+  // a mapped file parsed so far (mapped_file.hpp).
+  static constexpr Index release_mask = (1 << 12) - 1;
 
   Tokenizer tokens_;
   const std::string& name_;
@@ -470,8 +481,8 @@ void write_checked(std::ostream& out, const Mesh& mesh) {
 }  // namespace
 
 Mesh read_medit(const std::string& path) {
-  const std::string text = read_file(path);
-  return MeditReader(text, path).read();
+  return detail::read_mapped(path, detail::text_extent,
+                             [&](std::string_view text) { return MeditReader(text, path).read(); });
 }
 
 Mesh read_medit(std::istream& in, const std::string& name) {

@@ -322,15 +322,14 @@ class ObjReader {
                               " (curv, curv2, surf): not simplicial");
     }
     if (faces_.rows() > 0) {
+      const std::string triangulation = faces_.triangulation_warning();  // counts the rows taken next
       mesh.simplices = simplices_from(faces_.triangles, 3);
       mesh.element_name = faces_.polygons > 0 ? "triangle" : "face";
       if (selected_lines_ > 0) {
         mesh.warnings.push_back("ignored " + plural(selected_lines_, "line element", "line elements") +
                                 " (l): the file has faces, and a mesh has one top dimension");
       }
-      if (const std::string warning = faces_.triangulation_warning(); !warning.empty()) {
-        mesh.warnings.push_back(warning);
-      }
+      if (!triangulation.empty()) mesh.warnings.push_back(triangulation);
     } else if (!segments_.empty()) {
       mesh.simplices = simplices_from(segments_, 2);
       mesh.element_name = "segment";

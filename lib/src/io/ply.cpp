@@ -61,6 +61,10 @@ std::size_t size_of(PlyType type) {
   return 1;
 }
 
+// Elements between calls of release_read(), which gives back the pages of a
+// mapped file parsed so far (mapped_file.hpp).
+constexpr long long release_mask = (1 << 12) - 1;
+
 bool is_integer(PlyType type) { return type != PlyType::Float32 && type != PlyType::Float64; }
 
 enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
@@ -93,6 +97,7 @@ class PlyAsciiData {
     fail_at(name_, tokens_.line(), element_->name + " " + std::to_string(index_) + ": " + what);
   }
   std::size_t remaining() const { return tokens_.remaining(); }
+  const char* position() const { return tokens_.position(); }
   static constexpr std::size_t min_value_bytes = 2;  // a digit and a separator
   /// Where the current element is, for a message after the body: its line.
   long long where() const { return tokens_.line(); }
@@ -170,6 +175,7 @@ class PlyBinaryData {
             element_->name + " " + std::to_string(index_) + " (byte " + std::to_string(p_ - begin_) + "): " + what);
   }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
+  const char* position() const { return reinterpret_cast<const char*>(p_); }
   static constexpr std::size_t min_value_bytes = 1;
   /// Where the current element is, for a message after the body: its first byte.
   long long where() const { return start_; }
@@ -290,7 +296,15 @@ class PlyReader {
                          format_ == PlyFormat::BinaryBigEndian, name_);
       read_body(data);
     }
-    faces_.triangulate_polygons(coordinates_, 3, 0, [&](const PendingPolygon& polygon, const std::string& reason) {
+    // Ear clipping wants row-major positions: a copy only when there are polygons.
+    std::vector<double> coordinates;
+    if (faces_.polygons > 0) {
+      coordinates.resize(3 * static_cast<std::size_t>(positions_.rows()));
+      for (Index i = 0; i < positions_.rows(); ++i) {
+        for (int c = 0; c < 3; ++c) coordinates[3 * static_cast<std::size_t>(i) + c] = positions_(i, c);
+      }
+    }
+    faces_.triangulate_polygons(coordinates, 3, 0, [&](const PendingPolygon& polygon, const std::string& reason) {
       if (format_ == PlyFormat::Ascii) {
         fail_at(name_, static_cast<int>(polygon.where), "face " + std::to_string(polygon.number) + ": " + reason);
       }
@@ -303,7 +317,7 @@ class PlyReader {
     if (!skipped_.empty()) mesh.warnings.push_back("ignored " + skipped_);
     if (const std::string warning = faces_.triangulation_warning(); !warning.empty()) mesh.warnings.push_back(warning);
     if (strips_ != nullptr && strips_->count > 0) mesh.warnings.push_back("read element tristrips: " + strip_counts());
-    mesh.vertices = positions_from(coordinates_, 3);
+    mesh.vertices = std::move(positions_);
     mesh.simplices = simplices_from(faces_.triangles, 3);
     mesh.source = name_;
     mesh.element_name = faces_.polygons > 0 || strip_triangles_ > 0 ? "triangle" : "face";
@@ -581,9 +595,13 @@ class PlyReader {
       const bool vertex = &element == vertex_, face = &element == face_, strips = &element == strips_;
       if (!vertex && !face && !strips && data.skip_element(element)) continue;
       const std::size_t min_record = element.properties.size() * Data::min_value_bytes;
-      if (vertex) coordinates_.reserve(3 * bounded_reserve(element.count, data.remaining(), min_record));
-      if (face) faces_.triangles.reserve(3 * bounded_reserve(element.count, data.remaining(), min_record));
+      // The vertices go straight into the mesh's matrix, the triangles into
+      // rows that become its matrix (IndexRows): no copy at the end.
+      const std::size_t rows = bounded_reserve(element.count, data.remaining(), min_record);
+      if (vertex) positions_.resize(static_cast<Index>(rows), 3);
+      if (face) faces_.triangles.reserve(3 * rows);
       for (long long i = 0; i < element.count; ++i) {
+        if ((i & release_mask) == 0) release_read(data.position());
         data.at(element, i);
         double xyz[3] = {0, 0, 0};
         for (const PlyProperty& property : element.properties) {
@@ -612,7 +630,12 @@ class PlyReader {
               break;
           }
         }
-        if (vertex) coordinates_.insert(coordinates_.end(), xyz, xyz + 3);
+        if (vertex) {
+          // The bound of an ascii body assumes a separator after its last
+          // number: one row short at worst.
+          if (i >= positions_.rows()) positions_.conservativeResize(static_cast<Index>(i + 1), 3);
+          for (int c = 0; c < 3; ++c) positions_(static_cast<Index>(i), c) = xyz[c];
+        }
         if (face) {
           if (const FaceCheck check = faces_.add(corners_, i, data.where()); check.kind != FaceCheck::Ok) {
             data.fail(describe(check, corners_, 0));
@@ -635,7 +658,7 @@ class PlyReader {
   bool has_corners_ = false, has_strip_indices_ = false;
   long long strips_read_ = 0, strip_triangles_ = 0, degenerate_strip_triangles_ = 0, short_strips_ = 0;
   std::string skipped_;
-  std::vector<double> coordinates_;
+  PositionMatrix positions_ = PositionMatrix(0, 3);  // the vertex element's rows
   std::vector<int> corners_;
 };
 

@@ -44,6 +44,13 @@ class ExactPositionIndex {
   const std::vector<double>& positions() const { return positions_; }
   std::vector<double>& positions() { return positions_; }
 
+  /// Frees the hash table: no insert() after it (the STL reader's
+  /// positions outlive it, and the table is a third of their size).
+  void release_table() {
+    table_ = {};
+    mask_ = 0;
+  }
+
   /// Room for up to `inserts` positions (address space only until used),
   /// and a table for `expected` distinct ones, which grows if there are more.
   void reserve(std::size_t inserts, std::size_t expected) {

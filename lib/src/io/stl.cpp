@@ -39,11 +39,19 @@ namespace {
 // The facets read (selected) from an STL file, their corners merged exactly.
 struct StlFacets {
   detail::ExactPositionIndex vertices{3};
-  std::vector<int> triangles;  // 3 exact-vertex ids per facet
+  IndexRows triangles;  // 3 exact-vertex ids per facet
   // Ascii only: each facet's line and its number in the file (the
-  // selection of solids makes rows and numbers differ).
+  // selection of solids makes rows and numbers differ), for the message
+  // of a facet whose corners merge. Kept for every facet only with a
+  // merge tolerance: without one, the first facet with two equal corners
+  // is the only one a message can name, and ascii reading keeps its line
+  // and number alone (12 bytes a facet less).
+  bool ascii = false;
   std::vector<int> lines;
   std::vector<long long> numbers;
+  long long repeat_row = -1;  // the first facet with exactly equal corners, if not kept above
+  int repeat_line = 0;
+  long long repeat_number = 0;
   std::vector<std::string> warnings;
 };
 
@@ -58,13 +66,24 @@ Mesh finish_stl(StlFacets& facets, const std::string& name, const ReadOptions& o
   if (facets.triangles.empty()) fail_in(name, "no facets: empty mesh");
   Mesh mesh;
   mesh.warnings = std::move(facets.warnings);
-  const std::vector<double>& exact_positions = facets.vertices.positions();
   const int exact = facets.vertices.size();
   mesh.warnings.push_back("merged " + with_commas(static_cast<long long>(facets.triangles.size())) + " corners into " +
                           with_commas(exact) + " vertices at exactly equal positions");
-  mesh.vertices = positions_from(exact_positions, 3);
-  mesh.simplices = simplices_from(facets.triangles, 3);
-  if (options.merge_tolerance > 0 && exact > 1) {
+  const bool merging = options.merge_tolerance > 0 && exact > 1;
+  // Each array is freed as soon as the mesh holds it: a read ends with the
+  // mesh's arrays and little more in memory.
+  facets.vertices.release_table();
+  // Without a merge, the rows of mesh.vertices are the exact ids, and the
+  // positions are given back as they are copied.
+  if (merging) {
+    mesh.vertices = positions_from(facets.vertices.positions(), 3);
+  } else {
+    mesh.vertices = positions_from_consuming(facets.vertices.positions(), 3);
+  }
+  mesh.simplices = facets.triangles.take(3);
+  IndexMatrix exact_ids;  // with a merge: the exact ids it replaces
+  if (merging) {
+    exact_ids = mesh.simplices;
     const double diagonal = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
     if (!std::isfinite(diagonal)) {
       fail_in(name, "merge_tolerance: the bounding-box diagonal of the facets overflows a double");
@@ -80,21 +99,30 @@ Mesh finish_stl(StlFacets& facets, const std::string& name, const ReadOptions& o
                             number_text(options.merge_tolerance) + " × the bounding-box diagonal " +
                             short_number(diagonal) + " = " + short_number(options.merge_tolerance * diagonal));
   }
+  const IndexMatrix& exact_rows = merging ? exact_ids : mesh.simplices;
+  const auto exact_position = [&](int id) {
+    if (merging) return position_text(&facets.vertices.positions()[3 * static_cast<std::size_t>(id)]);
+    const double p[3] = {mesh.vertices(id, 0), mesh.vertices(id, 1), mesh.vertices(id, 2)};
+    return position_text(p);
+  };
   for (Index t = 0; t < mesh.simplices.rows(); ++t) {
-    const int* exact_ids = &facets.triangles[3 * static_cast<std::size_t>(t)];
     for (int a = 0; a < 3; ++a) {
       const int b = (a + 1) % 3;
       if (mesh.simplices(t, a) != mesh.simplices(t, b)) continue;
-      const long long number = facets.numbers.empty() ? t : facets.numbers[static_cast<std::size_t>(t)];
+      const bool kept = !facets.numbers.empty();
+      const bool repeat = !kept && facets.ascii && t == facets.repeat_row;
+      const long long number = kept     ? facets.numbers[static_cast<std::size_t>(t)]
+                               : repeat ? facets.repeat_number
+                                        : static_cast<long long>(t);
       std::string what = "facet " + std::to_string(number) + ": corners " + std::to_string(std::min(a, b) + 1) +
                          " and " + std::to_string(std::max(a, b) + 1);
-      if (exact_ids[a] == exact_ids[b]) {
-        what += " are at the same position " +
-                position_text(&exact_positions[3 * static_cast<std::size_t>(exact_ids[a])]) + " (a zero-area facet)";
+      if (exact_rows(t, a) == exact_rows(t, b)) {
+        what += " are at the same position " + exact_position(exact_rows(t, a)) + " (a zero-area facet)";
       } else {
         what += " merge within merge_tolerance (a zero-area facet after merging)";
       }
-      if (!facets.lines.empty()) fail_at(name, facets.lines[static_cast<std::size_t>(t)], what);
+      if (kept) fail_at(name, facets.lines[static_cast<std::size_t>(t)], what);
+      if (repeat) fail_at(name, facets.repeat_line, what);
       fail_in(name, what);
     }
   }
@@ -104,6 +132,10 @@ Mesh finish_stl(StlFacets& facets, const std::string& name, const ReadOptions& o
   mesh.renumbered = true;
   return mesh;
 }
+
+// Facets between calls of release_read(), which gives back the pages of a
+// mapped file parsed so far (mapped_file.hpp).
+constexpr unsigned release_mask = (1u << 12) - 1;
 
 std::uint32_t little_endian_u32(const unsigned char* p) {
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
@@ -130,6 +162,7 @@ Mesh read_binary_stl(std::string_view bytes, const std::string& name, const Read
   facets.vertices.reserve(3 * static_cast<std::size_t>(count), static_cast<std::size_t>(count) / 2);
   const unsigned char* p = reinterpret_cast<const unsigned char*>(bytes.data()) + 84;
   for (std::uint32_t t = 0; t < count; ++t, p += 50) {
+    if ((t & release_mask) == 0) release_read(reinterpret_cast<const char*>(p));
     for (int k = 0; k < 3; ++k) {
       double corner[3];
       for (int c = 0; c < 3; ++c) corner[c] = little_endian_float(p + 12 + 12 * k + 4 * c);
@@ -146,7 +179,16 @@ Mesh read_binary_stl(std::string_view bytes, const std::string& name, const Read
 class StlAsciiReader {
  public:
   StlAsciiReader(std::string_view text, const std::string& name, const ReadOptions& options)
-      : tokens_(text, '\0'), name_(name), options_(options) {}
+      : tokens_(text, '\0'), name_(name), options_(options) {
+    facets_.ascii = true;
+    keep_lines_ = options.merge_tolerance > 0;
+    // Room (address space until used) for as many facets as the text could
+    // hold: 21 tokens and their separators, 86 bytes at least. The hash
+    // table is not reserved: it is written as it is allocated.
+    const std::size_t facets = text.size() / 86;
+    facets_.triangles.reserve(3 * facets);
+    facets_.vertices.reserve(3 * facets, 0);
+  }
 
   Mesh read() {
     for (std::string_view token = tokens_.next(); !token.empty(); token = tokens_.next()) {
@@ -189,6 +231,7 @@ class StlAsciiReader {
         return;
       }
       if (!equals_ignoring_case(token, "facet")) fail("expected 'facet' or 'endsolid', found " + quote(token));
+      if ((number_ & release_mask) == 0) release_read(tokens_.position());
       read_facet(selected);
     }
   }
@@ -234,9 +277,15 @@ class StlAsciiReader {
     }
     expect("endfacet");
     if (selected) {
-      facets_.triangles.insert(facets_.triangles.end(), ids, ids + 3);
-      facets_.lines.push_back(line);
-      facets_.numbers.push_back(number_);
+      facets_.triangles.append(ids, 3);
+      if (keep_lines_) {
+        facets_.lines.push_back(line);
+        facets_.numbers.push_back(number_);
+      } else if (facets_.repeat_row < 0 && (ids[0] == ids[1] || ids[1] == ids[2] || ids[2] == ids[0])) {
+        facets_.repeat_row = static_cast<long long>(facets_.triangles.size() / 3 - 1);
+        facets_.repeat_line = line;
+        facets_.repeat_number = number_;
+      }
     }
     ++number_;
   }
@@ -247,6 +296,7 @@ class StlAsciiReader {
   StlFacets facets_;
   std::vector<std::string> solids_;
   bool any_selected_ = false;
+  bool keep_lines_ = false;
   long long number_ = 0;  // facets so far in the file
 };
 

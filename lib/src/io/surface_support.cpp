@@ -3,12 +3,15 @@
 
 #include "surface_support.hpp"
 
+#include "mapped_file.hpp"
+
 #include "../count_text.hpp"
 
 #include <dec/error.hpp>
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace dec::io::detail {
@@ -89,6 +92,36 @@ PositionMatrix positions_from(const std::vector<double>& coordinates, int dimens
   const Eigen::Index rows = static_cast<Eigen::Index>(coordinates.size() / static_cast<std::size_t>(dimension));
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   return Eigen::Map<const RowMajor>(coordinates.data(), rows, dimension);
+}
+
+PositionMatrix positions_from_consuming(std::vector<double>& coordinates, int dimension) {
+  const std::size_t columns = static_cast<std::size_t>(dimension);
+  const std::size_t rows = coordinates.size() / columns;
+  PositionMatrix positions(static_cast<Eigen::Index>(rows), dimension);
+  const std::size_t page = page_bytes();
+  const std::size_t chunk_rows = std::max<std::size_t>(1, (std::size_t{1} << 20) / (8 * columns));  // 1 MiB
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(coordinates.data());
+  // What is not yet given back: whole pages of the data only (the last
+  // partial page may hold another allocation).
+  std::uintptr_t kept_end = (begin + coordinates.size() * sizeof(double)) & ~(page - 1);
+  for (std::size_t end = rows; end > 0;) {
+    const std::size_t start = end > chunk_rows ? end - chunk_rows : 0;
+    for (std::size_t i = start; i < end; ++i) {
+      for (std::size_t c = 0; c < columns; ++c) {
+        positions(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) = coordinates[i * columns + c];
+      }
+    }
+    end = start;
+    // The whole pages past row `end` are read no more: their memory goes
+    // back now (the vector is freed below and never reads them).
+    const std::uintptr_t from = (begin + end * columns * sizeof(double) + page - 1) & ~(page - 1);
+    if (from < kept_end) {
+      give_back(reinterpret_cast<void*>(from), kept_end - from);
+      kept_end = from;
+    }
+  }
+  coordinates = {};
+  return positions;
 }
 
 IndexMatrix simplices_from(const std::vector<int>& rows, int columns) {

@@ -15,6 +15,7 @@
 #include <dec/io/surface.hpp>
 
 #include "ear_clipping.hpp"
+#include "mapped_file.hpp"
 #include "text_io.hpp"
 
 #include <algorithm>
@@ -60,6 +61,59 @@ inline std::size_t bounded_reserve(long long count, std::size_t remaining, std::
   return static_cast<std::size_t>(std::min<long long>(count, static_cast<long long>(remaining / min_bytes)));
 }
 
+/// Ints appended in place (3 per triangle) that become an IndexMatrix
+/// without a copy. The storage is an IndexMatrix's own, n × 1, grown and
+/// at the end shrunk by conservativeResize, which reallocs (glibc remaps
+/// large blocks, copying nothing); a std::vector copied into the matrix
+/// held the simplices twice at the end of every read. Reserved room that
+/// is never written is address space only.
+class IndexRows {
+ public:
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  int* data() { return buffer_.data(); }
+  const int* data() const { return buffer_.data(); }
+  int operator[](std::size_t i) const { return buffer_.data()[i]; }
+
+  void reserve(std::size_t ints) {
+    if (ints > capacity()) buffer_.conservativeResize(static_cast<Eigen::Index>(ints), 1);
+  }
+  void push_back(int value) {
+    make_room(1);
+    buffer_.data()[size_++] = value;
+  }
+  void append(const int* values, std::size_t n) {
+    make_room(n);
+    std::copy(values, values + n, buffer_.data() + size_);
+    size_ += n;
+  }
+  void append_filled(std::size_t n, int value) {
+    make_room(n);
+    std::fill(buffer_.data() + size_, buffer_.data() + size_ + n, value);
+    size_ += n;
+  }
+
+  /// The ints as rows of `columns`, leaving this empty (Faces::rows() is
+  /// then 0: count them before).
+  IndexMatrix take(int columns) {
+    buffer_.conservativeResize(static_cast<Eigen::Index>(size_), 1);
+    IndexMatrix rows = std::move(buffer_);
+    rows.resize(static_cast<Eigen::Index>(size_ / static_cast<std::size_t>(columns)), columns);  // same size: kept
+    buffer_ = IndexMatrix(0, 1);
+    size_ = 0;
+    return rows;
+  }
+
+ private:
+  std::size_t capacity() const { return static_cast<std::size_t>(buffer_.rows()); }
+  void make_room(std::size_t n) {
+    if (size_ + n > capacity()) reserve(std::max({size_ + n, 2 * capacity(), std::size_t{1024}}));
+  }
+
+  IndexMatrix buffer_ = IndexMatrix(0, 1);  // one column: resizing rows is a realloc
+  std::size_t size_ = 0;
+};
+
 // What can be wrong with one face's corners, by itself.
 struct FaceCheck {
   enum Kind { Ok, TooFew, Repeated, Polygon } kind = Ok;
@@ -92,18 +146,21 @@ class Faces {
     if (const FaceCheck repeat = find_repeat(corners); repeat.kind != FaceCheck::Ok) return repeat;
     if (n > 3 && !triangulate_) return {FaceCheck::Polygon};
     if (n == 3) {
-      triangles.insert(triangles.end(), corners.begin(), corners.end());
+      triangles.append(corners.data(), 3);
       return {};
     }
     pending_.push_back({rows(), polygon_corners_.size(), static_cast<int>(n), number, where});
     polygon_corners_.insert(polygon_corners_.end(), corners.begin(), corners.end());
-    triangles.resize(triangles.size() + 3 * (n - 2), -1);
+    triangles.append_filled(3 * (n - 2), -1);
     ++polygons;
     return {};
   }
 
   /// A triangle that needs no checks (PLY's triangle strips check theirs).
-  void add_triangle(int a, int b, int c) { triangles.insert(triangles.end(), {a, b, c}); }
+  void add_triangle(int a, int b, int c) {
+    const int row[3] = {a, b, c};
+    triangles.append(row, 3);
+  }
 
   std::size_t rows() const { return triangles.size() / 3; }
 
@@ -132,7 +189,7 @@ class Faces {
            plural(static_cast<long long>(rows()), "triangle", "triangles") + ", numbered in the order of their faces";
   }
 
-  std::vector<int> triangles;  // three rows per triangle
+  IndexRows triangles;         // three rows per triangle
   long long polygons = 0;      // faces of more than three corners, triangulated
 
  private:
@@ -179,16 +236,23 @@ std::string describe(const FaceCheck& check, const std::vector<int>& corners, in
 /// Row-major coordinates / rows as the matrices of a Mesh.
 PositionMatrix positions_from(const std::vector<double>& coordinates, int dimension);
 IndexMatrix simplices_from(const std::vector<int>& rows, int columns);
+/// positions_from, giving back the pages of `coordinates` as they are
+/// copied (from the end), and leaving it empty: the positions are not in
+/// memory twice at the end of a read.
+PositionMatrix positions_from_consuming(std::vector<double>& coordinates, int dimension);
+/// The same without a copy: `rows` is left empty.
+inline IndexMatrix simplices_from(IndexRows& rows, int columns) { return rows.take(columns); }
 
 static_assert(sizeof(float) == 4 && sizeof(double) == 8, "PLY and STL need IEEE float32 and float64");
 
 /// The path and stream overloads of a reader of a text (or bytes) in
-/// memory: the file or stream read whole, within bounds (`extent` judges a
-/// stream's start: text_io.hpp), named in the messages.
+/// memory: a regular file mapped (mapped_file.hpp), another file or a
+/// stream read whole, within bounds (`extent` judges a stream's start:
+/// text_io.hpp), named in the messages.
 using TextReader = Mesh (*)(std::string_view, const std::string&, const ReadOptions&);
 inline Mesh read_path(TextReader read, const std::string& path, const ReadOptions& options,
                       ExtentOf extent = text_extent) {
-  return read(read_file(path, extent), path, options);
+  return read_mapped(path, extent, [&](std::string_view bytes) { return read(bytes, path, options); });
 }
 inline Mesh read_from(TextReader read, std::istream& in, const std::string& name, const ReadOptions& options,
                       ExtentOf extent = text_extent) {

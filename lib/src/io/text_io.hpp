@@ -4,9 +4,9 @@
 /// memory, a pointer tokenizer that tracks lines, locale-independent
 /// number parsing and its messages, quoting of untrusted tokens for
 /// messages, writing a file whole (AtomicFile), and a buffered writer.
-/// Readers load the whole file, within bounds (read_file.cpp), and parse
-/// with pointers: files of millions of elements must read in about a
-/// second.
+/// Readers parse the whole file with pointers: a regular file mapped
+/// (mapped_file.hpp), anything else loaded within bounds (read_file.cpp).
+/// Files of millions of elements must read in about a second.
 
 #include <dec/error.hpp>
 #include <dec/io/atomic_file.hpp>

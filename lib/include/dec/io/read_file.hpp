@@ -5,7 +5,9 @@
 /// docs/io.md, "Reading within bounds".
 ///
 /// - A regular file is read up to its size, once: one that grows while it
-///   is read is refused (it is being written), never read on.
+///   is read is refused (it is being written), never read on. (The mesh
+///   readers map a regular file instead of reading it, and refuse one that
+///   grew by the end of the read: docs/io.md.)
 /// - A file whose size is not known in advance (a pipe, a FIFO, a device
 ///   such as /dev/zero, `<(zcat mesh.obj.gz)`) and the std::istream
 ///   overloads of the readers read at most stream_byte_limit bytes; a
