@@ -37,6 +37,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <sys/resource.h>
 #include <functional>
@@ -100,9 +101,17 @@ int read_once(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::string(argv[1]) == "--read") return read_once(argv[2]);
+  if (argc == 3 && std::string(argv[1]) == "--read") {
+    try {
+      return read_once(argv[2]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_io: %s\n", e.what());
+      return 1;
+    }
+  }
   const dec::bench::Arguments args(argc, argv,
-                                  "bench_io [N_MAJOR=1000 (3..20000)] [N_MINOR=500 (3..20000)] [REPS=3 (1..1000)]");
+                                   "bench_io [N_MAJOR=1000 (3..20000)] [N_MINOR=500 (3..20000)] [REPS=3 (1..1000)]"
+                                   " | bench_io --read FILE");
   args.at_most(3);
   const int n_major = static_cast<int>(args.integer(1, 1000, 3, 20000));
   const int n_minor = static_cast<int>(args.integer(2, 500, 3, 20000));

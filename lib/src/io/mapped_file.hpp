@@ -7,12 +7,13 @@
 /// (read_file.cpp). The readers parse the std::string_view either way.
 ///
 /// Why: reading a file into a string of its size kept the whole text and
-/// the mesh's arrays in memory at once (a 92 MB peak for a Medit file
-/// whose arrays are 34 MB), and a third of a binary STL read was the copy.
-/// A mapping's pages count as memory as they are touched, so a reader also
-/// gives back the pages it has parsed (release_read(): MADV_DONTNEED, only
-/// the process's pages; the page cache keeps the file): reading a file to
-/// its end then keeps a few MiB of it resident, not all of it.
+/// the mesh's arrays in memory at once (a Medit read peaked at 2.6 times
+/// the mesh's arrays, a binary STL read at 4.3 times: docs/performance.md),
+/// and a third of a binary STL read was the copy. A mapping's pages count
+/// as memory as they are touched, so a reader also gives back the pages
+/// it has parsed (release_read(): MADV_DONTNEED, only the process's pages;
+/// the page cache keeps the file): reading a file to its end then keeps
+/// about 1 MiB of it resident, not all of it.
 ///
 /// A mapped file that another process truncates while it is read ends the
 /// process with SIGBUS (as with any mapping); one that grows is refused
@@ -23,14 +24,11 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
-#include <utility>
 
 namespace dec::io::detail {
 
 class FileBytes {
  public:
-  /// Bytes read into memory (the fallback, and the istream overloads).
-  explicit FileBytes(std::string text) : text_(std::move(text)) {}
   /// `path` mapped when it is a regular file of size > 0 and mmap works;
   /// read by read_file(path, extent) otherwise (the same messages).
   FileBytes(const std::string& path, ExtentOf extent);
