@@ -58,7 +58,6 @@ Eigen::MatrixXd dual_pieces(const Geometry& geometry, int k, const std::vector<I
     }
     return false;
   });
-  const IndexMatrixView top = K.simplices(n);
   const Index rows = all ? K.num_top_simplices() : static_cast<Index>(top_simplices.size());
   Eigen::MatrixXd pieces(rows, static_cast<Index>(faces.size()));
   // Per top simplex, once: the height h(ρ, u) = λ_u(c(ρ)) m |ρ| / |ρ∖u| of
