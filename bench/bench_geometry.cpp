@@ -1,7 +1,9 @@
 // All circumcentric Hodge stars ⋆0..⋆n of the unit box (Example 42 split),
-// against building the complex with all d_k in the same run.
+// against building the complex with all d_k in the same run; with JOB = 1
+// instead the assembly job of a Poisson solve, alone in its process: a
+// fresh complex, its weak Laplacian d0ᵀ⋆1d0 and ⋆0 (docs/performance.md).
 //
-//   bench_geometry [N=56] [repetitions=4]
+//   bench_geometry [N=56] [repetitions=4] [JOB=0]
 
 #include <dec/complex.hpp>
 #include <dec/generators.hpp>
@@ -25,16 +27,33 @@ using dec::bench::seconds;
 }  // namespace
 
 int main(int argc, char** argv) {
-  const dec::bench::Arguments args(argc, argv, "bench_geometry [N=56 (1..400)] [REPS=4 (2..1000)]");
-  args.at_most(2);
+  const dec::bench::Arguments args(argc, argv, "bench_geometry [N=56 (1..400)] [REPS=4 (2..1000)] [JOB=0 (0..1)]");
+  args.at_most(3);
   const int n = static_cast<int>(args.integer(1, 56, 1, 400));
   const int reps = static_cast<int>(args.integer(2, 4, 2, 1000));
+  const bool laplacian_job = args.integer(3, 0, 0, 1) == 1;
   // Repetitions after the first reuse the heap's pages (as a long-running
   // program would): the first is reported as cold, the median of the rest
   // as warm.
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, -1);
   const dec::Mesh mesh = dec::box(n);
+  if (laplacian_job) {
+    std::vector<double> job;
+    double check = 0;
+    for (int r = 0; r < reps; ++r) {
+      const auto t0 = Clock::now();
+      const dec::SimplicialComplex K = mesh.complex();
+      const dec::Geometry G(K);
+      check += static_cast<double>(G.weak_laplacian(0).nonZeros()) + G.hodge_star(0).sum();
+      job.push_back(seconds(t0));
+    }
+    std::printf("box n=%d: complex + weak_laplacian(0) + star0: cold %.3f s, warm (median of %d) %.3f s; peak RSS %.0f "
+                "bytes/tet (checksum %.6g)\n",
+                n, job[0], reps - 1, median(std::vector<double>(job.begin() + 1, job.end())),
+                static_cast<double>(peak_rss()) / (6.0 * n * n * n), check);
+    return 0;
+  }
   std::vector<double> build, stars;
   long rss_complex = 0, rss_stars = 0;
   double T = 0, check = 0;
