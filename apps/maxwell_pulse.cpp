@@ -171,9 +171,11 @@ int run_pulse(const Options& o) {
                     "at any time step");
     const solvers::StabilityBound bound = [&] {
       try {
-        // The certificate's inertia by MUMPS where dec::petsc is built.
-        return solvers::stability_bound(system, 400000,
-                                        petsc_backend::available() ? petsc_backend::mumps_inertia("") : nullptr);
+        // The certificate's inertia by MUMPS where it pays (petsc_backend::
+        // mumps_pays), else CHOLMOD's simplicial LDLᵀ.
+        const Index unknowns = system.unknowns.size();
+        return solvers::stability_bound(system, solvers::default_inertia_max_unknowns,
+                                        petsc_backend::mumps_pays(unknowns) ? petsc_backend::mumps_inertia("") : nullptr);
       } catch (const std::exception& e) {  // InputError or SolverError: name the mesh
         throw InputError(mesh.source + ": the stability bound: " + e.what());
       }

@@ -83,6 +83,17 @@ std::function<solvers::Inertia(const SparseMatrix&)> mumps_inertia(const std::st
 #endif
 }
 
+bool mumps_pays(Index unknowns) {
+#ifdef DEC_CLI_PETSC
+  PetscBool running = PETSC_FALSE;
+  PetscInitialized(&running);
+  return running || unknowns > 12000;
+#else
+  (void)unknowns;
+  return false;
+#endif
+}
+
 std::string with_ranks(const std::string& name) {
 #ifdef DEC_CLI_PETSC
   petsc::initialize_once();

@@ -33,6 +33,14 @@ solvers::EigenResult slepc_eigenpairs(const SparseMatrix& K, const SparseMatrix&
 /// @throws InputError naming `option` when dec was built without dec::petsc.
 std::function<solvers::Inertia(const SparseMatrix&)> mumps_inertia(const std::string& option);
 
+/// Whether MUMPS's inertia count is worth starting PETSc for on a pencil
+/// of `unknowns` rows: dec::petsc built, and PETSc already running or the
+/// matrix large enough. Measured (dec maxwell cavity, one process): MPI's
+/// and PETSc's start-up 0.24 s; the count of 10,800 unknowns 0.17 s by
+/// MUMPS against 0.38 s by CHOLMOD's simplicial LDLᵀ, of 4,356 0.024 s
+/// against 0.083 s: the break-even is about 12,000.
+bool mumps_pays(Index unknowns);
+
 /// "slepc x2" under two ranks, the name alone on one.
 std::string with_ranks(const std::string& name);
 

@@ -136,6 +136,11 @@ struct Inertia {
 ///         pivoting), naming the column.
 Inertia symmetric_inertia(const SparseMatrix& A);
 
+/// Above this many unknowns the inertia counts of cavity_modes and
+/// stability_bound are skipped by default (the LDLᵀ fills in like a 3D
+/// direct factorisation).
+constexpr Index default_inertia_max_unknowns = 400000;
+
 struct CavityOptions {
   /// Passed to smallest_eigenpairs (its projector is set here).
   EigenOptions eigen;
@@ -144,7 +149,7 @@ struct CavityOptions {
   bool inertia_check = true;
   /// Above this many unknowns the inertia check is skipped (the LDLᵀ
   /// fills in like a 3D direct factorisation), and the result says so.
-  Index inertia_max_unknowns = 400000;
+  Index inertia_max_unknowns = default_inertia_max_unknowns;
   /// The count used: empty, symmetric_inertia (CHOLMOD's simplicial
   /// LDLᵀ); else e.g. MUMPS's through dec::petsc (the CLI's default when
   /// that component is built), named by `inertia_method`.
@@ -238,7 +243,7 @@ struct StabilityBound {
 /// `inertia_count` replaces symmetric_inertia (CHOLMOD's simplicial LDLᵀ)
 /// for the certificate, e.g. MUMPS's through dec::petsc (CavityOptions::
 /// inertia_count).
-StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_unknowns = 400000,
+StabilityBound stability_bound(const MaxwellSystem& system, Index inertia_max_unknowns = default_inertia_max_unknowns,
                                const std::function<Inertia(const SparseMatrix&)>& inertia_count = {});
 
 /// The staggered leapfrog (Yee's scheme on a simplicial mesh): e on the
