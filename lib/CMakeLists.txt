@@ -47,7 +47,8 @@ target_include_directories(dec PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dec PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)  # the parallel per-simplex loops (src/parallel.hpp)
+target_link_libraries(dec PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_features(dec PUBLIC cxx_std_17)
 target_compile_options(dec PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(dec PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -46,6 +46,11 @@ struct BuildOptions {
   /// The file's number of each input vertex row, for files that number
   /// with gaps (Gmsh node tags); empty: row + vertex_base.
   Eigen::VectorXi vertex_ids;
+  /// Threads for the per-top-simplex loops of large complexes (face
+  /// tables, ∂_k): 0, the default, takes the hardware's threads; loops of
+  /// fewer than ~50,000 items run on the calling thread. The tables are
+  /// the same for any count.
+  int threads = 0;
 
   /// How messages name input vertex row `row`.
   long long vertex_name(long long row) const {

@@ -83,6 +83,12 @@ struct GeometryOptions {
   /// @throws InputError (from the constructor) on a size other than #V or
   ///         a non-finite weight, naming the vertex.
   Eigen::VectorXd vertex_weights;
+  /// Threads for the per-top-simplex and per-simplex loops of volumes and
+  /// dual volumes: 0, the default, takes the hardware's threads; loops of
+  /// fewer than ~50,000 items run on the calling thread. Results are bit
+  /// for bit those of one thread, for any count (each sum is added in
+  /// the order of the top simplices, as one thread adds it).
+  int threads = 0;
 };
 
 /// Findings about one diagonal star ⋆_k.
