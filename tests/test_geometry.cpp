@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numeric>
 #include <random>
 
 using namespace dec;
@@ -757,3 +758,131 @@ static_assert(std::is_constructible_v<dec::Geometry, const dec::SimplicialComple
 static_assert(!std::is_constructible_v<dec::HomotopyOperator, dec::SimplicialComplex&&>);
 static_assert(std::is_constructible_v<dec::HomotopyOperator, dec::SimplicialComplex&>);
 
+
+namespace {
+
+// The mesh with its top simplices in random order and its vertices
+// renumbered at random: the threads' ranges then share most faces.
+Mesh shuffled(Mesh m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<int> order(static_cast<std::size_t>(m.simplices.rows())), label(static_cast<std::size_t>(m.vertices.rows()));
+  std::iota(order.begin(), order.end(), 0);
+  std::iota(label.begin(), label.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  std::shuffle(label.begin(), label.end(), rng);
+  Mesh out = m;
+  for (Index t = 0; t < m.simplices.rows(); ++t)
+    for (Index i = 0; i < m.simplices.cols(); ++i) out.simplices(t, i) = label[m.simplices(order[t], i)];
+  for (Index v = 0; v < m.vertices.rows(); ++v) out.vertices.row(label[v]) = m.vertices.row(v);
+  return out;
+}
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (a.size() != b.size()) return false;
+  for (Index i = 0; i < a.size(); ++i)
+    if (!test::same_bits(a[i], b[i])) return false;
+  return true;
+}
+
+GeometryOptions with_threads(int threads, GeometryOptions o = {}) {
+  o.threads = threads;
+  return o;
+}
+
+}  // namespace
+
+TEST(Geometry, ThreadsGiveTheStarsOfOneThreadBitForBit) {
+  // Volumes, dual volumes, stars and their zero tests with 2, 3 and 7
+  // threads against one: on a jittered box (closed forms and, on its
+  // flattened tetrahedra, the frames), the same box numbered at random
+  // (the ranges share most faces: deferral gives up), a 4-dimensional
+  // grid (the frames' recursion only), power weights, an intrinsic
+  // geometry from edge lengths and a surface in R³.
+  std::mt19937 rng(7);
+  const SimplicialComplex box_k = perturbed(box(7, CubeSplit::kuhn), 0.08, 11);
+  Mesh jittered = box(7, CubeSplit::kuhn);
+  {
+    std::uniform_real_distribution<double> u(-0.08, 0.08);
+    for (Index v = 0; v < jittered.vertices.rows(); ++v)
+      for (Index a = 0; a < 3; ++a) jittered.vertices(v, a) += u(rng);
+  }
+  const SimplicialComplex random_order = shuffled(jittered, 3).complex();
+  const SimplicialComplex grid4 = perturbed(kuhn_grid(4, 2), 0.05, 5);
+  const SimplicialComplex surface = irregular_icosphere(3).complex();
+  Eigen::VectorXd weights(box_k.num_vertices());
+  {
+    std::uniform_real_distribution<double> w(0, 0.002);
+    for (Index v = 0; v < weights.size(); ++v) weights[v] = w(rng);
+  }
+  GeometryOptions weighted;
+  weighted.vertex_weights = weights;
+  struct Case {
+    const char* name;
+    const SimplicialComplex* K;
+    GeometryOptions options;
+    bool intrinsic;
+  };
+  const std::vector<Case> cases{{"jittered box", &box_k, {}, false},
+                                {"random order", &random_order, {}, false},
+                                {"4-d grid", &grid4, {}, false},
+                                {"power weights", &box_k, weighted, false},
+                                {"edge lengths", &box_k, {}, true},
+                                {"surface", &surface, {}, false}};
+  for (const Case& c : cases) {
+    const SimplicialComplex& K = *c.K;
+    auto make = [&](int threads) {
+      return c.intrinsic ? std::make_unique<Geometry>(K, Geometry(K).volume(1), with_threads(threads, c.options))
+                         : std::make_unique<Geometry>(K, with_threads(threads, c.options));
+    };
+    const auto one = make(1);
+    const Eigen::VectorXd material = Eigen::VectorXd::LinSpaced(K.num_top_simplices(), 1.0, 3.0);
+    for (int threads : {2, 3, 7}) {
+      const auto many = make(threads);
+      for (int k = 0; k <= K.dimension(); ++k) {
+        SCOPED_TRACE(std::string(c.name) + ", " + std::to_string(threads) + " threads, degree " + std::to_string(k));
+        EXPECT_TRUE(same_bits(many->volume(k), one->volume(k)));
+        EXPECT_TRUE(same_bits(many->dual_volume(k), one->dual_volume(k)));
+        EXPECT_TRUE(same_bits(many->hodge_star(k), one->hodge_star(k)));
+        EXPECT_TRUE(same_bits(many->weighted_hodge_star(k, material), one->weighted_hodge_star(k, material)));
+        EXPECT_EQ(many->zero_star_entries(k), one->zero_star_entries(k));
+      }
+    }
+  }
+  // The sums must be able to differ: summed in another order (the top
+  // simplices reversed), some entry of the jittered box's stars changes.
+  Mesh reversed = jittered;
+  for (Index t = 0; t < jittered.simplices.rows(); ++t)
+    reversed.simplices.row(t) = jittered.simplices.row(jittered.simplices.rows() - 1 - t);
+  const SimplicialComplex K_reversed = reversed.complex();
+  const SimplicialComplex K_jittered = jittered.complex();
+  const Geometry forward(K_jittered, with_threads(1)), backward(K_reversed, with_threads(1));
+  bool differs = false;
+  for (int k = 0; k < 3; ++k) differs = differs || !same_bits(forward.hodge_star(k), backward.hodge_star(k));
+  EXPECT_TRUE(differs) << "summation order never matters on this mesh: the comparison above proves nothing";
+}
+
+TEST(Geometry, ThreadsNameTheSameDegenerateSimplex) {
+  // Flattened tetrahedra far apart in the order: with any number of
+  // threads the first one (in the order of the top simplices) is named.
+  Mesh m = box(4, CubeSplit::kuhn);
+  const Index late = m.simplices.rows() - 2, early = m.simplices.rows() / 3;
+  for (Index t : {late, early}) m.vertices.row(m.simplices(t, 3)) = m.vertices.row(m.simplices(t, 0)) * 0.5 +
+                                                                    m.vertices.row(m.simplices(t, 1)) * 0.5;
+  const SimplicialComplex K = m.complex();
+  std::string expected;
+  try {
+    Geometry(K, with_threads(1)).hodge_star(0);
+  } catch (const InputError& e) {
+    expected = e.what();
+  }
+  ASSERT_FALSE(expected.empty());
+  for (int threads : {2, 3, 5}) {
+    std::string got;
+    try {
+      Geometry(K, with_threads(threads)).hodge_star(0);
+    } catch (const InputError& e) {
+      got = e.what();
+    }
+    EXPECT_EQ(got, expected) << threads << " threads";
+  }
+}

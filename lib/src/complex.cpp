@@ -743,6 +743,11 @@ const OrientationReport& SimplicialComplex::orientation() const {
 
 // --- reporting ------------------------------------------------------------------------
 
+bool SimplicialComplex::has_face_table(int k) const {
+  check_degree(k, 0, n_, "has_face_table");
+  return k == 0 || k == n_ || detail::built(cache_->mutex, cache_->faces[k]);
+}
+
 std::vector<std::string> SimplicialComplex::computed_quantities() const {
   std::lock_guard<std::recursive_mutex> lock(cache_->mutex);
   std::vector<std::string> names;

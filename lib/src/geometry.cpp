@@ -4,13 +4,18 @@
 #include "huge_pages.hpp"
 #include "lazy.hpp"
 #include "local_faces.hpp"
+#include "parallel.hpp"
 
 #include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <mutex>
+#include <optional>
+#include <type_traits>
+#include <utility>
 #include <sstream>
 #include <vector>
 
@@ -25,7 +30,10 @@ struct Geometry::Shapes {
 };
 
 struct Geometry::DualSums {
-  std::vector<Eigen::VectorXd> dual, scale;  // [k], in the unit; scale: FlagSums::S
+  std::vector<char> degrees;  // [k]: computed
+  // [k], in the unit, for the degrees a pass was asked for (others empty);
+  // scale: FlagSums::S, only when asked for.
+  std::vector<Eigen::VectorXd> dual, scale;
 };
 
 // Shapes and DualSums are in the geometry's unit 2^e (unit_exponent());
@@ -33,11 +41,13 @@ struct Geometry::DualSums {
 struct Geometry::Cache {
   std::recursive_mutex mutex;
   std::vector<std::shared_ptr<const Shapes>> shapes;
-  std::shared_ptr<const DualSums> dual;
+  // Dual volumes and their zero-test scales (FlagSums::S) in the unit.
+  std::vector<std::shared_ptr<const Eigen::VectorXd>> dual_sum, dual_scale;
   std::vector<std::shared_ptr<const Eigen::VectorXd>> unit_volume, volume, dual_volume, star;
   detail::LocalFaces local;
   explicit Cache(int n)
-      : shapes(n + 1), unit_volume(n + 1), volume(n + 1), dual_volume(n + 1), star(n + 1), local(n) {}
+      : shapes(n + 1), dual_sum(n + 1), dual_scale(n + 1), unit_volume(n + 1), volume(n + 1), dual_volume(n + 1),
+        star(n + 1), local(n) {}
 };
 
 namespace {
@@ -248,7 +258,9 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 
 // Tetrahedron p0..p3 (sorted vertex order). Local edges 01 02 03 12 13 23,
-// triangles 012 013 023 123. S0..S2: the zero-test scales of FlagSums.
+// triangles 012 013 023 123. S0..S2: the zero-test scales of FlagSums,
+// computed only with Scale (a star needs P alone; its zero test, S too).
+template <bool Scale>
 bool tetrahedron_flags(const Vec3* p, double* P0, double* P1, double* P2, double* S0, double* S1, double* S2) {
   const Vec3 a = p[1] - p[0], b = p[2] - p[0], c = p[3] - p[0];
   const Vec3 e12 = p[2] - p[1], e13 = p[3] - p[1], e23 = p[3] - p[2];
@@ -291,6 +303,7 @@ bool tetrahedron_flags(const Vec3* p, double* P0, double* P1, double* P2, double
   P0[1] = m[0] + m[3] + m[4];
   P0[2] = m[1] + m[3] + m[5];
   P0[3] = m[2] + m[4] + m[5];
+  if constexpr (!Scale) return true;
   // Scales: max(|h|, altitude) per step; altitudes |D| / |n_t| of the
   // opposite vertex over triangle t, |n_t| / l_e over edge e in t, and l_e
   // (h = l_e / 2) for a vertex in e.
@@ -314,6 +327,7 @@ bool tetrahedron_flags(const Vec3* p, double* P0, double* P1, double* P2, double
 }
 
 // Triangle p0..p2 in R^2 (z = 0) or R^3. Local edges 01 02 12.
+template <bool Scale>
 bool triangle_flags(const Vec3* p, double* P0, double* P1, double* S0, double* S1) {
   const Vec3 a = p[1] - p[0], b = p[2] - p[0], e12 = p[2] - p[1];
   const double l[3] = {std::sqrt(dot(a, a)), std::sqrt(dot(b, b)), std::sqrt(dot(e12, e12))};
@@ -332,12 +346,62 @@ bool triangle_flags(const Vec3* p, double* P0, double* P1, double* S0, double* S
   P0[0] = m[0] + m[1];
   P0[1] = m[0] + m[2];
   P0[2] = m[1] + m[2];
+  if constexpr (!Scale) return true;
   double q[3];
   for (int e = 0; e < 3; ++e) q[e] = l[e] * (S1[e] = std::max(std::abs(P1[e]), area2 / l[e]));
   S0[0] = q[0] + q[1];
   S0[1] = q[0] + q[2];
   S0[2] = q[1] + q[2];
   return true;
+}
+
+// The volume of a k-simplex in R^N (k ≤ N ≤ 3) from its edge vectors
+// from vertex 0 (E, k × N, in the unit) by the textbook formulas: |e|,
+// |u × w| / 2, |a · (b × c)| / 6; −1 where the simplex is not well shaped
+// (2|t| < 10⁻² l_max², 6|T| < 10⁻² l_max³, the gate of the closed-form flag
+// sums) or degenerate, where the formulas cancel and the frame decides.
+template <int N, int K>
+double closed_form_volume(const double* E) {
+  constexpr double gate = 1e-2;
+  if constexpr (K == 1) {
+    double s = 0;
+    for (int r = 0; r < N; ++r) s += E[r] * E[r];
+    const double v = std::sqrt(s);
+    return v > 0 && std::isfinite(v) ? v : -1;
+  } else if constexpr (K == 2) {
+    const double* u = E;
+    const double* w = E + N;
+    double uu = 0, ww = 0, dd = 0;
+    for (int r = 0; r < N; ++r) uu += u[r] * u[r], ww += w[r] * w[r], dd += (u[r] - w[r]) * (u[r] - w[r]);
+    double twice = 0;
+    if constexpr (N == 3) {
+      const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
+      twice = std::sqrt(cx * cx + cy * cy + cz * cz);
+    } else {
+      twice = std::abs(u[0] * w[1] - u[1] * w[0]);
+    }
+    return twice >= gate * std::max({uu, ww, dd}) && std::isfinite(twice) && twice > 0 ? 0.5 * twice : -1;
+  } else {
+    static_assert(K == 3 && N == 3, "closed forms up to tetrahedra in R^3");
+    const double* a = E;
+    const double* b = E + 3;
+    const double* c = E + 6;
+    const double det =
+        a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    double l2 = 0;  // the longest of the six edges, squared
+    const double* p[4] = {nullptr, a, b, c};
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        double s = 0;
+        for (int r = 0; r < 3; ++r) {
+          const double d = (p[j][r]) - (i == 0 ? 0.0 : p[i][r]);
+          s += d * d;
+        }
+        l2 = std::max(l2, s);
+      }
+    const double six = std::abs(det);
+    return six >= gate * l2 * std::sqrt(l2) && std::isfinite(six) && six > 0 ? six / 6 : -1;
+  }
 }
 
 // P[j][c] = Σ over the flags σ^j = c ≺ … ≺ σ^n of top simplex t of the
@@ -396,8 +460,9 @@ class FlagSums {
     E_.resize(static_cast<std::size_t>(N_) * std::max(n_, 1));
     dw_.resize(static_cast<std::size_t>(std::max(n_, 1)));
   }
-  // Fills P for top simplex t; false when one of its faces is degenerate.
-  bool compute(Index t) {
+  // Fills P (and S, with `scale`) for top simplex t; false when one of its
+  // faces is degenerate.
+  bool compute(Index t, bool scale) {
     P_[n_][0] = 1;
     S_[n_][0] = 1;
     if (positions_) {
@@ -408,9 +473,15 @@ class FlagSums {
     if (closed_form_ && equal_weights(t)) {
       Vec3 p[4];
       for (int i = 0; i <= n_; ++i) p[i] = {coordinates_[i * N_], coordinates_[i * N_ + 1], N_ == 3 ? coordinates_[i * N_ + 2] : 0.0};
-      if (n_ == 3 ? tetrahedron_flags(p, P_[0].data(), P_[1].data(), P_[2].data(), S_[0].data(), S_[1].data(),
-                                      S_[2].data())
-                  : triangle_flags(p, P_[0].data(), P_[1].data(), S_[0].data(), S_[1].data())) {
+      double* P0 = P_[0].data();
+      double* S0 = S_[0].data();
+      const bool done = n_ == 3 ? (scale ? tetrahedron_flags<true>(p, P0, P_[1].data(), P_[2].data(), S0,
+                                                                   S_[1].data(), S_[2].data())
+                                         : tetrahedron_flags<false>(p, P0, P_[1].data(), P_[2].data(), S0,
+                                                                    S_[1].data(), S_[2].data()))
+                                : (scale ? triangle_flags<true>(p, P0, P_[1].data(), S0, S_[1].data())
+                                         : triangle_flags<false>(p, P0, P_[1].data(), S0, S_[1].data()));
+      if (done) {
         condition_ = 1 / well_shaped;  // the closed forms take only well-shaped simplices
         return true;
       }
@@ -580,7 +651,7 @@ const Eigen::VectorXd& Geometry::volume(int k) const {
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
   if (unit_exponent_ == 0 || k == 0) return unit_volume(k);
   return detail::lazy(cache_->mutex, cache_->volume[k], [&](Eigen::VectorXd& v) {
-    v = from_unit(unit_volume(k), k, k, "the volume", nullptr);
+    v = from_unit(unit_volume(k), k, k, "the volume", {});
   });
 }
 
@@ -605,66 +676,51 @@ const Eigen::VectorXd& Geometry::unit_volume(int k) const {
     const IndexMatrixView S = K.simplices(k);
     const double unit = std::ldexp(1.0, -unit_exponent_);
     const ShapeFunction shape = shape_function(N, k);
-    double E[9], bary[4];
-    constexpr double gate = 1e-2;
-    for (Index f = 0; f < F; ++f) {
+    // Each entry on its own: the faces split over threads as they come.
+    // False for a degenerate simplex.
+    auto volume_of = [&](auto dimensions, Index f) {
+      constexpr int n = decltype(dimensions)::first_type::value, m = decltype(dimensions)::second_type::value;
+      double E[9], bary[4];
       const int v0 = S(f, 0);
-      for (int j = 0; j < k; ++j)
-        for (int r = 0; r < N; ++r) E[j * N + r] = (X(S(f, j + 1), r) - X(v0, r)) * unit;
-      double v = -1;
-      if (k == 1) {
-        double s = 0;
-        for (int r = 0; r < N; ++r) s += E[r] * E[r];
-        v = std::sqrt(s);
-        if (!(v > 0) || !std::isfinite(v)) v = -1;
-      } else if (k == 2) {
-        const double* u = E;
-        const double* w = E + N;
-        double uu = 0, ww = 0, dd = 0;
-        for (int r = 0; r < N; ++r) uu += u[r] * u[r], ww += w[r] * w[r], dd += (u[r] - w[r]) * (u[r] - w[r]);
-        double twice = 0;
-        if (N == 3) {
-          const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
-          twice = std::sqrt(cx * cx + cy * cy + cz * cz);
-        } else {
-          twice = std::abs(u[0] * w[1] - u[1] * w[0]);
-        }
-        if (twice >= gate * std::max({uu, ww, dd}) && std::isfinite(twice) && twice > 0) v = 0.5 * twice;
-      } else {  // k == 3, N == 3
-        const double* a = E;
-        const double* b = E + 3;
-        const double* c = E + 6;
-        const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
-                           a[2] * (b[0] * c[1] - b[1] * c[0]);
-        double l2 = 0;  // the longest of the six edges, squared
-        const double* p[4] = {nullptr, a, b, c};
-        for (int i = 0; i < 4; ++i)
-          for (int j = i + 1; j < 4; ++j) {
-            double s = 0;
-            for (int r = 0; r < 3; ++r) {
-              const double d = (p[j][r]) - (i == 0 ? 0.0 : p[i][r]);
-              s += d * d;
-            }
-            l2 = std::max(l2, s);
-          }
-        const double six = std::abs(det);
-        if (six >= gate * l2 * std::sqrt(l2) && std::isfinite(six) && six > 0) v = six / 6;
-      }
-      if (v < 0) {
-        // Not well shaped: the frame's volume; a degenerate simplex is
-        // refused by shapes(k), naming its first occurrence.
-        if (!shape(E, N, k, nullptr, &v, bary)) {
-          shapes(k);
-          throw InputError("geometry: " + K.describe(k, static_cast<Index>(f)) + " has zero volume");
-        }
-      }
+      for (int j = 0; j < m; ++j)
+        for (int r = 0; r < n; ++r) E[j * n + r] = (X(S(f, j + 1), r) - X(v0, r)) * unit;
+      double v = closed_form_volume<n, m>(E);
+      // Not well shaped: the frame's volume.
+      if (v < 0 && !shape(E, n, m, nullptr, &v, bary)) return false;
       volume[f] = v;
-    }
+      return true;
+    };
+    // The dimensions as types, so that each kernel is compiled for them.
+    auto all_volumes = [&](auto dimensions, std::size_t begin, std::size_t end) -> Index {
+      for (std::size_t f = begin; f < end; ++f)
+        if (!volume_of(dimensions, static_cast<Index>(f))) return static_cast<Index>(f);
+      return -1;
+    };
+    using One = std::integral_constant<int, 1>;
+    using Two = std::integral_constant<int, 2>;
+    using Three = std::integral_constant<int, 3>;
+    const int parts = detail::loop_threads(options_.threads, static_cast<std::size_t>(F));
+    std::vector<Index> degenerate(static_cast<std::size_t>(parts), -1);
+    detail::parallel_ranges(static_cast<std::size_t>(F), parts, [&](int p, std::size_t begin, std::size_t end) {
+      Index& first = degenerate[static_cast<std::size_t>(p)];
+      if (N == 3)
+        first = k == 1   ? all_volumes(std::pair<Three, One>(), begin, end)
+                : k == 2 ? all_volumes(std::pair<Three, Two>(), begin, end)
+                         : all_volumes(std::pair<Three, Three>(), begin, end);
+      else
+        first = k == 1 ? all_volumes(std::pair<Two, One>(), begin, end) : all_volumes(std::pair<Two, Two>(), begin, end);
+    });
+    for (Index f : degenerate)
+      if (f >= 0) {
+        // Refused by shapes(k), naming the first occurrence in a top simplex.
+        shapes(k);
+        throw InputError("geometry: " + K.describe(k, f) + " has zero volume");
+      }
   });
 }
 
 Eigen::VectorXd Geometry::from_unit(const Eigen::VectorXd& scaled, int power, int k, const char* what,
-                                    const Eigen::VectorXd* zero_scale) const {
+                                    const std::function<double(Index)>& zero_scale) const {
   const int p = unit_exponent_ * power;
   if (p == 0) return scaled;
   Eigen::VectorXd out(scaled.size());
@@ -673,7 +729,7 @@ Eigen::VectorXd Geometry::from_unit(const Eigen::VectorXd& scaled, int power, in
     if (scaled[f] == 0 || std::isnormal(out[f])) continue;
     // Over- or underflowed: an entry classified as zero is 0; any other
     // is refused rather than returned as inf, a subnormal or 0.
-    if (zero_scale && std::abs(scaled[f]) <= options_.zero_tolerance * (*zero_scale)[f]) {
+    if (zero_scale && std::abs(scaled[f]) <= options_.zero_tolerance * zero_scale(f)) {
       out[f] = 0;
       continue;
     }
@@ -770,17 +826,52 @@ Eigen::MatrixXd Geometry::circumcenters(int k) const {
   return c;
 }
 
-const Geometry::DualSums& Geometry::dual_sums() const {
-  return detail::lazy(cache_->mutex, cache_->dual, [&](DualSums& sums) { sums = accumulate_dual_volumes(nullptr); });
+std::vector<char> Geometry::pass_degrees(int k,
+                                        const std::vector<std::shared_ptr<const Eigen::VectorXd>>& slots) const {
+  // Degree k, and every degree whose face table the complex already has (0
+  // and n always: the top simplices are their own vertex and n-face
+  // tables), unless already computed: a job asking for every star makes
+  // one pass, one asking for ⋆1 never builds the triangles.
+  const int n = complex_->dimension();
+  std::vector<char> degrees(static_cast<std::size_t>(n) + 1, 0);
+  for (int j = 0; j <= n; ++j) degrees[j] = !slots[j] && (j == k || complex_->has_face_table(j));
+  return degrees;
+}
+
+void Geometry::store(DualSums& sums) const {
+  for (std::size_t j = 0; j < sums.degrees.size(); ++j) {
+    if (!sums.degrees[j]) continue;
+    if (!cache_->dual_sum[j]) cache_->dual_sum[j] = std::make_shared<const Eigen::VectorXd>(std::move(sums.dual[j]));
+    if (sums.scale[j].size() > 0 && !cache_->dual_scale[j])
+      cache_->dual_scale[j] = std::make_shared<const Eigen::VectorXd>(std::move(sums.scale[j]));
+  }
+}
+
+const Eigen::VectorXd& Geometry::dual_sum(int k) const {
+  std::lock_guard<std::recursive_mutex> lock(cache_->mutex);
+  if (!cache_->dual_sum[k]) {
+    DualSums sums = accumulate_dual_volumes(pass_degrees(k, cache_->dual_sum), false, nullptr);
+    store(sums);
+  }
+  return *cache_->dual_sum[k];
+}
+
+const Eigen::VectorXd& Geometry::dual_scale(int k) const {
+  std::lock_guard<std::recursive_mutex> lock(cache_->mutex);
+  if (!cache_->dual_scale[k]) {
+    DualSums sums = accumulate_dual_volumes(pass_degrees(k, cache_->dual_scale), true, nullptr);
+    store(sums);
+  }
+  return *cache_->dual_scale[k];
 }
 
 const Eigen::VectorXd& Geometry::dual_volume(int k) const {
   const int n = complex_->dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
-  const DualSums& sums = dual_sums();
-  if (unit_exponent_ == 0 || k == n) return sums.dual[k];
-  return detail::lazy(cache_->mutex, cache_->dual_volume[k], [&](Eigen::VectorXd& d) {
-    d = from_unit(sums.dual[k], n - k, k, "the dual volume", &sums.scale[k]);
+  const Eigen::VectorXd& d = dual_sum(k);
+  if (unit_exponent_ == 0 || k == n) return d;
+  return detail::lazy(cache_->mutex, cache_->dual_volume[k], [&](Eigen::VectorXd& out) {
+    out = from_unit(d, n - k, k, "the dual volume", [&](Index f) { return dual_scale(k)[f]; });
   });
 }
 
@@ -798,62 +889,173 @@ Eigen::VectorXd Geometry::weighted_hodge_star(int k, const Eigen::VectorXd& top_
           << " (weights must be positive and finite)";
       throw InputError(msg.str());
     }
-  const DualSums sums = accumulate_dual_volumes(&top_weights);
+  std::vector<char> degree(static_cast<std::size_t>(n) + 1, 0);
+  degree[k] = 1;
+  const DualSums sums = accumulate_dual_volumes(degree, false, &top_weights);
   const Eigen::VectorXd& v = unit_volume(k);
   const std::string what = "the weighted ⋆" + std::to_string(k);
-  const Eigen::VectorXd zero_scale = sums.scale[k].cwiseQuotient(v);
-  return from_unit(sums.dual[k].cwiseQuotient(v), n - 2 * k, k, what.c_str(), &zero_scale);
+  std::optional<DualSums> scales;  // a second pass, only if an entry leaves the range
+  return from_unit(sums.dual[k].cwiseQuotient(v), n - 2 * k, k, what.c_str(), [&](Index f) {
+    if (!scales) scales = accumulate_dual_volumes(degree, true, &top_weights);
+    return scales->scale[k][f] / v[f];
+  });
 }
 
-Geometry::DualSums Geometry::accumulate_dual_volumes(const Eigen::VectorXd* top_weights) const {
+Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& degrees, bool with_scale,
+                                                     const Eigen::VectorXd* top_weights) const {
   const SimplicialComplex& K = *complex_;
   const int n = K.dimension();
-  // All degrees at once: one pass over the top simplices, each adding its
+  const Index T = K.num_top_simplices();
+  // One pass over the top simplices for the degrees asked, each adding its
   // flag sums (FlagSums), |⋆σ^j| += P(σ^j) / (n−j)!. The volumes and
   // circumcenters of the top simplex's faces are computed on the spot:
   // no global per-face tables (on a 10^6-tetrahedron box those cost more
   // to allocate and look up than recomputing them at every occurrence).
-  std::vector<IndexMatrixView> faces;
-  for (int j = 0; j <= n; ++j) faces.push_back(K.top_simplex_faces(j));
   const detail::LocalFaces& local = cache_->local;
+  std::vector<int> asked;
+  for (int j = 0; j <= n; ++j)
+    if (degrees[j]) asked.push_back(j);
+  std::vector<const int*> faces(static_cast<std::size_t>(n) + 1, nullptr);  // top-face tables, T × count(j)
   DualSums sums;
-  std::vector<Eigen::VectorXd>& dual = sums.dual;
-  std::vector<Eigen::VectorXd>& scale = sums.scale;
-  dual.resize(n + 1);
-  scale.resize(n + 1);
-  for (int j = 0; j <= n; ++j) {
-    dual[j].resize(K.num_simplices(j));
-    detail::advise_huge_pages(dual[j].data(), static_cast<std::size_t>(dual[j].size()) * sizeof(double));
-    dual[j].setZero();
-    scale[j] = Eigen::VectorXd::Zero(K.num_simplices(j));
+  sums.degrees = degrees;
+  sums.dual.resize(n + 1);
+  sums.scale.resize(n + 1);
+  for (int j : asked) {
+    faces[j] = K.top_simplex_faces(j).data();
+    Eigen::VectorXd& d = sums.dual[j];
+    d.resize(K.num_simplices(j));
+    detail::advise_huge_pages(d.data(), static_cast<std::size_t>(d.size()) * sizeof(double));
+    d.setZero();
+    if (with_scale) sums.scale[j] = Eigen::VectorXd::Zero(K.num_simplices(j));
   }
   std::vector<double> inverse_factorial(n + 1);
   for (int j = 0; j <= n; ++j) inverse_factorial[j] = 1 / factorial(n - j);
-  FlagSums flags(K, lengths_, options_.vertex_weights, local, std::ldexp(1.0, -unit_exponent_));
-  for (Index t = 0; t < K.num_top_simplices(); ++t) {
-    if (!flags.compute(t)) {
-      // A degenerate face: let volume(j) name it, lowest degree first,
-      // as the table-based computation did.
-      for (int j = 1; j <= n; ++j) shapes(j);
-      throw InputError("geometry: " + K.describe(n, t) + " has a degenerate face");
+  const double unit = std::ldexp(1.0, -unit_exponent_);
+
+  // Threads (docs/performance.md, "Threads"), bit for bit one thread's
+  // sums: the top simplices are split into contiguous ranges, and every
+  // face's sum must add its top simplices' terms in their order. A range
+  // adds straight into the sums the terms of faces no lower range touches
+  // (it is then the only one adding to them, in order); the terms of the
+  // faces a lower range touches (on a mesh numbered in space, those near
+  // the ranges' seams) it defers, in order, and they are added after the
+  // threads join, range by range. Which faces a range touches is marked
+  // first (one bit per face). A range whose deferred terms outgrow a
+  // quarter of its own (a mesh numbered at random) stops deferring and
+  // leaves the rest of its top simplices to the calling thread, which
+  // takes them after the lower ranges' terms and its own deferred ones.
+  const int parts = detail::loop_threads(options_.threads, static_cast<std::size_t>(T));
+  std::vector<std::vector<std::vector<std::uint64_t>>> touched(static_cast<std::size_t>(std::max(parts - 1, 0)));
+  if (parts > 1) {
+    for (auto& by_degree : touched) {
+      by_degree.resize(static_cast<std::size_t>(n) + 1);
+      for (int j : asked)
+        if (j < n) by_degree[j].assign((static_cast<std::size_t>(K.num_simplices(j)) + 63) / 64, 0);
     }
+    detail::parallel_ranges(static_cast<std::size_t>(T), parts, [&](int p, std::size_t begin, std::size_t end) {
+      if (p == parts - 1) return;  // no range above the last one asks
+      for (int j : asked) {
+        if (j == n) continue;  // a top simplex is only its own n-face
+        std::uint64_t* bits = touched[p][j].data();
+        const int L = local.count(j);
+        for (std::size_t i = begin * L; i < end * L; ++i) {
+          const auto f = static_cast<std::uint32_t>(faces[j][i]);
+          bits[f >> 6] |= std::uint64_t(1) << (f & 63);
+        }
+      }
+    });
+  }
+  struct Deferred {
+    int face;
+    double dual, scale;
+  };
+  struct Range {
+    std::unique_ptr<FlagSums> flags;
+    std::vector<std::vector<Deferred>> deferred;  // [j], in the order of the top simplices
+    std::size_t end = 0;                          // where its thread stopped
+    Index failed = -1;                            // a top simplex with a degenerate face
+  };
+  std::vector<Range> ranges(static_cast<std::size_t>(parts));
+  for (Range& r : ranges) {
+    r.flags = std::make_unique<FlagSums>(K, lengths_, options_.vertex_weights, local, unit);
+    r.deferred.resize(static_cast<std::size_t>(n) + 1);
+  }
+  const double tolerance = options_.zero_tolerance;
+  // Adds top simplex t's terms; false when one of its faces is degenerate.
+  auto add = [&](Range& r, int p, Index t, bool defer) {
+    FlagSums& flags = *r.flags;
+    if (!flags.compute(t, with_scale)) return false;
     // A material weights the part of each dual cell inside t (the flags
     // through t are exactly that part).
     const double w = top_weights ? (*top_weights)[t] : 1.0;
     // The zero test's tolerance is at least ε κ_t where t is ill
     // conditioned (a needle of aspect 1e9 has λ noise ~1e-7): widening
     // the scale by that ratio widens the test only there.
-    const double tolerance = options_.zero_tolerance;
-    const double widen =
-        tolerance > 0 ? std::max(1.0, std::numeric_limits<double>::epsilon() * flags.condition() / tolerance) : 1.0;
-    for (int j = 0; j <= n; ++j) {
-      const std::vector<double>& P = flags.P(j);
-      const std::vector<double>& S = flags.S(j);
-      for (int c = 0; c < local.count(j); ++c) {
-        dual[j][faces[j](t, c)] += w * P[c] * inverse_factorial[j];
-        scale[j][faces[j](t, c)] += w * S[c] * inverse_factorial[j] * widen;
+    const double widen = with_scale && tolerance > 0
+                             ? std::max(1.0, std::numeric_limits<double>::epsilon() * flags.condition() / tolerance)
+                             : 1.0;
+    for (int j : asked) {
+      const double* P = flags.P(j).data();
+      const double* S = flags.S(j).data();
+      const int L = local.count(j);
+      const int* row = faces[j] + static_cast<std::size_t>(t) * L;
+      double* dual = sums.dual[j].data();
+      double* scale = with_scale ? sums.scale[j].data() : nullptr;
+      for (int c = 0; c < L; ++c) {
+        const int f = row[c];
+        const double term = w * P[c] * inverse_factorial[j];
+        const double term_scale = with_scale ? w * S[c] * inverse_factorial[j] * widen : 0.0;
+        bool lower = false;
+        if (defer && j < n)
+          for (int q = 0; q < p && !lower; ++q) lower = touched[q][j][static_cast<std::uint32_t>(f) >> 6] >> (f & 63) & 1;
+        if (lower) {
+          r.deferred[j].push_back({f, term, term_scale});
+        } else {
+          dual[f] += term;
+          if (scale) scale[f] += term_scale;
+        }
       }
     }
+    return true;
+  };
+  const std::size_t occurrences = [&] {
+    std::size_t total = 0;
+    for (int j : asked) total += static_cast<std::size_t>(local.count(j));
+    return total;
+  }();
+  detail::parallel_ranges(static_cast<std::size_t>(T), parts, [&](int p, std::size_t begin, std::size_t end) {
+    Range& r = ranges[static_cast<std::size_t>(p)];
+    const std::size_t budget = (end - begin) * occurrences / 4;
+    std::size_t deferred = 0;
+    for (r.end = begin; r.end < end; ++r.end) {
+      if (p > 0) {
+        deferred = 0;
+        for (const auto& list : r.deferred) deferred += list.size();
+        if (deferred > budget) return;
+      }
+      if (!add(r, p, static_cast<Index>(r.end), p > 0)) {
+        r.failed = static_cast<Index>(r.end);
+        return;
+      }
+    }
+  });
+  auto refuse = [&](Index t) {
+    // A degenerate face: let volume(j) name it, lowest degree first,
+    // as the table-based computation did.
+    for (int j = 1; j <= n; ++j) shapes(j);
+    throw InputError("geometry: " + K.describe(n, t) + " has a degenerate face");
+  };
+  for (int p = 0; p < parts; ++p) {
+    Range& r = ranges[static_cast<std::size_t>(p)];
+    if (r.failed >= 0) refuse(r.failed);
+    for (int j : asked)
+      for (const Deferred& d : r.deferred[j]) {
+        sums.dual[j][d.face] += d.dual;
+        if (with_scale) sums.scale[j][d.face] += d.scale;
+      }
+    const std::size_t end = detail::range_begin(static_cast<std::size_t>(T), parts, p + 1);
+    for (std::size_t t = r.end; t < end; ++t)
+      if (!add(r, p, static_cast<Index>(t), false)) refuse(static_cast<Index>(t));
   }
   return sums;
 }
@@ -861,27 +1063,28 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const Eigen::VectorXd* top_
 Eigen::VectorXd Geometry::support_volume(int k) const {
   const int n = complex_->dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
-  const DualSums& sums = dual_sums();
   const Eigen::VectorXd& v = unit_volume(k);
   const double c = factorial(k) * factorial(n - k) / factorial(n);
-  const Eigen::VectorXd zero_scale = v.cwiseProduct(sums.scale[k]) * c;
-  return from_unit(v.cwiseProduct(sums.dual[k]) * c, n, k, "the support volume", &zero_scale);
+  return from_unit(v.cwiseProduct(dual_sum(k)) * c, n, k, "the support volume",
+                   [&](Index f) { return v[f] * dual_scale(k)[f] * c; });
 }
 
 const Eigen::VectorXd& Geometry::hodge_star(int k) const {
   const int n = complex_->dimension();
   if (k < 0 || k > n) throw InputError("geometry: degree out of range");
-  const DualSums& sums = dual_sums();
-  const Eigen::VectorXd& d = sums.dual[k];
+  const Eigen::VectorXd& d = dual_sum(k);
   const Eigen::VectorXd& v = unit_volume(k);
   return detail::lazy(cache_->mutex, cache_->star[k], [&](Eigen::VectorXd& star) {
     star.resize(d.size());
     detail::advise_huge_pages(star.data(), static_cast<std::size_t>(d.size()) * sizeof(double));
-    star = d.cwiseQuotient(v);
+    const std::size_t F = static_cast<std::size_t>(d.size());
+    detail::parallel_ranges(F, detail::loop_threads(options_.threads, F, 500000),
+                            [&](int, std::size_t begin, std::size_t end) {
+                              for (std::size_t f = begin; f < end; ++f) star[f] = d[f] / v[f];
+                            });
     if (unit_exponent_ * (n - 2 * k) != 0) {
       const std::string what = "⋆" + std::to_string(k);
-      const Eigen::VectorXd zero_scale = sums.scale[k].cwiseQuotient(v);
-      star = from_unit(star, n - 2 * k, k, what.c_str(), &zero_scale);
+      star = from_unit(star, n - 2 * k, k, what.c_str(), [&](Index f) { return dual_scale(k)[f] / v[f]; });
     }
   });
 }
@@ -892,8 +1095,8 @@ Eigen::VectorXi Geometry::zero_star_entries(int k) const {
   // |⋆σ| against its own flag sum with every height at least its
   // altitude (FlagSums::S), both in the unit: a ratio of dimensionless
   // barycentric coordinates, whatever the mesh's scale or aspect.
-  const Eigen::VectorXd& d = dual_sums().dual[k];
-  const Eigen::VectorXd& scale = dual_sums().scale[k];
+  const Eigen::VectorXd& d = dual_sum(k);
+  const Eigen::VectorXd& scale = dual_scale(k);
   std::vector<int> zero;
   for (Index f = 0; f < d.size(); ++f)
     if (std::abs(d[f]) <= options_.zero_tolerance * scale[f]) zero.push_back(static_cast<int>(f));
@@ -902,7 +1105,7 @@ Eigen::VectorXi Geometry::zero_star_entries(int k) const {
 
 Eigen::VectorXd Geometry::unit_hodge_star(int k) const {
   if (k < 0 || k > complex_->dimension()) throw InputError("geometry: degree out of range");
-  return dual_sums().dual[k].cwiseQuotient(unit_volume(k));
+  return dual_sum(k).cwiseQuotient(unit_volume(k));
 }
 
 StarReport Geometry::star_report(int k) const {
@@ -1108,7 +1311,7 @@ bool Geometry::well_centered() const {
 bool Geometry::delaunay() const {
   const int n = complex_->dimension();
   if (n < 1) return true;
-  const Eigen::VectorXd& d = dual_sums().dual[n - 1];  // in the unit: the signs are what counts
+  const Eigen::VectorXd& d = dual_sum(n - 1);  // in the unit: the signs are what counts
   const Eigen::VectorXi zero = zero_star_entries(n - 1);
   std::vector<char> is_zero(static_cast<std::size_t>(d.size()), 0);
   for (Index i = 0; i < zero.size(); ++i) is_zero[zero[i]] = 1;
@@ -1144,8 +1347,8 @@ std::vector<std::string> Geometry::computed_quantities() const {
     if (frames || detail::built(cache_->mutex, cache_->unit_volume[k])) add("volume", k);
     if (frames) add(power_dual() ? "power_center" : "circumcenter", k);
   }
-  if (detail::built(cache_->mutex, cache_->dual))
-    for (int k = 0; k <= n; ++k) add("dual_volume", k);
+  for (int k = 0; k <= n; ++k)
+    if (detail::built(cache_->mutex, cache_->dual_sum[k])) add("dual_volume", k);
   for (int k = 0; k <= n; ++k)
     if (detail::built(cache_->mutex, cache_->star[k])) add("hodge_star", k);
   return names;

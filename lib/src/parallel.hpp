@@ -12,14 +12,15 @@
 
 namespace dec::detail {
 
-/// Threads for a loop of `work` items: `requested` (0: the hardware's
-/// threads), at most one per `min_per_thread` items (a thread costs tens
-/// of µs to start; below that the loop runs on the calling thread).
+/// Threads for a loop of `work` items: `requested` if positive (at most
+/// one per item), else (0) the hardware's threads, at most one per
+/// `min_per_thread` items (a thread costs tens of µs to start; below that
+/// the loop runs on the calling thread).
 inline int loop_threads(int requested, std::size_t work, std::size_t min_per_thread = 50000) {
-  int threads = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(threads, 1);
+  if (requested > 0) return static_cast<int>(std::max<std::size_t>(std::min<std::size_t>(requested, work), 1));
+  const int hardware = std::max(static_cast<int>(std::thread::hardware_concurrency()), 1);
   const std::size_t by_work = std::max<std::size_t>(work / std::max<std::size_t>(min_per_thread, 1), 1);
-  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), by_work));
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(hardware), by_work));
 }
 
 /// Range p of `parts` equal ranges of [0, n).

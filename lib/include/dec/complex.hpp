@@ -46,9 +46,10 @@ struct BuildOptions {
   /// The file's number of each input vertex row, for files that number
   /// with gaps (Gmsh node tags); empty: row + vertex_base.
   Eigen::VectorXi vertex_ids;
-  /// Threads for the per-top-simplex loops of large complexes (face
-  /// tables, ∂_k): 0, the default, takes the hardware's threads; loops of
-  /// fewer than ~50,000 items run on the calling thread. The tables are
+  /// Threads for the per-top-simplex loops of the face tables and ∂_k: 0,
+  /// the default, takes the hardware's threads for loops of at least
+  /// ~50,000 items per thread (smaller ones run on the calling thread); a
+  /// positive count splits every loop in that many ranges. The tables are
   /// the same for any count.
   int threads = 0;
 
@@ -231,6 +232,11 @@ class SimplicialComplex {
   /// ("boundary_components"); builds the (n−2)- and (n−1)-face tables
   /// and `on_boundary(n−1)`, no geometry.
   const Components& boundary_components() const;
+
+  /// Whether the k-face table (`simplices(k)`, `top_simplex_faces(k)`) is
+  /// built, without building it; always for 0 and n (the top simplices').
+  /// For callers that can take several degrees in one pass.
+  bool has_face_table(int k) const;
 
   /// Names of the cached quantities built so far, e.g. "simplices(1)",
   /// "boundary(2)", "orientation" (for tests of what a job computed).

@@ -53,6 +53,7 @@
 #include <dec/cochain.hpp>
 #include <dec/complex.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,10 +85,11 @@ struct GeometryOptions {
   ///         a non-finite weight, naming the vertex.
   Eigen::VectorXd vertex_weights;
   /// Threads for the per-top-simplex and per-simplex loops of volumes and
-  /// dual volumes: 0, the default, takes the hardware's threads; loops of
-  /// fewer than ~50,000 items run on the calling thread. Results are bit
-  /// for bit those of one thread, for any count (each sum is added in
-  /// the order of the top simplices, as one thread adds it).
+  /// dual volumes: 0, the default, takes the hardware's threads for loops
+  /// of at least ~50,000 items per thread (smaller ones run on the calling
+  /// thread); a positive count splits every loop in that many ranges.
+  /// Results are bit for bit those of one thread, for any count (each sum
+  /// is added in the order of the top simplices, as one thread adds it).
   int threads = 0;
 };
 
@@ -235,18 +237,27 @@ class Geometry {
  private:
   struct Cache;
   struct Shapes;    // a degree's volumes (in the unit) and circumcentres
-  struct DualSums;  // every degree's dual volumes and zero-test scales (in the unit)
+  struct DualSums;  // some degrees' dual volumes and zero-test scales (in the unit)
   const Shapes& shapes(int k) const;
   // A degree's volumes in the unit: closed forms for well-shaped simplices
   // with positions, else the frames' (shapes(k)); no circumcentres.
   const Eigen::VectorXd& unit_volume(int k) const;
-  const DualSums& dual_sums() const;
-  // |⋆σ^j| for every degree j in one pass over the top simplices, each
-  // top simplex's flags scaled by its weight when given.
-  DualSums accumulate_dual_volumes(const Eigen::VectorXd* top_weights) const;
-  // A quantity computed in the unit, back in lengths: scaled · 2^(e·power).
+  // |⋆σ^k| in the unit, and its zero-test scale (a pass of its own: only
+  // zero tests and entries out of range need it).
+  const Eigen::VectorXd& dual_sum(int k) const;
+  const Eigen::VectorXd& dual_scale(int k) const;
+  // The degrees a pass for degree k computes, and the cache's store of them.
+  std::vector<char> pass_degrees(int k, const std::vector<std::shared_ptr<const Eigen::VectorXd>>& slots) const;
+  void store(DualSums& sums) const;
+  // |⋆σ^j| for the degrees j marked in one pass over the top simplices
+  // (with their zero-test scales if asked), each top simplex's flags
+  // scaled by its weight when given.
+  DualSums accumulate_dual_volumes(const std::vector<char>& degrees, bool with_scale,
+                                   const Eigen::VectorXd* top_weights) const;
+  // A quantity computed in the unit, back in lengths: scaled · 2^(e·power);
+  // zero_scale(f), if given, is the zero test's scale of entry f.
   Eigen::VectorXd from_unit(const Eigen::VectorXd& scaled, int power, int k, const char* what,
-                            const Eigen::VectorXd* zero_scale) const;
+                            const std::function<double(Index)>& zero_scale) const;
   const SimplicialComplex* complex_;
   Eigen::VectorXd lengths_;
   GeometryOptions options_;
