@@ -11,6 +11,8 @@
 
 #include "test_support.hpp"
 
+#include <algorithm>
+#include <array>
 #include <map>
 #include <numeric>
 
@@ -669,5 +671,80 @@ TEST(SimplicialComplexInput, DuplicatesAreFoundWhateverTheKeyWidth) {
     expect_input_error([&] { SimplicialComplex K(T); }, {"simplex 800: duplicate of simplex 0"});
     T(800, 0) = 4800;  // a new vertex: no duplicate left
     EXPECT_NO_THROW(SimplicialComplex K(T)) << n;
+  }
+}
+
+namespace {
+
+// Everything the threads write: face and top-face tables, ∂_k (exactly).
+void expect_same_tables(const SimplicialComplex& a, const SimplicialComplex& b, const std::string& what) {
+  ASSERT_EQ(a.dimension(), b.dimension()) << what;
+  EXPECT_TRUE((a.input_orientation().array() == b.input_orientation().array()).all()) << what;
+  for (int k = 0; k <= a.dimension(); ++k) {
+    ASSERT_EQ(a.num_simplices(k), b.num_simplices(k)) << what << ", k = " << k;
+    EXPECT_TRUE(a.simplices(k) == b.simplices(k)) << what << ", simplices(" << k << ")";
+    EXPECT_TRUE(a.top_simplex_faces(k) == b.top_simplex_faces(k)) << what << ", top_simplex_faces(" << k << ")";
+    if (k == 0) continue;
+    const SparseMatrix &A = a.boundary(k), &B = b.boundary(k);
+    ASSERT_EQ(A.nonZeros(), B.nonZeros()) << what << ", boundary(" << k << ")";
+    EXPECT_TRUE(std::equal(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1, B.outerIndexPtr()) &&
+                std::equal(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), B.innerIndexPtr()) &&
+                std::equal(A.valuePtr(), A.valuePtr() + A.nonZeros(), B.valuePtr()))
+        << what << ", boundary(" << k << ")";
+  }
+}
+
+SimplicialComplex with_threads(const Eigen::MatrixXi& rows, int threads) {
+  BuildOptions options;
+  options.threads = threads;
+  return SimplicialComplex(rows, -1, options);
+}
+
+}  // namespace
+
+TEST(SimplicialComplex, TablesAreTheSameForAnyThreadCount) {
+  // 162,000 tetrahedra: every per-simplex loop runs on up to 3 threads
+  // (50,000 items a thread at least). The box in its generator's order,
+  // then shuffled: rows in random order, each row's vertices permuted,
+  // the vertices renumbered at random, and unused vertex rows among them.
+  const Eigen::MatrixXi ordered = box(30).simplices.cast<int>();
+  std::mt19937 rng(5);
+  const int V = ordered.maxCoeff() + 1;
+  std::vector<int> rename(static_cast<std::size_t>(V) + V / 10);
+  std::iota(rename.begin(), rename.end(), 0);
+  std::shuffle(rename.begin(), rename.end(), rng);
+  std::vector<Index> order(static_cast<std::size_t>(ordered.rows()));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  Eigen::MatrixXi shuffled_rows(ordered.rows(), 4);
+  for (Index t = 0; t < ordered.rows(); ++t) {
+    std::array<int, 4> row;
+    for (int i = 0; i < 4; ++i) row[i] = rename[static_cast<std::size_t>(ordered(order[t], i))];
+    std::shuffle(row.begin(), row.end(), rng);
+    for (int i = 0; i < 4; ++i) shuffled_rows(t, i) = row[i];
+  }
+  const Eigen::MatrixXi& shuffled = shuffled_rows;
+  for (const Eigen::MatrixXi* rows : {&ordered, &shuffled}) {
+    const std::string what = rows == &ordered ? "ordered box" : "shuffled box";
+    const SimplicialComplex one = with_threads(*rows, 1);
+    ASSERT_GT(one.num_simplices(1), 150000);
+    for (const int threads : {2, 3, 0}) expect_same_tables(one, with_threads(*rows, threads), what);
+  }
+}
+
+TEST(SimplicialComplexInput, ThreadsNameTheFirstBadSimplex) {
+  // Bad rows in different threads' ranges: the message names the first,
+  // as one thread does.
+  const Eigen::MatrixXi rows = box(30).simplices.cast<int>();
+  for (const int threads : {1, 2, 3}) {
+    Eigen::MatrixXi bad = rows;
+    bad(150000, 2) = -1;
+    bad(70000, 1) = bad(70000, 3);
+    expect_input_error([&] { with_threads(bad, threads); }, {"simplex 70000: vertex", "appears twice"});
+    bad.row(120000) = rows.row(7).reverse();
+    bad(70000, 1) = rows(70000, 1);
+    expect_input_error([&] { with_threads(bad, threads); }, {"simplex 150000: vertex index -1 out of range"});
+    bad(150000, 2) = rows(150000, 2);
+    expect_input_error([&] { with_threads(bad, threads); }, {"simplex 120000: duplicate of simplex 7"});
   }
 }

@@ -9,6 +9,7 @@
 #include "huge_pages.hpp"
 #include "local_faces.hpp"
 #include "lazy.hpp"
+#include "parallel.hpp"
 #include "union_find.hpp"
 
 #include <algorithm>
@@ -161,36 +162,41 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   detail::advise_huge_pages(input_orientation_.data(), static_cast<std::size_t>(T) * sizeof(int));
 
   // Sort each simplex, recording the parity of the sort (its input
-  // orientation against the reference order).
-  for (Index t = 0; t < T; ++t) {
-    int* row = &top_[static_cast<std::size_t>(t) * m];
-    for (int i = 0; i < m; ++i) {
-      const int v = simplices(t, i);
-      if (v < 0 || v >= nv) {
-        std::ostringstream msg;
-        msg << element(t) << ": vertex index " << static_cast<long long>(v) + options.vertex_base
-            << " out of range " << options.vertex_base << ".." << nv - 1 + options.vertex_base;
-        throw InputError(msg.str());
+  // orientation against the reference order). Ranges of rows run in
+  // parallel, each stopping at its first bad row; the lowest range's
+  // error is rethrown, so the message names the first bad row as serially.
+  detail::parallel_ranges(static_cast<std::size_t>(T), detail::loop_threads(options.threads, static_cast<std::size_t>(T)),
+                          [&](int, std::size_t begin, std::size_t end) {
+    for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t) {
+      int* row = &top_[static_cast<std::size_t>(t) * m];
+      for (int i = 0; i < m; ++i) {
+        const int v = simplices(t, i);
+        if (v < 0 || v >= nv) {
+          std::ostringstream msg;
+          msg << element(t) << ": vertex index " << static_cast<long long>(v) + options.vertex_base
+              << " out of range " << options.vertex_base << ".." << nv - 1 + options.vertex_base;
+          throw InputError(msg.str());
+        }
+        row[i] = v;
       }
-      row[i] = v;
-    }
-    int parity = 0;
-    for (int i = 1; i < m; ++i) {
-      const int v = row[i];
-      int j = i;
-      for (; j > 0 && row[j - 1] > v; --j) row[j] = row[j - 1];
-      row[j] = v;
-      parity += i - j;
-    }
-    for (int i = 1; i < m; ++i)
-      if (row[i] == row[i - 1]) {
-        std::ostringstream msg;
-        msg << element(t) << ": vertex " << options.vertex_name(row[i])
-            << " appears twice (a simplex needs distinct vertices)";
-        throw InputError(msg.str());
+      int parity = 0;
+      for (int i = 1; i < m; ++i) {
+        const int v = row[i];
+        int j = i;
+        for (; j > 0 && row[j - 1] > v; --j) row[j] = row[j - 1];
+        row[j] = v;
+        parity += i - j;
       }
-    input_orientation_[t] = parity % 2 ? -1 : 1;
-  }
+      for (int i = 1; i < m; ++i)
+        if (row[i] == row[i - 1]) {
+          std::ostringstream msg;
+          msg << element(t) << ": vertex " << options.vertex_name(row[i])
+              << " appears twice (a simplex needs distinct vertices)";
+          throw InputError(msg.str());
+        }
+      input_orientation_[t] = parity % 2 ? -1 : 1;
+    }
+  });
 
   // Compact the vertex numbering to the used rows, keeping their order.
   vertex_of_input_ = Eigen::VectorXi::Constant(nv, -1);
@@ -201,12 +207,17 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   input_vertex_.resize(used);
   for (Index r = 0; r < nv; ++r)
     if (vertex_of_input_[r] >= 0) input_vertex_[vertex_of_input_[r]] = static_cast<int>(r);
-  for (int& v : top_) v = vertex_of_input_[v];
+  // Every row used (a mesh, usually): the numbering is the identity.
+  if (used < nv)
+    detail::parallel_ranges(top_.size(), detail::loop_threads(options.threads, top_.size()),
+                            [&](int, std::size_t begin, std::size_t end) {
+                              for (std::size_t i = begin; i < end; ++i) top_[i] = vertex_of_input_[top_[i]];
+                            });
 
   // Duplicate top simplices: equal neighbours in lexicographic order
   // (found by sorted keys where the rows pack into a word; the order of
   // all rows, for the message, only when there is one).
-  const bool may_have_duplicates = !detail::keys_fit(m, used, 64) || detail::has_duplicate_rows(top_, m, used);
+  const bool may_have_duplicates = !detail::keys_fit(m, used, 64) || detail::has_duplicate_rows(top_, m, used, options.threads);
   const std::vector<int> order = may_have_duplicates ? detail::lexicographic_order(top_, m, used) : std::vector<int>();
   for (std::size_t i = 1; i < order.size(); ++i) {
     const int a = order[i - 1], b = order[i];
@@ -314,7 +325,7 @@ const SimplicialComplex::FaceTable& SimplicialComplex::faces(int k) const {
       // here, before the face table is allocated.
       try {
         if (!detail::enumerate_faces_by_lookup(top_, n_, num_vertices(), *cache_->local, k, table.simplices,
-                                               table.top_faces, table.count)) {
+                                               table.top_faces, table.count, options_.threads)) {
           auto e = detail::enumerate_faces(top_, n_, num_vertices(), *cache_->local, k);
           table.simplices.assign(e.simplices.begin(), e.simplices.end());
           table.top_faces.assign(e.top_faces.begin(), e.top_faces.end());
@@ -420,19 +431,27 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     int* outer = B.outerIndexPtr();
     int* inner = B.innerIndexPtr();
     double* value = B.valuePtr();
-    for (Index c = 0; c <= cols; ++c) outer[c] = static_cast<int>(c * (k + 1));
-    std::vector<bool> done(static_cast<std::size_t>(cols), false);
-    for (Index t = 0; t < num_top_; ++t)
-      for (int j = 0; j < L; ++j) {
-        const int sigma = faces_hi ? faces_hi[static_cast<std::size_t>(t) * L + j] : static_cast<int>(t);
-        if (done[sigma]) continue;
-        done[sigma] = true;
-        const std::size_t base = static_cast<std::size_t>(sigma) * (k + 1);
-        for (int i = 0; i <= k; ++i) {
-          inner[base + k - i] = faces_lo[static_cast<std::size_t>(t) * L_lo + local.drop(k, j, i)];
-          value[base + k - i] = i % 2 ? -1.0 : 1.0;
+    // Ranges of columns in parallel: each range writes its own columns only
+    // (a column's entries are the same from any of its occurrences), from
+    // all top simplices where k < n, from its own where k = n (σ = t).
+    const std::size_t C = static_cast<std::size_t>(cols);
+    detail::parallel_ranges(C, detail::loop_threads(options_.threads, C), [&](int, std::size_t c0, std::size_t c1) {
+      for (std::size_t c = c0; c < c1; ++c) outer[c] = static_cast<int>(c * (k + 1));
+      if (c1 == C) outer[C] = static_cast<int>(nnz);
+      std::vector<bool> done(c1 - c0, false);
+      const std::size_t t0 = faces_hi ? 0 : c0, t1 = faces_hi ? static_cast<std::size_t>(num_top_) : c1;
+      for (std::size_t t = t0; t < t1; ++t)
+        for (int j = 0; j < L; ++j) {
+          const std::size_t sigma = faces_hi ? static_cast<std::size_t>(faces_hi[t * L + j]) : t;
+          if (sigma < c0 || sigma >= c1 || done[sigma - c0]) continue;
+          done[sigma - c0] = true;
+          const std::size_t base = sigma * (k + 1);
+          for (int i = 0; i <= k; ++i) {
+            inner[base + k - i] = faces_lo[t * L_lo + local.drop(k, j, i)];
+            value[base + k - i] = i % 2 ? -1.0 : 1.0;
+          }
         }
-      }
+    });
   });
 }
 

@@ -18,6 +18,7 @@
 #include "count_text.hpp"
 #include "huge_pages.hpp"
 #include "local_faces.hpp"
+#include "parallel.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -59,38 +60,70 @@ struct SortedBuckets {
 };
 
 /// Buckets `rows` keys by first vertex, each bucket sorted and made
-/// unique. `count(add)` calls add(v, m) to count m rows with first vertex
-/// v (in bulk where it can); `each(emit)` calls emit(v, key) for every row.
+/// unique. The keys come from `items` (top simplices) in ranges:
+/// `count(begin, end, add)` calls add(v, m) to count m rows with first
+/// vertex v among items [begin, end) (in bulk where it can);
+/// `each(begin, end, emit)` calls emit(v, key) for each of their rows.
+/// With `threads` (loop_threads) the item ranges run in parallel: each
+/// range counts its rows per bucket, so it knows where its rows go inside
+/// each bucket (after those of the ranges before it), and every bucket
+/// holds its keys in item order, as one thread would put them.
 template <class Key, class Count, class Each>
-SortedBuckets<Key> sort_buckets(std::size_t rows, int num_vertices, Count count, Each each) {
+SortedBuckets<Key> sort_buckets(std::size_t rows, int num_vertices, std::size_t items, int threads, Count count,
+                                Each each) {
   if (rows > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error(with_commas(static_cast<long long>(rows)) +
                             " face occurrences, beyond the 4,294,967,295 the face tables number in 32 bits");
   SortedBuckets<Key> b;
   const std::size_t V = static_cast<std::size_t>(num_vertices);
-  // Bucket v's rows go to [start, start + rows of v); `size` counts them,
-  // then serves as the fill cursor.
+  const int parts = loop_threads(threads, items);
+  // cursor[p][v]: rows of range p in bucket v, then where range p writes
+  // its next row of bucket v.
+  std::vector<std::vector<std::uint32_t>> cursor(static_cast<std::size_t>(parts), std::vector<std::uint32_t>(V));
+  parallel_ranges(items, parts, [&](int p, std::size_t begin, std::size_t end) {
+    std::uint32_t* c = cursor[static_cast<std::size_t>(p)].data();
+    count(begin, end, [c](int v, std::uint32_t m) { c[v] += m; });
+  });
   b.buckets.resize(V);
-  count([&](int v, std::uint32_t m) { b.buckets[static_cast<std::size_t>(v)].size += m; });
   std::uint32_t start = 0;
-  for (Bucket& bucket : b.buckets) bucket.start = start, start += bucket.size, bucket.size = 0;
+  for (std::size_t v = 0; v < V; ++v) {
+    b.buckets[v].start = start;
+    for (std::vector<std::uint32_t>& c : cursor) {
+      const std::uint32_t m = c[v];
+      c[v] = start;
+      start += m;
+    }
+    b.buckets[v].size = start - b.buckets[v].start;
+  }
   b.keys.resize(rows);
-  each([&](int v, Key key) {
-    Bucket& bucket = b.buckets[static_cast<std::size_t>(v)];
-    b.keys[bucket.start + bucket.size++] = key;
+  parallel_ranges(items, parts, [&](int p, std::size_t begin, std::size_t end) {
+    std::uint32_t* c = cursor[static_cast<std::size_t>(p)].data();
+    Key* keys = b.keys.data();
+    each(begin, end, [c, keys](int v, Key key) { keys[c[v]++] = key; });
+  });
+  cursor.clear();
+  // Each bucket sorted and made unique, bucket ranges in parallel; then
+  // the ids, numbered bucket by bucket.
+  const int bucket_parts = loop_threads(threads, rows);
+  std::vector<char> duplicates(static_cast<std::size_t>(bucket_parts), 0);
+  parallel_ranges(V, bucket_parts, [&](int p, std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) {
+      Bucket& bucket = b.buckets[v];
+      Key* first = b.keys.data() + bucket.start;
+      Key* last = first + bucket.size;
+      std::sort(first, last);
+      Key* unique_end = std::unique(first, last);
+      if (unique_end != last) duplicates[static_cast<std::size_t>(p)] = 1;
+      bucket.size = static_cast<std::uint32_t>(unique_end - first);
+    }
   });
   std::size_t next = 0;
   for (Bucket& bucket : b.buckets) {
-    Key* first = b.keys.data() + bucket.start;
-    Key* last = first + bucket.size;
-    std::sort(first, last);
-    Key* end = std::unique(first, last);
-    b.duplicates = b.duplicates || end != last;
-    bucket.size = static_cast<std::uint32_t>(end - first);
     bucket.base = static_cast<std::uint32_t>(next);
     next += bucket.size;
   }
   b.count = next;
+  b.duplicates = std::find(duplicates.begin(), duplicates.end(), 1) != duplicates.end();
   return b;
 }
 
@@ -102,15 +135,18 @@ inline bool keys_fit(int width, int num_vertices, int key_bits) {
 
 /// Whether two of the rows (#R × width, each ascending, ids in [0, V))
 /// are equal. Needs keys_fit(width, V, 64).
-inline bool has_duplicate_rows(const std::vector<int>& rows, int width, int num_vertices) {
+inline bool has_duplicate_rows(const std::vector<int>& rows, int width, int num_vertices, int threads) {
   const int bits = vertex_bits(static_cast<std::uint64_t>(num_vertices));
   const std::size_t R = rows.size() / width;
   auto run = [&](auto zero_key) {
     using Key = decltype(zero_key);
     return sort_buckets<Key>(
-               R, num_vertices, [&](auto add) { for (std::size_t r = 0; r < R; ++r) add(rows[r * width], 1); },
-               [&](auto emit) {
-                 for (std::size_t r = 0; r < R; ++r) {
+               R, num_vertices, R, threads,
+               [&](std::size_t begin, std::size_t end, auto add) {
+                 for (std::size_t r = begin; r < end; ++r) add(rows[r * width], 1);
+               },
+               [&](std::size_t begin, std::size_t end, auto emit) {
+                 for (std::size_t r = begin; r < end; ++r) {
                    Key key = 0;
                    for (int i = 1; i < width; ++i) key = static_cast<Key>(key << bits) | static_cast<Key>(rows[r * width + i]);
                    emit(rows[r * width], key);
@@ -124,10 +160,12 @@ inline bool has_duplicate_rows(const std::vector<int>& rows, int width, int num_
 /// The k-face tables (1 ≤ k < n) of the top simplices `top` (#T rows of
 /// n+1 ascending ids in [0, V)), numbered lexicographically: `simplices`
 /// (#F × (k+1)) and `top_faces` (#T × C(n+1, k+1)). False, leaving both
-/// untouched, when the other k vertices do not pack into 64 bits.
+/// untouched, when the other k vertices do not pack into 64 bits. The
+/// loops over top simplices and over buckets run on up to `threads`
+/// (loop_threads); the tables are the same for any count.
 inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int num_vertices,
                                       const LocalFaces& local, int k, HugePageVector<int>& simplices,
-                                      HugePageVector<int>& top_faces, int& count) {
+                                      HugePageVector<int>& top_faces, int& count, int threads) {
   if (!keys_fit(k + 1, num_vertices, 64)) return false;
   const int bits = vertex_bits(static_cast<std::uint64_t>(num_vertices));
   const std::size_t T = top.size() / (n + 1);
@@ -144,13 +182,13 @@ inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int nu
     std::vector<std::uint32_t> starting_at(n + 1);
     for (int p = 0; p + k <= n; ++p) starting_at[p] = static_cast<std::uint32_t>(binomial(n - p, k));
     const SortedBuckets<Key> b = sort_buckets<Key>(
-        T * L, num_vertices,
-        [&](auto add) {
-          for (std::size_t t = 0; t < T; ++t)
+        T * L, num_vertices, T, threads,
+        [&](std::size_t begin, std::size_t end, auto add) {
+          for (std::size_t t = begin; t < end; ++t)
             for (int p = 0; p + k <= n; ++p) add(top[t * (n + 1) + p], starting_at[p]);
         },
-        [&](auto emit) {
-          for (std::size_t t = 0; t < T; ++t) {
+        [&](std::size_t begin, std::size_t end, auto emit) {
+          for (std::size_t t = begin; t < end; ++t) {
             const int* row = &top[t * (n + 1)];
             for (int j = 0; j < L; ++j) emit(row[pos[j * (k + 1)]], key(row, pos + j * (k + 1)));
           }
@@ -161,18 +199,27 @@ inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int nu
     count = static_cast<int>(b.count);
     simplices.resize(b.count * (k + 1));
     const Key mask = static_cast<Key>((Key(1) << bits) - 1);
-    std::size_t at = 0;
-    for (int v = 0; v < num_vertices; ++v)
-      for (std::uint32_t i = 0; i < b.buckets[v].size; ++i, at += k + 1) {
-        const Key key = b.keys[b.buckets[v].start + i];
-        simplices[at] = v;
-        for (int m = 0; m < k; ++m) simplices[at + k - m] = static_cast<int>((key >> (m * bits)) & mask);
-      }
+    // Each bucket's faces go to rows base.. of its own: bucket ranges in
+    // parallel, then the top simplices' lookups in ranges.
+    parallel_ranges(static_cast<std::size_t>(num_vertices), loop_threads(threads, b.count),
+                    [&](int, std::size_t begin, std::size_t end) {
+                      for (std::size_t v = begin; v < end; ++v) {
+                        const Bucket& bucket = b.buckets[v];
+                        int* at = simplices.data() + static_cast<std::size_t>(bucket.base) * (k + 1);
+                        for (std::uint32_t i = 0; i < bucket.size; ++i, at += k + 1) {
+                          const Key key = b.keys[bucket.start + i];
+                          at[0] = static_cast<int>(v);
+                          for (int m = 0; m < k; ++m) at[k - m] = static_cast<int>((key >> (m * bits)) & mask);
+                        }
+                      }
+                    });
     top_faces.resize(T * L);
-    for (std::size_t t = 0; t < T; ++t) {
-      const int* row = &top[t * (n + 1)];
-      for (int j = 0; j < L; ++j) top_faces[t * L + j] = b.find(row[pos[j * (k + 1)]], key(row, pos + j * (k + 1)));
-    }
+    parallel_ranges(T, loop_threads(threads, T), [&](int, std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t) {
+        const int* row = &top[t * (n + 1)];
+        for (int j = 0; j < L; ++j) top_faces[t * L + j] = b.find(row[pos[j * (k + 1)]], key(row, pos + j * (k + 1)));
+      }
+    });
   };
   if (keys_fit(k + 1, num_vertices, 32)) {
     run(std::uint32_t(0));
