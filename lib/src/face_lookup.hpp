@@ -7,13 +7,17 @@
 // and a key: its other k vertices packed into one word. Keys are bucketed
 // by v with a counting sort, each bucket (a few dozen keys on a mesh) is
 // sorted and made unique: the distinct faces in lexicographic order of
-// their sorted vertex tuples, bucket by bucket. Then each occurrence finds
-// its face in its bucket (by counting the smaller keys), walking the top
-// simplices in order, so the top-face table is written sequentially.
-// Against sorting (key, occurrence) pairs and scattering the ids: half the
-// sort buffer for edges (32-bit keys) and no random writes. All large
-// buffers are advised as huge pages (huge_pages.hpp): on the machines we
-// measure on, first-touching fresh memory costs more than the sort.
+// their sorted vertex tuples, bucket by bucket, written as the face rows.
+// Then each occurrence finds its face among its bucket's rows (by counting
+// the smaller ones), walking the top simplices in order, so the top-face
+// table is written sequentially. Against sorting (key, occurrence) pairs
+// and scattering the ids: half the sort buffer for edges (32-bit keys) and
+// no random writes. The key buffer is freed before the top-face table is
+// allocated, so the table can take its memory, and all large buffers are
+// advised as huge pages (huge_pages.hpp): on the machines we measure on,
+// first-touching fresh memory costs more than the sort. Counting,
+// emission, bucket sorts and lookups run in ranges on several threads
+// (parallel.hpp), with the same tables as one.
 
 #include "count_text.hpp"
 #include "huge_pages.hpp"
@@ -21,9 +25,11 @@
 #include "parallel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace dec::detail {
@@ -47,16 +53,6 @@ struct SortedBuckets {
   std::vector<Bucket> buckets;  // #V
   std::size_t count = 0;        // distinct keys in all
   bool duplicates = false;      // some bucket held a key twice
-  int find(int v, Key key) const {
-    const Bucket& b = buckets[static_cast<std::size_t>(v)];
-    const Key* first = keys.data() + b.start;
-    if (b.size > 32) return static_cast<int>(b.base + (std::lower_bound(first, first + b.size, key) - first));
-    // Small buckets (all of them on meshes): count the smaller keys,
-    // without the mispredicted branches of a binary search.
-    std::uint32_t below = 0;
-    for (std::uint32_t i = 0; i < b.size; ++i) below += first[i] < key;
-    return static_cast<int>(b.base + below);
-  }
 };
 
 /// Buckets `rows` keys by first vertex, each bucket sorted and made
@@ -171,17 +167,21 @@ inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int nu
   const std::size_t T = top.size() / (n + 1);
   const int L = local.count(k);
   const int* pos = local.positions(k, 0);  // L × (k+1), contiguous
-  auto run = [&](auto zero_key) {
+  // K: k where it is known when compiling (edges and triangles), else 0;
+  // the lookups' inner loops then unroll.
+  auto run = [&](auto zero_key, auto fixed_k) {
     using Key = decltype(zero_key);
+    constexpr int K = decltype(fixed_k)::value;
+    const int kk = K > 0 ? K : k;
     auto key = [&](const int* row, const int* p) {
       Key key = 0;
-      for (int i = 1; i <= k; ++i) key = static_cast<Key>(key << bits) | static_cast<Key>(row[p[i]]);
+      for (int i = 1; i <= kk; ++i) key = static_cast<Key>(key << bits) | static_cast<Key>(row[p[i]]);
       return key;
     };
     // Local faces whose first position is p: C(n − p, k) of them.
     std::vector<std::uint32_t> starting_at(n + 1);
     for (int p = 0; p + k <= n; ++p) starting_at[p] = static_cast<std::uint32_t>(binomial(n - p, k));
-    const SortedBuckets<Key> b = sort_buckets<Key>(
+    SortedBuckets<Key> b = sort_buckets<Key>(
         T * L, num_vertices, T, threads,
         [&](std::size_t begin, std::size_t end, auto add) {
           for (std::size_t t = begin; t < end; ++t)
@@ -200,7 +200,7 @@ inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int nu
     simplices.resize(b.count * (k + 1));
     const Key mask = static_cast<Key>((Key(1) << bits) - 1);
     // Each bucket's faces go to rows base.. of its own: bucket ranges in
-    // parallel, then the top simplices' lookups in ranges.
+    // parallel.
     parallel_ranges(static_cast<std::size_t>(num_vertices), loop_threads(threads, b.count),
                     [&](int, std::size_t begin, std::size_t end) {
                       for (std::size_t v = begin; v < end; ++v) {
@@ -213,18 +213,68 @@ inline bool enumerate_faces_by_lookup(const std::vector<int>& top, int n, int nu
                         }
                       }
                     });
+    // The face rows hold the distinct keys in the same order, packed: the
+    // lookups read them there, and the keys are freed before the top-face
+    // table is allocated, which can take their memory (fresh memory costs
+    // more than the sort; huge_pages.hpp).
+    HugePageVector<Key>().swap(b.keys);
+    // Whether face f precedes the face with other vertices `other` (k of
+    // them, ascending) in its bucket.
+    auto precedes = [&](std::size_t f, const int* other) {
+      const int* row = simplices.data() + f * (kk + 1) + 1;
+      if (K == 1) return row[0] < other[0];
+      if (K == 2) return row[0] < other[0] || (row[0] == other[0] && row[1] < other[1]);
+      return std::lexicographical_compare(row, row + kk, other, other + kk);
+    };
+    // The id of the face with first vertex v and other vertices `other`
+    // (present).
+    auto find = [&](int v, const int* other) {
+      const Bucket& bucket = b.buckets[static_cast<std::size_t>(v)];
+      std::size_t first = bucket.base, size = bucket.size;
+      if (size > 32) {  // binary search
+        while (size > 0) {
+          const std::size_t half = size / 2;
+          if (precedes(first + half, other)) {
+            first += half + 1;
+            size -= half + 1;
+          } else {
+            size = half;
+          }
+        }
+        return static_cast<int>(first);
+      }
+      // Small buckets (all of them on meshes): count the preceding faces,
+      // without the mispredicted branches of a binary search.
+      std::size_t below = 0;
+      for (std::size_t i = 0; i < size; ++i) below += precedes(first + i, other);
+      return static_cast<int>(first + below);
+    };
     top_faces.resize(T * L);
     parallel_ranges(T, loop_threads(threads, T), [&](int, std::size_t begin, std::size_t end) {
       for (std::size_t t = begin; t < end; ++t) {
         const int* row = &top[t * (n + 1)];
-        for (int j = 0; j < L; ++j) top_faces[t * L + j] = b.find(row[pos[j * (k + 1)]], key(row, pos + j * (k + 1)));
+        for (int j = 0; j < L; ++j) {
+          const int* p = pos + j * (kk + 1);
+          std::array<int, 20> other;  // k < n ≤ 20
+          for (int i = 0; i < kk; ++i) other[i] = row[p[i + 1]];
+          top_faces[t * L + j] = find(row[p[0]], other.data());
+        }
       }
     });
   };
+  auto with_key = [&](auto zero_key) {
+    if (k == 1) {
+      run(zero_key, std::integral_constant<int, 1>());
+    } else if (k == 2) {
+      run(zero_key, std::integral_constant<int, 2>());
+    } else {
+      run(zero_key, std::integral_constant<int, 0>());
+    }
+  };
   if (keys_fit(k + 1, num_vertices, 32)) {
-    run(std::uint32_t(0));
+    with_key(std::uint32_t(0));
   } else {
-    run(std::uint64_t(0));
+    with_key(std::uint64_t(0));
   }
   return true;
 }
