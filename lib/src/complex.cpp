@@ -434,10 +434,21 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     // Ranges of columns in parallel: each range writes its own columns only
     // (a column's entries are the same from any of its occurrences), from
     // all top simplices where k < n, from its own where k = n (σ = t).
+    // Edges need no occurrence: ∂[v0 v1] = [v1] − [v0] from the edge rows.
     const std::size_t C = static_cast<std::size_t>(cols);
+    const int* edges = k == 1 ? simplices(1).data() : nullptr;
     detail::parallel_ranges(C, detail::loop_threads(options_.threads, C), [&](int, std::size_t c0, std::size_t c1) {
       for (std::size_t c = c0; c < c1; ++c) outer[c] = static_cast<int>(c * (k + 1));
       if (c1 == C) outer[C] = static_cast<int>(nnz);
+      if (edges) {
+        for (std::size_t e = 2 * c0; e < 2 * c1; e += 2) {
+          inner[e] = edges[e];
+          value[e] = -1.0;
+          inner[e + 1] = edges[e + 1];
+          value[e + 1] = 1.0;
+        }
+        return;
+      }
       std::vector<bool> done(c1 - c0, false);
       const std::size_t t0 = faces_hi ? 0 : c0, t1 = faces_hi ? static_cast<std::size_t>(num_top_) : c1;
       for (std::size_t t = t0; t < t1; ++t)
