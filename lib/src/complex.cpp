@@ -165,8 +165,9 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   // orientation against the reference order). Ranges of rows run in
   // parallel, each stopping at its first bad row; the lowest range's
   // error is rethrown, so the message names the first bad row as serially.
-  detail::parallel_ranges(static_cast<std::size_t>(T), detail::loop_threads(options.threads, static_cast<std::size_t>(T)),
-                          [&](int, std::size_t begin, std::size_t end) {
+  const std::size_t num_rows = static_cast<std::size_t>(T);
+  const int threads = detail::loop_threads(options.threads, num_rows);
+  detail::parallel_ranges(num_rows, threads, [&](int, std::size_t begin, std::size_t end) {
     for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t) {
       int* row = &top_[static_cast<std::size_t>(t) * m];
       for (int i = 0; i < m; ++i) {
@@ -208,16 +209,17 @@ void SimplicialComplex::build(const SimplexRows& simplices, Index num_input_vert
   for (Index r = 0; r < nv; ++r)
     if (vertex_of_input_[r] >= 0) input_vertex_[vertex_of_input_[r]] = static_cast<int>(r);
   // Every row used (a mesh, usually): the numbering is the identity.
-  if (used < nv)
-    detail::parallel_ranges(top_.size(), detail::loop_threads(options.threads, top_.size()),
-                            [&](int, std::size_t begin, std::size_t end) {
-                              for (std::size_t i = begin; i < end; ++i) top_[i] = vertex_of_input_[top_[i]];
-                            });
+  if (used < nv) {
+    detail::parallel_ranges(top_.size(), threads, [&](int, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) top_[i] = vertex_of_input_[top_[i]];
+    });
+  }
 
   // Duplicate top simplices: equal neighbours in lexicographic order
   // (found by sorted keys where the rows pack into a word; the order of
   // all rows, for the message, only when there is one).
-  const bool may_have_duplicates = !detail::keys_fit(m, used, 64) || detail::has_duplicate_rows(top_, m, used, options.threads);
+  const bool may_have_duplicates =
+      !detail::keys_fit(m, used, 64) || detail::has_duplicate_rows(top_, m, used, options.threads);
   const std::vector<int> order = may_have_duplicates ? detail::lexicographic_order(top_, m, used) : std::vector<int>();
   for (std::size_t i = 1; i < order.size(); ++i) {
     const int a = order[i - 1], b = order[i];
@@ -449,13 +451,15 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
         }
         return;
       }
-      std::vector<bool> done(c1 - c0, false);
+      std::vector<bool> done(faces_hi ? c1 - c0 : 0, false);
       const std::size_t t0 = faces_hi ? 0 : c0, t1 = faces_hi ? static_cast<std::size_t>(num_top_) : c1;
       for (std::size_t t = t0; t < t1; ++t)
         for (int j = 0; j < L; ++j) {
           const std::size_t sigma = faces_hi ? static_cast<std::size_t>(faces_hi[t * L + j]) : t;
-          if (sigma < c0 || sigma >= c1 || done[sigma - c0]) continue;
-          done[sigma - c0] = true;
+          if (faces_hi) {  // k < n: this range's columns, each once
+            if (sigma < c0 || sigma >= c1 || done[sigma - c0]) continue;
+            done[sigma - c0] = true;
+          }
           const std::size_t base = sigma * (k + 1);
           for (int i = 0; i <= k; ++i) {
             inner[base + k - i] = faces_lo[t * L_lo + local.drop(k, j, i)];
