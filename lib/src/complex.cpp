@@ -422,8 +422,8 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
 
     // Every column has exactly k+1 entries, so column σ occupies
     // [σ(k+1), (σ+1)(k+1)) and columns can be filled in any order: take
-    // each σ from its first occurrence in a top simplex, whose local
-    // tables give its facets without any search. Dropping vertex i gives
+    // each σ from one of its occurrences in a top simplex (any gives the
+    // same entries), whose local tables give its facets without any search. Dropping vertex i gives
     // a lexicographically smaller facet the larger i is, so writing i = k
     // first yields sorted rows.
     B.resize(rows, cols);
@@ -433,10 +433,10 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
     int* outer = B.outerIndexPtr();
     int* inner = B.innerIndexPtr();
     double* value = B.valuePtr();
-    // Ranges of columns in parallel: each range writes its own columns only
-    // (a column's entries are the same from any of its occurrences), from
-    // all top simplices where k < n, from its own where k = n (σ = t).
-    // Edges need no occurrence: ∂[v0 v1] = [v1] − [v0] from the edge rows.
+    // Ranges of columns in parallel, each writing its own columns only: for
+    // k = n from its own top simplices (σ = t); for k = 1 from the edge
+    // rows, ∂[v0 v1] = [v1] − [v0], no occurrence needed; else from all top
+    // simplices, below.
     const std::size_t C = static_cast<std::size_t>(cols);
     const int* edges = k == 1 ? simplices(1).data() : nullptr;
     detail::parallel_ranges(C, detail::loop_threads(options_.threads, C), [&](int, std::size_t c0, std::size_t c1) {
@@ -451,21 +451,29 @@ const SparseMatrix& SimplicialComplex::boundary(int k) const {
         }
         return;
       }
+      // k < n: the range walks the top simplices from its share of them
+      // (where a mesh numbered in space has most of its columns), wrapping
+      // around, until all its columns are written, each once.
+      const std::size_t T = static_cast<std::size_t>(num_top_);
+      const std::size_t first = faces_hi ? T * c0 / C : c0, steps = faces_hi ? T : c1 - c0;
       std::vector<bool> done(faces_hi ? c1 - c0 : 0, false);
-      const std::size_t t0 = faces_hi ? 0 : c0, t1 = faces_hi ? static_cast<std::size_t>(num_top_) : c1;
-      for (std::size_t t = t0; t < t1; ++t)
+      std::size_t missing = c1 - c0;
+      for (std::size_t step = 0; step < steps && missing > 0; ++step) {
+        const std::size_t t = first + step < T ? first + step : first + step - T;
         for (int j = 0; j < L; ++j) {
           const std::size_t sigma = faces_hi ? static_cast<std::size_t>(faces_hi[t * L + j]) : t;
-          if (faces_hi) {  // k < n: this range's columns, each once
+          if (faces_hi) {
             if (sigma < c0 || sigma >= c1 || done[sigma - c0]) continue;
             done[sigma - c0] = true;
           }
+          --missing;
           const std::size_t base = sigma * (k + 1);
           for (int i = 0; i <= k; ++i) {
             inner[base + k - i] = faces_lo[t * L_lo + local.drop(k, j, i)];
             value[base + k - i] = i % 2 ? -1.0 : 1.0;
           }
         }
+      }
     });
   });
 }
