@@ -920,14 +920,21 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
   sums.degrees = degrees;
   sums.dual.resize(n + 1);
   sums.scale.resize(n + 1);
+  std::vector<Eigen::VectorXd*> sum_arrays;  // zeroed below, by a thread that would wait otherwise
   for (int j : asked) {
     faces[j] = K.top_simplex_faces(j).data();
-    Eigen::VectorXd& d = sums.dual[j];
-    d.resize(K.num_simplices(j));
-    detail::advise_huge_pages(d.data(), static_cast<std::size_t>(d.size()) * sizeof(double));
-    d.setZero();
-    if (with_scale) sums.scale[j] = Eigen::VectorXd::Zero(K.num_simplices(j));
+    sum_arrays.push_back(&sums.dual[j]);
+    if (with_scale) sum_arrays.push_back(&sums.scale[j]);
   }
+  for (int j : asked)
+    for (Eigen::VectorXd* v : {&sums.dual[j], &sums.scale[j]}) {
+      if (v == &sums.scale[j] && !with_scale) continue;
+      v->resize(K.num_simplices(j));
+      detail::advise_huge_pages(v->data(), static_cast<std::size_t>(v->size()) * sizeof(double));
+    }
+  auto zero_sums = [&] {
+    for (Eigen::VectorXd* v : sum_arrays) v->setZero();
+  };
   std::vector<double> inverse_factorial(n + 1);
   for (int j = 0; j <= n; ++j) inverse_factorial[j] = 1 / factorial(n - j);
   const double unit = std::ldexp(1.0, -unit_exponent_);
@@ -940,7 +947,8 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
   // faces a lower range touches (on a mesh numbered in space, those near
   // the ranges' seams) it defers, in order, and they are added after the
   // threads join, range by range. Which faces a range touches is marked
-  // first (one bit per face). A range whose deferred terms outgrow a
+  // first (one bit per face; the top range zeroes the sums meanwhile).
+  // A range whose deferred terms outgrow a
   // quarter of its own (a mesh numbered at random) stops deferring and
   // leaves the rest of its top simplices to the calling thread, which
   // takes them after the lower ranges' terms and its own deferred ones.
@@ -953,7 +961,7 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
         if (j < n) by_degree[j].assign((static_cast<std::size_t>(K.num_simplices(j)) + 63) / 64, 0);
     }
     detail::parallel_ranges(static_cast<std::size_t>(T), parts, [&](int p, std::size_t begin, std::size_t end) {
-      if (p == parts - 1) return;  // no range above the last one asks
+      if (p == parts - 1) return zero_sums();  // no range above the last one asks for its faces
       for (int j : asked) {
         if (j == n) continue;  // a top simplex is only its own n-face
         std::uint64_t* bits = touched[p][j].data();
@@ -964,26 +972,33 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
         }
       }
     });
+    // touched[q]: the faces of ranges 0..q (what range q + 1 asks about).
+    for (std::size_t q = 1; q < touched.size(); ++q)
+      for (int j : asked)
+        for (std::size_t w = 0; w < touched[q][j].size(); ++w) touched[q][j][w] |= touched[q - 1][j][w];
+  } else {
+    zero_sums();
   }
   struct Deferred {
     int face;
     double dual, scale;
   };
-  struct Range {
-    std::unique_ptr<FlagSums> flags;
+  // A range's state, on a cache line of its own, and what it writes as it
+  // goes made in its own thread, on that thread's heap: one thread writing
+  // next to another's data (a vector's end pointer beside the other's
+  // scratch) made both take turns at every top simplex, two threads
+  // slower than one.
+  struct alignas(64) Range {
     std::vector<std::vector<Deferred>> deferred;  // [j], in the order of the top simplices
     std::size_t end = 0;                          // where its thread stopped
     Index failed = -1;                            // a top simplex with a degenerate face
   };
   std::vector<Range> ranges(static_cast<std::size_t>(parts));
-  for (Range& r : ranges) {
-    r.flags = std::make_unique<FlagSums>(K, lengths_, options_.vertex_weights, local, unit);
-    r.deferred.resize(static_cast<std::size_t>(n) + 1);
-  }
+  if (!from_positions() && n >= 1) K.top_simplex_faces(1);  // built before the threads read it (FrameBuilder)
   const double tolerance = options_.zero_tolerance;
   // Adds top simplex t's terms; false when one of its faces is degenerate.
-  auto add = [&](Range& r, int p, Index t, bool defer) {
-    FlagSums& flags = *r.flags;
+  using DeferredLists = std::vector<std::vector<Deferred>>;
+  auto add = [&](FlagSums& flags, DeferredLists& deferred, int p, Index t, bool defer) {
     if (!flags.compute(t, with_scale)) return false;
     // A material weights the part of each dual cell inside t (the flags
     // through t are exactly that part).
@@ -1001,15 +1016,13 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
       const int* row = faces[j] + static_cast<std::size_t>(t) * L;
       double* dual = sums.dual[j].data();
       double* scale = with_scale ? sums.scale[j].data() : nullptr;
+      const std::uint64_t* below = defer && j < n ? touched[static_cast<std::size_t>(p) - 1][j].data() : nullptr;
       for (int c = 0; c < L; ++c) {
         const int f = row[c];
         const double term = w * P[c] * inverse_factorial[j];
         const double term_scale = with_scale ? w * S[c] * inverse_factorial[j] * widen : 0.0;
-        bool lower = false;
-        if (defer && j < n)
-          for (int q = 0; q < p && !lower; ++q) lower = touched[q][j][static_cast<std::uint32_t>(f) >> 6] >> (f & 63) & 1;
-        if (lower) {
-          r.deferred[j].push_back({f, term, term_scale});
+        if (defer && j < n && (below[static_cast<std::uint32_t>(f) >> 6] >> (f & 63) & 1)) {
+          deferred[j].push_back({f, term, term_scale});
         } else {
           dual[f] += term;
           if (scale) scale[f] += term_scale;
@@ -1025,19 +1038,23 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
   }();
   detail::parallel_ranges(static_cast<std::size_t>(T), parts, [&](int p, std::size_t begin, std::size_t end) {
     Range& r = ranges[static_cast<std::size_t>(p)];
+    FlagSums flags(K, lengths_, options_.vertex_weights, local, unit);
+    DeferredLists deferred(static_cast<std::size_t>(n) + 1);
     const std::size_t budget = (end - begin) * occurrences / 4;
-    std::size_t deferred = 0;
-    for (r.end = begin; r.end < end; ++r.end) {
+    std::size_t t = begin;
+    for (; t < end; ++t) {
       if (p > 0) {
-        deferred = 0;
-        for (const auto& list : r.deferred) deferred += list.size();
-        if (deferred > budget) return;
+        std::size_t count = 0;
+        for (const auto& list : deferred) count += list.size();
+        if (count > budget) break;
       }
-      if (!add(r, p, static_cast<Index>(r.end), p > 0)) {
-        r.failed = static_cast<Index>(r.end);
-        return;
+      if (!add(flags, deferred, p, static_cast<Index>(t), p > 0)) {
+        r.failed = static_cast<Index>(t);
+        break;
       }
     }
+    r.end = t;
+    r.deferred = std::move(deferred);
   });
   auto refuse = [&](Index t) {
     // A degenerate face: let volume(j) name it, lowest degree first,
@@ -1049,13 +1066,15 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
     Range& r = ranges[static_cast<std::size_t>(p)];
     if (r.failed >= 0) refuse(r.failed);
     for (int j : asked)
-      for (const Deferred& d : r.deferred[j]) {
+      for (const Deferred& d : r.deferred[static_cast<std::size_t>(j)]) {
         sums.dual[j][d.face] += d.dual;
         if (with_scale) sums.scale[j][d.face] += d.scale;
       }
     const std::size_t end = detail::range_begin(static_cast<std::size_t>(T), parts, p + 1);
+    if (r.end == end) continue;
+    FlagSums flags(K, lengths_, options_.vertex_weights, local, unit);
     for (std::size_t t = r.end; t < end; ++t)
-      if (!add(r, p, static_cast<Index>(t), false)) refuse(static_cast<Index>(t));
+      if (!add(flags, r.deferred, p, static_cast<Index>(t), false)) refuse(static_cast<Index>(t));
   }
   return sums;
 }
