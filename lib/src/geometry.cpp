@@ -847,22 +847,18 @@ void Geometry::store(DualSums& sums) const {
   }
 }
 
-const Eigen::VectorXd& Geometry::dual_sum(int k) const {
-  std::lock_guard<std::recursive_mutex> lock(cache_->mutex);
-  if (!cache_->dual_sum[k]) {
-    DualSums sums = accumulate_dual_volumes(pass_degrees(k, cache_->dual_sum), false, nullptr);
-    store(sums);
-  }
-  return *cache_->dual_sum[k];
-}
+const Eigen::VectorXd& Geometry::dual_sum(int k) const { return dual_pass(k, false); }
 
-const Eigen::VectorXd& Geometry::dual_scale(int k) const {
+const Eigen::VectorXd& Geometry::dual_scale(int k) const { return dual_pass(k, true); }
+
+const Eigen::VectorXd& Geometry::dual_pass(int k, bool scale) const {
   std::lock_guard<std::recursive_mutex> lock(cache_->mutex);
-  if (!cache_->dual_scale[k]) {
-    DualSums sums = accumulate_dual_volumes(pass_degrees(k, cache_->dual_scale), true, nullptr);
+  std::vector<std::shared_ptr<const Eigen::VectorXd>>& slots = scale ? cache_->dual_scale : cache_->dual_sum;
+  if (!slots[k]) {
+    DualSums sums = accumulate_dual_volumes(pass_degrees(k, slots), scale, nullptr);
     store(sums);
   }
-  return *cache_->dual_scale[k];
+  return *slots[k];
 }
 
 const Eigen::VectorXd& Geometry::dual_volume(int k) const {
@@ -925,13 +921,11 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
     faces[j] = K.top_simplex_faces(j).data();
     sum_arrays.push_back(&sums.dual[j]);
     if (with_scale) sum_arrays.push_back(&sums.scale[j]);
-  }
-  for (int j : asked)
-    for (Eigen::VectorXd* v : {&sums.dual[j], &sums.scale[j]}) {
-      if (v == &sums.scale[j] && !with_scale) continue;
-      v->resize(K.num_simplices(j));
-      detail::advise_huge_pages(v->data(), static_cast<std::size_t>(v->size()) * sizeof(double));
+    for (std::size_t a = sum_arrays.size() - (with_scale ? 2 : 1); a < sum_arrays.size(); ++a) {
+      sum_arrays[a]->resize(K.num_simplices(j));
+      detail::advise_huge_pages(sum_arrays[a]->data(), static_cast<std::size_t>(K.num_simplices(j)) * sizeof(double));
     }
+  }
   auto zero_sums = [&] {
     for (Eigen::VectorXd* v : sum_arrays) v->setZero();
   };
@@ -947,11 +941,11 @@ Geometry::DualSums Geometry::accumulate_dual_volumes(const std::vector<char>& de
   // faces a lower range touches (on a mesh numbered in space, those near
   // the ranges' seams) it defers, in order, and they are added after the
   // threads join, range by range. Which faces a range touches is marked
-  // first (one bit per face; the top range zeroes the sums meanwhile).
-  // A range whose deferred terms outgrow a
-  // quarter of its own (a mesh numbered at random) stops deferring and
-  // leaves the rest of its top simplices to the calling thread, which
-  // takes them after the lower ranges' terms and its own deferred ones.
+  // first (one bit per face; the top range zeroes the sums meanwhile). A
+  // range whose deferred terms outgrow a quarter of its own (a mesh
+  // numbered at random) stops deferring and leaves the rest of its top
+  // simplices to the calling thread, which takes them after the lower
+  // ranges' terms and its own deferred ones.
   const int parts = detail::loop_threads(options_.threads, static_cast<std::size_t>(T));
   std::vector<std::vector<std::vector<std::uint64_t>>> touched(static_cast<std::size_t>(std::max(parts - 1, 0)));
   if (parts > 1) {

@@ -246,6 +246,7 @@ class Geometry {
   // zero tests and entries out of range need it).
   const Eigen::VectorXd& dual_sum(int k) const;
   const Eigen::VectorXd& dual_scale(int k) const;
+  const Eigen::VectorXd& dual_pass(int k, bool scale) const;  // either, by a pass if not yet computed
   // The degrees a pass for degree k computes, and the cache's store of them.
   std::vector<char> pass_degrees(int k, const std::vector<std::shared_ptr<const Eigen::VectorXd>>& slots) const;
   void store(DualSums& sums) const;
