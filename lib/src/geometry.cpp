@@ -662,13 +662,10 @@ const Eigen::VectorXd& Geometry::unit_volume(int k) const {
   // anything else (and intrinsic geometries) from the frames.
   if (k == 0 || !(N == 3 || (N == 2 && k <= 2))) return shapes(k).volume;
   return detail::lazy(cache_->mutex, cache_->unit_volume[k], [&](Eigen::VectorXd& volume) {
-    // The textbook formulas on the edge vectors from vertex 0 (in the
-    // unit): |e|, |u × w| / 2, |a · (b × c)| / 6. They cancel on needles
-    // and slivers, so they are taken only where the simplex is well shaped
-    // (2|t| ≥ 10⁻² l_max², 6|T| ≥ 10⁻² l_max³, the gate of the closed-form
-    // flag sums, where their relative error stays below ~10² ε); elsewhere
-    // the volume comes from the Householder frame, as the circumcentre
-    // does. ~4× cheaper than the frames for the volumes the stars need.
+    // closed_form_volume where the simplex is well shaped (there the
+    // relative error stays below ~10² ε), the Householder frame elsewhere,
+    // as for the circumcentre: ~4× cheaper than the frames for the volumes
+    // the stars need.
     const Index F = K.num_simplices(k);
     volume.resize(F);
     detail::advise_huge_pages(volume.data(), static_cast<std::size_t>(F) * sizeof(double));
